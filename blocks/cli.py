@@ -245,15 +245,15 @@ def cmd_fmu(argv) -> int:
     return build_main(argv[1:])
 
 
+#: Modules of the application layer that register commands with :func:`command`.
+#: Add a module here to add its commands; the libraries below never import this file.
+COMMAND_MODULES = ("blocks.app.compare", "blocks.app.sweep")
+
+
 def _extra_commands() -> None:
-    """Commands of the libraries, registered when their modules exist."""
     import importlib
-    for module in ("blocks.auv.report", "blocks.analysis.cli", "blocks.batch.cli"):
-        try:
-            importlib.import_module(module)
-        except ModuleNotFoundError as exc:
-            if exc.name != module and not module.startswith(str(exc.name)):
-                raise
+    for module in COMMAND_MODULES:
+        importlib.import_module(module)
 
 
 def main(argv=None) -> int:

@@ -23,7 +23,7 @@ import numpy as np
 
 from ..cli import command
 from ..core.errors import UserError, did_you_mean
-from . import metrics as M
+from ..auv import metrics as M
 
 #: The shipped diagrams, next to the package.
 DIAGRAMS = Path(__file__).resolve().parents[2] / "diagrams"
@@ -476,7 +476,7 @@ def cmd_compare(argv) -> int:
 # ---------------------------------------------------------------- tune
 def _cost_signal(df, block, signal: str):
     """A function result -> samples of the tuning signal, and its description."""
-    from .plant import AUVPlant
+    from ..auv.plant import AUVPlant
     plants = [b for b in df.diagram.blocks.values() if isinstance(b, AUVPlant)]
     if signal in ("pitch", "error"):
         if len(plants) != 1:
@@ -524,7 +524,7 @@ def cmd_tune(argv) -> int:
     from ..core.loader import load
     from ..core.results import write_bytes
     from ..core.runner import simulator_for
-    from .tuning import tune
+    from ..auv.tuning import tune
 
     if len(args.epochs) > 2 or any(n < 1 for n in args.epochs):
         raise UserError("--epochs takes OUTER [INNER], whole numbers >= 1")

@@ -59,8 +59,8 @@ def cmd_sweep(argv) -> int:
     p.add_argument("--no-plot", action="store_true", help="write no PNGs")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = p.parse_args(argv)
-    from .batch import describe, run_sweep
-    from .variants import parse_arg, spec_from_file
+    from ..batch.batch import describe, run_sweep
+    from ..batch.variants import parse_arg, spec_from_file
     for name in ("samples", "workers", "chunk"):
         v = getattr(args, name)
         if v is not None and v < 1:
@@ -101,7 +101,7 @@ def check_sweep(df, report) -> None:
     """`divesim check` validates a diagram's sweep: section too (mistakes exit 2)."""
     if df.sweep is None:
         return
-    from .variants import check_axes, spec_from_file
+    from ..batch.variants import check_axes, spec_from_file
     spec = spec_from_file(df)
     check_axes(df, spec.axes, spec.locs)
     report.notes.append("sweep: " + ", ".join(a.target for a in spec.axes)
