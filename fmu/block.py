@@ -182,6 +182,8 @@ class FmuBlock(Block):
         super().__init__(name, **values)
 
     def setup(self):
+        from blocks.core.extras import require
+        require("fmpy", "fmu", f"fmu block '{self.name}'")
         from fmpy import read_model_description, supported_platforms
         from fmpy import platform as host_platform
 

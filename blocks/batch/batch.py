@@ -17,6 +17,7 @@ plots are written atomically, the metadata JSON last.
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import io
 import json
 import os
@@ -220,11 +221,12 @@ AUTO_LOCAL_WORK = 5e7
 
 
 def resolve_scheduler(name: str, pending: int, work: float = float("inf")) -> str:
-    """``auto`` is ``local`` with more than one core, more than one chunk to run and
-    ``work`` (variants x steps) of at least :data:`AUTO_LOCAL_WORK`; else ``none``."""
+    """``auto`` is ``local`` with more than one core, more than one chunk to run,
+    ``work`` (variants x steps) of at least :data:`AUTO_LOCAL_WORK` and dask
+    installed (the ``cluster`` extra); else ``none``."""
     if name == "auto":
         return ("local" if usable_cores() > 1 and pending > 1 and work >= AUTO_LOCAL_WORK
-                else "none")
+                and importlib.util.find_spec("distributed") is not None else "none")
     if name in ("local", "none") or _ADDRESS.match(name):
         return name
     raise UserError(f"--scheduler must be auto, local, none or tcp://HOST:PORT, got '{name}'")
@@ -233,11 +235,10 @@ def resolve_scheduler(name: str, pending: int, work: float = float("inf")) -> st
 @contextlib.contextmanager
 def dask_client(scheduler: str, workers: int | None = None, pending: int = 1):
     """A dask.distributed Client: a LocalCluster of processes, or a running cluster."""
-    try:
-        from dask.distributed import Client, LocalCluster
-    except ImportError:  # pragma: no cover - dask[distributed] is a dependency
-        raise UserError("--scheduler local/tcp needs dask[distributed]: "
-                        "pip install 'dask[distributed]' (or use --scheduler none)") from None
+    from ..core.extras import require
+    distributed = require("dask.distributed", "cluster",
+                          f"--scheduler {scheduler} (or use --scheduler none)")
+    Client, LocalCluster = distributed.Client, distributed.LocalCluster
     cluster = None
     if scheduler == "local":
         n = workers or max(1, min(usable_cores(), pending))
