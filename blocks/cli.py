@@ -112,9 +112,12 @@ def describe_block(cls) -> str:
     lines = [f"{cls.type_name}: {(cls.__doc__ or '').strip().splitlines()[0]}"]
     try:
         inst = cls("example")
-        ins = ", ".join(p.name for p in inst.inputs) or "-"
+        ins = ", ".join(p.name if p.default is None else f"{p.name}={p.default:g}"
+                        for p in inst.inputs) or "-"
         outs = ", ".join(p.name for p in inst.outputs) or "-"
         lines.append(f"  inputs: {ins}   outputs: {outs}")
+        if any(p.default is not None for p in inst.inputs):
+            lines.append("  (NAME=V: an optional input, reads V when left unwired)")
     except UserError:  # a block that needs parameters to be built (e.g. an FMU path)
         lines.append("  ports: set by its parameters")
     for key, spec in cls.params.items():

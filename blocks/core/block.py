@@ -151,6 +151,7 @@ class Port:
     unit: str = ""
     doc: str = ""
     feedthrough: tuple[str, ...] = ()  # inputs this output depends on directly
+    default: float | None = None  # inputs: the value read when left unwired (None: must be wired)
 
 
 @dataclass
@@ -209,8 +210,15 @@ class Block:
     def setup(self) -> None:
         """Declare ports and state (override)."""
 
-    def declare_input(self, name: str, unit: str = "", doc: str = "") -> None:
-        self.inputs.append(Port(name, unit, doc))
+    def declare_input(self, name: str, unit: str = "", doc: str = "",
+                      default: float | None = None) -> None:
+        """Declare an input; with a ``default`` it may be left unwired and then reads it."""
+        if default is not None:
+            default = float(default)
+            if not math.isfinite(default):
+                raise DiagramError(f"block '{self.name}': the default of input '{name}' "
+                                   f"must be a finite number, got {default}")
+        self.inputs.append(Port(name, unit, doc, default=default))
 
     def declare_output(self, name: str, unit: str = "", doc: str = "",
                        feedthrough: bool | tuple[str, ...] = True) -> None:

@@ -1,7 +1,8 @@
 """Diagrams: blocks plus wires, and their compilation into a schedule.
 
-Compilation resolves names, checks that every input has exactly one wire,
-and sorts the blocks once by direct feedthrough, rejecting algebraic loops.
+Compilation resolves names, checks that every input has exactly one wire
+(an unwired input with a default reads a constant the schedule adds), and
+sorts the blocks once by direct feedthrough, rejecting algebraic loops.
 """
 from __future__ import annotations
 
@@ -65,12 +66,35 @@ class Diagram:
         return Schedule(self)
 
 
+class DefaultInput(Block):
+    """The constant feeding an unwired input that has a default (added by the schedule).
+
+    It is named ``BLOCK.PORT`` (a name no diagram block can have) and its
+    one output ``default`` gives the signal ``BLOCK.PORT.default``.
+    """
+    type_name = "default_input"
+    is_constant = True
+
+    def __init__(self, name: str, value: float):
+        self.value = float(value)
+        super().__init__(name)
+
+    def setup(self) -> None:
+        self.declare_output("default", feedthrough=False)
+
+    def output(self, t, x, u) -> tuple:
+        return (self.value,)
+
+
 class Schedule:
     """A compiled diagram: signals, the input map and one evaluation order.
 
     Attributes
     ----------
-    blocks : list of Block, in the order they were added.
+    blocks : list of Block, in the order they were added, then one
+        :class:`DefaultInput` per unwired input that has a default.
+    n_diagram_blocks : the number of the diagram's own blocks (the first ones).
+    defaults : signal indices of the :class:`DefaultInput` outputs.
     signal_names : list of "block.port", one per output port.
     signal_of : dict (block index, output index) -> signal index.
     input_signals : per block, the tuple of signal indices feeding its inputs.
@@ -101,6 +125,19 @@ class Schedule:
                     "an input takes exactly one: add a sum block to combine signals", wire.loc)
             sources[db][di] = self.signal_of[(sb, so)]
             wire_at[(db, di)] = wire
+        self.n_diagram_blocks = len(self.blocks)
+        self.defaults: list[int] = []
+        for bi, block in enumerate(self.blocks[:self.n_diagram_blocks]):
+            for ii, src in enumerate(sources[bi]):
+                port = block.inputs[ii]
+                if src is None and port.default is not None:
+                    self.signal_of[(len(self.blocks), 0)] = len(self.signal_names)
+                    self.defaults.append(len(self.signal_names))
+                    self._producers[len(self.signal_names)] = (len(self.blocks), 0)
+                    self.signal_names.append(f"{block.name}.{port.name}.default")
+                    self.blocks.append(DefaultInput(f"{block.name}.{port.name}", port.default))
+                    sources.append([])
+                    sources[bi][ii] = self.defaults[-1]
         for bi, block in enumerate(self.blocks):
             for ii, src in enumerate(sources[bi]):
                 if src is None:

@@ -63,13 +63,19 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
     sim = simulator_for(df)
     sched = sim.schedule
     rates = sorted({b.discrete.period or df.simulation["dt"] for b in sched.blocks if b.is_discrete})
-    lines = [f"{df.path}: ok — {len(sched.blocks)} blocks, {len(df.diagram.wires)} wires, "
+    own = sched.n_diagram_blocks
+    lines = [f"{df.path}: ok — {own} blocks, {len(df.diagram.wires)} wires, "
              f"{sched.n_states} continuous states, "
              f"{sum(b.is_discrete for b in sched.blocks)} discrete blocks"
              + (f" (sample periods {', '.join(f'{r:g}' for r in rates)} s)" if rates else ""),
-             f"  evaluation order: {' -> '.join(sched.blocks[b].name for b in sched.order)}",
+             f"  evaluation order: "
+             f"{' -> '.join(sched.blocks[b].name for b in sched.order if b < own)}",
              f"  solver {df.simulation['solver']}, dt {df.simulation['dt']:g} s, "
              f"t_end {df.simulation['t_end']:g} s"]
+    if sched.defaults:
+        lines.append("  unwired inputs at their defaults: " + ", ".join(
+            f"{sched.blocks[b].name} = {sched.blocks[b].value:g}"
+            for b in range(own, len(sched.blocks))))
     report = run_checks(df)
     warnings = report.warnings
     for note in report.notes:

@@ -77,8 +77,9 @@ def steps_per_period(period: float | None, dt: float, what: str, loc=None) -> in
 
 
 def _resolve_log(schedule: Schedule, log: Sequence[str] | None) -> list[int]:
-    if log is None:
-        return list(range(len(schedule.signal_names)))
+    if log is None:  # every output port of the diagram's blocks (not the input defaults)
+        hidden = set(schedule.defaults)
+        return [j for j in range(len(schedule.signal_names)) if j not in hidden]
     index = {n: i for i, n in enumerate(schedule.signal_names)}
     out = [j for b, blk in enumerate(schedule.blocks) if blk.is_sink
            for j in schedule.input_signals[b]]
