@@ -21,6 +21,21 @@ class _Source(Block):
         self.declare_output("y", feedthrough=False)
 
 
+class _Reference(_Source):
+    """A source with its analytic time derivatives as outputs ``y_dot``, ``y_ddot``.
+
+    They let a controller feed the reference's rate and acceleration forward.
+    At a jump (a step, a staircase switch, a ramp's start) the derivative is
+    an impulse that is not represented: the outputs hold the derivative of
+    the piece the major step is on (right derivative), 0 for a jump.
+    """
+
+    def setup(self):
+        super().setup()
+        self.declare_output("y_dot", doc="dy/dt (0 at a jump)", feedthrough=False)
+        self.declare_output("y_ddot", doc="d2y/dt2 (0 at a jump)", feedthrough=False)
+
+
 @register
 class Constant(_Source):
     """y = value."""
@@ -31,14 +46,14 @@ class Constant(_Source):
 
 
 @register
-class Step(_Source):
-    """y = initial for t < t_step, final from t_step on."""
+class Step(_Reference):
+    """y = initial for t < t_step, final from t_step on; y_dot = y_ddot = 0."""
     type_name = "step"
     params = {"t_step": Param(0.0, "time of the step", "s", min=0.0),
               "initial": Param(0.0, "value before the step"),
               "final": Param(1.0, "value from the step on")}
     # the mode is decided at the major step (tk), see blocks.core.expressions
-    output_expr = {"y": "where(tk >= t_on, final, initial)"}
+    output_expr = {"y": "where(tk >= t_on, final, initial)", "y_dot": "0.0", "y_ddot": "0.0"}
 
     def setup(self):
         super().setup()
@@ -46,8 +61,8 @@ class Step(_Source):
 
 
 @register
-class Sine(_Source):
-    """y = offset + amplitude sin(2 pi frequency t + phase)."""
+class Sine(_Reference):
+    """y = offset + amplitude sin(2 pi frequency t + phase), and its derivatives."""
     type_name = "sine"
     params = {"amplitude": Param(1.0, "amplitude"),
               "frequency": Param(1.0, "frequency", "Hz", min=0.0),
@@ -57,7 +72,11 @@ class Sine(_Source):
     def setup(self):
         super().setup()
         self.omega = 2.0 * np.pi * self.frequency
-        self.output_expr = {"y": "offset + amplitude * sin(omega * t + phase)"}
+        self.a1 = self.amplitude * self.omega
+        self.a2 = -self.amplitude * self.omega ** 2
+        self.output_expr = {"y": "offset + amplitude * sin(omega * t + phase)",
+                            "y_dot": "a1 * cos(omega * t + phase)",
+                            "y_ddot": "a2 * sin(omega * t + phase)"}
 
     def max_rate(self) -> float:
         """Largest |dy/dt| (used by reference-feasibility checks)."""
@@ -65,21 +84,32 @@ class Sine(_Source):
 
 
 @register
-class Ramp(_Source):
-    """y = initial + slope (t - t_start) for t >= t_start, initial before."""
+class Ramp(_Reference):
+    """y = initial + slope (t - t_start) for t >= t_start, initial before.
+
+    y_dot = slope from t_start on (0 before), y_ddot = 0.
+    """
     type_name = "ramp"
     params = {"slope": Param(1.0, "slope", "1/s"),
               "t_start": Param(0.0, "start time", "s", min=0.0),
               "initial": Param(0.0, "value before the start")}
-    output_expr = {"y": "initial + slope * maximum(t - t_start, 0.0)"}
+    output_expr = {"y": "initial + slope * maximum(t - t_start, 0.0)",
+                   "y_dot": "where(tk >= t_on, slope, 0.0)", "y_ddot": "0.0"}
+
+    def setup(self):
+        super().setup()
+        self.t_on = switch_time(self.t_start)
 
     def max_rate(self) -> float:
         return float(np.max(np.abs(self.slope)))
 
 
 @register
-class Staircase(_Source):
-    """Piecewise-constant reference: y = values[i] for times[i] <= t < times[i+1]."""
+class Staircase(_Reference):
+    """Piecewise-constant reference: y = values[i] for times[i] <= t < times[i+1].
+
+    y_dot = y_ddot = 0 (the jumps are impulses, not represented).
+    """
     type_name = "staircase"
     params = {"times": Param((0.0,), "switching times, increasing, first one 0", "s",
                              kind="floats", min=0.0),
@@ -96,7 +126,8 @@ class Staircase(_Source):
         # y = v0 + sum_i (v_i - v_{i-1}) [tk >= t_i], the mode held over a step
         self.output_expr = {"y": " + ".join(
             [repr(self.values[0])] + [f"where(tk >= {float(switch_time(tt))!r}, {b - a!r}, 0.0)" for tt, a, b
-                                      in zip(self.times[1:], self.values, self.values[1:])])}
+                                      in zip(self.times[1:], self.values, self.values[1:])]),
+            "y_dot": "0.0", "y_ddot": "0.0"}
 
 
 @register
