@@ -183,7 +183,7 @@ class FmuBlock(Block):
 
     def setup(self):
         from blocks.core.extras import require
-        require("fmpy", "fmu", f"fmu block '{self.name}'")
+        require("fmpy", None, f"fmu block '{self.name}'")
         from fmpy import read_model_description, supported_platforms
         from fmpy import platform as host_platform
 

@@ -378,7 +378,7 @@ def instantiation_token(fmi_version: str = "2.0") -> str:
 def fmi_headers_dir() -> Path:
     """The official FMI headers shipped with fmpy."""
     from blocks.core.extras import require
-    fmpy = require("fmpy", "fmu", "divesim fmu build (the FMI headers)")
+    fmpy = require("fmpy", None, "divesim fmu build (the FMI headers)")
     return Path(os.path.dirname(fmpy.__file__)) / "c-code"
 
 

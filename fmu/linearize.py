@@ -65,7 +65,7 @@ class FmuLinearization:
 
 def _read(path) -> tuple:
     from blocks.core.extras import require
-    require("fmpy", "fmu", "linearising an FMU")
+    require("fmpy", None, "linearising an FMU")
     from fmpy import read_model_description
     path = Path(path)
     if not path.is_file():

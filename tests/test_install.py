@@ -26,9 +26,8 @@ sys.meta_path.insert(0, Block())
 def test_base_dependencies_are_light():
     project = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]
     base = " ".join(project["dependencies"]).lower()
-    assert "dask" not in base and "fmpy" not in base
+    assert "dask" not in base and "fmpy" in base  # fmpy is a core dependency, imported lazily
     assert any("dask[distributed]" in d for d in project["optional-dependencies"]["cluster"])
-    assert any("fmpy" in d for d in project["optional-dependencies"]["fmu"])
 
 
 def test_readme_test_command_installs_every_extra_and_ci_runs_it():
@@ -73,8 +72,8 @@ def test_sweep_on_a_cluster_without_dask_gives_the_pip_command(without, cli, rep
     assert "pip install 'divesim[cluster]'" in err and "Traceback" not in err
 
 
-def test_fmu_diagram_without_fmpy_gives_the_pip_command(without, cli, repo):
+def test_fmu_diagram_with_a_broken_fmpy_install_gives_the_pip_command(without, cli, repo):
     without("fmpy")
     code, out, err = cli("check", repo / "diagrams" / "anfsmc_dive_5m_fmu.yaml")
     assert code == 2, err
-    assert "pip install 'divesim[fmu]'" in err
+    assert "pip install fmpy" in err and "Traceback" not in err
