@@ -64,9 +64,14 @@ def cmd_run(argv) -> int:
     p.add_argument("--plot", action="store_true", help="also write a PNG of the plotted signals")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--strict", action="store_true", help="treat check warnings as errors")
+    p.add_argument("--backend", choices=("python", "c"), default=None,
+                   help="python (default) or c: compile the loop to C (needs a C compiler; "
+                        "same results, see docs/c-backend.md); overrides simulation.backend")
     args = p.parse_args(argv)
     from .core.runner import run_file
     df = load_diagram(args)
+    if args.backend:
+        df.simulation["backend"] = args.backend
     out = Path(args.out) if args.out else Path("results") / Path(args.diagram).stem
     progress = Progress(not args.no_progress)
     try:

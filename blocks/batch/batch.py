@@ -131,7 +131,8 @@ def batch_run(data: dict, file: str, simulation: dict, values: dict, seeds,
     diagram = build_chunk(data, file, values)
     sim = simulation
     simulator = Simulator(diagram, sim["dt"], sim["t_end"], sim["solver"], log,
-                          sim["log_every"], lanes=len(seeds))
+                          sim["log_every"], lanes=len(seeds),
+                          backend=sim.get("backend", "python"))
     return simulator.run(seed=int(base_seed), seeds=seeds, progress=progress)
 
 

@@ -5,6 +5,10 @@ single run ``ops`` is :data:`SCALAR` (floats and :mod:`math`, fast in a
 Python loop); in a batch run it is :data:`ARRAY` and every signal, state and
 swept parameter is a numpy array with one entry per variant. Block code must
 therefore branch on signal values only through ``ops.where``/``ops.clip``.
+The C backend runs the same code on symbols (:data:`blocks.core.trace.TRACE`)
+to generate the block's C form; code that turns a signal into a Python
+float, int or bool (``math.sin(x)``, ``if x > 0``) makes the block
+Python-only there (docs/c-backend.md).
 """
 from __future__ import annotations
 
@@ -41,6 +45,11 @@ def _interp_scalar(x, xp, fp):
     return fp[i] + (fp[i + 1] - fp[i]) * (x - x0) / (xp[i + 1] - x0)
 
 
+def _lookup_scalar(table, i):
+    """``table[i]``: an entry of a per-run table (e.g. pre-drawn noise) by a signal index."""
+    return table[int(i)]
+
+
 def _bipolar_sigmoid(x):
     # 2 / (1 + exp(-x)) - 1 == tanh(x / 2), without overflow for large |x|.
     return math.tanh(0.5 * x)
@@ -50,12 +59,17 @@ SCALAR = SimpleNamespace(
     name="scalar", sin=math.sin, cos=math.cos, tan=math.tan, tanh=math.tanh,
     exp=math.exp, sqrt=math.sqrt, abs=abs, sign=_sign, clip=_clip, where=_where,
     minimum=min, maximum=max, interp=_interp_scalar, isfinite=math.isfinite,
-    floor=math.floor, bipolar_sigmoid=_bipolar_sigmoid,
+    floor=math.floor, bipolar_sigmoid=_bipolar_sigmoid, lookup=_lookup_scalar,
 )
 
 
 def _interp_array(x, xp, fp):
     return np.interp(x, xp, fp)
+
+
+def _lookup_array(table, i):
+    # table[i[v], v] for every variant v: a table has one column per variant
+    return np.take_along_axis(table, i.astype(int)[None, :], axis=0)[0]
 
 
 def _bipolar_array(x):
@@ -67,4 +81,5 @@ ARRAY = SimpleNamespace(
     sqrt=np.sqrt, abs=np.abs, sign=np.sign, clip=np.clip, where=np.where,
     minimum=np.minimum, maximum=np.maximum, interp=_interp_array,
     isfinite=np.isfinite, floor=np.floor, bipolar_sigmoid=_bipolar_array,
+    lookup=_lookup_array,
 )

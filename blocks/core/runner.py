@@ -32,7 +32,8 @@ def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
             log.extend(s for s in panel["signals"] if s not in log)
     try:
         simulator = Simulator(df.diagram, sim["dt"], sim["t_end"], sim["solver"], log,
-                              sim["log_every"], lanes=lanes)
+                              sim["log_every"], lanes=lanes,
+                              backend=sim.get("backend", "python"))
     except DiagramError as exc:
         raise UserError(exc.message, exc.loc or _where(df.locs, ("simulation",), df.path)) from None
     # plot panels are checked before anything runs
@@ -104,6 +105,7 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         extra[f"{stem}.png"] = figure_png(result.t, result.signals, panels, stem)
     meta = {"diagram": df.path, "diagram_sha256": df.sha256,
             "t_end": df.simulation["t_end"], "log_every": df.simulation["log_every"],
+            "backend": df.simulation.get("backend", "python"),
             "overrides": df.overrides, "warnings": warnings}
     paths = write_result(result, out, stem, meta, extra)
     lines = [f"warning: {w}" for w in warnings]

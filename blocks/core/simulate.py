@@ -14,6 +14,7 @@ from .diagram import Diagram, Schedule
 from .errors import DiagramError, SimulationError, did_you_mean
 
 CHUNK = 2000  # steps between progress reports
+BACKENDS = ("python", "c")
 
 
 class Divergence(SimulationError):
@@ -96,7 +97,9 @@ class Simulator:
 
     def __init__(self, diagram: Diagram, dt: float, t_end: float, solver: str = "rk4",
                  log: Sequence[str] | None = None, log_every: int = 1,
-                 lanes: int | None = None):
+                 lanes: int | None = None, backend: str = "python"):
+        if backend not in BACKENDS:
+            raise DiagramError(f"unknown backend '{backend}'{did_you_mean(backend, BACKENDS)}")
         if solver not in codegen.SOLVERS:
             raise DiagramError(f"unknown solver '{solver}'{did_you_mean(solver, codegen.SOLVERS)}")
         if not (dt > 0 and math.isfinite(dt)):
@@ -111,6 +114,9 @@ class Simulator:
             raise DiagramError(f"log_every must be a whole number >= 1, got {log_every}")
         self.diagram, self.dt, self.t_end, self.n_steps = diagram, dt, t_end, n
         self.solver, self.log_every, self.lanes = solver, log_every, lanes
+        self.backend = backend
+        self.c_timing: dict = {}
+        self.c_python_only: dict[str, str] = {}  # C backend: blocks called back, and why
         self.schedule = schedule = diagram.compile()
         self.ratios = {b: steps_per_period(blk.discrete.period, dt, f"block '{blk.name}'",
                                            diagram.block_locs.get(blk.name))
@@ -170,6 +176,8 @@ class Simulator:
             progress: Callable[[float], None] | None = None) -> Result:
         """Run from t = 0 to t_end; ``progress`` gets the fraction done."""
         X, D, L = self._initial(seed, seeds)
+        if self.backend == "c":
+            return self._run_c(X, D, L, seed, seeds, progress)
         rows: list = []
         if self.lanes is not None:
             self._bad_first = np.full(self.lanes, np.nan)
@@ -186,6 +194,39 @@ class Simulator:
                 if progress is not None:
                     progress(min(1.0, k / (last + 1)))
         result = self._result(rows, seed)
+        self._check_log(result, seed, seeds)
+        return result
+
+    def _run_c(self, X, D, L, seed, seeds, progress) -> Result:
+        """The run on the C backend (see blocks.core.cbackend); same results, same errors."""
+        from . import cbackend
+        crun = cbackend.CRun(self, X, D, L)
+        self.c_timing = crun.timing
+        self.c_python_only = {self.schedule.blocks[b].name: why
+                              for b, why in crun.gen.python_only.items()}
+        single = self.lanes is None
+        last = self.n_steps
+        k = 0
+        with np.errstate(all="ignore"):
+            while k <= last:
+                k1 = min(k + cbackend.CHUNK, last + 1)
+                snap = crun.snapshot() if single else None
+                k_bad = crun.chunk(k, k1)
+                if k_bad >= 0:  # re-run the chunk in Python, checked, to name the culprit
+                    self._diagnose((*crun.python_state(snap), 0), k, k1, k_bad)
+                k = k1
+                if progress is not None:
+                    progress(min(1.0, k / (last + 1)))
+        names = [self.schedule.signal_names[j] for j in self.log_signals]
+        log = crun.log
+        t = log[0, :, 0].copy()
+        if single:
+            signals = {n: log[0, :, i + 1].copy() for i, n in enumerate(names)}
+            result = Result(t, signals, self.solver, self.dt, seed, None)
+        else:
+            signals = {n: np.ascontiguousarray(log[:, :, i + 1]) for i, n in enumerate(names)}
+            bad = np.where(crun.KBAD >= 0, crun.KBAD * self.dt, np.nan)
+            result = Result(t, signals, self.solver, self.dt, seed, bad)
         self._check_log(result, seed, seeds)
         return result
 
@@ -262,7 +303,8 @@ def _show_bad(v) -> str:
 
 def simulate(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",
              log: Sequence[str] | None = None, log_every: int = 1, seed: int = 0,
-             progress: Callable[[float], None] | None = None) -> Result:
+             progress: Callable[[float], None] | None = None,
+             backend: str = "python") -> Result:
     """Simulate ``diagram`` from 0 to ``t_end`` with a fixed step ``dt``.
 
     Parameters
@@ -277,10 +319,12 @@ def simulate(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",
         Log every k-th step.
     seed : int
         Seed for every random block (each block draws from its own stream).
+    backend : {"python", "c"}
+        ``c`` compiles the loop to C (see docs/c-backend.md); same results.
 
     Returns
     -------
     Result
     """
-    sim = Simulator(diagram, dt, t_end, solver, log, log_every)
+    sim = Simulator(diagram, dt, t_end, solver, log, log_every, backend=backend)
     return sim.run(seed=seed, progress=progress)

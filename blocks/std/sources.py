@@ -163,14 +163,9 @@ class GaussianNoise(Block):
         else:
             self._draws = np.stack([context.rng(i).standard_normal(n)
                                     for i in range(context.lanes)], axis=1)
-            self._lane_index = np.arange(context.lanes)
 
     def output(self, t, x, u):
-        i = x[0]
-        if self.ops.name == "scalar":
-            w = self._draws[int(i)]
-        else:
-            w = self._draws[i.astype(int), self._lane_index]
+        w = self.ops.lookup(self._draws, x[0])
         return (self.mean + self.std * w,)
 
     def update(self, t, x, u):

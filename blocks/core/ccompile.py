@@ -1,0 +1,81 @@
+"""Compile generated C into a shared library, cached by content hash.
+
+The library for a source lives in ``$XDG_CACHE_HOME/divesim/c`` (default
+``~/.cache/divesim/c``; ``DIVESIM_CACHE_DIR`` overrides the folder), named
+by the SHA-256 of the source and the compiler command, so a rerun of the
+same diagram loads it without compiling. Writes are atomic (a temporary
+file renamed into place), so concurrent runs may share the cache.
+"""
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from .errors import UserError
+
+#: IEEE semantics as Python's: no fused multiply-add, no fast-math; errno
+#: is not used, which lets the compiler treat libm functions as pure.
+FLAGS = ("-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-math-errno", "-std=c99")
+
+_loaded: dict[str, ctypes.CDLL] = {}
+
+
+def cache_dir() -> Path:
+    env = os.environ.get("DIVESIM_CACHE_DIR")
+    if env:
+        return Path(env)
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "divesim" / "c"
+
+
+def compiler() -> str:
+    for name in (os.environ.get("CC"), "cc", "gcc", "clang"):
+        if name and shutil.which(name):
+            return name
+    raise UserError("backend c needs a C compiler (cc, gcc or clang) on PATH; install one "
+                    "(e.g. apt-get install gcc) or use backend python")
+
+
+def key_of(source: str) -> str:
+    cc = compiler()
+    return hashlib.sha256("\0".join((cc, *FLAGS, sys.platform, source)).encode()).hexdigest()
+
+
+def library_path(source: str) -> Path:
+    return cache_dir() / f"dv_{key_of(source)[:32]}.so"
+
+
+def load(source: str) -> tuple[ctypes.CDLL, bool]:
+    """The loaded library of ``source`` and whether it was compiled just now."""
+    path = library_path(source)
+    key = str(path)
+    if key in _loaded:
+        return _loaded[key], False
+    compiled = False
+    if not path.exists():
+        compile_to(source, path)
+        compiled = True
+    lib = ctypes.CDLL(str(path))
+    _loaded[key] = lib
+    return lib, compiled
+
+
+def compile_to(source: str, path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=path.parent) as tmp:
+        src = Path(tmp) / "model.c"
+        out = Path(tmp) / "model.so"
+        src.write_text(source)
+        cmd = [compiler(), *FLAGS, str(src), "-o", str(out), "-lm"]
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0:
+            # generated code that does not compile is our bug, not the user's
+            raise RuntimeError(f"the C backend's generated code failed to compile:\n"
+                               f"{' '.join(cmd)}\n{proc.stderr[-4000:]}")
+        os.replace(out, path)

@@ -1,0 +1,331 @@
+"""Generate the fixed-step loop of a compiled diagram as one C function.
+
+The same schedule and semantics as :mod:`blocks.core.codegen` (read its
+docstring): outputs in sorted order at ``t_k`` with zero-order holds for
+discrete blocks, logging every ``log_every``-th step, discrete updates at
+their hits, then the Runge-Kutta stages. Every block's C comes from tracing
+its own ``output``/``derivatives``/``update`` (:mod:`blocks.core.trace`),
+called at each place of the schedule with the symbols of that place, so the
+whole step is one expression graph and shared subexpressions (``sin(theta)``
+of the plant and of the controller, say) are computed once.
+
+The generated function::
+
+    int64_t dv_run(int64_t k0, int64_t k1, int64_t lanes, double *X, double *D,
+                   double *Lh, double *LOG, int64_t rows, const double *const *T,
+                   const int64_t *TN, const double *LC, int64_t *KBAD, dv_cb cb)
+
+advances every variant (``lanes``; 1 in a single run) over steps
+``k0 <= k < k1``. ``X``, ``D``, ``Lh`` hold per variant the continuous states,
+the discrete states and the held outputs of discrete blocks; ``LOG`` the
+logged rows (``rows`` per variant, ``t`` then the signals); ``T``/``TN`` the
+run-time tables and their row counts; ``LC`` the per-variant parameters
+(one row per lane constant). A single run returns at the first step whose
+states are not finite (its index), a batch run records that step per
+variant in ``KBAD`` and goes on. -2 means a Python callback raised.
+
+Blocks whose code does not trace are *Python-only* (see
+:func:`blocks.core.trace.trace_block`). In a single run they are called back
+through ``cb`` (their discrete state stays in Python); a batch run refuses
+them.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .cemit import PRELUDE, CEmitter, literal
+from .errors import DiagramError
+from .trace import BoundTrace, Graph, TraceError, trace_block
+
+
+@dataclass
+class Generated:
+    """C source of one schedule and what the caller passes at run time."""
+    source: str
+    graph: Graph
+    python_only: dict[int, str]          # block index -> why it has no C form
+    d_layout: list[tuple[int, int]]      # (block, state count) of discrete states in D
+    held: list[int]                      # signal indices held in Lh
+    n_states: int
+    log_width: int
+    notes: list[str] = field(default_factory=list)
+
+
+def _trace(b, call, bound, *args):
+    try:
+        return bound.call(call, *args)
+    except TraceError as exc:
+        raise _Untraceable(b, str(exc)) from None
+
+
+class _Untraceable(Exception):
+    def __init__(self, b, why):
+        super().__init__(why)
+        self.b, self.why = b, why
+
+
+def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: list[int],
+             log_every: int, last_step: int, lanes: int | None = None) -> Generated:
+    """C source of the loop (see the module docstring); blocks must be initialized."""
+    python_only: dict[int, str] = {}
+    probe = Graph(lanes)
+    for b, blk in enumerate(schedule.blocks):
+        why = trace_block(blk, probe)
+        if why is not None:
+            python_only[b] = why
+    if lanes is not None and python_only:
+        b, why = next(iter(python_only.items()))
+        blk = schedule.blocks[b]
+        raise DiagramError(f"backend c: block '{blk.name}' ({blk.type_name}) has no C form "
+                           f"({why}); batch runs on the C backend need C forms for every "
+                           "block: run this batch with backend python")
+    while True:
+        try:
+            return _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step,
+                             lanes, python_only)
+        except _Untraceable as exc:  # traced alone but not in place: call it back
+            if lanes is not None or exc.b in python_only:
+                blk = schedule.blocks[exc.b]
+                raise DiagramError(f"backend c: block '{blk.name}' ({blk.type_name}) has no "
+                                   f"C form ({exc.why})") from None
+            python_only[exc.b] = exc.why
+
+
+def _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step, lanes,
+              python_only) -> Generated:
+    s = schedule
+    blocks = s.blocks
+    g = Graph(lanes)
+    em = CEmitter(batch=lanes is not None)
+    nb = len(blocks)
+    discrete = [b for b in range(nb) if blocks[b].is_discrete]
+    continuous = [b for b in range(nb) if blocks[b].continuous.names]
+    held = [s.signal_of[(b, o)] for b in discrete for o in range(len(blocks[b].outputs))]
+    held_var = {j: f"L{i}" for i, j in enumerate(held)}
+    d_layout = [(b, len(blocks[b].discrete.initial)) for b in discrete if b not in python_only]
+    d_var: dict[int, list[str]] = {}
+    pos = 0
+    for b, n in d_layout:
+        d_var[b] = [f"d{pos + i}" for i in range(n)]
+        pos += n
+    nx = s.n_states
+    bound = {b: BoundTrace(blocks[b]) for b in range(nb) if b not in python_only}
+    try:
+        return _emit(s, g, em, tableau, h, ratios, log_signals, log_every, last_step, lanes,
+                     python_only, discrete, continuous, held, held_var, d_layout, d_var, nx,
+                     bound)
+    finally:
+        for bt in bound.values():
+            bt.restore()
+
+
+def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, python_only,
+          discrete, continuous, held, held_var, d_layout, d_var, nx, bound) -> Generated:
+    blocks = s.blocks
+    sig: dict[int, object] = {}                 # signal index -> node of its current value
+    poison = g.leaf("DV_UNAVAILABLE")           # an input not computed yet at this point
+    for j, v in held_var.items():
+        sig[j] = g.leaf(v)
+    x_leaf = [g.leaf(f"x{n}") for n in range(nx)]
+    d_tuple = {b: tuple(g.leaf(v) for v in d_var[b]) for b in d_var}
+    n_cb = [0]
+
+    def states(b, xs):
+        off = s.state_offset[b]
+        return tuple(xs[off:off + len(blocks[b].continuous.names)])
+
+    def inputs(b):
+        return tuple(sig.get(j, poison) for j in s.input_signals[b])
+
+    def check_poison(b, nodes):
+        if poison not in inputs(b):
+            return
+        stack, seen = list(nodes), set()
+        while stack:
+            n = stack.pop()
+            if n is poison:
+                raise _Untraceable(b, "an output uses an input it does not declare as "
+                                   "direct feedthrough")
+            if id(n) not in seen:
+                seen.add(id(n))
+                stack.extend(n.args)
+
+    def callback(b, kind, tvar, xs):
+        """C lines calling block b back; returns the C names of its results."""
+        blk = blocks[b]
+        i = n_cb[0]
+        n_cb[0] += 1
+        nout = len(blk.outputs) if kind == 0 else (len(blk.continuous.names) if kind == 1 else 0)
+        us = [em.expr(n) if n is not poison else "0.0" for n in inputs(b)]
+        em.line(f"double cbu{i}[{max(1, len(us))}] = {{{', '.join(us) or '0.0'}}};")
+        xv = [em.expr(n) for n in states(b, xs)] if blk.continuous.names else []
+        em.line(f"double cbx{i}[{max(1, len(xv))}] = {{{', '.join(xv) or '0.0'}}};")
+        em.line(f"double cbo{i}[{max(1, nout)}];")
+        em.line(f"if (cb({b}, {kind}, {tvar}, cbx{i}, cbu{i}, cbo{i})) return -2;")
+        return [f"cbo{i}[{o}]" for o in range(nout)]
+
+    def outputs(b, tnode, xs, tvar):
+        blk = blocks[b]
+        if b in python_only:
+            return [g.leaf(c) for c in callback(b, 0, tvar, xs)]
+        x = d_tuple[b] if blk.is_discrete else states(b, xs)
+        nodes = _trace(b, "output", bound[b], tnode, x, inputs(b))
+        check_poison(b, nodes)
+        return list(nodes)
+
+    L = [PRELUDE]
+    L.append("typedef int (*dv_cb)(int64_t b, int64_t kind, double t, const double *x, "
+             "const double *u, double *out);")
+    L.append("int64_t dv_run(int64_t k0, int64_t k1, int64_t lanes, double *X, double *D, "
+             "double *Lh, double *LOG, int64_t rows, const double *const *T, "
+             "const int64_t *TN, const double *LC, int64_t *KBAD, dv_cb cb)\n{")
+    L.append(f"  const double H = {literal(h)};")
+    L.append("  (void)T; (void)TN; (void)LC; (void)KBAD; (void)cb; (void)rows; (void)LOG;")
+    L.append("  for (int64_t lane = 0; lane < lanes; lane++) {")
+    head_at = len(L)
+    nd = sum(n for _, n in d_layout)
+    nl = len(held)
+    width = 1 + len(log_signals)
+
+    em.indent = "      "
+    em.line("const double t = (double)k * H;")
+    t_major = g.leaf("t")
+    # -- major step: outputs in sorted order
+    for b in s.order:
+        blk = blocks[b]
+        if not blk.outputs:
+            continue
+        if blk.is_discrete:
+            hit = ratios[b] > 1
+            if hit:
+                em.line(f"if (k % {ratios[b]} == 0) {{")
+                em.push()
+                em.indent += "  "
+            outs = outputs(b, t_major, x_leaf, "t")
+            cs = [em.expr(n) for n in outs]
+            for o, c in enumerate(cs):
+                em.line(f"{held_var[s.signal_of[(b, o)]]} = {c};")
+            if hit:
+                em.indent = em.indent[:-2]
+                em.pop()
+                em.line("}")
+        else:
+            for o, n in enumerate(outputs(b, t_major, x_leaf, "t")):
+                sig[s.signal_of[(b, o)]] = n
+    major_sig = dict(sig)
+    # -- log
+    if log_every == 1:
+        em.line("{")
+    else:
+        em.line(f"if (k % {log_every} == 0) {{")
+    em.push()
+    em.indent += "  "
+    em.line(f"double *r = LOG + (lane * rows + k / {log_every}) * {width};")
+    em.line("r[0] = t;")
+    for i, j in enumerate(log_signals):
+        em.line(f"r[{i + 1}] = {em.expr(sig[j])};")
+    em.indent = em.indent[:-2]
+    em.pop()
+    em.line("}")
+    # -- finite check of the states and held outputs
+    watch = [f"x{n}" for n in range(nx)] + [held_var[j] for j in held]
+    if watch:
+        em.line(f"if (!isfinite({' + '.join(watch)})) {{")
+        if lanes is None:
+            em.line("  return k;")
+        else:
+            em.line("  if (KBAD[lane] < 0) KBAD[lane] = k;")
+        em.line("}")
+    em.line(f"if (k == {last_step}) break;")
+    # -- discrete updates
+    for b in discrete:
+        blk = blocks[b]
+        hit = ratios[b] > 1
+        if hit:
+            em.line(f"if (k % {ratios[b]} == 0) {{")
+        else:
+            em.line("{")
+        em.push()
+        em.indent += "  "
+        if b in python_only:
+            callback(b, 2, "t", x_leaf)
+        else:
+            new = _trace(b, "update", bound[b], t_major, d_tuple[b], inputs(b))
+            check_poison(b, new)
+            cs = [em.expr(n) for n in new]
+            for v, c in zip(d_var[b], cs):
+                em.line(f"{v} = {c};")
+        em.indent = em.indent[:-2]
+        em.pop()
+        em.line("}")
+    # -- Runge-Kutta stages
+    needed: set[int] = set()
+    todo = [s.producer(j)[0] for b in continuous for j in s.input_signals[b]] + continuous
+    while todo:
+        b = todo.pop()
+        if b in needed or blocks[b].is_discrete:
+            continue
+        needed.add(b)
+        todo.extend(s.producer(j)[0] for j in s.input_signals[b])
+    constant = {b for b in range(len(blocks)) if blocks[b].is_constant}
+    minor = [b for b in s.order if b in needed and blocks[b].outputs and b not in constant]
+    sig = dict(major_sig)
+    for i in range(len(tab.c)):
+        if i == 0:
+            tnode, xs, tvar = t_major, x_leaf, "t"
+        else:
+            tvar = f"ts{i}"
+            em.line(f"const double {tvar} = t + {literal(tab.c[i] * h)};")
+            tnode = g.leaf(tvar)
+            names = []
+            for n in range(nx):
+                terms = [f"{literal(a * h)} * k{j}_{n}" for j, a in enumerate(tab.a[i])
+                         if a != 0.0]
+                em.line(f"const double xs{i}_{n} = x{n} + {' + '.join(terms)};")
+                names.append(f"xs{i}_{n}")
+            xs = [g.leaf(v) for v in names]
+            for b in minor:
+                for o, n in enumerate(outputs(b, tnode, xs, tvar)):
+                    sig[s.signal_of[(b, o)]] = n
+        for b in continuous:
+            blk = blocks[b]
+            if b in python_only:
+                cs = callback(b, 1, tvar, xs)
+            else:
+                x = states(b, xs)
+                nodes = _trace(b, "derivatives", bound[b], tnode, x, inputs(b))
+                check_poison(b, nodes)
+                cs = [em.expr(n) for n in nodes]
+            off = s.state_offset[b]
+            for m, c in enumerate(cs):
+                em.line(f"const double k{i}_{off + m} = {c};")
+    for n in range(nx):
+        terms = " + ".join((f"{literal(w)} * " if w != 1.0 else "") + f"k{i}_{n}"
+                           for i, w in enumerate(tab.b_num))
+        em.line(f"x{n} = x{n} + {literal(h / tab.b_den)} * ({terms});")
+
+    # per-variant loads and stores around the step loop
+    head = []
+    for n in range(nx):
+        head.append(f"    double x{n} = X[lane * {nx} + {n}];")
+    for i in range(nd):
+        head.append(f"    double d{i} = D[lane * {nd} + {i}];")
+    for i in range(nl):
+        head.append(f"    double L{i} = Lh[lane * {nl} + {i}];")
+    for c in range(len(g.lane_consts)):
+        head.append(f"    const double c{c} = LC[{c} * lanes + lane];")
+    head.append("    int64_t k;")
+    head.append("    for (k = k0; k < k1; k++) {")
+    L[head_at:head_at] = head
+    L.extend(em.lines)
+    L.append("    }")
+    for n in range(nx):
+        L.append(f"    X[lane * {nx} + {n}] = x{n};")
+    for i in range(nd):
+        L.append(f"    D[lane * {nd} + {i}] = d{i};")
+    for i in range(nl):
+        L.append(f"    Lh[lane * {nl} + {i}] = L{i};")
+    L.append("  }")
+    L.append("  return -1;")
+    L.append("}")
+    return Generated("\n".join(L) + "\n", g, python_only, d_layout, held, nx, width)

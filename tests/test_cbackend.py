@@ -1,0 +1,239 @@
+"""The C backend: same results as the Python backend, same errors, a cache."""
+from __future__ import annotations
+
+import math
+import zlib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from blocks.core import Diagram, Simulator
+from blocks.core import ccompile
+from blocks.core.block import Block
+from blocks.core.errors import DiagramError
+from blocks.core.loader import load
+from blocks.core.simulate import Divergence
+from blocks.std.sources import Clock, GaussianNoise
+
+REPO = Path(__file__).resolve().parents[1]
+DIAGRAMS = sorted(p for p in (REPO / "diagrams").glob("*.yaml") if not p.stem.endswith("_fmu"))
+
+
+@pytest.fixture(autouse=True, scope="module")
+def cache(tmp_path_factory):
+    mp = pytest.MonkeyPatch()
+    folder = tmp_path_factory.mktemp("ccache")
+    mp.setenv("DIVESIM_CACHE_DIR", str(folder))
+    yield folder
+    mp.undo()
+
+
+def both(diagram, dt, t_end, solver="rk4", log=None, log_every=1, seed=0, lanes=None,
+         seeds=None, python_only=()):
+    """Results on the Python and C backends; C must call back only ``python_only``."""
+    out = []
+    for backend in ("python", "c"):
+        sim = Simulator(diagram, dt, t_end, solver, log, log_every, lanes=lanes, backend=backend)
+        out.append(sim.run(seed=seed, seeds=seeds))
+    assert set(sim.c_python_only) == set(python_only), sim.c_python_only
+    return out
+
+
+def assert_agree(a, b, rtol=1e-12):
+    assert a.names() == b.names()
+    np.testing.assert_array_equal(a.t, b.t)
+    for name in a.names():
+        x, y = np.asarray(a[name]), np.asarray(b[name])
+        assert x.shape == y.shape, name
+        scale = np.maximum(np.abs(x), np.abs(y))
+        assert np.all(np.abs(x - y) <= rtol * scale + 1e-300), name
+
+
+@pytest.mark.parametrize("path", DIAGRAMS, ids=[p.stem for p in DIAGRAMS])
+def test_every_shipped_diagram_agrees_with_the_python_backend(path):
+    df = load(path)
+    sim = df.simulation
+    t_end = min(sim["t_end"], 4.0)
+    a, b = both(df.diagram, sim["dt"], t_end, sim["solver"], log_every=sim["log_every"],
+                seed=sim["seed"])
+    assert a.t.size > 10
+    assert_agree(a, b)
+
+
+def test_fmu_plant_runs_through_the_callback(tmp_path):
+    from fmu import build as fmubuild
+    fmu = fmubuild.build_fmu(tmp_path)
+    df = load(REPO / "diagrams" / "anfsmc_dive_5m_fmu.yaml", [f"plant.path={fmu}"])
+    a, b = both(df.diagram, df.simulation["dt"], 2.0, seed=0, python_only=["plant"])
+    assert_agree(a, b)
+
+
+@pytest.mark.parametrize("solver", ["euler", "heun", "rk4"])
+def test_solvers_and_logging_every_kth_step(solver):
+    df = load(REPO / "diagrams" / "anfsmc_staircase.yaml")
+    a, b = both(df.diagram, 0.01, 3.0, solver, log=["plant.z", "ctrl.u"], log_every=7)
+    assert a.t.size == 3.0 / 0.01 // 7 + 1
+    assert_agree(a, b)
+
+
+def test_noise_draws_the_same_numbers_as_numpy():
+    d = Diagram("noise")
+    d.add(GaussianNoise("w", mean=0.5, std=2.0, period=0.1))
+    d.add(Clock("clk"))
+    a, b = both(d, 0.05, 3.0, seed=11)
+    assert_agree(a, b, rtol=0.0)
+    # independent reference: the block's documented stream, sample k held over [0.1k, 0.1k+0.1)
+    draws = np.random.default_rng([11, zlib.crc32(b"w")]).standard_normal(40)
+    k = np.floor(b.t / 0.1 + 1e-9).astype(int)
+    np.testing.assert_array_equal(b["w.y"], 0.5 + 2.0 * draws[k])
+
+
+def test_batch_lanes_agree_with_the_python_batch():
+    import blocks.batch.variants  # noqa: F401
+    df = load(REPO / "tests" / "data" / "noisy_dive.yaml")
+    plant = df.diagram.blocks["plant"]
+    lanes = 5
+    # a swept plant parameter: one value per variant
+    df = load(REPO / "tests" / "data" / "noisy_dive.yaml")
+    from blocks.batch.batch import build_chunk
+    values = {"plant.u0": np.linspace(1.2, 1.8, lanes), "k.k": np.linspace(0.2, 0.6, lanes)}
+    diagram = build_chunk(df.data, df.path, values)
+    a, b = both(diagram, 0.01, 3.0, lanes=lanes, seeds=[1, 2, 3, 4, 5])
+    assert a["plant.z"].shape == (lanes, a.t.size)
+    assert_agree(a, b)
+    assert np.all(np.isnan(a.diverged)) and np.all(np.isnan(b.diverged))
+    assert plant.name == "plant"
+    # the variants really differ (per-lane constants and per-lane noise streams)
+    assert np.ptp(b["plant.z"][:, -1]) > 1e-3
+    assert np.ptp(b["n.y"][:, 10]) > 1e-3
+
+
+class PythonOnly(Block):
+    """y = sin(u) written with math.sin on a float: no C form."""
+    type_name = "test_python_only"
+    params = {}
+
+    def setup(self):
+        self.declare_input("u")
+        self.declare_output("y")
+
+    def output(self, t, x, u):
+        return (math.sin(float(u[0])),)
+
+
+def python_only_diagram():
+    d = Diagram("pyonly")
+    d.add(Clock("clk"))
+    d.add(PythonOnly("f"))
+    d.connect("clk.y", "f.u")
+    return d
+
+
+def test_python_only_block_is_called_back_in_a_single_run():
+    a, b = both(python_only_diagram(), 0.01, 1.0, python_only=["f"])
+    assert_agree(a, b, rtol=0.0)
+    np.testing.assert_allclose(b["f.y"], np.sin(b.t), rtol=1e-15)
+
+
+def test_python_only_block_is_refused_in_a_batch_naming_it():
+    sim = Simulator(python_only_diagram(), 0.01, 1.0, lanes=3, backend="c")
+    with pytest.raises(DiagramError, match=r"block 'f' \(test_python_only\) has no C form.*"
+                                           r"float"):
+        sim.run()
+
+
+def test_a_blow_up_names_the_block_port_and_time_as_on_python():
+    from blocks.std.math import Gain
+    from blocks.std.dynamic import Integrator
+    d = Diagram("blowup")
+    d.add(Integrator("i", initial=1.0))
+    d.add(Gain("g", k=1e3))
+    d.connect("i.y", "g.u")
+    d.connect("g.y", "i.u")
+    msgs = []
+    for backend in ("python", "c"):
+        with pytest.raises(Divergence) as info:
+            Simulator(d, 0.01, 10.0, backend=backend).run()
+        msgs.append(str(info.value))
+    assert msgs[0] == msgs[1]
+    assert "'i.x'" in msgs[1] or "'g.y'" in msgs[1] or "'i.y'" in msgs[1]
+
+
+def test_rerun_hits_the_cache(cache):
+    df = load(REPO / "diagrams" / "fsmc_dive_5m.yaml")
+    s1 = Simulator(df.diagram, 0.01, 1.0, backend="c")
+    s1.run()
+    ccompile._loaded.clear()  # as a new process would: only the disk cache is left
+    s2 = Simulator(df.diagram, 0.01, 1.0, backend="c")
+    s2.run()
+    assert s2.c_timing["compiled"] is False
+    assert any(cache.glob("dv_*.so"))
+
+
+def test_unknown_backend_is_a_user_error():
+    with pytest.raises(DiagramError, match="unknown backend 'fortran'"):
+        Simulator(python_only_diagram(), 0.01, 1.0, backend="fortran")
+
+
+def test_cli_backend_flag(cli, tmp_path):
+    code, out, err = cli("run", REPO / "diagrams" / "fsmc_dive_5m.yaml", "--backend", "c",
+                         "--set", "simulation.t_end=2", "--out", tmp_path, "--no-progress")
+    assert code == 0, err
+    import json
+    meta = json.loads((tmp_path / "fsmc_dive_5m.json").read_text())
+    assert meta["backend"] == "c"
+
+
+def test_every_standard_block_has_a_c_form(tmp_path):
+    text = """
+name: allstd
+blocks:
+  sine:  {type: sine, amplitude: 2.0, frequency: 0.3, phase: 0.2, offset: 0.1}
+  ramp:  {type: ramp, slope: 0.5, t_start: 0.3}
+  stair: {type: staircase, times: [0, 0.5, 1.2], values: [0, 1.0, -0.5]}
+  c:     {type: constant, value: 0.7}
+  prod:  {type: product, n: 3}
+  dz:    {type: dead_zone, lower: -0.2, upper: 0.3}
+  rl:    {type: rate_limiter, rising: 2.0, falling: -1.0, period: 0.02}
+  ud:    {type: unit_delay, period: 0.03}
+  zoh:   {type: zoh, period: 0.05}
+  tf:    {type: transfer_fcn, num: [1, 2], den: [1, 3, 2]}
+  ss:    {type: state_space, A: [[0, 1], [-4, -0.4]], B: [[0], [1]], C: [[1, 0]], D: [[0.1]]}
+  pid:   {type: pid, kp: 1.0, ki: 0.5, kd: 0.1, n: 50}
+  int:   {type: integrator, initial: 0.2}
+  sum:   {type: sum, signs: "+-+"}
+  sat:   {type: saturation, lower: -0.5, upper: 0.6}
+  g:     {type: gain, k: -1.5}
+  sc:    {type: scope, n: 2}
+wires:
+  - sine.y -> prod.u1
+  - ramp.y -> prod.u2
+  - c.y -> prod.u3
+  - prod.y -> dz.u
+  - dz.y -> rl.u
+  - rl.y -> ud.u
+  - stair.y -> zoh.u
+  - zoh.y -> tf.u
+  - tf.y -> ss.u
+  - ss.y -> sum.u1
+  - ud.y -> sum.u2
+  - sine.y -> sum.u3
+  - sum.y -> pid.e
+  - pid.y -> sat.u
+  - sat.y -> g.u
+  - g.y -> int.u
+  - int.y -> sc.u1
+  - sat.y -> sc.u2
+"""
+    path = tmp_path / "allstd.yaml"
+    path.write_text(text)
+    df = load(path)
+    types = {b.type_name for b in df.diagram.blocks.values()}
+    import blocks.std as std
+    from blocks.core.block import REGISTRY
+    shipped = {n for n, c in REGISTRY.items() if c.__module__.startswith(std.__name__)}
+    assert shipped - types == {"clock", "noise", "step"}  # tested above
+    for solver in ("rk4", "heun"):
+        a, b = both(df.diagram, 0.01, 2.5, solver)
+        assert_agree(a, b, rtol=0.0)
