@@ -22,8 +22,7 @@ from .diagram import Diagram
 from .errors import DiagramError, Loc, ParamError, UserError, did_you_mean
 from .expr import ExpressionError, evaluate
 
-SIMULATION_DEFAULTS = {"t_end": 10.0, "dt": 0.001, "solver": "rk4", "log_every": 1, "seed": 0,
-                       "backend": "python"}
+SIMULATION_DEFAULTS = {"t_end": 10.0, "dt": 0.001, "solver": "rk4", "log_every": 1, "seed": 0}
 
 
 @dataclass
