@@ -31,11 +31,13 @@ class Progress:
         self.label = label
         self.shown = False
 
-    def __call__(self, fraction: float) -> None:
+    def __call__(self, fraction: float, note: str = "") -> None:
         if not self.enabled or time.monotonic() - self.start < 2.0:
             return
         n = int(30 * fraction)
-        sys.stderr.write(f"\r{self.label} [{'#' * n}{'.' * (30 - n)}] {100 * fraction:5.1f}%")
+        note = f" {note}" if note else ""
+        sys.stderr.write(f"\r{self.label} [{'#' * n}{'.' * (30 - n)}] {100 * fraction:5.1f}%"
+                         f"{note}\033[K")
         sys.stderr.flush()
         self.shown = True
 
@@ -255,7 +257,7 @@ def cmd_fmu(argv) -> int:
 
 #: Modules of the application layer that register commands with :func:`command`.
 #: Add a module here to add its commands; the libraries below never import this file.
-COMMAND_MODULES = ("blocks.app.compare", "blocks.app.sweep")
+COMMAND_MODULES = ("blocks.app.compare", "blocks.app.sweep", "blocks.app.optimize")
 
 
 def _extra_commands() -> None:

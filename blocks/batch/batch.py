@@ -45,13 +45,17 @@ def _wire_sources(diagram) -> dict[tuple[str, str], str]:
     return {w.dst: f"{w.src[0]}.{w.src[1]}" for w in diagram.wires}
 
 
-def metric_signals(df, chosen: dict | None = None) -> tuple[str, str, str]:
+def metric_signals(df, chosen: dict | None = None,
+                   need: tuple[str, ...] = ("output", "reference", "control"),
+                   options: dict | None = None) -> tuple[str, str, str]:
     """(output, reference, control) signal names for the metrics.
 
     Given ones are checked; missing ones are inferred: the output is the
     ``z`` of the diagram's ``auv_plant``, the control the signal wired to its
     ``delta``, the reference the signal wired to an input named ``z_d`` (a
     controller's) or to the other input of a ``sum`` fed by the output.
+    One that cannot be inferred is an error if it is in ``need`` (``options``
+    names the option that gives it, for the message), else None.
     """
     chosen = {k: v for k, v in (chosen or {}).items() if v}
     diagram = df.diagram
@@ -79,8 +83,11 @@ def metric_signals(df, chosen: dict | None = None) -> tuple[str, str, str]:
     picked = {"output": out, "reference": ref, "control": ctrl}
     for key, name in picked.items():
         if name is None:
-            raise UserError(f"cannot tell which signal is the {key} of the metrics; name it "
-                            f"with --{key} BLOCK.PORT (or sweep.metrics.{key})")
+            if key not in need:
+                continue
+            option = (options or {}).get(key, f"--{key} BLOCK.PORT (or sweep.metrics.{key})")
+            raise UserError(f"cannot tell which signal is the {key} of the metrics in "
+                            f"{df.path}; name it with {option}")
         if name not in names:
             raise UserError(f"metrics {key}: no signal '{name}'{did_you_mean(name, names)}")
     return out, ref, ctrl
@@ -261,8 +268,11 @@ def dask_client(scheduler: str, workers: int | None = None, pending: int = 1):
 
 def execute(tasks: list[ChunkTask], scheduler: str, on_done: Callable[[dict], None],
             progress: Callable[[float], None] | None = None, workers: int | None = None,
-            runner: Callable = None) -> None:
-    """Run ``tasks``; ``on_done(part)`` as each finishes (in completion order)."""
+            runner: Callable = None, client=None) -> None:
+    """Run ``tasks``; ``on_done(part)`` as each finishes (in completion order).
+
+    ``client``: an open dask Client to use (kept open) instead of starting one.
+    """
     runner = runner or run_chunk
     if not tasks:
         return
@@ -277,7 +287,9 @@ def execute(tasks: list[ChunkTask], scheduler: str, on_done: Callable[[dict], No
             on_done(runner(task, sub))
             done += n
         return
-    with dask_client(scheduler, workers, len(tasks)) as client:
+    context = (contextlib.nullcontext(client) if client is not None
+               else dask_client(scheduler, workers, len(tasks)))
+    with context as client:
         from dask.distributed import as_completed
         futures = [client.submit(runner, task, key=f"divesim-chunk-{task.fingerprint[:12]}-"
                                  f"{task.index}", pure=False) for task in tasks]

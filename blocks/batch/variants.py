@@ -292,15 +292,19 @@ def _draw(axis: Axis, draw_seed: int, n: int) -> np.ndarray:
     return rng.uniform(a, b, n) if axis.kind == "uniform" else rng.normal(a, b, n)
 
 
-def check_axes(df, axes: list[Axis], locs: dict | None = None) -> None:
-    """Every axis must name a block of the diagram and one of its float parameters."""
+def check_axes(df, axes: list[Axis], locs: dict | None = None, label: str = "sweep") -> None:
+    """Every axis must name a block of the diagram and one of its float parameters.
+
+    ``label`` starts the messages (the option that named the axes, e.g. ``--param``).
+    """
     blocks = df.diagram.blocks
     seen = set()
     for axis in axes:
         loc = (locs or {}).get(axis.target)
-        what = f"sweep '{axis.target}'"
+        what = f"{label} '{axis.target}'"
         if axis.target in seen:
-            raise UserError(f"{what}: '{axis.target}' is swept twice", loc)
+            raise UserError(f"{what}: '{axis.target}' is "
+                            f"{'swept' if label == 'sweep' else 'given'} twice", loc)
         seen.add(axis.target)
         if axis.block not in blocks:
             raise UserError(f"{what}: no block named '{axis.block}' in {df.path}"
@@ -313,7 +317,8 @@ def check_axes(df, axes: list[Axis], locs: dict | None = None) -> None:
         kind = params[axis.param].kind
         if kind != "float":
             raise UserError(f"{what}: '{axis.target}' is a {kind} parameter; only float "
-                            "parameters can be swept (run one diagram per value with --set)", loc)
+                            f"parameters can {'be swept' if label == 'sweep' else 'vary'} "
+                            "(run one diagram per value with --set)", loc)
 
 
 def make_plan(df, spec: SweepSpec, chunk: int | None = None) -> Plan:
@@ -406,7 +411,7 @@ def build_chunk(data: dict, file: str, values: dict[str, np.ndarray]):
                         f"{exc}") from None
 
 
-def check_buildable(df, plan: Plan, log: list[str]) -> None:
+def check_buildable(df, plan: Plan, log: list[str], label: str = "sweep") -> None:
     """Build and compile the diagram with two distinct variants of every swept parameter.
 
     Range errors of any variant are reported with the parameter; a float parameter
@@ -421,7 +426,7 @@ def check_buildable(df, plan: Plan, log: list[str]) -> None:
         try:
             spec.coerce(v, f"parameter '{param}' of block '{block}'")
         except ValueError as exc:
-            raise UserError(f"sweep '{target}': {exc}", None) from None
+            raise UserError(f"{label} '{target}': {exc}", None) from None
     if not plan.values:
         return
     # two lanes, the extremes of each parameter (equal values still make arrays of 2)
@@ -433,10 +438,13 @@ def check_buildable(df, plan: Plan, log: list[str]) -> None:
                   lanes=2)
     except UserError as exc:
         if exc.message.startswith("sweep:"):
-            raise
-        raise UserError(f"sweep: {exc.message}") from None
+            if label == "sweep":
+                raise
+            raise UserError(label + exc.message[len("sweep"):], exc.loc) from None
+        raise UserError(f"{label}: {exc.message}") from None
     except (TypeError, ValueError, DiagramError) as exc:
-        raise UserError(f"sweep: a swept parameter ({', '.join(plan.values)}) cannot vary "
+        what = "a swept parameter" if label == "sweep" else "a parameter"
+        raise UserError(f"{label}: {what} ({', '.join(plan.values)}) cannot vary "
                         f"between variants (it must be one number, e.g. a sample period): "
                         f"{exc}") from None
 

@@ -1,0 +1,166 @@
+"""The files of an optimisation: history CSV, convergence plot, best parameters, summary.
+
+Written into the output folder: ``optimize_history.csv`` (every evaluation),
+``optimize_convergence.png``, ``optimize_best.yaml`` (the best parameters as
+a ``blocks:`` fragment of a diagram, and as ``--set`` options in a comment),
+and ``optimize.json`` last (a result without it is incomplete).
+"""
+from __future__ import annotations
+
+import contextlib
+import csv
+import io
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..core.results import package_versions, write_bytes
+
+FILES = {"history": "optimize_history.csv", "convergence_png": "optimize_convergence.png",
+         "best": "optimize_best.yaml", "json": "optimize.json"}
+
+
+def _num(v) -> str:
+    v = float(v)
+    return repr(v) if np.isfinite(v) else ("nan" if np.isnan(v) else
+                                           ("inf" if v > 0 else "-inf"))
+
+
+def history_csv(result) -> str:
+    """One row per evaluation: eval, batch, phase, the parameters, the cost, its parts."""
+    prob = result.problem
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["eval", "batch", "phase"] + [p.target for p in prob.params] + ["cost"]
+               + prob.columns())
+    for h in result.history:
+        w.writerow([h["eval"], h["batch"], h["phase"]] + [_num(v) for v in h["x"]]
+                   + [_num(v) for v in h["values"]])
+    return buf.getvalue()
+
+
+def set_options(result) -> str:
+    return " ".join(f"--set {k}={v!r}" for k, v in result.best_params.items())
+
+
+def best_yaml(result) -> str:
+    """The best parameters as a diagram fragment (full precision)."""
+    if result.best is None:
+        return "# divesim optimize: no candidate had a finite cost\nblocks: {}\n"
+    by_block: dict[str, dict] = {}
+    for target, v in result.best_params.items():
+        block, param = target.split(".")
+        by_block.setdefault(block, {})[param] = v
+    lines = [f"# divesim optimize: best cost {float(result.best['values'][0])!r} "
+             f"(evaluation {result.best['eval']} of {len(result.history)}, {result.status})",
+             "# merge into the diagram's blocks, or run with:",
+             f"#   {set_options(result)}", "blocks:"]
+    for block, params in by_block.items():
+        lines.append(f"  {block}:")
+        lines.extend(f"    {k}: {v!r}" for k, v in params.items())
+    return "\n".join(lines) + "\n"
+
+
+def convergence_png(result) -> bytes:
+    """Cost of every evaluation and the best so far, against the evaluation number."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    c = np.array([h["values"][0] for h in result.history], dtype=float)
+    i = np.arange(c.size)
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ok = np.isfinite(c)
+    best = np.fmin.accumulate(np.where(ok, c, np.nan)) if c.size else c
+    if ok.any():
+        ax.scatter(i[ok], c[ok], s=6, color="C0", alpha=0.35, label="evaluation")
+        ax.plot(i, best, color="C3", lw=1.8, label="best so far")
+        if (c[ok] > 0).all():
+            ax.set_yscale("log")
+    polish = [h["eval"] for h in result.history if h["phase"] == "polish"]
+    if polish:
+        ax.axvline(polish[0], color="k", ls="--", lw=0.8, label="polish (L-BFGS-B)")
+    bad = int((~ok).sum())
+    ax.set_xlabel("evaluation")
+    ax.set_ylabel("cost")
+    ax.set_title(f"divesim optimize: {c.size} evaluations"
+                 f"{f' ({bad} not finite, not shown)' if bad else ''}", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def summary(result) -> dict:
+    prob = result.problem
+    best = result.best
+    cols = prob.columns()
+    return {
+        "status": result.status,
+        "best": None if best is None else {
+            "cost": float(best["values"][0]), "eval": int(best["eval"]),
+            "params": result.best_params,
+            "parts": {k: float(v) for k, v in zip(cols, best["values"][1:])},
+            "set": set_options(result)},
+        "evaluations": len(result.history), "computed": result.computed,
+        "from_cache": result.cached, "batches": result.batches,
+        "differential_evolution": result.de, "polish": result.polish,
+        "scenarios": [{"label": s.label, "diagram": s.df.path, "sha256": s.df.sha256,
+                       "overrides": s.df.overrides, "signals": s.defaults,
+                       "cost": s.cost.text, "terms": s.cost.terms(),
+                       "constants": s.constants} for s in prob.scenarios],
+        "params": [p.describe() for p in prob.params],
+        "corners": {k: v.tolist() for k, v in prob.corner_values.items()},
+        "n_corners": prob.n_corners,
+        "over": prob.over, "aggregate": prob.aggregate, "chunk": prob.chunk,
+        "settings": result.settings, "scheduler": result.scheduler,
+        "elapsed_s": round(result.elapsed, 3), "fingerprint": prob.fingerprint(),
+        "versions": package_versions(), "written": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+
+
+def write_outputs(result, out: Path, plot: bool = True) -> dict[str, Path]:
+    """Write the history, plot and best parameters atomically, then the JSON (last)."""
+    out = Path(out)
+    paths = {k: out / v for k, v in FILES.items()}
+    with contextlib.suppress(FileNotFoundError):
+        paths["json"].unlink()
+    write_bytes(paths["history"], history_csv(result).encode())
+    write_bytes(paths["best"], best_yaml(result).encode())
+    if plot:
+        write_bytes(paths["convergence_png"], convergence_png(result))
+    else:
+        del paths["convergence_png"]
+    meta = summary(result)
+    meta["files"] = {k: p.name for k, p in paths.items()}
+    write_bytes(paths["json"], (json.dumps(meta, indent=2, default=str) + "\n").encode())
+    return paths
+
+
+def describe(result) -> str:
+    """A short report for the command line."""
+    prob = result.problem
+    lines = [f"optimized {len(prob.params)} parameter(s) over {len(prob.scenarios)} scenario(s)"
+             f" x {prob.n_corners} corner(s): {len(result.history)} evaluations in "
+             f"{result.batches} batches ({result.computed} run, {result.cached} from the cache) "
+             f"on '{result.scheduler}', {result.elapsed:.1f} s; {result.status}"]
+    if result.de:
+        lines.append(f"  differential evolution: {result.de.get('generations')} generations, "
+                     f"{result.de.get('message')}")
+    if result.polish:
+        lines.append(f"  polish (L-BFGS-B): {result.polish.get('message')}")
+    if result.best is None:
+        lines.append("no candidate had a finite cost (every run diverged?)")
+    else:
+        lines.append(f"best cost {result.best['values'][0]:.8g} (evaluation "
+                     f"{result.best['eval']})")
+        for k, v in result.best_params.items():
+            lines.append(f"  {k} = {v:.8g}")
+        for k, v in zip(prob.columns(), result.best["values"][1:]):
+            lines.append(f"  {k:32s} {v:.6g}")
+        lines.append(f"apply with: {set_options(result)}")
+    lines.append("wrote " + ", ".join(str(p) for p in result.paths.values()))
+    return "\n".join(lines)

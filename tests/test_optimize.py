@@ -1,0 +1,282 @@
+"""divesim optimize: the cost language, a known optimum (LQR), seeds, resume, corners, errors."""
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from blocks.auv import metrics as auv_metrics
+from blocks.batch import measures
+from blocks.batch.cost import Cost
+from blocks.batch.optimize import (Cache, Evaluator, optimize, parse_corner, parse_param,
+                                   problem)
+from blocks.core.errors import UserError
+from blocks.core.loader import load
+from blocks.core.simulate import simulate
+
+# x' = -a x + b u, u = -K x (K = ctrl.k), x(0) = 1; "zero" is the reference 0
+A, B, R = 1.0, 2.0, 0.5
+LQR = f"""\
+name: lqr
+blocks:
+  zero:  {{type: constant, value: 0.0}}
+  plant: {{type: state_space, A: [[{-A}]], B: [[{B}]], C: [[1.0]], D: [[0.0]], x0: [1.0]}}
+  ctrl:  {{type: gain, k: 0.5}}
+  neg:   {{type: gain, k: -1.0}}
+  mix:   {{type: sum, signs: "++"}}
+wires:
+  - plant.y -> ctrl.u
+  - ctrl.y -> neg.u
+  - neg.y -> mix.u1
+  - zero.y -> mix.u2
+  - mix.y -> plant.u
+simulation: {{t_end: 8, dt: 0.01, solver: rk4}}
+"""
+COST = f"ISE + {R}*ise(neg.y)"
+
+
+@pytest.fixture
+def lqr(tmp_path):
+    path = tmp_path / "lqr.yaml"
+    path.write_text(LQR)
+    return path
+
+
+def lqr_problem(path, **kw):
+    return problem([load(path)], [parse_param("ctrl.k=0:3")], COST, track="plant.y:zero.y",
+                   **kw)
+
+
+def history(out):
+    return (out / "optimize_history.csv").read_text()
+
+
+# ---------------------------------------------------------------- metrics and cost
+signals = st.lists(st.floats(-10, 10), min_size=3, max_size=40)
+
+
+@settings(max_examples=60, deadline=None)
+@given(signals, st.floats(-5, 5))
+def test_lane_measures_equal_the_single_run_functions(values, target):
+    """Each lane of the vectorised measures equals the 1-D functions of blocks.auv.metrics."""
+    y = np.array(values)
+    t = np.linspace(0.0, 2.0, y.size)
+    Y = np.vstack([y, y[::-1], 0.5 * y])
+    targets = np.array([target, target, target])
+    for k, row in enumerate(Y):
+        assert measures.ise(t, Y)[k] == pytest.approx(auv_metrics.ise(t, row), rel=1e-12, abs=1e-12)
+        assert measures.iae(t, Y)[k] == pytest.approx(auv_metrics.iae(t, row), rel=1e-12, abs=1e-12)
+        assert measures.itae(t, Y)[k] == pytest.approx(auv_metrics.itae(t, row), rel=1e-12, abs=1e-12)
+        assert measures.total_variation(t, Y)[k] == pytest.approx(
+            auv_metrics.total_variation(t, row), rel=1e-12, abs=1e-12)
+        assert measures.control_energy(t, Y)[k] == pytest.approx(
+            auv_metrics.control_energy(t, row), rel=1e-12, abs=1e-12)
+        assert measures.max_abs(t, Y)[k] == auv_metrics.max_abs(t, row)
+        for got, ref in ((measures.overshoot(t, Y, targets)[k],
+                          auv_metrics.overshoot(t, row, target)),
+                         (measures.settling_time(t, Y, targets)[k],
+                          auv_metrics.settling_time(t, row, target))):
+            assert (math.isnan(got) and math.isnan(ref)) or got == pytest.approx(ref, abs=1e-9)
+
+
+def test_cost_language_against_hand_computed_values():
+    t = np.linspace(0.0, 40.0, 4001)
+    y = np.vstack([2 * np.sin(0.1 * np.pi * t), 1.9 * np.sin(0.1 * np.pi * t - 0.1)])
+    r = np.broadcast_to(2 * np.sin(0.1 * np.pi * t), y.shape)
+    u = np.vstack([np.cos(t), 2 * np.cos(t)])
+    sig = {"plant.z": y, "ref.y": r, "stern.y": u}
+    dflt = {"Y": "plant.z", "R": "ref.y", "U": "stern.y"}
+    c = Cost("rms(ref.y - plant.z, -20) + 10*max(0, maxu - 1.5) + N*TV", ("N",))
+    cost, terms = c.evaluate(t, sig, dflt, {"N": 0.5})
+    last = t >= 20.0
+    e = r - y
+    rms = np.sqrt(np.trapezoid(e[:, last] ** 2, t[last], axis=1) / 20.0)
+    tv = np.abs(np.diff(u, axis=1)).sum(axis=1)
+    expect = rms + 10 * np.maximum(0, np.abs(u).max(axis=1) - 1.5) + 0.5 * tv
+    np.testing.assert_allclose(cost, expect, rtol=1e-12)
+    assert rms[0] == 0.0 and rms[1] > 0.05
+    assert set(terms) == {"rms(ref.y - plant.z, -20)", "maxu", "TV"}
+    # the RMS of a sinusoid over its last full period is its amplitude / sqrt(2)
+    sin_rms, _ = Cost("rms(plant.z, -20)").evaluate(t, sig)
+    assert sin_rms[0] == pytest.approx(2 / math.sqrt(2), rel=1e-6)
+
+
+# ---------------------------------------------------------------- the known optimum
+def test_recovers_the_lqr_gain(lqr, tmp_path):
+    """ISE + r int u^2 of x' = -a x + b u, u = -K x is least at the LQR gain."""
+    import control
+    K_lqr, _, _ = control.lqr(np.array([[-A]]), np.array([[B]]), np.array([[1.0]]),
+                              np.array([[R]]))
+    k_star = (-A + math.sqrt(A * A + B * B / R)) / B
+    assert float(K_lqr[0, 0]) == pytest.approx(k_star, rel=1e-9)
+    res = optimize(lqr_problem(lqr), tmp_path / "out", seed=3, popsize=8, maxiter=20,
+                   scheduler="none", plot=False)
+    k = res.best_params["ctrl.k"]
+    assert k == pytest.approx(k_star, rel=2e-3)
+    # the optimal cost is P x0^2 with P = r K / b
+    assert res.best["values"][0] == pytest.approx(R * k_star / B, rel=1e-3)
+    meta = json.loads((tmp_path / "out" / "optimize.json").read_text())
+    assert meta["best"]["params"]["ctrl.k"] == k
+    assert meta["best"]["set"] == f"--set ctrl.k={k!r}"
+    fragment = (tmp_path / "out" / "optimize_best.yaml").read_text()
+    import yaml
+    assert yaml.safe_load(fragment) == {"blocks": {"ctrl": {"k": k}}}
+    # the fragment's value, applied with --set, reproduces the best cost in a single run
+    df = load(lqr, [f"ctrl.k={k!r}"])
+    one = simulate(df.diagram, df.simulation["t_end"], df.simulation["dt"], "rk4")
+    single = (auv_metrics.ise(one.t, one["plant.y"])
+              + R * auv_metrics.ise(one.t, one["neg.y"]))
+    assert single == pytest.approx(res.best["values"][0], rel=1e-12)
+
+
+def test_same_seed_same_history_and_another_seed_differs(lqr, tmp_path):
+    kw = dict(popsize=4, maxiter=3, polish=False, scheduler="none", plot=False)
+    optimize(lqr_problem(lqr), tmp_path / "a", seed=7, **kw)
+    optimize(lqr_problem(lqr), tmp_path / "b", seed=7, **kw)
+    optimize(lqr_problem(lqr), tmp_path / "c", seed=8, **kw)
+    assert history(tmp_path / "a") == history(tmp_path / "b")
+    assert history(tmp_path / "a") != history(tmp_path / "c")
+
+
+def test_an_interrupted_run_resumes_with_the_same_history(lqr, tmp_path):
+    kw = dict(seed=5, popsize=5, maxiter=6, polish_iter=3, scheduler="none", plot=False)
+    whole = optimize(lqr_problem(lqr), tmp_path / "whole", **kw)
+
+    def stop(ev):
+        if ev.batches == 3:
+            raise KeyboardInterrupt
+    out = tmp_path / "cut"
+    with pytest.raises(KeyboardInterrupt):
+        optimize(lqr_problem(lqr), out, on_batch=stop, **kw)
+    assert not (out / "optimize.json").exists()
+    cached = len((out / "optimize.cache.jsonl").read_text().splitlines()) - 1
+    assert 10 < cached <= 15  # three generations of 5 (a repeated candidate runs once)
+    again = optimize(lqr_problem(lqr), out, **kw)
+    assert history(out) == history(tmp_path / "whole")
+    assert again.cached >= cached and again.computed == whole.computed - cached
+    # a budget stops the search; the same command without it finishes the same run
+    budget = tmp_path / "budget"
+    part = optimize(lqr_problem(lqr), budget, max_evals=12, **kw)
+    assert part.status == "stopped" and len(part.history) == 10
+    optimize(lqr_problem(lqr), budget, **kw)
+    assert history(budget) == history(tmp_path / "whole")
+
+
+def test_the_cache_belongs_to_one_problem(lqr, tmp_path):
+    kw = dict(popsize=2, maxiter=1, polish=False, scheduler="none", plot=False)
+    optimize(lqr_problem(lqr), tmp_path / "o", **kw)
+    other = problem([load(lqr)], [parse_param("ctrl.k=0:3")], "ISE", track="plant.y:zero.y")
+    with pytest.raises(UserError, match="different problem"):
+        optimize(other, tmp_path / "o", **kw)
+    optimize(other, tmp_path / "o", restart=True, **kw)
+
+
+# ---------------------------------------------------------------- corners, divergence
+def test_worst_and_mean_over_corners_match_single_runs(lqr, tmp_path):
+    # the plant's input gain b varies through the feedback gain 'neg' (u = neg.k * K x)
+    corners = [parse_corner("neg.k=-0.8,-1.2")]
+    X = np.array([[0.4], [1.1]])
+    for over in ("worst", "mean"):
+        prob = problem([load(lqr)], [parse_param("ctrl.k=0:3")], "ISE", corners, over=over,
+                       track="plant.y:zero.y")
+        ev = Evaluator(prob, Cache(tmp_path / f"{over}.jsonl", prob.fingerprint(),
+                                   prob.columns()))
+        got = ev(X)
+        for i, k in enumerate(X[:, 0].tolist()):
+            costs = []
+            for g in (-0.8, -1.2):
+                df = load(lqr, [f"ctrl.k={k!r}", f"neg.k={g!r}"])
+                one = simulate(df.diagram, df.simulation["t_end"], df.simulation["dt"], "rk4")
+                costs.append(auv_metrics.ise(one.t, one["plant.y"]))
+            want = max(costs) if over == "worst" else float(np.mean(costs))
+            assert got[i] == pytest.approx(want, rel=1e-12)
+
+
+def test_scenarios_with_their_own_costs_sum_or_max(lqr, tmp_path):
+    """Two scenarios (x0 = 1 and x0 = 2: the ISE scales by 4), one cost each."""
+    two = tmp_path / "lqr2.yaml"
+    two.write_text(LQR.replace("x0: [1.0]", "x0: [2.0]"))
+    X = np.array([[0.7]])
+    df = load(lqr, ["ctrl.k=0.7"])
+    one = simulate(df.diagram, df.simulation["t_end"], df.simulation["dt"], "rk4")
+    ise1 = auv_metrics.ise(one.t, one["plant.y"])
+    for aggregate, want in (("sum", ise1 + 3 * 4 * ise1), ("max", 3 * 4 * ise1)):
+        prob = problem([load(lqr), load(two)], [parse_param("ctrl.k=0:3")], ["ISE", "W*ISE"],
+                       aggregate=aggregate, defines={"W": [2.0, 3.0]}, track="plant.y:zero.y")
+        ev = Evaluator(prob, Cache(tmp_path / f"{aggregate}.jsonl", prob.fingerprint(),
+                                   prob.columns()))
+        assert ev(X)[0] == pytest.approx(want, rel=1e-9)
+        assert prob.columns() == ["lqr:cost", "lqr:ISE", "lqr2:cost", "lqr2:ISE"]
+
+
+def test_a_diverging_candidate_costs_inf(lqr, tmp_path):
+    # K < -a/b makes the loop unstable: at K = -25, x grows like exp(49 t) and overflows
+    prob = problem([load(lqr)], [parse_param("ctrl.k=-25:3")], COST, track="plant.y:zero.y")
+    ev = Evaluator(prob, Cache(tmp_path / "c.jsonl", prob.fingerprint(), prob.columns()))
+    c = ev(np.array([[-25.0], [0.5]]))
+    assert c[0] == math.inf and np.isfinite(c[1])
+
+
+def test_auv_scenarios_with_corners_and_per_scenario_constants(repo, tmp_path, cli):
+    """The documented multi-scenario AUV command, shortened: it runs and writes its files."""
+    d = repo / "diagrams"
+    code, out, err = cli(
+        "optimize", d / "anfsmc_dive_2m.yaml", d / "anfsmc_dive_5m.yaml",
+        "--set", "simulation.t_end=3", "--set", "simulation.dt=0.01",
+        "--param", "ctrl.Kp=0.5:2", "--param", "ctrl.k1=0.05:2:log",
+        "--corners", "plant.k_Mq=0.8,1.2", "--corners", "plant.k_Mds=0.8,1.2",
+        "--define", "ISE0=1.78,27.8",
+        "--cost", "ISE/ISE0 + 0.1*max(0, overshoot - 2) + 0.01*TV",
+        "--popsize", "2", "--maxiter", "1", "--no-polish", "--scheduler", "none",
+        "--out", tmp_path / "auv", "--no-progress")
+    assert code == 0, err
+    meta = json.loads((tmp_path / "auv" / "optimize.json").read_text())
+    assert meta["n_corners"] == 4 and len(meta["scenarios"]) == 2
+    assert meta["scenarios"][0]["signals"] == {"Y": "plant.z", "R": "ref.y", "U": "stern.y"}
+    assert [s["constants"]["ISE0"] for s in meta["scenarios"]] == [1.78, 27.8]
+    rows = history(tmp_path / "auv").splitlines()
+    assert rows[0].split(",")[:6] == ["eval", "batch", "phase", "ctrl.Kp", "ctrl.k1", "cost"]
+    assert "anfsmc_dive_5m:TV" in rows[0]
+    # scipy's population is at least 5: 5 initial candidates and one generation of 5
+    assert len(rows) - 1 == meta["evaluations"] == 10
+    assert "--set ctrl.Kp=" in out
+
+
+# ---------------------------------------------------------------- errors (exit 2)
+@pytest.mark.parametrize("args, expect", [
+    (["--param", "ctl.k=0:3"], ["no block named 'ctl'", "did you mean 'ctrl'"]),
+    (["--param", "ctrl.kk=0:3"], ["has no parameter 'kk'", "did you mean 'k'"]),
+    (["--param", "mix.signs=0:1"], ["is a str parameter", "float"]),
+    (["--param", "ctrl.k=3:3"], ["range 3:3 is empty"]),
+    (["--param", "ctrl.k=3:1"], ["range 3:1 is inverted"]),
+    (["--param", "ctrl.k=0:3:log"], ["needs LOW > 0"]),
+    (["--param", "ctrl.k=0"], ["not a range LOW:HIGH"]),
+    (["--param", "ctrl.k=0:3", "--cost", "ISEE"], ["unknown metric or name 'ISEE'",
+                                                   "did you mean 'ISE'"]),
+    (["--param", "ctrl.k=0:3", "--cost", "ise(plant.yy)"], ["no signal 'plant.yy'",
+                                                            "did you mean 'plant.y'"]),
+    (["--param", "ctrl.k=0:3", "--cost", "foo(plant.y)"], ["unknown function 'foo'"]),
+    (["--param", "ctrl.k=0:3", "--cost", "plant.y"], ["is a signal over time"]),
+    (["--param", "ctrl.k=0:3", "--cost", "rms(plant.y, 20, 30)"], ["window holds no sample"]),
+    (["--param", "ctrl.k=0:3", "--cost", "TV"], ["--actuator"]),
+    (["--param", "ctrl.k=0:3", "--cost", "overshoot(zero.y, zero.y)"],
+     ["NaN for every candidate"]),
+    (["--param", "ctrl.k=0:3", "--corners", "ctrl.k=1,2"], ["either tuned or a corner"]),
+    (["--param", "ctrl.k=0:3", "--define", "N=1,2"], ["one value or one per diagram"]),
+    (["--param", "ctrl.k=0:3", "--cost", "ISE", "--cost", "IAE"], ["one cost for every"]),
+    (["--param", "ctrl.k=0:3", "--track", "plant.y"], ["OUTPUT:REFERENCE"]),
+    (["--param", "ctrl.k=0:3", "--track", "plant.y:zro.y"], ["no signal 'zro.y'"]),
+])
+def test_user_errors_exit_2(lqr, tmp_path, cli, args, expect):
+    if "--cost" not in args:
+        args = args + ["--cost", "ISE"]
+    code, out, err = cli("optimize", lqr, "--track", "plant.y:zero.y", *args, "--popsize", "2",
+                         "--maxiter", "1", "--no-polish", "--scheduler", "none",
+                         "--out", tmp_path / "o", "--no-progress")
+    assert code == 2, (out, err)
+    assert "Traceback" not in err
+    for text in expect:
+        assert text in err, err
