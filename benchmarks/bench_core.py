@@ -6,6 +6,12 @@ process, interleaved, and the ratio of medians is printed (machines here are
 shared and noisy: only the ratio means anything).
 
     python benchmarks/bench_core.py [--repeat 5]
+    python benchmarks/bench_core.py --backend c [--repeat 20]
+
+With ``--backend c`` divesim's C backend (the same diagram, logging the same
+signals as the hand loop) is timed against the same loop hand-written in C,
+compiled with the same compiler and flags and called the same way (once,
+through ctypes, logging into a numpy array), both in this process.
 """
 from __future__ import annotations
 
@@ -72,10 +78,90 @@ def hand_written() -> list:
     return rows
 
 
+HAND_C = r"""
+#include <math.h>
+#include <stdint.h>
+/* the benchmark loop by hand: RK4, one derivative function, rows of t, ref, z, theta, q, delta */
+static void f(double t, double z, double th, double q, double *dz, double *dth, double *dq,
+              double *ref, double *delta, double u0, double a, double b, double c) {
+    double r = t >= 0.0 ? %(depth)r : 0.0;
+    double d = %(k)r * (r - z);
+    d = d < -%(limit)r ? -%(limit)r : (d > %(limit)r ? %(limit)r : d);
+    double s = sin(th);
+    *dz = -u0 * s; *dth = q; *dq = a * s + b * q + c * d; *ref = r; *delta = d;
+}
+void hand(int64_t n, double h, double u0, double a, double b, double c, double *rows) {
+    double z = 0.0, th = 0.0, q = 0.0, r, d, x;
+    double k1z, k1t, k1q, k2z, k2t, k2q, k3z, k3t, k3q, k4z, k4t, k4q;
+    for (int64_t k = 0; k <= n; k++) {
+        double t = (double)k * h;
+        f(t, z, th, q, &k1z, &k1t, &k1q, &r, &d, u0, a, b, c);
+        double *row = rows + 6 * k;
+        row[0] = t; row[1] = r; row[2] = z; row[3] = th; row[4] = q; row[5] = d;
+        if (k == n) break;
+        f(t + h / 2, z + h / 2 * k1z, th + h / 2 * k1t, q + h / 2 * k1q, &k2z, &k2t, &k2q, &x, &x, u0, a, b, c);
+        f(t + h / 2, z + h / 2 * k2z, th + h / 2 * k2t, q + h / 2 * k2q, &k3z, &k3t, &k3q, &x, &x, u0, a, b, c);
+        f(t + h, z + h * k3z, th + h * k3t, q + h * k3q, &k4z, &k4t, &k4q, &x, &x, u0, a, b, c);
+        z += h / 6 * (k1z + 2 * k2z + 2 * k3z + k4z);
+        th += h / 6 * (k1t + 2 * k2t + 2 * k3t + k4t);
+        q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+    }
+}
+""" % {"depth": DEPTH, "k": K, "limit": LIMIT}
+
+
+def hand_written_c():
+    """The hand C loop, compiled (cached like divesim's) and bound: ``run() -> rows``."""
+    import ctypes
+
+    import numpy as np
+
+    from blocks.core.ccompile import load
+    lib, _ = load(HAND_C)
+    fn = lib.hand
+    fn.argtypes = [ctypes.c_int64] + [ctypes.c_double] * 5 + [ctypes.c_void_p]
+    p = defaults()
+    m = p["I_y"] - p["C_Mqdot"]
+    u0 = p["u0"]
+    coef = (u0, p["B_zCB"] / m, p["C_Mq"] * u0 / m, p["C_Mds"] * u0 * u0 / m)
+    n = round(T_END / DT)
+
+    def run():
+        rows = np.empty((n + 1, 6))
+        fn(n, DT, *coef, rows.ctypes.data_as(ctypes.c_void_p))
+        return rows
+    return run
+
+
+def main_c(repeat: int) -> int:
+    log = ["ref.y", "plant.z", "plant.theta", "plant.q", "sat.y"]
+    sim = Simulator(divesim_diagram(), DT, T_END, log=log, backend="c")
+    hand = hand_written_c()
+    res, rows = sim.run(), hand()  # compile (or load from the cache) outside the timing
+    ours, base = [], []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        res = sim.run()
+        ours.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        rows = hand()
+        base.append(time.perf_counter() - t0)
+    err = abs(res["plant.z"][-1] - rows[-1][2])
+    mo, mb = statistics.median(ours), statistics.median(base)
+    print(f"hand-written C RK4 loop    : {mb * 1e3:8.3f} ms (median of {repeat})")
+    print(f"divesim C backend, run()   : {mo * 1e3:8.3f} ms (median of {repeat})")
+    print(f"ratio divesim C / hand-written C = {mo / mb:.2f}  (target <= 1.5); "
+          f"final depth difference {err:.1e} m")
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--backend", choices=("python", "c"), default="python")
     args = ap.parse_args(argv)
+    if args.backend == "c":
+        return main_c(max(args.repeat, 20))
     sim = Simulator(divesim_diagram(), DT, T_END)
     ours, base = [], []
     for _ in range(args.repeat):

@@ -237,3 +237,29 @@ wires:
     for solver in ("rk4", "heun"):
         a, b = both(df.diagram, 0.01, 2.5, solver)
         assert_agree(a, b, rtol=0.0)
+
+
+def test_a_simulator_reruns_without_tracing_again_and_rereads_the_noise():
+    df = load(REPO / "diagrams" / "fsmc_dive_5m_noise.yaml")
+    c = Simulator(df.diagram, 0.01, 3.0, backend="c")
+    p = Simulator(df.diagram, 0.01, 3.0)
+    first = c.run(seed=1)
+    for seed in (1, 2):
+        b = c.run(seed=seed)
+        assert c.c_timing["reused"] is True
+        assert_agree(p.run(seed=seed), b, rtol=0.0)
+    noise = [n for n, blk in df.diagram.blocks.items() if blk.type_name == "noise"][0]
+    assert not np.array_equal(first[f"{noise}.y"], b[f"{noise}.y"])  # seed 2 drew anew
+
+
+def test_a_step_into_a_continuous_block_switches_on_the_major_step():
+    """tk: a source's mode is held over the stages of a step, as the Python loop inlines it."""
+    from blocks.std.dynamic import Integrator
+    from blocks.std.sources import Step
+    d = Diagram("tk")
+    d.add(Step("s", t_step=0.3, final=2.0))
+    d.add(Integrator("i"))
+    d.connect("s.y", "i.u")
+    a, b = both(d, 0.1, 1.0)
+    assert_agree(a, b, rtol=0.0)
+    np.testing.assert_allclose(b["i.y"][-1], 2.0 * 0.7, rtol=1e-14)  # exactly 0.7 s of input

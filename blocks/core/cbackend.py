@@ -33,22 +33,23 @@ def _ptr(a: np.ndarray):
 class CRun:
     """One run's compiled loop and its arrays (the simulator drives it chunk by chunk)."""
 
-    def __init__(self, sim, X, D, L):
-        from .ccompile import load
+    def __init__(self, sim, X, D, L, previous: "Prepared | None" = None):
         self.sim = sim
-        sched = sim.schedule
-        tab = cgen_solver(sim.solver)
         t0 = time.perf_counter()
-        gen = cgen.generate(sched, tab, sim.dt, sim.ratios, sim.log_signals, sim.log_every,
-                            sim.n_steps, sim.lanes)
-        t1 = time.perf_counter()
-        self.lib, self.compiled = load(gen.source)
-        self.fn = self.lib.dv_run
-        self.fn.restype = ctypes.c_int64
-        self.fn.argtypes = _ARGS
-        t2 = time.perf_counter()
-        self.timing = {"trace": t1 - t0, "compile": t2 - t1, "compiled": self.compiled}
+        prep = previous if previous is not None and previous.still_valid(sim) else None
+        if prep is None:
+            prep = Prepared(sim)
+        self.prepared = prep
+        gen = prep.gen
+        self.fn = prep.fn
+        self.compiled = prep.compiled and prep is not previous
+        self.timing = {"trace": prep.trace_time if prep is not previous else 0.0,
+                       "compile_cpu": prep.compile_cpu if prep is not previous else 0.0,
+                       "compile": prep.compile_time if prep is not previous else 0.0,
+                       "compiled": self.compiled, "reused": prep is previous,
+                       "prepare": time.perf_counter() - t0}
         self.gen = gen
+        sched = sim.schedule
         lanes = sim.lanes or 1
         self.lanes = lanes
         blocks = sched.blocks
@@ -69,9 +70,9 @@ class CRun:
         self.L = np.ascontiguousarray(np.stack([np.broadcast_to(v, (lanes,)) for v in L], 1)
                                       if L else np.zeros((lanes, 0)), dtype=float)
         self.rows = sim.n_steps // sim.log_every + 1
-        self.log = np.zeros((lanes, self.rows, gen.log_width))
+        self.log = np.empty((gen.log_width, lanes, self.rows))  # every entry is written
         g = gen.graph
-        self.tables = [np.ascontiguousarray(t, dtype=float) for t in g.tables]
+        self.tables = prep.current_tables(sim)
         self.T = (ctypes.c_void_p * max(1, len(self.tables)))(
             *[t.ctypes.data for t in self.tables])
         self.TN = np.array(g.table_rows or [0], dtype=np.int64)
@@ -123,6 +124,66 @@ class CRun:
             err, self.error = self.error, None
             raise err
         return int(k)
+
+
+class Prepared:
+    """A traced and loaded schedule, reusable by later runs while the blocks are unchanged.
+
+    Tracing happens after ``initialize``; a later run reuses the C when every
+    block's attributes (numbers and strings by value, other objects by
+    identity) are as they were, and re-reads the run-time tables that are
+    block attributes (e.g. the noise block's pre-drawn sequence).
+    """
+
+    def __init__(self, sim):
+        from . import ccompile
+        t0 = time.perf_counter()
+        self.gen = cgen.generate(sim.schedule, cgen_solver(sim.solver), sim.dt, sim.ratios,
+                                 sim.log_signals, sim.log_every, sim.n_steps, sim.lanes)
+        t1 = time.perf_counter()
+        lib, self.compiled = ccompile.load(self.gen.source)
+        self.compile_cpu = ccompile.last_compile_cpu if self.compiled else 0.0
+        self.fn = lib.dv_run
+        self.fn.restype = ctypes.c_int64
+        self.fn.argtypes = _ARGS
+        self.trace_time, self.compile_time = t1 - t0, time.perf_counter() - t1
+        blocks = sim.schedule.blocks
+        self.paths: dict[int, tuple[int, str]] = {}
+        for i, obj in enumerate(self.gen.graph.table_objects):
+            for b, blk in enumerate(blocks):
+                attr = next((k for k, v in vars(blk).items() if v is obj), None)
+                if attr is not None:
+                    self.paths[i] = (b, attr)
+                    break
+        self.fingerprint = self._fingerprint(sim)
+
+    def _fingerprint(self, sim):
+        refreshed = set(self.paths.values())
+        items = []
+        for b, blk in enumerate(sim.schedule.blocks):
+            for k, v in vars(blk).items():
+                if (b, k) in refreshed:
+                    items.append((b, k, np.shape(v)))
+                elif v is None or isinstance(v, (bool, int, float, str)):
+                    items.append((b, k, v))
+                elif isinstance(v, np.ndarray) and v.size <= 256:
+                    items.append((b, k, v.dtype.str, v.shape, v.tobytes()))
+                else:
+                    items.append((b, k, id(v)))
+        return tuple(items)
+
+    def still_valid(self, sim) -> bool:
+        return self._fingerprint(sim) == self.fingerprint
+
+    def current_tables(self, sim) -> list[np.ndarray]:
+        out = []
+        blocks = sim.schedule.blocks
+        for i, t in enumerate(self.gen.graph.tables):
+            if i in self.paths:
+                b, attr = self.paths[i]
+                t = np.asarray(getattr(blocks[b], attr), dtype=float).ravel()
+            out.append(np.ascontiguousarray(t, dtype=float))
+        return out
 
 
 def cgen_solver(name):

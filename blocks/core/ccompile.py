@@ -11,6 +11,7 @@ from __future__ import annotations
 import ctypes
 import hashlib
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -24,6 +25,8 @@ from .errors import UserError
 FLAGS = ("-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-math-errno", "-std=c99")
 
 _loaded: dict[str, ctypes.CDLL] = {}
+#: CPU seconds of the last compiler run (the wall time also counts waiting for a busy machine)
+last_compile_cpu = 0.0
 
 
 def cache_dir() -> Path:
@@ -73,7 +76,11 @@ def compile_to(source: str, path: Path) -> None:
         out = Path(tmp) / "model.so"
         src.write_text(source)
         cmd = [compiler(), *FLAGS, str(src), "-o", str(out), "-lm"]
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         proc = subprocess.run(cmd, capture_output=True, text=True)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        global last_compile_cpu
+        last_compile_cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
         if proc.returncode != 0:
             # generated code that does not compile is our bug, not the user's
             raise RuntimeError(f"the C backend's generated code failed to compile:\n"

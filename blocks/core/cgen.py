@@ -18,7 +18,8 @@ The generated function::
 advances every variant (``lanes``; 1 in a single run) over steps
 ``k0 <= k < k1``. ``X``, ``D``, ``Lh`` hold per variant the continuous states,
 the discrete states and the held outputs of discrete blocks; ``LOG`` the
-logged rows (``rows`` per variant, ``t`` then the signals); ``T``/``TN`` the
+logged series, ``LOG[(j * lanes + lane) * rows + row]`` for column ``j``
+(``t``, then the signals); ``T``/``TN`` the
 run-time tables and their row counts; ``LC`` the per-variant parameters
 (one row per lane constant). A single run returns at the first step whose
 states are not finite (its index), a batch run records that step per
@@ -51,9 +52,9 @@ class Generated:
     notes: list[str] = field(default_factory=list)
 
 
-def _trace(b, call, bound, *args):
+def _trace(b, call, bound, *args, tk=None):
     try:
-        return bound.call(call, *args)
+        return bound.call(call, *args, tk=tk)
     except TraceError as exc:
         raise _Untraceable(b, str(exc)) from None
 
@@ -169,7 +170,7 @@ def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, py
         if b in python_only:
             return [g.leaf(c) for c in callback(b, 0, tvar, xs)]
         x = d_tuple[b] if blk.is_discrete else states(b, xs)
-        nodes = _trace(b, "output", bound[b], tnode, x, inputs(b))
+        nodes = _trace(b, "output", bound[b], tnode, x, inputs(b), tk=t_major)
         check_poison(b, nodes)
         return list(nodes)
 
@@ -220,10 +221,10 @@ def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, py
         em.line(f"if (k % {log_every} == 0) {{")
     em.push()
     em.indent += "  "
-    em.line(f"double *r = LOG + (lane * rows + k / {log_every}) * {width};")
+    em.line(f"double *r = LOG + lane * rows + k / {log_every};")
     em.line("r[0] = t;")
     for i, j in enumerate(log_signals):
-        em.line(f"r[{i + 1}] = {em.expr(sig[j])};")
+        em.line(f"r[{i + 1} * lanes * rows] = {em.expr(sig[j])};")
     em.indent = em.indent[:-2]
     em.pop()
     em.line("}")
@@ -293,7 +294,7 @@ def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, py
                 cs = callback(b, 1, tvar, xs)
             else:
                 x = states(b, xs)
-                nodes = _trace(b, "derivatives", bound[b], tnode, x, inputs(b))
+                nodes = _trace(b, "derivatives", bound[b], tnode, x, inputs(b), tk=t_major)
                 check_poison(b, nodes)
                 cs = [em.expr(n) for n in nodes]
             off = s.state_offset[b]

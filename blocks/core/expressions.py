@@ -105,15 +105,20 @@ def inline(block, expr: str, signals: dict[str, str], values: dict) -> str:
     return "(" + ast.unparse(tree) + ")"
 
 
-def method(block, kind: str):
-    """A plain ``f(t, x, u) -> tuple`` built from the block's expressions."""
+def method(block, kind: str, major_time: bool = False):
+    """A plain ``f(t, x, u) -> tuple`` built from the block's expressions.
+
+    With ``major_time`` it is ``f(t, x, u, tk)``, ``tk`` the major step's time
+    (as the generated loops inline it); otherwise ``tk`` is ``t``.
+    """
     exprs = getattr(block, kind)
-    signals = {"t": "t", "tk": "t"}
+    signals = {"t": "t", "tk": "tk" if major_time else "t"}
     signals.update({n: f"u[{i}]" for i, p in enumerate(block.inputs) for n in [p.name]})
     signals.update({n: f"x[{i}]" for i, n in enumerate(block.continuous.names)})
     values: dict = {}
     body = ", ".join(inline(block, e, signals, values) for e in exprs.values())
-    src = f"def f(t, x, u):\n    return ({body}{',' if len(exprs) == 1 else ''})\n"
+    args = "t, x, u, tk" if major_time else "t, x, u"
+    src = f"def f({args}):\n    return ({body}{',' if len(exprs) == 1 else ''})\n"
     namespace = dict(values)
     namespace.update({f"F_{n}": getattr(block.ops, n) for n in FUNCTIONS})
     exec(compile(src, f"<{block.type_name} '{block.name}' {kind}>", "exec"), namespace)

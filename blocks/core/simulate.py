@@ -116,6 +116,7 @@ class Simulator:
         self.solver, self.log_every, self.lanes = solver, log_every, lanes
         self.backend = backend
         self.c_timing: dict = {}
+        self._c_prepared = None
         self.c_python_only: dict[str, str] = {}  # C backend: blocks called back, and why
         self.schedule = schedule = diagram.compile()
         self.ratios = {b: steps_per_period(blk.discrete.period, dt, f"block '{blk.name}'",
@@ -200,7 +201,8 @@ class Simulator:
     def _run_c(self, X, D, L, seed, seeds, progress) -> Result:
         """The run on the C backend (see blocks.core.cbackend); same results, same errors."""
         from . import cbackend
-        crun = cbackend.CRun(self, X, D, L)
+        crun = cbackend.CRun(self, X, D, L, self._c_prepared)
+        self._c_prepared = crun.prepared
         self.c_timing = crun.timing
         self.c_python_only = {self.schedule.blocks[b].name: why
                               for b, why in crun.gen.python_only.items()}
@@ -218,16 +220,17 @@ class Simulator:
                 if progress is not None:
                     progress(min(1.0, k / (last + 1)))
         names = [self.schedule.signal_names[j] for j in self.log_signals]
-        log = crun.log
-        t = log[0, :, 0].copy()
+        log = crun.log  # (t + signals, lanes, samples): each signal's series is contiguous
+        t = log[0, 0]
         if single:
-            signals = {n: log[0, :, i + 1].copy() for i, n in enumerate(names)}
+            signals = {n: log[i + 1, 0] for i, n in enumerate(names)}
             result = Result(t, signals, self.solver, self.dt, seed, None)
         else:
-            signals = {n: np.ascontiguousarray(log[:, :, i + 1]) for i, n in enumerate(names)}
+            signals = {n: log[i + 1] for i, n in enumerate(names)}
             bad = np.where(crun.KBAD >= 0, crun.KBAD * self.dt, np.nan)
             result = Result(t, signals, self.solver, self.dt, seed, bad)
-        self._check_log(result, seed, seeds)
+        if not np.isfinite(log).all():
+            self._check_log(result, seed, seeds)
         return result
 
     def final_state(self, seed: int = 0) -> tuple:

@@ -116,6 +116,26 @@ BINARY = ("add", "sub", "mul", "div", "pow", "lt", "le", "gt", "ge", "eq", "ne",
 BOOL_OPS = ("lt", "le", "gt", "ge", "eq", "ne", "isfinite", "not")
 
 
+def _fold_table():
+    import math
+    import operator
+
+    from .ops import SCALAR
+    table = {"add": operator.add, "sub": operator.sub, "mul": operator.mul,
+             "div": operator.truediv, "pow": lambda a, b: a ** b if a >= 0 else None,
+             "neg": operator.neg, "lt": operator.lt, "le": operator.le, "gt": operator.gt,
+             "ge": operator.ge, "eq": operator.eq, "ne": operator.ne,
+             "where": lambda c, a, b: a if c else b}
+    for name in ("sin", "cos", "tan", "tanh", "exp", "sqrt", "abs", "sign", "floor",
+                 "clip", "minimum", "maximum"):
+        table[name] = getattr(SCALAR, name)
+    table["isfinite"] = math.isfinite
+    return table
+
+
+_FOLD = _fold_table()
+
+
 class Graph:
     """Hash-consed expression nodes, and the tables and lane constants they use.
 
@@ -129,12 +149,20 @@ class Graph:
         self._nodes: dict = {}
         self.tables: list[np.ndarray] = []
         self.table_rows: list[int] = []
+        self.table_objects: list = []  # what the block code passed (for re-reading per run)
         self._table_ids: dict[int, int] = {}
         self.lane_consts: list[np.ndarray] = []
         self._lane_ids: dict[int, int] = {}
         self._keep: list = []  # objects whose id() keys a table or lane constant
 
     def node(self, op, args=(), data=None) -> Sym:
+        if args and op in _FOLD and all(a.op == "const" for a in args):
+            try:  # the same float operation Python would do at run time
+                value = _FOLD[op](*(a.data[1] for a in args))
+            except (ArithmeticError, ValueError):
+                value = None
+            if value is not None:
+                return self.const(float(value))
         key = (op, tuple(id(a) for a in args), data)
         found = self._nodes.get(key)
         if found is None:
@@ -157,6 +185,7 @@ class Graph:
             i = self._table_ids[id(values)] = len(self.tables)
             self.tables.append(np.ascontiguousarray(arr.ravel()))
             self.table_rows.append(int(arr.shape[0]))
+            self.table_objects.append(values)
             self._keep.append(values)
         return i
 
@@ -298,15 +327,28 @@ class BoundTrace:
     """A block bound to the TRACE ops while a schedule is traced; restores it after."""
 
     def __init__(self, block):
+        from . import expressions
         self.block = block
         self._saved = dict(vars(block))
         block.bind_ops(TRACE)
+        # expression blocks: tk (the major step's time) apart from t, as the loops inline it
+        self._expr = {}
+        if block.output_expr:
+            self._expr["output"] = expressions.method(block, "output_expr", major_time=True)
+        if block.derivative_expr:
+            self._expr["derivatives"] = expressions.method(block, "derivative_expr",
+                                                           major_time=True)
 
-    def call(self, method: str, t, x, u) -> tuple:
-        """The block's ``output``/``derivatives``/``update`` on symbols, as nodes."""
-        fn = getattr(self.block, method)
+    def call(self, method: str, t, x, u, tk=None) -> tuple:
+        """The block's ``output``/``derivatives``/``update`` on symbols, as nodes.
+
+        ``tk`` is the major step's time (default ``t``).
+        """
         try:
-            out = fn(t, x, u)
+            if method in self._expr:
+                out = self._expr[method](t, x, u, t if tk is None else tk)
+            else:
+                out = getattr(self.block, method)(t, x, u)
             out = tuple(out)
         except TraceError:
             raise
