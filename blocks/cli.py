@@ -74,7 +74,7 @@ def cmd_run(argv) -> int:
     df = load_diagram(args)
     if args.backend:
         df.simulation["backend"] = args.backend
-    out = Path(args.out) if args.out else Path("results") / Path(args.diagram).stem
+    out = Path(args.out) if args.out else Path("results") / df.name
     progress = Progress(not args.no_progress)
     try:
         summary = run_file(df, out, plot=args.plot, progress=progress, strict=args.strict)

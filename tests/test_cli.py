@@ -73,7 +73,7 @@ def test_bad_diagram_exit_2_with_file_line(tmp_path, cli, case, command):
     (["run", "no/such/file.yaml"], ["no/such/file.yaml"]),
     (["run", "{small}", "--set", "k"], ["--set 'k'", "BLOCK.PARAM=VALUE"]),
     (["run", "{small}", "--set", "kay.k=1"], ["did you mean 'k'"]),
-    (["run", "{small}", "--set", "k.k=pi/"], ["{small}:5", "pi/"]),
+    (["run", "{small}", "--set", "k.k=pi/"], ["error: --set 'k.k=pi/': ", "pi/"]),
     (["run", "{small}", "--set", "k.k.x=1"], ["k.k.x"]),
     (["run", "{small}", "--set", "simulation.dt=0.3"], ["whole number of steps"]),
     (["run", "{small}", "--bogus"], ["--bogus"]),

@@ -81,7 +81,7 @@ def cmd_sweep(argv) -> int:
     for key in ("output", "reference", "control"):
         if getattr(args, key):
             spec.metrics[key] = getattr(args, key)
-    out = Path(args.out) if args.out else Path("results") / f"{Path(args.diagram).stem}_sweep"
+    out = Path(args.out) if args.out else Path("results") / f"{df.name}_sweep"
     progress = Progress(not args.no_progress, label="sweep")
     try:
         result = run_sweep(df, spec, out, scheduler=args.scheduler, chunk=args.chunk,

@@ -95,7 +95,7 @@ def metric_signals(df, chosen: dict | None = None,
 
 def signal_unit(df, name: str) -> str:
     """The unit of an output port, or else of an input port it is wired to."""
-    block, port = name.split(".", 1)
+    block, port = name.rsplit(".", 1)
     blk = df.diagram.blocks[block]
     unit = next((p.unit for p in blk.outputs if p.name == port), "")
     if not unit:
@@ -362,7 +362,7 @@ def run_sweep(df, spec: SweepSpec, out: str | Path, scheduler: str = "auto",
         raise UserError(f"--out {out} is a file; name a folder (it is created if missing)")
     resolve_scheduler(scheduler, 1)  # a bad name is an error before anything is written
     plan, signals = plan_sweep(df, spec, chunk)
-    stem = Path(df.path).stem
+    stem = df.name or Path(df.path).stem
     fingerprint = plan.fingerprint(diagram_digest(df), list(signals))
     store = PartStore(out, stem, fingerprint, restart)
     tasks = tasks_for(df, plan, signals, fingerprint)

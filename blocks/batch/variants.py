@@ -1,6 +1,7 @@
 """Sweep specifications: which block parameters vary, and the variants they make.
 
-A sweep is a list of :class:`Axis` (one swept ``BLOCK.PARAM`` each) plus how
+A sweep is a list of :class:`Axis` (one swept ``BLOCK.PARAM``, or a named
+parameter ``params.NAME`` of the diagram's ``parameters:``, each) plus how
 the axes combine. Axes come from the diagram's ``sweep:`` section or from
 ``--sweep`` arguments, written in one syntax::
 
@@ -36,6 +37,7 @@ import numpy as np
 
 from ..core.errors import DiagramError, Loc, UserError, did_you_mean
 from ..core.expr import ExpressionError, evaluate
+from ..core.workspace import PREFIX as PARAMS, check_target
 
 KINDS = ("grid", "list", "uniform", "normal")
 COMBINE = ("grid", "zip")
@@ -306,6 +308,13 @@ def check_axes(df, axes: list[Axis], locs: dict | None = None, label: str = "swe
             raise UserError(f"{what}: '{axis.target}' is "
                             f"{'swept' if label == 'sweep' else 'given'} twice", loc)
         seen.add(axis.target)
+        if axis.block == PARAMS:
+            parameters = df.data.get("parameters")
+            check_target(parameters, axis.param, what, loc)
+            if isinstance(parameters[axis.param], list):
+                raise UserError(f"{what}: '{axis.param}' is a list parameter; only a number "
+                                "can be swept", loc)
+            continue
         if axis.block not in blocks:
             raise UserError(f"{what}: no block named '{axis.block}' in {df.path}"
                             f"{did_you_mean(axis.block, blocks)}", loc)
@@ -392,9 +401,11 @@ def chunk_data(data: dict, values: dict[str, np.ndarray]) -> dict:
     """A copy of a diagram's data with array values for the swept parameters."""
     out = dict(data)
     out["blocks"] = copy.deepcopy(data["blocks"])
+    out["parameters"] = dict(data.get("parameters") or {})
     for target, v in values.items():
         block, param = target.split(".")
-        out["blocks"][block][param] = np.asarray(v, dtype=float)
+        section = out["parameters"] if block == PARAMS else out["blocks"][block]
+        section[param] = np.asarray(v, dtype=float)
     return out
 
 
@@ -420,8 +431,13 @@ def check_buildable(df, plan: Plan, log: list[str], label: str = "sweep") -> Non
     """
     from ..core.simulate import Simulator
     blocks = df.diagram.blocks
+    if any(t.split(".")[0] == PARAMS for t in plan.values):
+        # a named parameter flows into expressions: build every variant to check their ranges
+        build_chunk(df.data, df.path, plan.values)
     for target, v in plan.values.items():
         block, param = target.split(".")
+        if block == PARAMS:
+            continue
         spec = type(blocks[block]).params[param]
         try:
             spec.coerce(v, f"parameter '{param}' of block '{block}'")

@@ -18,6 +18,8 @@ Semantics (as Simulink's fixed-step ode1/ode2/ode4):
 """
 from __future__ import annotations
 
+import itertools
+import linecache
 import re
 from dataclasses import dataclass
 
@@ -274,11 +276,17 @@ def _share_calls(lines: list[str], prefix: str, indent: str) -> tuple[list[str],
     return [f"{indent}{names[c]} = {c}" for c in shared], out
 
 
+_BUILDS = itertools.count()
+
+
 def build(generated: tuple[str, dict], schedule, ops, chk, bad):
     """Compile the output of :func:`generate` and bind it to the schedule's blocks."""
     source, values = generated
     namespace: dict = {}
-    code = compile(source, f"<divesim schedule of {schedule.diagram.name}>", "exec")
+    # a unique name in linecache: tracebacks (and plugins.run_failure) can read the lines
+    filename = f"<divesim schedule of {schedule.diagram.name} #{next(_BUILDS)}>"
+    linecache.cache[filename] = (len(source), None, source.splitlines(True), filename)
+    code = compile(source, filename, "exec")
     exec(code, namespace)  # our own generated source, not user input
     fns = {}
     for b, block in enumerate(schedule.blocks):

@@ -50,7 +50,8 @@ class Diagram:
     def add(self, block: Block, loc: Loc | None = None) -> Block:
         if block.name in self.blocks:
             raise DiagramError(f"two blocks are named '{block.name}'", loc)
-        if not block.name.isidentifier():
+        # a block inside a subsystem is named by its path, e.g. auto.ctrl
+        if not all(part.isidentifier() for part in block.name.split(".")):
             raise DiagramError(f"block name '{block.name}' must be an identifier "
                                "(letters, digits and _; not starting with a digit)", loc)
         self.blocks[block.name] = block

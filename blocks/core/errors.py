@@ -7,10 +7,15 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Loc:
-    """A place in a diagram file (1-based line and column)."""
+    """A place in a diagram file (1-based line and column), or a command-line option."""
     file: str
     line: int | None = None
     col: int | None = None
+
+    @classmethod
+    def option(cls, text: str) -> "Loc":
+        """The place of a value given as ``--set TEXT`` rather than in the file."""
+        return cls(f"--set '{text}'")
 
     def __str__(self) -> str:
         parts = [self.file]

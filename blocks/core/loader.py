@@ -17,10 +17,12 @@ from typing import Any
 
 import yaml
 
+from . import plugins
 from .block import REGISTRY
 from .diagram import Diagram
 from .errors import DiagramError, Loc, ParamError, UserError, did_you_mean
 from .expr import ExpressionError, evaluate
+from .workspace import PREFIX as PARAMS, check_target, resolve
 
 SIMULATION_DEFAULTS = {"t_end": 10.0, "dt": 0.001, "solver": "rk4", "log_every": 1, "seed": 0}
 
@@ -38,6 +40,7 @@ class DiagramFile:
     sweep: dict | None = None
     scenario: dict = field(default_factory=dict)
     overrides: list = field(default_factory=list)
+    name: str = ""  # the diagram's name: key, or the file name (names the results)
 
 
 # ---------------------------------------------------------------- YAML -> data
@@ -152,8 +155,8 @@ def parse_override(text: str) -> tuple[list[str], Any]:
     key, eq, value = text.partition("=")
     parts = key.strip().split(".")
     if not eq or len(parts) < 2 or not all(parts):
-        raise UserError(f"--set '{text}': write BLOCK.PARAM=VALUE or simulation.KEY=VALUE, "
-                        "e.g. --set plant.u0=1.8")
+        raise UserError(f"--set '{text}': write BLOCK.PARAM=VALUE, params.NAME=VALUE or "
+                        "simulation.KEY=VALUE, e.g. --set plant.u0=1.8")
     try:
         parsed = yaml.safe_load(value) if value.strip() else ""
     except yaml.YAMLError:
@@ -161,27 +164,44 @@ def parse_override(text: str) -> tuple[list[str], Any]:
     return parts, parsed
 
 
-def apply_overrides(data: dict, overrides: list[str], file: str) -> None:
+def apply_overrides(data: dict, overrides: list[str], file: str, locs: dict | None = None) -> None:
+    """Apply ``--set`` overrides to the data.
+
+    The location of every value set is the option itself (``Loc.option``), so
+    that a mistake in it is reported as an option error, not at a line of the file.
+    """
     for text in overrides:
         parts, value = parse_override(text)
         head = parts[0]
-        if head in ("simulation", "outputs"):
-            data.setdefault(head, {})
-            target = data[head]
+        if head == PARAMS:
+            if len(parts) != 2:
+                raise UserError(f"--set '{text}': write params.NAME=VALUE")
+            check_target(data.get("parameters"), parts[1], f"--set '{text}'")
+            data["parameters"][parts[1]] = value
+            path = ("parameters", parts[1])
         else:
-            blocks = data.get("blocks") or {}
-            if head not in blocks:
-                raise UserError(f"--set '{text}': no block named '{head}' in {file}"
-                                f"{did_you_mean(head, list(blocks) + ['simulation'])}")
-            target = blocks[head]
-        for p in parts[1:-1]:
+            if head in ("simulation", "outputs"):
+                data.setdefault(head, {})
+                target, path = data[head], (head,)
+            else:
+                blocks = data.get("blocks") or {}
+                if head not in blocks:
+                    raise UserError(f"--set '{text}': no block named '{head}' in {file}"
+                                    f"{did_you_mean(head, list(blocks) + ['simulation', PARAMS])}")
+                target, path = blocks[head], ("blocks", head)
+            for p in parts[1:-1]:
+                if not isinstance(target, dict):
+                    break
+                target = target.setdefault(p, {})
             if not isinstance(target, dict):
-                break
-            target = target.setdefault(p, {})
-        if not isinstance(target, dict):
-            raise UserError(f"--set '{text}': '{'.'.join(parts[:-1])}' is a value, not a "
-                            "section or block; write BLOCK.PARAM=VALUE or simulation.KEY=VALUE")
-        target[parts[-1]] = value
+                raise UserError(f"--set '{text}': '{'.'.join(parts[:-1])}' is a value, not a "
+                                "section or block; write BLOCK.PARAM=VALUE or simulation.KEY=VALUE")
+            target[parts[-1]] = value
+            path = path + tuple(parts[1:])
+        if locs is not None:
+            for key in [k for k in locs if k[:len(path)] == path]:
+                del locs[key]  # nothing under the value set is in the file any more
+            locs[path] = locs[path + ("__key__",)] = Loc.option(text)
 
 
 # ---------------------------------------------------------------- building
@@ -196,54 +216,73 @@ def _number(value, what: str, loc: Loc) -> float:
         raise UserError(f"{what}: {exc}", loc) from None
 
 
+def diagram_name(data: dict, file: str) -> str:
+    """The diagram's ``name:``, or the file name without its suffix."""
+    return data.get("name") or Path(file).stem
+
+
 def build(data: dict, locs: dict, file: str) -> Diagram:
-    """The :class:`Diagram` described by checked data."""
-    diagram = Diagram(Path(file).stem)
-    for name, spec in data["blocks"].items():
-        type_loc = _where(locs, ("blocks", name, "type"), file)
-        type_name = spec["type"]
-        if type_name not in REGISTRY:
-            raise UserError(f"block '{name}': unknown block type '{type_name}'"
-                            f"{did_you_mean(type_name, REGISTRY)}; `divesim blocks` lists them",
-                            type_loc)
-        values = {k: v for k, v in spec.items() if k != "type"}
-        # file names a block declares in ``file_params`` are relative to the diagram's folder
-        for key in getattr(REGISTRY[type_name], "file_params", ()):
-            if isinstance(values.get(key), str) and values[key]:
-                values[key] = str(Path(file).parent / Path(values[key]).expanduser())
-        try:
-            block = REGISTRY[type_name](name, **values)
-        except ParamError as exc:
-            known = exc.param in REGISTRY[type_name].params
-            path = ("blocks", name, exc.param) if known else ("blocks", name, exc.param, "__key__")
-            raise UserError(exc.message, _where(locs, path, file)) from None
-        except DiagramError as exc:
-            raise UserError(exc.message, _where(locs, ("blocks", name), file)) from None
-        diagram.add(block, _where(locs, ("blocks", name, "__key__"), file))
-    for i, line in enumerate(data["wires"]):
-        loc = _where(locs, ("wires", i), file)
-        src, _, dsts = line.partition("->")
-        for dst in dsts.split(","):
-            diagram.connect(src.strip(), dst.strip(), loc)
+    """The :class:`Diagram` described by checked data (subsystems flattened)."""
+    from .subsystem import flatten
+    diagram = Diagram(diagram_name(data, file))
+    flatten(diagram, data, locs, file)
     return diagram
+
+
+def build_block(name: str, spec: dict, full_name: str, env: dict, locs: dict, file: str,
+                base: tuple = ()):
+    """One leaf block from its spec, its parameter expressions evaluated with ``env``.
+
+    ``base`` is the path of the diagram level in ``locs``; ``full_name`` the
+    block's name in the flattened diagram.
+    """
+    def where(*path):
+        return _where(locs, base + ("blocks", name) + path, file)
+
+    type_name = spec["type"]
+    cls = REGISTRY.get(type_name)
+    if cls is None:
+        cls = plugins.find(type_name)
+    if cls is None:
+        raise UserError(f"block '{name}': unknown block type '{type_name}'"
+                        f"{did_you_mean(type_name, REGISTRY)}; `divesim blocks` lists them",
+                        where("type"))
+    values = {k: v for k, v in spec.items() if k != "type"}
+    for key, value in values.items():
+        if key in cls.params:
+            try:
+                values[key] = resolve(value, cls.params[key].kind, env)
+            except ExpressionError as exc:
+                raise UserError(f"parameter '{key}' of block '{name}': {exc}", where(key)) from None
+    # file names a block declares in ``file_params`` are relative to the diagram's folder
+    for key in getattr(cls, "file_params", ()):
+        if isinstance(values.get(key), str) and values[key]:
+            values[key] = str(Path(file).parent / Path(values[key]).expanduser())
+    try:
+        with plugins.guard(cls, name, where()):
+            block = cls(full_name, **values)
+    except ParamError as exc:
+        path = (exc.param,) if exc.param in cls.params else (exc.param, "__key__")
+        raise UserError(exc.message + plugins.origin(cls), where(*path)) from None
+    except DiagramError as exc:
+        raise UserError(exc.message + plugins.origin(cls), where()) from None
+    return block, where("__key__")
 
 
 def load(path: str | Path, overrides: list[str] | None = None) -> DiagramFile:
     """Load, check and build a diagram file (``--set`` style ``overrides`` applied)."""
     file = str(path)
-    try:
-        text = Path(path).read_text()
-    except FileNotFoundError:
-        raise UserError(f"no such diagram file: {file}") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise UserError(f"cannot read diagram file {file}: {exc}") from None
-    data, locs = parse_yaml(text, file)
-    if not isinstance(data, dict):
-        raise UserError("a diagram is a mapping with 'blocks' and 'wires' at the top level",
-                        Loc(file, 1, 1))
+    data, locs = read(file)
     if overrides:
-        apply_overrides(data, overrides, file)
+        apply_overrides(data, overrides, file, locs)
     check_schema(data, locs, file)
+    if data.get("inports") or data.get("outports"):
+        key = "inports" if data.get("inports") else "outports"
+        raise UserError(f"{file} declares {key}: it is a subsystem; use it as a block of "
+                        "another diagram (type: subsystem, file: ...)",
+                        _where(locs, (key, "__key__"), file))
+    from .subsystem import embed
+    embed(data, locs, file)
     sim = dict(SIMULATION_DEFAULTS)
     sim.update(data.get("simulation") or {})
     for key in ("t_end", "dt"):
@@ -262,4 +301,20 @@ def load(path: str | Path, overrides: list[str] | None = None) -> DiagramFile:
     outputs = data.get("outputs") or {}
     digest = hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()
     return DiagramFile(file, diagram, sim, outputs, data, digest, locs,
-                       data.get("sweep"), data.get("scenario") or {}, list(overrides or []))
+                       data.get("sweep"), data.get("scenario") or {}, list(overrides or []),
+                       diagram.name)
+
+
+def read(file: str) -> tuple[dict, dict]:
+    """The data and locations of a diagram file (a mapping at the top level)."""
+    try:
+        text = Path(file).read_text()
+    except FileNotFoundError:
+        raise UserError(f"no such diagram file: {file}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UserError(f"cannot read diagram file {file}: {exc}") from None
+    data, locs = parse_yaml(text, file)
+    if not isinstance(data, dict):
+        raise UserError("a diagram is a mapping with 'blocks' and 'wires' at the top level",
+                        Loc(file, 1, 1))
+    return data, locs

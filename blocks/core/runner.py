@@ -98,7 +98,7 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         raise UserError("check warnings with --strict:\n  " + "\n  ".join(warnings))
     sim = simulator_for(df)
     result = sim.run(seed=int(df.simulation["seed"]), progress=progress)
-    stem = Path(df.path).stem
+    stem = df.name or Path(df.path).stem  # the name: key names the results
     extra = {}
     if plot:
         panels = panels_for(df, result.names())
@@ -109,7 +109,7 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
             "overrides": df.overrides, "warnings": warnings}
     paths = write_result(result, out, stem, meta, extra)
     lines = [f"warning: {w}" for w in warnings]
-    lines.append(f"ran {df.path}: {result.t.size} samples to t = {result.t[-1]:g} s")
+    lines.append(f"ran {stem} ({df.path}): {result.t.size} samples to t = {result.t[-1]:g} s")
     shown = [s for p in (df.outputs.get("plot") or []) for s in p["signals"]][:8]
     for name in shown:
         lines.append(f"  final {name} = {float(np.asarray(result[name])[-1]):.6g}")

@@ -3,12 +3,13 @@ from __future__ import annotations
 
 import math
 import zlib
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 import numpy as np
 
-from . import codegen
+from . import codegen, plugins
 from . import ops as _ops
 from .diagram import Diagram, Schedule
 from .errors import DiagramError, SimulationError, did_you_mean
@@ -176,6 +177,23 @@ class Simulator:
     def run(self, seed: int = 0, seeds: Sequence[int] | None = None,
             progress: Callable[[float], None] | None = None) -> Result:
         """Run from t = 0 to t_end; ``progress`` gets the fraction done."""
+        with self._user_errors():
+            return self._run(seed, seeds, progress)
+
+    @contextmanager
+    def _user_errors(self):
+        """An exception raised by a user block is a failed run naming it (no traceback)."""
+        try:
+            yield
+        except (SimulationError, KeyboardInterrupt):
+            raise
+        except Exception as exc:
+            failure = plugins.run_failure(exc, self.schedule)
+            if failure is None:
+                raise
+            raise failure from None
+
+    def _run(self, seed, seeds, progress) -> Result:
         X, D, L = self._initial(seed, seeds)
         if self.backend == "c":
             return self._run_c(X, D, L, seed, seeds, progress)
@@ -235,9 +253,10 @@ class Simulator:
 
     def final_state(self, seed: int = 0) -> tuple:
         """The continuous states at t_end, without logging anything."""
-        X, D, L = self._initial(seed, None)
-        with np.errstate(all="ignore"):
-            _, X, _, _ = self._fast(0, self.n_steps + 1, X, D, L, lambda row: None)
+        with self._user_errors():
+            X, D, L = self._initial(seed, None)
+            with np.errstate(all="ignore"):
+                _, X, _, _ = self._fast(0, self.n_steps + 1, X, D, L, lambda row: None)
         return X
 
     def _result(self, rows, seed) -> Result:
@@ -278,7 +297,7 @@ class Simulator:
                 # re-run from the start with checks: it names the first bad block
                 self._diagnose((X, D, L, 0), 0, k + 1, k)
                 raise Divergence(f"signal blew up: '{name}' is {_show_bad(values[i])} at "
-                                 f"t = {result.t[i]:.6g} s", *name.split(".", 1), result.t[i])
+                                 f"t = {result.t[i]:.6g} s", *name.rsplit(".", 1), result.t[i])
 
     def _diagnose(self, start, k0, k1, k_bad) -> None:
         """Re-run the failed chunk with a check after every block call."""
