@@ -69,12 +69,21 @@ def check_sliding(df, report) -> None:
 def depth_references(df, plant) -> list:
     """Sources that act as depth references: downstream they reach a
     controller's ``z_d`` input or a block that also takes the plant's depth
-    (an error sum). A disturbance into ``d_q`` is not a reference."""
+    (an error sum). A disturbance into ``d_q`` is not a reference. A block
+    with a finite ``max_rate`` on the way (a rate-limited reference model)
+    is the reference instead of what feeds it; one without a finite bound
+    (an unlimited reference model) passes its input's rate on."""
     depth = (plant.name, "z")
     takes_depth = {w.dst[0] for w in df.diagram.wires if w.src == depth}
+    blocks = df.diagram.blocks
+
+    def bounded(name):
+        rate = getattr(blocks[name], "max_rate", None)
+        return rate is not None and np.isfinite(rate())
+
     refs = []
-    for name, blk in df.diagram.blocks.items():
-        if getattr(blk, "max_rate", None) is None:
+    for name, blk in blocks.items():
+        if not bounded(name):
             continue
         seen, todo = set(), [name]
         while todo:
@@ -87,7 +96,7 @@ def depth_references(df, plant) -> list:
                     refs.append(blk)
                     todo = []
                     break
-                if w.dst[0] != plant.name:
+                if w.dst[0] != plant.name and not bounded(w.dst[0]):
                     todo.append(w.dst[0])
     return list(dict.fromkeys(refs))
 

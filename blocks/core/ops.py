@@ -29,7 +29,8 @@ def _where(cond, a, b):
 
 
 def _sign(x):
-    return (x > 0) - (x < 0) if x == x else x
+    # x itself for 0 and NaN; no bool arithmetic (numpy bools cannot subtract)
+    return 1.0 if x > 0 else (-1.0 if x < 0 else x)
 
 
 def _interp_scalar(x, xp, fp):
