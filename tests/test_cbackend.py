@@ -206,6 +206,7 @@ blocks:
   sat:   {type: saturation, lower: -0.5, upper: 0.6}
   g:     {type: gain, k: -1.5}
   sc:    {type: scope, n: 2}
+  rm:    {type: reference_model, wn: 3.0, zeta: 0.7, rate_max: 0.8, accel_max: 2.0}
 wires:
   - sine.y -> prod.u1
   - ramp.y -> prod.u2
@@ -225,6 +226,7 @@ wires:
   - g.y -> int.u
   - int.y -> sc.u1
   - sat.y -> sc.u2
+  - sine.y -> rm.u
 """
     path = tmp_path / "allstd.yaml"
     path.write_text(text)

@@ -159,3 +159,31 @@ def test_reference_check_sees_through_an_unlimited_model_and_trusts_a_limited_on
     assert _reference_warnings(tmp_path, "wn: 1, rate_max: 1.2") == []
     fast = _reference_warnings(tmp_path, "wn: 1, rate_max: 2")
     assert len(fast) == 1 and "reference 'rm'" in fast[0]
+
+
+def inverse_stern_plane(res, plant, name="r"):
+    """The stern plane a vehicle needs to follow the model exactly, from the plant's
+    equations: theta = -asin(z'/u0), q = theta', q' = a sin(theta) + b q + c delta."""
+    zd, zdd = res[f"{name}.y_dot"], res[f"{name}.y_ddot"]
+    theta = -np.arcsin(zd / plant.u0)
+    q = -zdd / (plant.u0 * np.cos(theta))
+    delta = (np.gradient(q, res.t) - plant.a * np.sin(theta) - plant.b * q) / plant.c
+    return theta, delta
+
+
+@pytest.mark.parametrize("height, delta_max, theta_max, ise", [(2.0, 15.5, 24.6, 7.94),
+                                                             (5.0, 19.4, 44.1, 76.52)])
+def test_the_documented_auv_limits_are_feasible(height, delta_max, theta_max, ise):
+    # docs/checks.md: wn = 1, zeta = 1, rate_max = u0 sin 45 deg, accel_max = u0 q_ss / 2
+    from blocks.auv.plant import AUVPlant
+    plant = AUVPlant("plant")
+    q_ss = abs(plant.c * math.radians(25) / plant.b)
+    assert q_ss == pytest.approx(0.4456, abs=1e-4) and 1 / abs(plant.b) == pytest.approx(
+        0.548, abs=1e-3)
+    res = simulate(model_loop(height, wn=1.0, zeta=1.0, rate_max=1.5 * math.sin(math.pi / 4),
+                              accel_max=round(0.5 * 1.5 * q_ss, 2)), t_end=25.0, dt=2e-3)
+    theta, delta = inverse_stern_plane(res, plant)
+    after_start = res.t > 0.05  # the jump of y'' at t = 0 needs an impulse (pitch-rate lag)
+    assert np.degrees(np.max(np.abs(delta[after_start]))) == pytest.approx(delta_max, abs=0.3)
+    assert np.degrees(np.max(np.abs(theta))) == pytest.approx(theta_max, abs=0.05)
+    assert np.trapezoid((res["r.y"] - height) ** 2, res.t) == pytest.approx(ise, abs=0.01)
