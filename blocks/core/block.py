@@ -274,6 +274,9 @@ class Block:
     #: False for blocks with state outside their declared state (e.g. an FMU):
     #: the framework then cannot re-run a step to diagnose a blow-up.
     rerunnable: ClassVar[bool] = True
+    #: False for blocks the C backend must call back in Python even if their
+    #: code traces (see docs/c-backend.md); True: try to generate their C.
+    c_form: ClassVar[bool] = True
 
     #: Optional analytic Jacobian: ``jacobian(t, x, u) -> (A, B, C, D)``
     #: as numpy arrays, for linearisation. None means "use finite differences".
