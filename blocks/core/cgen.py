@@ -32,6 +32,8 @@ them.
 """
 from __future__ import annotations
 
+import gc
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from .cemit import PRELUDE, CEmitter, literal
@@ -82,7 +84,8 @@ def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: l
                            "block: run this batch with backend python")
     while True:
         try:
-            return _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step,
+            with _no_gc():  # a large graph is many small objects: no cycles to collect
+                return _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step,
                              lanes, python_only)
         except _Untraceable as exc:  # traced alone but not in place: call it back
             if lanes is not None or exc.b in python_only:
@@ -90,6 +93,17 @@ def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: l
                 raise DiagramError(f"backend c: block '{blk.name}' ({blk.type_name}) has no "
                                    f"C form ({exc.why})") from None
             python_only[exc.b] = exc.why
+
+
+@contextmanager
+def _no_gc():
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step, lanes,

@@ -25,6 +25,9 @@ variant becomes a *lane constant* node, loaded per variant at run time.
 """
 from __future__ import annotations
 
+import ast
+import operator
+from functools import lru_cache
 from numbers import Number
 from types import SimpleNamespace
 
@@ -327,17 +330,19 @@ class BoundTrace:
     """A block bound to the TRACE ops while a schedule is traced; restores it after."""
 
     def __init__(self, block):
-        from . import expressions
         self.block = block
         self._saved = dict(vars(block))
-        block.bind_ops(TRACE)
-        # expression blocks: tk (the major step's time) apart from t, as the loops inline it
+        # expression blocks: their expressions are evaluated on symbols directly, with
+        # tk (the major step's time) apart from t, as the generated loops inline them
         self._expr = {}
         if block.output_expr:
-            self._expr["output"] = expressions.method(block, "output_expr", major_time=True)
+            self._expr["output"] = "output_expr"
         if block.derivative_expr:
-            self._expr["derivatives"] = expressions.method(block, "derivative_expr",
-                                                           major_time=True)
+            self._expr["derivatives"] = "derivative_expr"
+        if self._expr:
+            block.ops = TRACE
+        else:
+            block.bind_ops(TRACE)
 
     def call(self, method: str, t, x, u, tk=None) -> tuple:
         """The block's ``output``/``derivatives``/``update`` on symbols, as nodes.
@@ -346,7 +351,8 @@ class BoundTrace:
         """
         try:
             if method in self._expr:
-                out = self._expr[method](t, x, u, t if tk is None else tk)
+                out = _expressions(self.block, self._expr[method], t, x, u,
+                                   t if tk is None else tk)
             else:
                 out = getattr(self.block, method)(t, x, u)
             out = tuple(out)
@@ -360,6 +366,46 @@ class BoundTrace:
     def restore(self):
         vars(self.block).clear()
         vars(self.block).update(self._saved)
+
+
+@lru_cache(maxsize=4096)
+def _parsed(expr: str):
+    return ast.parse(expr, mode="eval").body
+
+
+_BINOPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul,
+           ast.Div: operator.truediv, ast.Pow: operator.pow}
+_CMPOPS = {ast.Lt: operator.lt, ast.LtE: operator.le, ast.Gt: operator.gt,
+           ast.GtE: operator.ge, ast.Eq: operator.eq, ast.NotEq: operator.ne}
+
+
+def _expressions(block, kind, t, x, u, tk) -> tuple:
+    """A block's expressions (``output_expr``/``derivative_expr``) evaluated on symbols."""
+    env = {"t": t, "tk": tk}
+    env.update((p.name, v) for p, v in zip(block.inputs, u))
+    env.update(zip(block.continuous.names, x))
+
+    def ev(node):
+        if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)):
+            return node.value
+        if isinstance(node, ast.Name):
+            if node.id in env:
+                return env[node.id]
+            return getattr(block, node.id)
+        if isinstance(node, ast.BinOp) and type(node.op) in _BINOPS:
+            return _BINOPS[type(node.op)](ev(node.left), ev(node.right))
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+            v = ev(node.operand)
+            return -v if isinstance(node.op, ast.USub) else v
+        if (isinstance(node, ast.Compare) and len(node.ops) == 1
+                and type(node.ops[0]) in _CMPOPS):
+            return _CMPOPS[type(node.ops[0])](ev(node.left), ev(node.comparators[0]))
+        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+                and hasattr(TRACE, node.func.id) and not node.keywords):
+            return getattr(TRACE, node.func.id)(*(ev(a) for a in node.args))
+        raise TraceError(f"expression syntax {type(node).__name__} has no C form")
+
+    return tuple(ev(_parsed(e)) for e in getattr(block, kind).values())
 
 
 def trace_block(block, graph: Graph) -> str | None:
