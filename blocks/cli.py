@@ -122,11 +122,14 @@ def describe_block(cls) -> str:
         ins = ", ".join(p.name if p.default is None else f"{p.name}={p.default:g}"
                         for p in inst.inputs) or "-"
         outs = ", ".join(p.name for p in inst.outputs) or "-"
-        lines.append(f"  inputs: {ins}   outputs: {outs}")
+        lines.append(f"  inputs: {ins}   outputs: {outs}"
+                     + ("  (with the defaults)" if cls.ports_note else ""))
         if any(p.default is not None for p in inst.inputs):
             lines.append("  (NAME=V: an optional input, reads V when left unwired)")
     except UserError:  # a block that needs parameters to be built (e.g. an FMU path)
         lines.append("  ports: set by its parameters")
+    if cls.ports_note:
+        lines.append(f"  ports: {cls.ports_note}")
     for key, spec in cls.params.items():
         lines.append(f"  {key}: {spec.describe()}")
     return "\n".join(lines)

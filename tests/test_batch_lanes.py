@@ -59,7 +59,7 @@ def test_every_float_parameter_of_every_block_runs_in_lanes(type_name):
         assert np.all(np.isnan(batch.diverged))
         for i, value in enumerate(vals):
             one = Simulator(lone(name, {pname: value}), 0.01, 2.0).run(seed=seeds[i])
-            for sig in one.names():
+            for sig in one.names:
                 lane = np.broadcast_to(batch[sig], (3, one.t.size))[i]
                 assert close(lane, one[sig]), (name, pname, sig)
 

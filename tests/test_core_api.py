@@ -46,9 +46,9 @@ def test_code_and_yaml_give_the_same_log():
     from_yaml = simulate(df.diagram, sim["t_end"], sim["dt"], sim["solver"],
                          log_every=sim["log_every"], seed=sim["seed"])
     from_code = simulate(dive_in_code(), 40.0, 0.001, "rk4", log_every=10, seed=0)
-    assert sorted(from_code.names()) == sorted(from_yaml.names())
+    assert sorted(from_code.names) == sorted(from_yaml.names)
     np.testing.assert_array_equal(from_code.t, from_yaml.t)
-    for name in from_yaml.names():
+    for name in from_yaml.names:
         np.testing.assert_array_equal(from_code[name], from_yaml[name], err_msg=name)
     for name, block in df.diagram.blocks.items():
         assert block.param_values == dive_in_code().blocks[name].param_values, name

@@ -2,7 +2,7 @@
 
 Oracles: the native ``auv_plant`` block linearised by
 blocks.core.linearize.linearize_block (its analytic Jacobian, and central
-differences of its equations), and the open-loop poles of NOTES.md.
+differences of its equations), and the open-loop poles of docs/paper-notes.md.
 """
 from __future__ import annotations
 
@@ -80,7 +80,7 @@ def test_fmu_and_native_linearisations_agree(fmu_path, case):
 
 def test_poles_and_damping_match_notes(fmu_path):
     poles = np.sort(linearize_fmu(fmu_path).poles().real)
-    np.testing.assert_allclose(poles, [-1.752, -0.072, 0.0], atol=1e-3)  # NOTES.md
+    np.testing.assert_allclose(poles, [-1.752, -0.072, 0.0], atol=1e-3)  # docs/paper-notes.md
     recomputed = linearize_fmu(fmu_path, start_values=RECOMPUTED)
     pitch = [p for p in recomputed.poles() if abs(p) > 1e-9]
     assert all(p.imag != 0 for p in pitch)

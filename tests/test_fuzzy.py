@@ -88,7 +88,7 @@ def test_per_lane_tables_match_skfuzzy():
 
 
 def test_full_triangles_bounded_by_two_thirds_and_not_monotone():
-    """NOTES.md: full triangles over [-1, 1] -> |output| <= 2/3, not monotone."""
+    """docs/paper-notes.md: full triangles over [-1, 1] -> |output| <= 2/3, not monotone."""
     sets = fuzzy.full_triangle_sets(1.0)
     s = np.linspace(0.0, 1.5, 151)
     ref = np.array([skfuzzy_output(v, sets=sets) for v in s])

@@ -27,7 +27,7 @@ def _warnings(check, df):
     report = CheckReport()
     check(df, report)
     return report.warnings
-# q' = a sin(theta) + b q + c delta with the printed values (NOTES.md)
+# q' = a sin(theta) + b q + c delta with the printed values (docs/paper-notes.md)
 A_, B_, C_ = -0.1266, -1.8247, -1.8635
 
 
@@ -50,7 +50,7 @@ def test_plant_linearisation_matches_closed_form_and_notes():
 
 
 def test_recomputed_coefficients_give_lightly_damped_pitch():
-    # NOTES.md: printed C_Mq -> zeta ~ 2.6 (overdamped); recomputed -> zeta ~ 0.26.
+    # docs/paper-notes.md: printed C_Mq -> zeta ~ 2.6 (overdamped); recomputed -> zeta ~ 0.26.
     for name, zeta_expected in (("printed", 2.6), ("recomputed", 0.26)):
         plant = AUVPlant("p", coefficients=name)
         A = lin.linearize_block(plant, x=(0, 0, 0)).A[1:, 1:]  # the pitch subsystem

@@ -1,6 +1,6 @@
 """The AUV diving plant block against the paper's equations, written out here.
 
-Model (NOTES.md, eqs (55)-(57) with d_q of eq (7)):
+Model (docs/paper-notes.md, eqs (55)-(57) with d_q of eq (7)):
     z'     = -u0 sin(theta)
     theta' = q
     q'     = (B_zCB sin(theta) + C_Mq u0 q + u0^2 C_Mds delta + d_q) / (I_y - C_Mqdot)
@@ -23,7 +23,7 @@ RHO, L = 1025.0, 1.8
 M_Q, M_QDOT, M_DS = -0.000641877, -0.00190690, -0.00786620
 PRINTED = dict(u0=1.5, I_y=9.921, B_zCB=-3.5942, C_Mq=-34.5331, C_Mqdot=-18.4665,
                C_Mds=-23.5113)
-# "recomputed": the paper's printed formulas C = rho/2 M L^n evaluated (NOTES errata)
+# "recomputed": the paper's printed formulas C = rho/2 M L^n evaluated (docs/paper-notes.md errata)
 RECOMPUTED = dict(PRINTED, C_Mq=0.5 * RHO * M_Q * L ** 4, C_Mqdot=0.5 * RHO * M_QDOT * L ** 5,
                   C_Mds=0.5 * RHO * M_DS * L ** 5)
 
@@ -171,7 +171,7 @@ def test_jacobian_away_from_trim():
                             for e in np.eye(3)])
     np.testing.assert_allclose(C, C_fd, atol=1e-8)
     np.testing.assert_allclose(D, 0.0)
-    # the recomputed pitch mode is lightly damped (zeta ~ 0.26 at u0 = 1.5, NOTES)
+    # the recomputed pitch mode is lightly damped (zeta ~ 0.26 at u0 = 1.5, docs/paper-notes.md)
     p15 = AUVPlant("p", coefficients="recomputed")
     A15 = p15.jacobian(0.0, (0.0, 0.0, 0.0), (0.0, 0.0))[0]
     lam = [v for v in np.linalg.eigvals(A15) if abs(v.imag) > 1e-9][0]

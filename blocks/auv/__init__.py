@@ -2,3 +2,4 @@
 from . import plant  # noqa: F401  (registers auv_plant)
 from . import controllers  # noqa: F401  (registers anfsmc, fsmc)
 from . import checks  # noqa: F401  (registers the gain sanity checks)
+from . import metrics  # noqa: F401  (registers the metrics for outputs.metrics)

@@ -84,7 +84,7 @@ def deadband_sets(a: float = 1.0, d: float = 0.5) -> tuple[Triangle, Triangle, T
 
 
 def full_triangle_sets(a: float = 1.0) -> tuple[Triangle, Triangle, Triangle]:
-    """NOTES.md's case: N=(-a,-a,0), Z=(-a,0,a), P=(0,a,a) (overlapping)."""
+    """docs/paper-notes.md's case: N=(-a,-a,0), Z=(-a,0,a), P=(0,a,a) (overlapping)."""
     a = float(a)
     return ((-a, -a, 0.0), (-a, 0.0, a), (0.0, a, a))
 

@@ -298,3 +298,33 @@ def segments(t, ref) -> list[tuple[int, int]]:
         return []
     starts = [0] + [int(i) + 1 for i in np.flatnonzero(np.diff(ref) != 0.0)]
     return list(zip(starts, starts[1:] + [int(ref.size)]))
+
+
+def _register() -> None:
+    """Offer these measures to ``outputs.metrics`` of any diagram."""
+    from ..core.summary import register_metric
+
+    def err(y, r):
+        return np.asarray(y, float) if r is None else tracking_error(r, y)
+
+    def target(r):
+        return float(np.asarray(r, float)[-1])
+
+    register_metric("ise", lambda t, y, r: ise(t, err(y, r)), "optional",
+                    "integral of (reference - signal)^2, or of signal^2 without a reference")
+    register_metric("iae", lambda t, y, r: iae(t, err(y, r)), "optional",
+                    "integral of |reference - signal|, or of |signal|")
+    register_metric("itae", lambda t, y, r: itae(t, err(y, r)), "optional",
+                    "integral of t |reference - signal|, or of t |signal|")
+    register_metric("overshoot", lambda t, y, r: overshoot(t, y, target(r)), "required",
+                    "percent beyond the final reference, of the step from the first sample")
+    register_metric("settling_time", lambda t, y, r: settling_time(t, y, target(r)),
+                    "required", "2 % settling time to the final reference (NaN if not settled)")
+    register_metric("max_abs", lambda t, y, r: max_abs(t, y), "none", "largest |signal|")
+    register_metric("total_variation", lambda t, y, r: total_variation(t, y), "none",
+                    "sum of |steps| of the signal")
+    register_metric("control_energy", lambda t, y, r: control_energy(t, y), "none",
+                    "integral of signal^2, zero-order held")
+
+
+_register()

@@ -61,7 +61,7 @@ OUTPUTS = (("z", "m", "depth"), ("theta", "rad", "pitch angle"),
            ("q", "rad/s", "pitch rate"), ("zdot", "m/s", "depth rate"))
 
 #: Named coefficient sets. ``printed`` is the paper's (default); ``recomputed``
-#: follows the paper's own formulas (NOTES.md errata); ``remus100`` is
+#: follows the paper's own formulas (docs/paper-notes.md, errata); ``remus100`` is
 #: Prestero's (2001) REMUS 100 vertical plane in the paper's form.
 COEFFICIENT_SETS: dict[str, dict[str, float]] = {
     "printed": {},

@@ -168,6 +168,8 @@ class Block:
     type_name: ClassVar[str] = ""
     #: Parameters by name.
     params: ClassVar[dict[str, Param]] = {}
+    #: How the ports follow from the parameters, for ``divesim blocks`` ("" if fixed).
+    ports_note: ClassVar[str] = ""
 
     def __init__(self, name: str = "", **values: Any):
         self.name = name or self.type_name

@@ -1,4 +1,11 @@
-"""Plots of logged signals as PNG bytes: one subplot per group of signals."""
+"""Plots of logged signals as PNG bytes: one subplot per panel of signals.
+
+A panel is a dict as in a diagram's ``outputs.plot``: ``signals`` (names, or
+``{signal: NAME, label: TEXT}``), and optionally ``title``, ``ylabel``,
+``scale`` (a factor applied to every signal), ``invert`` (the y axis grows
+downwards, e.g. a depth) and ``limits`` (``[lo, hi]`` in the plotted units,
+drawn as dashed lines, e.g. an actuator's range).
+"""
 from __future__ import annotations
 
 import io
@@ -9,29 +16,50 @@ matplotlib.use("Agg")  # files only, never a window
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def panel_signals(panel: dict) -> list[tuple[str, str]]:
+    """``(name, label)`` of every signal of a panel; the label defaults to the name."""
+    out = []
+    for item in panel["signals"]:
+        if isinstance(item, dict):
+            out.append((item["signal"], item.get("label", item["signal"])))
+        else:
+            out.append((item, item))
+    return out
+
+
 def default_panels(names: list[str], limit: int = 6) -> list[dict]:
     """One panel per signal (at most ``limit``) when the diagram names none."""
     return [{"title": n, "signals": [n]} for n in names[:limit]]
 
 
+def draw_panel(ax, t, signals: dict, panel: dict) -> None:
+    """Draw one panel into a matplotlib axes."""
+    scale = panel.get("scale", 1.0)
+    for name, label in panel_signals(panel):
+        values = signals[name]
+        if values.ndim == 2:  # a batch: mean and a band of one sigma
+            mean, std = values.mean(axis=0), values.std(axis=0)
+            ax.plot(t, scale * mean, label=f"{label} (mean)")
+            ax.fill_between(t, scale * (mean - std), scale * (mean + std), alpha=0.3)
+        else:
+            ax.plot(t, scale * values, label=label)
+    for i, bound in enumerate(panel.get("limits") or []):
+        ax.axhline(bound, color="0.35", linestyle="--", linewidth=1,
+                   label="limits" if i == 0 else None)
+    if panel.get("invert"):
+        ax.invert_yaxis()
+    ax.set_title(panel.get("title", ""), fontsize=10)
+    ax.set_ylabel(panel.get("ylabel", ""))
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="best")
+
+
 def figure_png(t, signals: dict, panels: list[dict], title: str = "") -> bytes:
-    """Render ``panels`` (dicts with signals, title, ylabel, scale) to PNG bytes."""
+    """Render ``panels`` to PNG bytes, one subplot each, sharing the time axis."""
     fig, axes = plt.subplots(len(panels), 1, figsize=(8, 2.2 * len(panels) + 0.6),
                              sharex=True, squeeze=False)
     for ax, panel in zip(axes[:, 0], panels):
-        scale = panel.get("scale", 1.0)
-        for name in panel["signals"]:
-            values = signals[name]
-            if values.ndim == 2:  # a batch: mean and a band of one sigma
-                mean, std = values.mean(axis=0), values.std(axis=0)
-                ax.plot(t, scale * mean, label=f"{name} (mean)")
-                ax.fill_between(t, scale * (mean - std), scale * (mean + std), alpha=0.3)
-            else:
-                ax.plot(t, scale * values, label=name)
-        ax.set_title(panel.get("title", ""), fontsize=10)
-        ax.set_ylabel(panel.get("ylabel", ""))
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8, loc="best")
+        draw_panel(ax, t, signals, panel)
     axes[-1, 0].set_xlabel("t [s]")
     if title:
         fig.suptitle(title)

@@ -4,13 +4,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
-
 from .errors import DiagramError, UserError
 from .loader import DiagramFile, _where
-from .plot import default_panels, figure_png
+from .plot import default_panels, figure_png, panel_signals
 from .results import write_result
 from .simulate import Simulator
+from .summary import METRICS, compute_metrics, summary_lines
 
 @dataclass
 class CheckReport:
@@ -25,31 +24,78 @@ CHECKS: list = []
 
 def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
     sim = df.simulation
+    ports = [f"{name}.{q.name}" for name, blk in df.diagram.blocks.items() for q in blk.outputs]
+    # plot panels, finals and metrics are checked before anything runs
+    panels_for(df, ports)
+    _check_outputs(df, ports)
     log = df.outputs.get("log", "all")
     log = None if log == "all" else list(log)
     if log is not None:
-        for panel in df.outputs.get("plot", []):
-            log.extend(s for s in panel["signals"] if s not in log)
+        log.extend(s for s in wanted_signals(df) if s not in log)
     try:
         simulator = Simulator(df.diagram, sim["dt"], sim["t_end"], sim["solver"], log,
                               sim["log_every"], lanes=lanes,
                               backend=sim.get("backend", "python"))
     except DiagramError as exc:
         raise UserError(exc.message, exc.loc or _where(df.locs, ("simulation",), df.path)) from None
-    # plot panels are checked before anything runs
-    panels_for(df, [simulator.schedule.signal_names[j] for j in simulator.log_signals])
     return simulator
+
+
+def wanted_signals(df: DiagramFile) -> list[str]:
+    """Signals the outputs section names: plotted, final values, metrics."""
+    out = [name for panel in df.outputs.get("plot", []) for name, _ in panel_signals(panel)]
+    out += list(df.outputs.get("final", []))
+    for e in df.outputs.get("metrics", []):
+        out += [e["signal"]] + ([e["reference"]] if e.get("reference") else [])
+    return list(dict.fromkeys(out))
+
+
+def _unknown_signal(what: str, name: str, names, where):
+    from .errors import did_you_mean
+    return UserError(f"{what}: no signal '{name}'{did_you_mean(name, names)}", where)
 
 
 def panels_for(df: DiagramFile, names: list[str]) -> list[dict]:
     panels = df.outputs.get("plot") or default_panels(names)
     for i, panel in enumerate(panels):
-        for s in panel["signals"]:
+        for s, _ in panel_signals(panel):
             if s not in names:
-                from .errors import did_you_mean
-                raise UserError(f"plot panel {i + 1}: no signal '{s}'{did_you_mean(s, names)}",
-                                _where(df.locs, ("outputs", "plot", i), df.path))
+                raise _unknown_signal(f"plot panel {i + 1}", s, names,
+                                      _where(df.locs, ("outputs", "plot", i), df.path))
     return panels
+
+
+def _check_outputs(df: DiagramFile, names: list[str]) -> None:
+    from .errors import did_you_mean
+    for i, s in enumerate(df.outputs.get("final", [])):
+        if s not in names:
+            raise _unknown_signal("outputs.final", s, names,
+                                  _where(df.locs, ("outputs", "final", i), df.path))
+    for i, e in enumerate(df.outputs.get("metrics", [])):
+        where = _where(df.locs, ("outputs", "metrics", i), df.path)
+        metric = METRICS.get(e["metric"])
+        if metric is None:
+            raise UserError(f"outputs.metrics: unknown metric '{e['metric']}'"
+                            f"{did_you_mean(e['metric'], METRICS)}", where)
+        for key in ("signal", "reference"):
+            if e.get(key) is not None and e[key] not in names:
+                raise _unknown_signal(f"outputs.metrics ({e['metric']}, {key})", e[key],
+                                      names, where)
+        if metric.reference == "required" and not e.get("reference"):
+            raise UserError(f"outputs.metrics: '{e['metric']}' needs a reference "
+                            f"(reference: BLOCK.PORT): {metric.doc}", where)
+        if metric.reference == "none" and e.get("reference"):
+            raise UserError(f"outputs.metrics: '{e['metric']}' takes no reference "
+                            f"({metric.doc})", where)
+
+
+def finals_for(df: DiagramFile) -> list[tuple[str, str]]:
+    """``(name, label)`` of the signals whose final value ``run`` prints: ``outputs.final``,
+    or else the plotted signals (at most 8)."""
+    labels = {n: lab for p in df.outputs.get("plot", []) for n, lab in panel_signals(p)}
+    if "final" in df.outputs:
+        return [(n, labels.get(n, n)) for n in df.outputs["final"]]
+    return list(labels.items())[:8]
 
 
 def run_checks(df: DiagramFile) -> CheckReport:
@@ -101,17 +147,16 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
     stem = df.name or Path(df.path).stem  # the name: key names the results
     extra = {}
     if plot:
-        panels = panels_for(df, result.names())
+        panels = panels_for(df, result.names)
         extra[f"{stem}.png"] = figure_png(result.t, result.signals, panels, stem)
+    metrics = compute_metrics(df.outputs.get("metrics", []), result.t, result.signals)
     meta = {"diagram": df.path, "diagram_sha256": df.sha256,
             "t_end": df.simulation["t_end"], "log_every": df.simulation["log_every"],
             "backend": df.simulation.get("backend", "python"),
-            "overrides": df.overrides, "warnings": warnings}
+            "overrides": df.overrides, "warnings": warnings, "metrics": metrics}
     paths = write_result(result, out, stem, meta, extra)
     lines = [f"warning: {w}" for w in warnings]
     lines.append(f"ran {stem} ({df.path}): {result.t.size} samples to t = {result.t[-1]:g} s")
-    shown = [s for p in (df.outputs.get("plot") or []) for s in p["signals"]][:8]
-    for name in shown:
-        lines.append(f"  final {name} = {float(np.asarray(result[name])[-1]):.6g}")
+    lines += summary_lines(finals_for(df), result.t, result.signals, metrics)
     lines.append("wrote " + ", ".join(str(p) for p in paths.values()))
     return "\n".join(lines)

@@ -62,8 +62,46 @@ class Result:
     def __contains__(self, name: str) -> bool:
         return name in self.signals
 
+    @property
     def names(self) -> list[str]:
+        """The logged signals' names, in logging order."""
         return list(self.signals)
+
+    def to_csv(self, path=None) -> str:
+        """The CSV text of ``divesim run`` (``t`` then one column per signal); also
+        written to ``path`` if given. Batch results have no CSV form."""
+        from .results import csv_text, write_bytes
+        self._single("to_csv")
+        text = csv_text(self.t, self.signals)
+        if path is not None:
+            write_bytes(path, text.encode())
+        return text
+
+    def to_dataframe(self):
+        """A pandas DataFrame indexed by ``t``, one column per signal (needs pandas)."""
+        from .extras import require
+        pd = require("pandas", "pandas", "Result.to_dataframe")
+        self._single("to_dataframe")
+        return pd.DataFrame(self.signals, index=pd.Index(self.t, name="t"))
+
+    def plot(self, panels=None, path=None, title: str = "") -> bytes:
+        """PNG bytes of ``panels`` (as in a diagram's ``outputs.plot``; default one panel
+        per signal, at most 6); also written to ``path`` if given."""
+        from .plot import default_panels, figure_png, panel_signals
+        from .results import write_bytes
+        panels = panels or default_panels(self.names)
+        for panel in panels:
+            for name, _ in panel_signals(panel):
+                self[name]  # a clear KeyError for an unknown signal
+        png = figure_png(self.t, self.signals, panels, title)
+        if path is not None:
+            write_bytes(path, png)
+        return png
+
+    def _single(self, what: str) -> None:
+        if any(np.ndim(v) != 1 for v in self.signals.values()):
+            raise ValueError(f"Result.{what}: a batch result (one row per variant); "
+                             "take one variant's signals first")
 
 
 def steps_per_period(period: float | None, dt: float, what: str, loc=None) -> int:

@@ -71,6 +71,8 @@ def _matrix(value, what):
 class StateSpace(_Linear):
     """dx/dt = A x + B u, y = C x + D u. Matrices are lists of rows."""
     type_name = "state_space"
+    ports_note = ("one input u, or u1 ... um for m > 1 columns of B (and D); "
+                  "one output y, or y1 ... yp for p > 1 rows of C (and D)")
     params = {"A": Param(((0.0,),), "state matrix (n x n)", kind="matrix"),
               "B": Param(((1.0,),), "input matrix (n x m)", kind="matrix"),
               "C": Param(((1.0,),), "output matrix (p x n)", kind="matrix"),
@@ -216,6 +218,7 @@ class ZeroOrderHold(Block):
 class Scope(Block):
     """A sink: the signals wired to it are always logged (and may be plotted)."""
     type_name = "scope"
+    ports_note = "inputs u1 ... un, one per n"
     is_sink = True
     params = {"n": Param(1, "number of inputs", kind="int", min=1)}
 

@@ -11,6 +11,7 @@ from ..core.errors import DiagramError
 class Sum(Block):
     """y = sum of the inputs u1, u2, ... each with the sign given in ``signs``."""
     type_name = "sum"
+    ports_note = "inputs u1 ... un, one per character of signs"
     params = {"signs": Param("+-", "one + or - per input, e.g. '+-'", kind="str")}
 
     def setup(self):
@@ -40,6 +41,7 @@ class Gain(Block):
 class Product(Block):
     """y = u1 u2 ... (``n`` inputs)."""
     type_name = "product"
+    ports_note = "inputs u1 ... un, one per n"
     params = {"n": Param(2, "number of inputs", kind="int", min=1)}
 
     def setup(self):

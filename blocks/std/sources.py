@@ -139,7 +139,7 @@ class Clock(_Source):
 
 
 @register
-class GaussianNoise(Block):
+class Noise(Block):
     """Seeded Gaussian noise, sampled every ``period`` s and held between samples.
 
     The whole sequence is drawn at the start of a run from the block's own
@@ -170,3 +170,7 @@ class GaussianNoise(Block):
 
     def update(self, t, x, u):
         return (x[0] + 1,)
+
+
+#: The former class name (the YAML type was always ``noise``).
+GaussianNoise = Noise
