@@ -135,121 +135,6 @@ def describe_block(cls) -> str:
     return "\n".join(lines)
 
 
-@command("linearize", "trim and linearise a block or a whole diagram (python-control)")
-def cmd_linearize(argv) -> int:
-    p = argparse.ArgumentParser(prog="divesim linearize",
-                                description="Trim and linearise a block or a diagram.")
-    _add_diagram_args(p, required=False)
-    p.add_argument("--block", help="linearise this block alone (default: the whole diagram "
-                   "from the plant's stern-plane input to its outputs)")
-    p.add_argument("--fmu", metavar="PATH", help="linearise this FMU instead of a diagram, "
-                   "through its directional derivatives (Model Exchange), at --at (states and "
-                   "inputs not named keep their start values; no trim)")
-    p.add_argument("--start-values", default="", metavar="NAME=V,...",
-                   help="with --fmu: FMU parameters, e.g. u0=1.8,C_Mq=-3.4533")
-    p.add_argument("--at", default="", metavar="NAME=V,...",
-                   help="hold these states/inputs of the block, e.g. z=5,theta=0 "
-                   "(the rest are trimmed so that the derivatives vanish)")
-    p.add_argument("--json", help="write the result as JSON to this file")
-    p.add_argument("--bode", help="write a Bode plot PNG to this file")
-    p.add_argument("--step", help="write a step-response PNG to this file")
-    args = p.parse_args(argv)
-    from .core.linearize import linearize_block, trim_block, describe
-    if (args.fmu is None) == (args.diagram is None):
-        raise UserError("divesim linearize: give a diagram file or --fmu PATH (one of them)")
-    if args.fmu and (args.block or args.overrides):
-        raise UserError("divesim linearize: --block and --set apply to a diagram, not to --fmu")
-    df = load_diagram(args) if args.diagram else None
-    at = {}
-    for item in filter(None, (s.strip() for s in args.at.split(","))):
-        key, eq, value = item.partition("=")
-        if not eq:
-            raise UserError(f"--at '{item}': write NAME=VALUE, e.g. --at z=5,theta=0")
-        from .core.expr import ExpressionError, evaluate
-        try:
-            at[key.strip()] = evaluate(value)
-        except ExpressionError as exc:
-            raise UserError(f"--at '{item}': {exc}") from None
-    if args.fmu:
-        from fmu.linearize import linearization, signals
-        states, inputs, _ = signals(args.fmu)
-        from .core.errors import did_you_mean
-        for key in at:
-            if key not in states + inputs:
-                raise UserError(f"--at: the FMU has no state or input '{key}'"
-                                f"{did_you_mean(key, states + inputs)}")
-        lin = linearization(args.fmu, {k: v for k, v in at.items() if k in states},
-                            {k: v for k, v in at.items() if k in inputs}, args.start_values)
-        sys_ = lin.statespace()
-        trim_text = ", ".join(f"{k} = {v:.6g}" for k, v in {**lin.x, **lin.u}.items())
-    elif args.block:
-        from .core.errors import did_you_mean
-        if args.block not in df.diagram.blocks:
-            raise UserError(f"no block '{args.block}'{did_you_mean(args.block, df.diagram.blocks)}")
-        blk = df.diagram.blocks[args.block]
-        if not blk.continuous.names:
-            raise UserError(f"block '{blk.name}' has no continuous states to linearise")
-        states = set(blk.continuous.names)
-        inputs = {q.name for q in blk.inputs}
-        for key in at:
-            if key not in states | inputs:
-                raise UserError(f"--at: block '{blk.name}' has no state or input '{key}'"
-                                f"{did_you_mean(key, states | inputs)}")
-        fx = {k: v for k, v in at.items() if k in states}
-        fu = {k: v for k, v in at.items() if k in inputs}
-        # inputs not named are held at 0 unless a state is free to balance them
-        for q in blk.inputs:
-            fu.setdefault(q.name, 0.0)
-        x, u = trim_block(blk, fx, fu)
-        sys_ = linearize_block(blk, list(x.values()), list(u.values()))
-        trim_text = ", ".join(f"{k} = {v:.6g}" for k, v in {**x, **u}.items())
-    else:
-        from .auv.checks import loop_system
-        sys_, trim = loop_system(df)
-        trim_text = ", ".join(f"{k} = {v:.6g}" for k, v in trim.items())
-    print(f"{'operating point (not trimmed)' if args.fmu else 'trim'}: {trim_text}")
-    print(describe(sys_))
-    if args.json:
-        import json
-        from .core.results import write_bytes
-        data = {"trim": trim_text, "A": sys_.A.tolist(), "B": sys_.B.tolist(),
-                "C": sys_.C.tolist(), "D": sys_.D.tolist(),
-                "poles": [[p.real, p.imag] for p in sys_.poles()],
-                "states": sys_.state_labels, "inputs": sys_.input_labels,
-                "outputs": sys_.output_labels}
-        write_bytes(args.json, (json.dumps(data, indent=2) + "\n").encode())
-    if args.bode or args.step:
-        _linear_plots(sys_, args.bode, args.step)
-    return 0
-
-
-def _linear_plots(sys_, bode, step) -> None:
-    import io
-    import control
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from .core.results import write_bytes
-    if bode:
-        plt.figure(figsize=(7, 5))
-        control.bode_plot(sys_[0, 0] if sys_.ninputs * sys_.noutputs > 1 else sys_)
-        buf = io.BytesIO()
-        plt.savefig(buf, format="png", dpi=100)
-        plt.close("all")
-        write_bytes(bode, buf.getvalue())
-    if step:
-        t, y = control.step_response(sys_[0, 0] if sys_.ninputs * sys_.noutputs > 1 else sys_,
-                                     T=20.0)
-        fig, ax = plt.subplots(figsize=(7, 3.5))
-        ax.plot(t, y.squeeze())
-        ax.set_xlabel("t [s]")
-        ax.grid(True, alpha=0.3)
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", dpi=100)
-        plt.close(fig)
-        write_bytes(step, buf.getvalue())
-
-
 @command("fmu", "build the AUV plant FMU: divesim fmu build [--out DIR]")
 def cmd_fmu(argv) -> int:
     if not argv or argv[0] != "build":
@@ -260,7 +145,8 @@ def cmd_fmu(argv) -> int:
 
 #: Modules of the application layer that register commands with :func:`command`.
 #: Add a module here to add its commands; the libraries below never import this file.
-COMMAND_MODULES = ("blocks.app.compare", "blocks.app.sweep", "blocks.app.optimize")
+COMMAND_MODULES = ("blocks.app.compare", "blocks.app.sweep", "blocks.app.optimize",
+                   "blocks.app.linearize")
 
 
 def _extra_commands() -> None:

@@ -305,6 +305,20 @@ class FmuBlock(Block):
             raise DiagramError(f"{self._where}: {what} failed{self._log.take() or ': ' + str(exc)}") \
                 from None
 
+    def analysis_surrogate(self):
+        """The FMU's Model Exchange linearisation at its start values (directional
+        derivatives), as a continuous affine block for linear analysis (``check``,
+        ``linearize``): the co-simulation block itself has no continuous states."""
+        from blocks.core.surrogate import LinearSurrogate
+
+        from .linearize import linearization
+        lin = linearization(self._fmu_path, start_values=self.start_values)
+        return LinearSurrogate(
+            self.name, lin.A, lin.B, lin.C, lin.D, list(lin.x.values()), list(lin.u.values()),
+            lin.dx, lin.y, [_port_name(n) for n in lin.states],
+            [_port_name(n) for n in lin.inputs], [_port_name(n) for n in lin.outputs],
+            f"FMU {self.path} linearised at its start values")
+
     def initialize(self, context) -> None:
         """(Re)instantiate or reset the FMU, set its parameters and initialize it."""
         lanes = getattr(context, "lanes", None)

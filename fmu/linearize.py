@@ -52,6 +52,8 @@ class FmuLinearization:
     outputs: list[str]
     x: dict[str, float]  # the operating point: every state ...
     u: dict[str, float]  # ... and every input
+    dx: tuple = ()  # the derivatives there (in the order of ``states``)
+    y: tuple = ()  # the outputs there (in the order of ``outputs``)
 
     def statespace(self):
         """As a named ``control.StateSpace``."""
@@ -285,12 +287,14 @@ def linearization(path, x=None, u=None, start_values=None, t: float = 0.0) -> Fm
         unknowns = vr_dx + vr_y
         J = np.array([session.directional(unknowns, k) for k in vr_x + vr_u],
                      dtype=float).reshape(len(vr_x) + len(vr_u), len(unknowns)).T
+        dx0, y0 = session.get_real(vr_dx), session.get_real(vr_y)
     finally:
         if session is not None:
             session.close()
         shutil.rmtree(unzipdir, ignore_errors=True)
     return FmuLinearization(md.modelName, J[:n, :n], J[:n, n:], J[n:, :n], J[n:, n:],
-                            states, inputs, outputs, dict(zip(states, x0)), dict(zip(inputs, u0)))
+                            states, inputs, outputs, dict(zip(states, x0)), dict(zip(inputs, u0)),
+                            tuple(dx0), tuple(y0))
 
 
 def linearize_fmu(path, x=None, u=None, start_values=None, t: float = 0.0):

@@ -3,10 +3,12 @@
 * sliding surface: the linearised dynamics on S = 0 (the zeros from the stern
   plane to S, computed by python-control) must be stable;
 * control direction: the sign of B0 = dS'/d delta against the controller's;
-* whole loop: the frozen-gain closed loop at trim is stable, with margins at
-  the stern-plane input;
+* surface: a coarse run keeps the vehicle below the surface (z >= 0);
 * reference feasibility: a reference's largest rate against |z'| <= u0;
 * actuator authority: the steady pitch rate reachable at the stern-plane limit.
+
+The closed-loop stability of every loop is the framework's generic check
+(:mod:`blocks.core.stability`), not an AUV one.
 """
 from __future__ import annotations
 
@@ -128,69 +130,45 @@ def check_authority(df, report) -> None:
             f"the steady pitch rate is {q_ss:.3g} rad/s ({np.degrees(q_ss):.3g} deg/s)")
 
 
-def loop_system(df):
-    """The closed loop at trim, from an input point at the plant's stern plane to
-    the signal arriving there, and to the plant's depth. References are taken
-    at their values at t_end."""
-    from ..core import linearize as lin
-
-    plants = _plants(df)
-    if len(plants) != 1:
-        raise UserError("the diagram needs exactly one auv_plant; use --block to linearise "
-                        "a single block")
-    plant = plants[0]
-    t = float(df.simulation["t_end"])
-    trim = lin.trim_diagram(df.diagram, t, guess=_settled_state(df))
-    T = lin.linearize_diagram(df.diagram, [f"{plant.name}.delta"],
-                              [_signal_into(df, plant.name, "delta"), f"{plant.name}.z"],
-                              list(trim.values()), t)
-    return T, trim
-
-
-def check_loop(df, report) -> None:
-    import control
-    if len(_plants(df)) != 1:
-        return
-    plant = _plants(df)[0]
-    try:
-        T2, trim = loop_system(df)
-    except UserError as exc:
-        report.warnings.append(f"could not linearise the loop at trim ({exc}); the loop may "
-                               "be unstable or may not settle within t_end")
-        return
-    T = T2[0, 0]
-    poles = T.poles()
-    if np.any(poles.real > 1e-7):
-        report.warnings.append(f"the frozen-gain closed loop at trim is UNSTABLE: poles "
-                               f"{', '.join(f'{p:.4g}' for p in poles if p.real > 1e-7)}")
-    report.notes.append("trim at t_end: " + ", ".join(f"{k} = {v:.4g}" for k, v in trim.items()))
-    gm, pm, _, _ = control.margin(-T * control.feedback(1, T))
-    report.notes.append(f"loop broken at {plant.name}.delta: gain margin {_db(gm)}, phase "
-                        f"margin {pm:.3g} deg; closed-loop poles "
-                        f"{', '.join(f'{p:.3g}' for p in poles)}")
-
-
-def _settled_state(df):
-    """Where a coarse run ends: a starting guess for the trim (saturations may
-    make the plain initial state a flat spot for the solver)."""
+def check_surface(df, report) -> None:
+    """A coarse run (10 ms steps where the sample periods allow) must keep every plant
+    below the surface (z >= 0): a vehicle above it is out of its model. A depth
+    reference that itself goes above the surface is named as the cause."""
+    from ..core.errors import DiagramError
     from ..core.simulate import Simulator
-    dt = max(df.simulation["dt"], 0.01)
-    t_end = dt * round(df.simulation["t_end"] / dt)
-    return list(Simulator(df.diagram, dt, t_end, "rk4", log=[]).final_state())
+    plants = _plants(df)
+    if not plants:
+        return
+    refs = {p.name: [f"{r.name}.{r.outputs[0].name}" for r in depth_references(df, p)]
+            for p in plants}
+    log = [f"{p.name}.z" for p in plants] + [s for v in refs.values() for s in v]
+    dt, t_end = float(df.simulation["dt"]), float(df.simulation["t_end"])
+    for step in (max(dt, 0.01), dt):
+        try:
+            sim = Simulator(df.diagram, step, step * max(1, round(t_end / step)), "rk4",
+                            log=list(dict.fromkeys(log)))
+            res = sim.run(seed=int(df.simulation["seed"]))
+            break
+        except DiagramError:
+            continue
+        except Exception:  # noqa: BLE001 - a run that fails is reported by divesim run
+            return
+    else:
+        return
+    for plant in plants:
+        z = np.asarray(res[f"{plant.name}.z"])
+        if not z.size or not np.nanmin(z) < -0.01:
+            continue
+        k = int(np.nanargmin(z))
+        where = (f"plant '{plant.name}' rises {-z[k]:.3g} m above the surface (z = {z[k]:.3g} m "
+                 f"at t = {res.t[k]:.3g} s, coarse run): the model is not valid there")
+        above = [r for r in refs[plant.name] if np.nanmin(res[r]) < 0.0]
+        if above:
+            report.warnings.append(
+                f"{where}; the depth reference {above[0]} asks for it (z_d down to "
+                f"{np.nanmin(res[above[0]]):.3g} m, above the surface): keep z_d >= 0")
+        else:
+            report.warnings.append(f"{where}; check the sign of the depth loop's gains")
 
 
-def _db(gm) -> str:
-    # python-control reports a meaningless gm ~ 1e-15 when the phase only grazes -180 deg
-    if gm is None or not np.isfinite(gm) or not 1e-6 < gm < 1e6:
-        return "inf (no -180 deg crossing)"
-    return f"{20 * np.log10(gm):.3g} dB"
-
-
-def _signal_into(df, block: str, port: str) -> str:
-    for w in df.diagram.wires:
-        if w.dst == (block, port):
-            return f"{w.src[0]}.{w.src[1]}"
-    raise ValueError(f"{block}.{port} is not wired")
-
-
-CHECKS.extend([check_sliding, check_references, check_authority, check_loop])
+CHECKS.extend([check_sliding, check_references, check_authority, check_surface])

@@ -115,25 +115,49 @@ def trim_block(block: Block, fixed_x: dict[str, float] | None = None,
     return dict(zip(xs, x)), dict(zip(us, u))
 
 
-def diagram_function(diagram: Diagram, inject: Sequence[str] = ()):
-    """f(x, w) -> (xdot, signals) of a diagram read as a continuous system.
+def resolve_point(sched, ref: str) -> tuple[list[tuple[int, int]], int]:
+    """A linearisation point "block.port": the input ports it stands for, as
+    (block index, input index), and the signal arriving there.
 
-    ``inject`` names input ports ("block.port"); the values ``w`` are added to
-    the signals arriving there (as Simulink's linearisation input points).
+    An input port is that one branch; an output port is its signal, i.e. every
+    input it is wired to.
+    """
+    index = {b.name: i for i, b in enumerate(sched.blocks[:sched.n_diagram_blocks])}
+    name, _, port = ref.rpartition(".")
+    if name not in index:
+        raise UserError(f"point '{ref}': no block '{name}'{did_you_mean(name, index)}")
+    b = index[name]
+    ins = [p.name for p in sched.blocks[b].inputs]
+    outs = [p.name for p in sched.blocks[b].outputs]
+    if port in ins:
+        i = ins.index(port)
+        return [(b, i)], sched.input_signals[b][i]
+    if port in outs:
+        sig = sched.signal_of[(b, outs.index(port))]
+        ports = [(db, di) for db, sigs in enumerate(sched.input_signals)
+                 for di, s in enumerate(sigs) if s == sig]
+        return ports, sig
+    raise UserError(f"point '{ref}': block '{name}' has no port '{port}'"
+                    f"{did_you_mean(port, ins + outs)}")
+
+
+def diagram_function(diagram: Diagram, inject: Sequence[str] = (), open_at: str | None = None):
+    """f(x, w) -> (xdot, signals, inputs) of a diagram read as a continuous system.
+
+    ``inject`` names points (see :func:`resolve_point`); the values ``w`` are
+    added to the signals arriving there (as Simulink's linearisation input
+    points). ``open_at`` names one more point where the loop is opened: the
+    ports there read the last entry of ``w`` instead of their signal.
+    ``inputs(b)`` gives the values block ``b``'s inputs saw.
     """
     sched = diagram.compile()
     blocks = sched.blocks
-    index = {b.name: i for i, b in enumerate(blocks)}
-    points = []
-    for ref in inject:
-        name, _, port = ref.rpartition(".")
-        if name not in index:
-            raise UserError(f"no block '{name}'{did_you_mean(name, index)}")
-        b = index[name]
-        ports = [p.name for p in blocks[b].inputs]
-        if port not in ports:
-            raise UserError(f"block '{name}' has no input '{port}'{did_you_mean(port, ports)}")
-        points.append((b, ports.index(port)))
+    points = [resolve_point(sched, ref)[0] for ref in inject]
+    opened = resolve_point(sched, open_at)[0] if open_at else []
+    added: dict[tuple[int, int], list[int]] = {}
+    for k, ports in enumerate(points):
+        for key in ports:
+            added.setdefault(key, []).append(k)
     for blk in blocks:
         blk.bind_ops(_ops.SCALAR)
 
@@ -143,40 +167,51 @@ def diagram_function(diagram: Diagram, inject: Sequence[str] = ()):
 
     def inputs(b, sig, w):
         u = [sig[j] for j in sched.input_signals[b]]
-        for (pb, pi), wv in zip(points, w):
-            if pb == b:
-                u[pi] += wv
+        for i in range(len(u)):
+            if (b, i) in opened:
+                u[i] = w[len(points)]
+            for k in added.get((b, i), ()):
+                u[i] += w[k]
         return tuple(u)
 
     def states(b, x):
         off = sched.state_offset[b]
         return tuple(x[off:off + len(blocks[b].continuous.names)])
 
-    def f(x, w=(), t=0.0):
+    sources = {b for b, blk in enumerate(blocks) if not blk.inputs and not blk.continuous.names}
+
+    def f(x, w=(), t=0.0, lam=1.0):
+        w = tuple(w) + (0.0,) * (len(points) + bool(opened) - len(w))
         sig = [0.0] * len(sched.signal_names)
         for b in sched.order:
             blk = blocks[b]
             if blk.outputs:
                 xb = frozen[b] if blk.is_discrete else states(b, x)
+                scale = lam if b in sources else 1.0
                 for o, v in enumerate(blk.output(t, xb, inputs(b, sig, w))):
-                    sig[sched.signal_of[(b, o)]] = v
+                    sig[sched.signal_of[(b, o)]] = scale * v
         xdot = np.zeros(sched.n_states)
         for b, blk in enumerate(blocks):
             if blk.continuous.names:
                 off = sched.state_offset[b]
                 xdot[off:off + len(blk.continuous.names)] = blk.derivatives(
                     t, states(b, x), inputs(b, sig, w))
-        return xdot, sig
+        return xdot, sig, (lambda b: inputs(b, sig, w))
 
     return f, sched
 
 
 def trim_diagram(diagram: Diagram, t: float = 0.0, fixed: dict[str, float] | None = None,
-                 guess: Sequence[float] | None = None):
+                 guess: Sequence[float] | None = None, continuation: int = 0):
     """Continuous states where the diagram's derivatives vanish (at time ``t``).
 
     ``fixed`` holds named states ("block.state") at given values. Starts from
     ``guess`` (or the initial state); raises :class:`UserError` when no trim exists.
+    With ``continuation = N`` the sources (blocks without inputs or states) are
+    scaled by 0, 1/N, ..., 1 and each trim starts from the previous one: this
+    follows the operating point that grows out of the state at rest, where a
+    saturated initial guess would be a flat spot (and a far guess another
+    equilibrium).
     """
     f, sched = diagram_function(diagram)
     names = sched.state_names
@@ -190,42 +225,93 @@ def trim_diagram(diagram: Diagram, t: float = 0.0, fixed: dict[str, float] | Non
         x0[names.index(n)] = v
     free = [i for i, n in enumerate(names) if n not in fixed]
 
-    def residual(z):
+    def residual(z, lam=1.0):
         x = x0.copy()
         x[free] = z
-        return f(x, (), t)[0]
+        return f(x, (), t, lam)[0]
 
-    sol = optimize.least_squares(residual, x0[free], xtol=1e-15, ftol=1e-15, gtol=1e-15)
+    if not free:
+        return dict(zip(names, x0))
+
+    z = x0[free]
+    for lam in (np.linspace(0.0, 1.0, continuation + 1) if continuation else [1.0]):
+        z = optimize.least_squares(residual, z, xtol=1e-15, ftol=1e-15, gtol=1e-15,
+                                   args=(lam,)).x
     x = x0.copy()
-    x[free] = sol.x
-    res = float(np.max(np.abs(residual(sol.x)))) if names else 0.0
+    x[free] = z
+    res = float(np.max(np.abs(residual(z)))) if names else 0.0
     if res > 1e-8:
         raise UserError(f"no trim of diagram '{diagram.name}' (residual {res:.3g})")
     return dict(zip(names, x))
 
 
-def linearize_diagram(diagram: Diagram, inputs: Sequence[str], outputs: Sequence[str],
-                      x=None, t: float = 0.0) -> control.StateSpace:
-    """Linearise a diagram from input points to output signals, by central differences."""
-    f, sched = diagram_function(diagram, inputs)
-    names = {n: i for i, n in enumerate(sched.signal_names)}
-    for o in outputs:
-        if o not in names:
-            raise UserError(f"no signal '{o}'{did_you_mean(o, names)}")
+def _measure(sched, ref: str):
+    """g(signals, inputs) -> the value at point ``ref``: what an input port sees
+    (its signal plus any injection there), or an output port's signal."""
+    ports, sig = resolve_point(sched, ref)
+    name, _, port = ref.rpartition(".")
+    block = next(b for b in sched.blocks if b.name == name)
+    if port in [p.name for p in block.inputs]:
+        b, i = ports[0]
+        return lambda signals, inputs: inputs(b)[i]
+    return lambda signals, inputs: signals[sig]
+
+
+def _jacobian(f, sched, x0, m, measures, t):
     n = sched.n_states
-    x0 = np.array([v for b in sched.blocks for v in b.continuous.initial], float) if x is None \
-        else np.asarray(x, float)
-    m = len(inputs)
 
     def full(z):
-        xdot, sig = f(z[:n], z[n:], t)
-        return np.concatenate([xdot, [sig[names[o]] for o in outputs]])
+        xdot, sig, inputs = f(z[:n], z[n:], t)
+        return np.concatenate([xdot, [g(sig, inputs) for g in measures]])
 
     J = _central(full, np.concatenate([x0, np.zeros(m)]))
-    A, B, C, D = J[:n, :n], J[:n, n:], J[n:, :n], J[n:, n:]
+    return J[:n, :n], J[:n, n:], J[n:, :n], J[n:, n:]
+
+
+def _x0(sched, x):
+    if x is None:
+        return np.array([v for b in sched.blocks for v in b.continuous.initial], float)
+    return np.asarray(x, float)
+
+
+def linearize_diagram(diagram: Diagram, inputs: Sequence[str], outputs: Sequence[str],
+                      x=None, t: float = 0.0) -> control.StateSpace:
+    """Linearise a diagram from input points to output points, by central differences.
+
+    Points are "block.port" (:func:`resolve_point`): an input is added to the
+    signal arriving there; an output reads an output port's signal, or what an
+    input port sees.
+    """
+    f, sched = diagram_function(diagram, inputs)
+    measures = [_measure(sched, o) for o in outputs]
+    A, B, C, D = _jacobian(f, sched, _x0(sched, x), len(inputs), measures, t)
     return control.ss(A, B, C, D, name=diagram.name,
                       states=[label(n) for n in sched.state_names] or None,
                       inputs=[label(n) for n in inputs], outputs=[label(n) for n in outputs])
+
+
+def loop_gain(diagram: Diagram, point: str, x=None, t: float = 0.0) -> control.StateSpace:
+    """The loop gain L at ``point``, the loop opened there (negative-feedback sign).
+
+    The ports at ``point`` read an external ``w`` instead of their signal, and
+    ``L = -dv/dw`` where ``v`` is the signal that would arrive there: with the
+    loop closed, the sensitivity at ``point`` is ``1/(1 + L)``.
+    """
+    f, sched = diagram_function(diagram, (), open_at=point)
+    _, sig = resolve_point(sched, point)
+    A, B, C, D = _jacobian(f, sched, _x0(sched, x), 1, [lambda s, _i: s[sig]], t)
+    return control.ss(A, B, -C, -D, name=f"L_{label(point)}",
+                      states=[label(n) for n in sched.state_names] or None,
+                      inputs=[label(point) + "_in"], outputs=[label(point) + "_back"])
+
+
+def closed_loop_poles(diagram: Diagram, x=None, t: float = 0.0) -> tuple[np.ndarray, object]:
+    """Eigenvalues and eigenvectors of the whole diagram's Jacobian d xdot / dx at ``x``."""
+    f, sched = diagram_function(diagram)
+    A = _jacobian(f, sched, _x0(sched, x), 0, [], t)[0]
+    if A.size == 0:
+        return np.zeros(0), np.zeros((0, 0))
+    return np.linalg.eig(A)
 
 
 def label(name: str) -> str:

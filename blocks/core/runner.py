@@ -9,6 +9,7 @@ from .loader import DiagramFile, _where
 from .plot import default_panels, figure_png, panel_signals
 from .results import write_result
 from .simulate import Simulator
+from .stability import check_loops
 from .summary import METRICS, compute_metrics, summary_lines
 
 @dataclass
@@ -18,8 +19,9 @@ class CheckReport:
     notes: list[str] = field(default_factory=list)
 
 
-#: Checks contributed by block libraries: f(diagram_file, report) -> None.
-CHECKS: list = []
+#: Checks: f(diagram_file, report) -> None; the generic loop check, then those
+#: contributed by block libraries.
+CHECKS: list = [check_loops]
 
 
 def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
