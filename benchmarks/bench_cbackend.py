@@ -69,9 +69,9 @@ def main(argv=None) -> int:
         tp, rp = timed_runs(sim_p, seed, args.repeat)
         tc, rc = timed_runs(sim_c, seed, args.repeat)
     worst = max(float(np.max(np.abs(rp[n] - rc[n]) / np.maximum(np.abs(rp[n]), 1e-300)))
-                for n in rp.names())
+                for n in rp.names)
     name = Path(args.diagram).name
-    print(f"{name}: {rp.t.size} samples, {len(rp.names())} signals logged")
+    print(f"{name}: {rp.t.size} samples, {len(rp.names)} signals logged")
     print(f"python backend run      : {tp * 1e3:9.2f} ms (median of {args.repeat})")
     print(f"c backend run           : {tc * 1e3:9.2f} ms (median of {args.repeat})")
     print(f"speed-up c / python     : {tp / tc:9.1f}x  (target >= 20x); "

@@ -41,9 +41,9 @@ def both(diagram, dt, t_end, solver="rk4", log=None, log_every=1, seed=0, lanes=
 
 
 def assert_agree(a, b, rtol=1e-12):
-    assert a.names() == b.names()
+    assert a.names == b.names
     np.testing.assert_array_equal(a.t, b.t)
-    for name in a.names():
+    for name in a.names:
         x, y = np.asarray(a[name]), np.asarray(b[name])
         assert x.shape == y.shape, name
         scale = np.maximum(np.abs(x), np.abs(y))
