@@ -119,8 +119,8 @@ def test_loops_are_found_and_named():
 def doc_example(sign=+1):
     text = (REPO / "docs" / "diagram-format.md").read_text()
     example = text.split("```yaml\n")[1].split("```")[0]
-    assert example.count("k: 0.3}") == 1
-    return example if sign > 0 else example.replace("k: 0.3}", "k: -0.3}")
+    assert example.count("\n  k: 0.3\n") == 1  # the depth gain, a parameter
+    return example if sign > 0 else example.replace("\n  k: 0.3\n", "\n  k: -0.3\n")
 
 
 def test_docs_example_with_the_wrong_sign_is_flagged_unstable(tmp_path, cli):

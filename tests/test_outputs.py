@@ -185,7 +185,7 @@ def test_docs_first_example_dives_to_the_reference(cli, tmp_path):
     code, out, err = cli("run", write(tmp_path, example, "doc.yaml"), "--out", tmp_path / "o",
                          "--no-progress", "--set", "simulation.t_end=30")
     assert code == 0, err
-    data = np.load(tmp_path / "o" / "doc.npz")
+    data = np.load(tmp_path / "o" / "pd_dive_5m.npz")  # named by its name: key
     assert data["plant.z"].min() > -1e-9  # never above the surface
     assert abs(data["plant.z"][-1] - 5.0) < 1e-3
     assert "warning" not in out
