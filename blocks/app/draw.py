@@ -1,0 +1,187 @@
+"""``divesim draw FILE [-o out.svg|png] [--expand]``: a picture of a block diagram.
+
+Blocks are boxes with their name, type and port names; wires are arrows
+(feedback runs back below the boxes); a subsystem (its leaves are named
+``SUB.BLOCK`` once flattened) is one box with the ports its wires cross,
+or, with ``--expand``, its blocks inside a dashed frame. The layout is
+:mod:`blocks.app.layout`; SVG is written directly, PNG through matplotlib.
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from xml.sax.saxutils import escape
+
+from ..cli import _add_diagram_args, command, load_diagram
+from ..core.errors import UserError
+from .layout import Edge, Layout, Node, layout
+
+FONT = 12
+
+
+def graph(diagram, expand: bool = False) -> tuple[list[Node], list[Edge], dict[str, list[str]]]:
+    """Nodes and edges of ``diagram``; subsystems collapsed unless ``expand``.
+
+    Returns also the groups: subsystem path -> names of its (drawn) leaf boxes.
+    """
+    def owner(name: str) -> str:
+        return name if expand or "." not in name else name.split(".", 1)[0]
+
+    groups: dict[str, list[str]] = {}
+    for name in diagram.blocks:
+        parts = name.split(".")
+        for k in range(1, len(parts)):
+            groups.setdefault(".".join(parts[:k]), []).append(name)
+    nodes: dict[str, Node] = {}
+    for name, blk in diagram.blocks.items():
+        o = owner(name)
+        if o == name:
+            nodes[name] = Node(name, blk.type_name, [p.name for p in blk.inputs],
+                               [p.name for p in blk.outputs])
+        elif o not in nodes:
+            nodes[o] = Node(o, "subsystem", [], [])
+    edges = []
+    for w in diagram.wires:
+        src, dst = owner(w.src[0]), owner(w.dst[0])
+        if src == dst and src != w.src[0]:
+            continue  # inside a collapsed subsystem
+        sport = w.src[1] if src == w.src[0] else f"{w.src[0][len(src) + 1:]}.{w.src[1]}"
+        dport = w.dst[1] if dst == w.dst[0] else f"{w.dst[0][len(dst) + 1:]}.{w.dst[1]}"
+        if sport not in nodes[src].outputs:
+            nodes[src].outputs.append(sport)
+        if dport not in nodes[dst].inputs:
+            nodes[dst].inputs.append(dport)
+        edges.append(Edge(src, sport, dst, dport))
+    return list(nodes.values()), edges, (groups if expand else {})
+
+
+def frames(lay: Layout, groups: dict[str, list[str]], pad: float = 10.0) -> dict:
+    """The dashed frame (x, y, w, h) around each expanded subsystem's boxes."""
+    out = {}
+    for path, members in sorted(groups.items(), key=lambda kv: -kv[0].count(".")):
+        boxes = [lay.nodes[m] for m in members if m in lay.nodes]
+        if not boxes:
+            continue
+        depth = 1 + max(0, 2 - path.count("."))
+        x0 = min(b.x for b in boxes) - pad * depth
+        y0 = min(b.y for b in boxes) - pad * depth - FONT
+        x1 = max(b.x + b.w for b in boxes) + pad * depth
+        y1 = max(b.y + b.h for b in boxes) + pad * depth
+        out[path] = (x0, y0, x1 - x0, y1 - y0)
+    return out
+
+
+def svg(lay: Layout, title: str, boxes: dict | None = None) -> str:
+    """The layout as an SVG document."""
+    boxes = boxes or {}
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{lay.width:.0f}" '
+           f'height="{lay.height + 24:.0f}" viewBox="0 -24 {lay.width:.0f} '
+           f'{lay.height + 24:.0f}" font-family="DejaVu Sans, Arial, sans-serif" '
+           f'font-size="{FONT}">',
+           '<defs><marker id="arrow" viewBox="0 0 10 10" refX="10" refY="5" markerWidth="7" '
+           'markerHeight="7" orient="auto-start-reverse"><path d="M 0 0 L 10 5 L 0 10 z" '
+           'fill="#333"/></marker></defs>',
+           f'<text x="10" y="-6" font-size="14" font-weight="bold">{escape(title)}</text>']
+    for path, (x, y, w, h) in boxes.items():
+        out.append(f'<rect x="{x:.1f}" y="{y:.1f}" width="{w:.1f}" height="{h:.1f}" fill="none" '
+                   f'stroke="#777" stroke-dasharray="6 4"/>')
+        out.append(f'<text x="{x + 4:.1f}" y="{y + FONT:.1f}" fill="#555">{escape(path)}</text>')
+    for e in lay.edges:
+        pts = " ".join(f"{x:.1f},{y:.1f}" for x, y in e.points)
+        colour = "#b03020" if e.feedback else "#333"
+        out.append(f'<polyline points="{pts}" fill="none" stroke="{colour}" stroke-width="1.3" '
+                   f'marker-end="url(#arrow)"><title>{escape(e.src)}.{escape(e.sport)} -&gt; '
+                   f'{escape(e.dst)}.{escape(e.dport)}</title></polyline>')
+    for n in lay.nodes.values():
+        fill = "#eef3fb" if n.kind != "subsystem" else "#f6f0e0"
+        out.append(f'<rect x="{n.x:.1f}" y="{n.y:.1f}" width="{n.w:.1f}" height="{n.h:.1f}" '
+                   f'rx="4" fill="{fill}" stroke="#335"/>')
+        cx = n.x + n.w / 2
+        out.append(f'<text x="{cx:.1f}" y="{n.y + 15:.1f}" text-anchor="middle" '
+                   f'font-weight="bold">{escape(n.name)}</text>')
+        out.append(f'<text x="{cx:.1f}" y="{n.y + n.h - 6:.1f}" text-anchor="middle" '
+                   f'fill="#555" font-style="italic">{escape(n.kind)}</text>')
+        for p in n.inputs:
+            x, y = n.in_port(p)
+            out.append(f'<text x="{x + 3:.1f}" y="{y + 4:.1f}" font-size="10">{escape(p)}</text>')
+        for p in n.outputs:
+            x, y = n.out_port(p)
+            out.append(f'<text x="{x - 3:.1f}" y="{y + 4:.1f}" font-size="10" '
+                       f'text-anchor="end">{escape(p)}</text>')
+    out.append("</svg>")
+    return "\n".join(out) + "\n"
+
+
+def png(lay: Layout, title: str, boxes: dict | None = None, dpi: int = 100) -> bytes:
+    """The layout drawn with matplotlib, as PNG bytes (same geometry as :func:`svg`)."""
+    import io
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import FancyBboxPatch, Rectangle
+    fig = plt.figure(figsize=(lay.width / dpi, (lay.height + 24) / dpi), dpi=dpi)
+    ax = fig.add_axes([0, 0, 1, 1])
+    ax.set_xlim(0, lay.width)
+    ax.set_ylim(lay.height, -24)
+    ax.axis("off")
+    pt = 72.0 / dpi  # font sizes in points for pixel sizes
+    ax.text(10, -6, title, fontsize=14 * pt, fontweight="bold")
+    for path, (x, y, w, h) in (boxes or {}).items():
+        ax.add_patch(Rectangle((x, y), w, h, fill=False, ec="#777", ls="--"))
+        ax.text(x + 4, y + FONT, path, fontsize=FONT * pt, color="#555")
+    for e in lay.edges:
+        colour = "#b03020" if e.feedback else "#333"
+        xs, ys = zip(*e.points)
+        ax.plot(xs[:-1] + (xs[-1] - 6,), ys, color=colour, lw=1.2)
+        ax.annotate("", xy=e.points[-1], xytext=(xs[-1] - 8, ys[-1]),
+                    arrowprops=dict(arrowstyle="-|>", color=colour, lw=1.2))
+    for n in lay.nodes.values():
+        fill = "#eef3fb" if n.kind != "subsystem" else "#f6f0e0"
+        ax.add_patch(FancyBboxPatch((n.x, n.y), n.w, n.h, boxstyle="round,pad=0,rounding_size=4",
+                                    fc=fill, ec="#335"))
+        cx = n.x + n.w / 2
+        ax.text(cx, n.y + 15, n.name, ha="center", fontsize=FONT * pt, fontweight="bold")
+        ax.text(cx, n.y + n.h - 6, n.kind, ha="center", fontsize=FONT * pt, color="#555",
+                style="italic")
+        for p in n.inputs:
+            x, y = n.in_port(p)
+            ax.text(x + 3, y + 4, p, fontsize=10 * pt)
+        for p in n.outputs:
+            x, y = n.out_port(p)
+            ax.text(x - 3, y + 4, p, fontsize=10 * pt, ha="right")
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def draw(diagram, expand: bool = False) -> tuple[Layout, dict]:
+    """The layout of ``diagram`` and its subsystem frames."""
+    nodes, edges, groups = graph(diagram, expand)
+    lay = layout(nodes, edges)
+    return lay, frames(lay, groups)
+
+
+@command("draw", "draw a diagram as SVG or PNG: blocks, ports and wires (feedback runs back)")
+def cmd_draw(argv) -> int:
+    p = argparse.ArgumentParser(prog="divesim draw", description="Draw a block diagram.")
+    _add_diagram_args(p)
+    p.add_argument("-o", "--out", help="output file, .svg or .png (default: NAME.svg here)")
+    p.add_argument("--expand", action="store_true",
+                   help="draw the blocks inside subsystems (in dashed frames)")
+    args = p.parse_args(argv)
+    df = load_diagram(args)
+    name = getattr(df, "name", None) or Path(df.path).stem
+    out = Path(args.out) if args.out else Path(f"{name}.svg")
+    if out.suffix.lower() not in (".svg", ".png"):
+        raise UserError(f"-o {out}: write a .svg or a .png file")
+    lay, boxes = draw(df.diagram, args.expand)
+    from ..core.results import write_bytes
+    title = f"{name} ({Path(df.path).name})"
+    data = svg(lay, title, boxes).encode() if out.suffix.lower() == ".svg" else \
+        png(lay, title, boxes)
+    write_bytes(out, data)
+    print(f"wrote {out} ({len(lay.nodes)} boxes, {len(lay.edges)} wires, "
+          f"{sum(e.feedback for e in lay.edges)} feedback)")
+    return 0
