@@ -50,12 +50,22 @@ def _add_diagram_args(p: argparse.ArgumentParser, required: bool = True) -> None
     p.add_argument("diagram", nargs=None if required else "?", help="YAML diagram file")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="B.P=V",
                    help="override a parameter, e.g. --set plant.u0=1.8 or --set simulation.dt=0.01")
+    p.add_argument("--set-file", dest="set_files", action="append", default=[], metavar="FILE",
+                   help="apply a YAML fragment 'blocks: {B: {P: V}}' (e.g. divesim optimize's "
+                   "optimize_best.yaml) as --set options, before the --set options")
+
+
+def overrides(args) -> list[str]:
+    """The ``--set-file`` fragments' overrides, then the ``--set`` options."""
+    from .core.loader import fragment_overrides
+    files = getattr(args, "set_files", None) or []
+    return [o for f in files for o in fragment_overrides(f)] + list(args.overrides)
 
 
 def load_diagram(args):
     import blocks  # noqa: F401  (registers the block libraries)
     from .core.loader import load
-    return load(args.diagram, args.overrides)
+    return load(args.diagram, overrides(args))
 
 
 @command("run", "run a diagram and write CSV, NPZ, metadata JSON (and a PNG with --plot)")

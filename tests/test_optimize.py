@@ -58,28 +58,54 @@ def history(out):
 signals = st.lists(st.floats(-10, 10), min_size=3, max_size=40)
 
 
+def _settling_reference(t, y, target, band=0.02):
+    """Plain-Python 2 % settling time: the last crossing into the band, interpolated."""
+    tol = band * abs(target - y[0])
+    if tol == 0 or abs(y[-1] - target) > tol:
+        return math.nan
+    last = None
+    for k in range(len(y)):
+        if abs(y[k] - target) > tol:
+            last = k
+    if last is None:
+        return 0.0
+    d0, d1 = abs(y[last] - target) - tol, abs(y[last + 1] - target) - tol
+    return t[last] + d0 / (d0 - d1) * (t[last + 1] - t[last]) - t[0]
+
+
 @settings(max_examples=60, deadline=None)
 @given(signals, st.floats(-5, 5))
-def test_lane_measures_equal_the_single_run_functions(values, target):
-    """Each lane of the vectorised measures equals the 1-D functions of blocks.auv.metrics."""
+def test_lane_measures_against_independent_references(values, target):
+    """Every lane of blocks.batch.measures against scipy's trapezoid and plain loops."""
+    from scipy.integrate import trapezoid
     y = np.array(values)
     t = np.linspace(0.0, 2.0, y.size)
     Y = np.vstack([y, y[::-1], 0.5 * y])
-    targets = np.array([target, target, target])
+    targets = np.full(3, target)
+    got = {name: fn(t, Y) for name, fn in (
+        ("ise", measures.ise), ("iae", measures.iae), ("itae", measures.itae),
+        ("tv", measures.total_variation), ("energy", measures.control_energy),
+        ("max", measures.max_abs), ("rms", measures.rms))}
+    over = measures.overshoot(t, Y, targets)
+    settle = measures.settling_time(t, Y, targets)
     for k, row in enumerate(Y):
-        assert measures.ise(t, Y)[k] == pytest.approx(auv_metrics.ise(t, row), rel=1e-12, abs=1e-12)
-        assert measures.iae(t, Y)[k] == pytest.approx(auv_metrics.iae(t, row), rel=1e-12, abs=1e-12)
-        assert measures.itae(t, Y)[k] == pytest.approx(auv_metrics.itae(t, row), rel=1e-12, abs=1e-12)
-        assert measures.total_variation(t, Y)[k] == pytest.approx(
-            auv_metrics.total_variation(t, row), rel=1e-12, abs=1e-12)
-        assert measures.control_energy(t, Y)[k] == pytest.approx(
-            auv_metrics.control_energy(t, row), rel=1e-12, abs=1e-12)
-        assert measures.max_abs(t, Y)[k] == auv_metrics.max_abs(t, row)
-        for got, ref in ((measures.overshoot(t, Y, targets)[k],
-                          auv_metrics.overshoot(t, row, target)),
-                         (measures.settling_time(t, Y, targets)[k],
-                          auv_metrics.settling_time(t, row, target))):
-            assert (math.isnan(got) and math.isnan(ref)) or got == pytest.approx(ref, abs=1e-9)
+        approx = dict(rel=1e-9, abs=1e-9)
+        assert got["ise"][k] == pytest.approx(trapezoid(row ** 2, t), **approx)
+        assert got["iae"][k] == pytest.approx(trapezoid(np.abs(row), t), **approx)
+        assert got["itae"][k] == pytest.approx(trapezoid(t * np.abs(row), t), **approx)
+        assert got["rms"][k] == pytest.approx(math.sqrt(trapezoid(row ** 2, t) / 2.0), **approx)
+        assert got["tv"][k] == pytest.approx(sum(abs(b - a) for a, b in zip(row, row[1:])),
+                                             **approx)
+        assert got["energy"][k] == pytest.approx(
+            sum((t[i + 1] - t[i]) * row[i] ** 2 for i in range(len(row) - 1)), **approx)
+        assert got["max"][k] == max(abs(v) for v in row)
+        h = target - row[0]
+        want = math.nan if h == 0 else 100 * max(0.0, max((v - target) * math.copysign(1, h)
+                                                         for v in row)) / abs(h)
+        assert (math.isnan(want) and math.isnan(over[k])) or over[k] == pytest.approx(want)
+        want = _settling_reference(t, row, target)
+        assert (math.isnan(want) and math.isnan(settle[k])) or \
+            settle[k] == pytest.approx(want, abs=1e-9)
 
 
 def test_cost_language_against_hand_computed_values():
@@ -105,7 +131,7 @@ def test_cost_language_against_hand_computed_values():
 
 
 # ---------------------------------------------------------------- the known optimum
-def test_recovers_the_lqr_gain(lqr, tmp_path):
+def test_recovers_the_lqr_gain(lqr, tmp_path, cli):
     """ISE + r int u^2 of x' = -a x + b u, u = -K x is least at the LQR gain."""
     import control
     K_lqr, _, _ = control.lqr(np.array([[-A]]), np.array([[B]]), np.array([[1.0]]),
@@ -124,11 +150,13 @@ def test_recovers_the_lqr_gain(lqr, tmp_path):
     fragment = (tmp_path / "out" / "optimize_best.yaml").read_text()
     import yaml
     assert yaml.safe_load(fragment) == {"blocks": {"ctrl": {"k": k}}}
-    # the fragment's value, applied with --set, reproduces the best cost in a single run
-    df = load(lqr, [f"ctrl.k={k!r}"])
-    one = simulate(df.diagram, df.simulation["t_end"], df.simulation["dt"], "rk4")
-    single = (auv_metrics.ise(one.t, one["plant.y"])
-              + R * auv_metrics.ise(one.t, one["neg.y"]))
+    # the fragment, applied to the diagram, reproduces the best cost in a single run
+    code, _, err = cli("run", lqr, "--set-file", tmp_path / "out" / "optimize_best.yaml",
+                       "--out", tmp_path / "run", "--no-progress")
+    assert code == 0, err
+    one = np.load(tmp_path / "run" / "lqr.npz")
+    single = (auv_metrics.ise(one["t"], one["plant.y"])
+              + R * auv_metrics.ise(one["t"], one["neg.y"]))
     assert single == pytest.approx(res.best["values"][0], rel=1e-12)
 
 
@@ -152,8 +180,14 @@ def test_an_interrupted_run_resumes_with_the_same_history(lqr, tmp_path):
     with pytest.raises(KeyboardInterrupt):
         optimize(lqr_problem(lqr), out, on_batch=stop, **kw)
     assert not (out / "optimize.json").exists()
-    cached = len((out / "optimize.cache.jsonl").read_text().splitlines()) - 1
+    prob = lqr_problem(lqr)
+    cached = len(Cache(out / "optimize.cache.jsonl", prob.fingerprint(), prob.columns()).values)
     assert 10 < cached <= 15  # three generations of 5 (a repeated candidate runs once)
+    # a batch cut short while it was written is dropped whole
+    with open(out / "optimize.cache.jsonl", "a") as fh:
+        fh.write('[[["0x1.0p+0"], [1.0')
+    assert len(Cache(out / "optimize.cache.jsonl", prob.fingerprint(),
+                     prob.columns()).values) == cached
     again = optimize(lqr_problem(lqr), out, **kw)
     assert history(out) == history(tmp_path / "whole")
     assert again.cached >= cached and again.computed == whole.computed - cached
@@ -210,6 +244,33 @@ def test_scenarios_with_their_own_costs_sum_or_max(lqr, tmp_path):
                                    prob.columns()))
         assert ev(X)[0] == pytest.approx(want, rel=1e-9)
         assert prob.columns() == ["lqr:cost", "lqr:ISE", "lqr2:cost", "lqr2:ISE"]
+
+
+def test_chunks_on_dask_give_the_same_history(lqr, tmp_path):
+    """Tasks cross to dask workers as pickles; a dask cluster gives the same history."""
+    import pickle
+    distributed = pytest.importorskip("dask.distributed")
+    from blocks.batch.optimize import run_task
+
+    def prob():
+        return problem([load(lqr)], [parse_param("ctrl.k=0:3")], COST, track="plant.y:zero.y",
+                       chunk=2)
+    p = prob()
+    ev = Evaluator(p, Cache(tmp_path / "c.jsonl", p.fingerprint(), p.columns()))
+    task = ev.tasks(np.array([[0.3], [0.9], [1.5]]))[1]
+    here, there = run_task(task), run_task(pickle.loads(pickle.dumps(task)))
+    assert here["cost"].tobytes() == there["cost"].tobytes()
+    kw = dict(popsize=5, maxiter=2, polish_iter=2, plot=False)
+    optimize(prob(), tmp_path / "none", scheduler="none", **kw)
+    cluster = distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                       protocol="tcp", dashboard_address=None,
+                                       silence_logs=40)
+    try:
+        res = optimize(prob(), tmp_path / "dask", scheduler=cluster.scheduler_address, **kw)
+    finally:
+        cluster.close()
+    assert res.scheduler.startswith("tcp://")
+    assert history(tmp_path / "dask") == history(tmp_path / "none")
 
 
 def test_a_diverging_candidate_costs_inf(lqr, tmp_path):
@@ -269,8 +330,10 @@ def test_auv_scenarios_with_corners_and_per_scenario_constants(repo, tmp_path, c
     (["--param", "ctrl.k=0:3", "--cost", "ISE", "--cost", "IAE"], ["one cost for every"]),
     (["--param", "ctrl.k=0:3", "--track", "plant.y"], ["OUTPUT:REFERENCE"]),
     (["--param", "ctrl.k=0:3", "--track", "plant.y:zro.y"], ["no signal 'zro.y'"]),
+    (["--param", "ctrl.k=0:3", "--set-file", "lqr.yaml"], ["a parameter file is a mapping"]),
 ])
 def test_user_errors_exit_2(lqr, tmp_path, cli, args, expect):
+    args = [str(lqr) if a == "lqr.yaml" else a for a in args]
     if "--cost" not in args:
         args = args + ["--cost", "ISE"]
     code, out, err = cli("optimize", lqr, "--track", "plant.y:zero.y", *args, "--popsize", "2",

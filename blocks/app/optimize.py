@@ -5,7 +5,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..cli import Progress, command
+from ..cli import Progress, command, overrides
 from ..core.errors import UserError
 
 EPILOG = """\
@@ -38,6 +38,9 @@ def cmd_optimize(argv) -> int:
                    "scenarios, every one with the same tuned parameters")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="B.P=V",
                    help="override a parameter in every diagram, e.g. --set simulation.dt=0.01")
+    p.add_argument("--set-file", dest="set_files", action="append", default=[], metavar="FILE",
+                   help="apply a YAML fragment 'blocks: {B: {P: V}}' (e.g. an earlier "
+                   "optimize_best.yaml) to every diagram, before the --set options")
     p.add_argument("--param", dest="params", action="append", default=[],
                    metavar="B.P=LOW:HIGH[:log]", help="a tuned float parameter and its bounds "
                    "(repeatable; :log searches on a logarithmic scale)")
@@ -97,7 +100,8 @@ def cmd_optimize(argv) -> int:
     params = [parse_param(t) for t in args.params]
     corners = [parse_corner(t) for t in args.corners]
     defines = dict(parse_define(t) for t in args.defines)
-    dfs = [load(path, args.overrides) for path in args.diagrams]
+    sets = overrides(args)
+    dfs = [load(path, sets) for path in args.diagrams]
     prob = problem(dfs, params, args.costs, corners, args.over, args.aggregate, defines,
                    args.track, args.actuator, args.chunk)
     out = (Path(args.out) if args.out else

@@ -1,5 +1,8 @@
 """Performance measures of a dive: small functions of ``(t, signal)``.
 
+The computations are those of :mod:`blocks.batch.measures` (one value per
+lane of a batch); these are their one-run forms, which check the shapes.
+
 All integrals use the trapezoidal rule on the logged samples, except
 :func:`control_energy`, whose default treats the signal as zero-order held
 (as the stern-plane command of a sampled controller is). The tracking error
@@ -19,6 +22,8 @@ import math
 
 import numpy as np
 
+from ..batch import measures as _lanes
+
 __all__ = ["tracking_error", "ise", "iae", "itae", "overshoot", "settling_time",
            "max_abs", "control_energy", "total_variation", "step_bounds", "segments"]
 
@@ -30,12 +35,6 @@ def _arrays(t, x):
         raise ValueError(f"t and the signal must be 1-D arrays of one length, got shapes "
                          f"{t.shape} and {x.shape}")
     return t, x
-
-
-def _trapezoid(t, y) -> float:
-    if t.size < 2:
-        return 0.0
-    return float(np.sum(0.5 * np.diff(t) * (y[1:] + y[:-1])))
 
 
 def tracking_error(z_d, z) -> np.ndarray:
@@ -70,7 +69,7 @@ def ise(t, e) -> float:
         ``int e^2 dt`` (trapezoidal rule), in the error's unit squared times s.
     """
     t, e = _arrays(t, e)
-    return _trapezoid(t, e * e)
+    return _lanes.ise(t, e)
 
 
 def iae(t, e) -> float:
@@ -89,7 +88,7 @@ def iae(t, e) -> float:
         ``int |e| dt`` (trapezoidal rule).
     """
     t, e = _arrays(t, e)
-    return _trapezoid(t, np.abs(e))
+    return _lanes.iae(t, e)
 
 
 def itae(t, e) -> float:
@@ -109,7 +108,7 @@ def itae(t, e) -> float:
         ``int t |e| dt`` (trapezoidal rule).
     """
     t, e = _arrays(t, e)
-    return _trapezoid(t, t * np.abs(e))
+    return _lanes.itae(t, e)
 
 
 def overshoot(t, y, target, y0=None) -> float:
@@ -135,12 +134,9 @@ def overshoot(t, y, target, y0=None) -> float:
         height.
     """
     t, y = _arrays(t, y)
-    y0 = float(y[0]) if y0 is None else float(y0)
-    h = float(target) - y0
-    if h == 0.0 or y.size == 0:
+    if y.size == 0:
         return math.nan
-    beyond = (y - float(target)) * math.copysign(1.0, h)
-    return 100.0 * max(0.0, float(np.max(beyond))) / abs(h)
+    return _lanes.overshoot(t, y, target, y0)
 
 
 def settling_time(t, y, target, y0=None, band=0.02) -> float:
@@ -169,19 +165,9 @@ def settling_time(t, y, target, y0=None, band=0.02) -> float:
         the band at the last sample (not settled) or the step has zero height.
     """
     t, y = _arrays(t, y)
-    y0 = float(y[0]) if y0 is None else float(y0)
-    tol = band * abs(float(target) - y0)
-    if tol == 0.0 or y.size == 0:
+    if y.size == 0:
         return math.nan
-    dev = np.abs(y - float(target)) - tol  # > 0 outside the band
-    if dev[-1] > 0.0:
-        return math.nan
-    outside = np.flatnonzero(dev > 0.0)
-    if outside.size == 0:
-        return 0.0
-    i = int(outside[-1])  # last sample outside; i + 1 is inside
-    frac = dev[i] / (dev[i] - dev[i + 1])
-    return float(t[i] + frac * (t[i + 1] - t[i]) - t[0])
+    return _lanes.settling_time(t, y, target, y0, band)
 
 
 def max_abs(t, u) -> float:
@@ -200,7 +186,7 @@ def max_abs(t, u) -> float:
         ``max |u|``.
     """
     t, u = _arrays(t, u)
-    return float(np.max(np.abs(u))) if u.size else 0.0
+    return _lanes.max_abs(t, u)
 
 
 def control_energy(t, u, hold=True) -> float:
@@ -223,11 +209,7 @@ def control_energy(t, u, hold=True) -> float:
         ``int u^2 dt`` in rad^2 s for a stern-plane angle.
     """
     t, u = _arrays(t, u)
-    if not hold:
-        return _trapezoid(t, u * u)
-    if t.size < 2:
-        return 0.0
-    return float(np.sum(np.diff(t) * u[:-1] ** 2))
+    return _lanes.control_energy(t, u, hold)
 
 
 def total_variation(t, u) -> float:
@@ -248,7 +230,7 @@ def total_variation(t, u) -> float:
         move from a to b gives ``|b - a|``; every extra reversal adds to it.
     """
     t, u = _arrays(t, u)
-    return float(np.sum(np.abs(np.diff(u))))
+    return _lanes.total_variation(t, u)
 
 
 def step_bounds(h, u0) -> dict:

@@ -24,6 +24,7 @@ import os
 import re
 import shutil
 import time
+import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -291,8 +292,11 @@ def execute(tasks: list[ChunkTask], scheduler: str, on_done: Callable[[dict], No
                else dask_client(scheduler, workers, len(tasks)))
     with context as client:
         from dask.distributed import as_completed
+        # a key of its own per call: a client kept open across calls (divesim optimize)
+        # must never hand back a finished task of an earlier call under the same key
+        token = uuid.uuid4().hex[:8]
         futures = [client.submit(runner, task, key=f"divesim-chunk-{task.fingerprint[:12]}-"
-                                 f"{task.index}", pure=False) for task in tasks]
+                                 f"{token}-{task.index}", pure=False) for task in tasks]
         total = sum(t.stop - t.start for t in tasks)
         done = 0
         try:

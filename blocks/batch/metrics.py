@@ -1,4 +1,4 @@
-"""The metrics of a sweep, one value per variant, by :mod:`blocks.auv.metrics`.
+"""The metrics of a sweep, one value per variant, by :mod:`blocks.batch.measures`.
 
 With ``y`` the output (the depth by default), ``r`` the reference and ``u``
 the control (the stern-plane angle delta), for each variant:
@@ -11,14 +11,15 @@ the control (the stern-plane angle delta), for each variant:
 * ``max_abs_delta``: ``max |u|``;  ``tv_delta``: the total variation of ``u``.
 
 All are computed on the logged samples (every ``log_every``-th step) by the
-functions of :mod:`blocks.auv.metrics`, so a sweep's numbers are those of
-the same functions applied to a single run's CSV.
+functions of :mod:`blocks.batch.measures`, which :mod:`blocks.auv.metrics`
+also uses, so a sweep's numbers are those of the same functions applied to a
+single run's CSV.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ..auv import metrics as _m
+from . import measures as _m
 
 #: (name, unit) of every metric, in CSV column order; Y is the output's unit, U the control's.
 METRICS: tuple[tuple[str, str], ...] = (
@@ -39,7 +40,7 @@ def one(t, y, r, u) -> dict[str, float]:
     """The metrics of one run (1-D signals sampled at ``t``)."""
     t = np.asarray(t, dtype=float)
     y, r, u = (np.asarray(v, dtype=float) for v in (y, r, u))
-    e = _m.tracking_error(r, y)
+    e = r - y
     target = float(r[-1])
     with np.errstate(all="ignore"):
         return {"ise": _m.ise(t, e), "iae": _m.iae(t, e),

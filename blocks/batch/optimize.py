@@ -346,13 +346,24 @@ def run_task(task: OptTask, progress: Callable[[float], None] | None = None) -> 
 
 # ---------------------------------------------------------------- the evaluation cache
 class Cache:
-    """Evaluations of one problem on disk: a JSON header line, then one line per candidate."""
+    """Evaluations of one problem on disk: a JSON header line, then one line per batch.
+
+    A batch is one line, written at once: a line cut short by an interruption is
+    dropped whole, so a resumed run computes that batch again with the same lanes.
+    """
 
     def __init__(self, path: Path, fingerprint: str, columns: list[str], restart: bool = False):
         self.path, self.fingerprint, self.columns = path, fingerprint, columns
         self.values: dict[tuple, list] = {}
         if path.exists():
-            lines = path.read_text().splitlines()
+            text = path.read_text()
+            if not text.endswith("\n"):  # a batch cut short: drop it, so appends stay lines
+                text = text[:text.rfind("\n") + 1]
+                path.write_text(text)
+            lines = text.splitlines()
+            if not lines:
+                path.unlink()  # cut short before its header: nothing in it
+        if path.exists():
             header = None
             with contextlib.suppress(ValueError, IndexError):
                 header = json.loads(lines[0])
@@ -365,10 +376,11 @@ class Cache:
             else:
                 for line in lines[1:]:
                     try:
-                        key, vals = json.loads(line)
+                        entries = json.loads(line)
                     except ValueError:
-                        continue  # a line cut short by an interruption
-                    self.values[tuple(key)] = vals
+                        continue  # a batch cut short by an interruption
+                    for key, vals in entries:
+                        self.values[tuple(key)] = vals
         if not path.exists():
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text(json.dumps({"fingerprint": fingerprint, "columns": columns}) + "\n")
@@ -378,12 +390,12 @@ class Cache:
         return tuple(float(v).hex() for v in x)
 
     def add(self, entries: list[tuple[tuple, list]]) -> None:
+        line = json.dumps([[list(key), vals] for key, vals in entries]) + "\n"
         with open(self.path, "a") as fh:
-            for key, vals in entries:
-                self.values[key] = vals
-                fh.write(json.dumps([list(key), vals]) + "\n")
+            fh.write(line)
             fh.flush()
             os.fsync(fh.fileno())
+        self.values.update(entries)
 
 
 # ---------------------------------------------------------------- evaluating candidates
@@ -414,11 +426,12 @@ class Evaluator:
         for k, v in prob.corner_values.items():
             values[k] = np.tile(v, X.shape[0])
         lanes = X.shape[0] * nc
+        # chunks of at most prob.chunk lanes, of (nearly) equal size
+        cuts = np.linspace(0, lanes, -(-lanes // prob.chunk) + 1).round().astype(int)
         out = []
         for s, sc in enumerate(prob.scenarios):
             data = {k: v for k, v in sc.df.data.items() if k != "sweep"}
-            for a in range(0, lanes, prob.chunk):
-                b = min(a + prob.chunk, lanes)
+            for a, b in zip(cuts[:-1].tolist(), cuts[1:].tolist()):
                 out.append(OptTask(len(out), a, b, s, data, sc.df.path, dict(sc.df.simulation),
                                    {k: v[a:b] for k, v in values.items()}, sc.log, sc.cost,
                                    sc.defaults, sc.constants, self.fingerprint))

@@ -204,6 +204,33 @@ def apply_overrides(data: dict, overrides: list[str], file: str, locs: dict | No
             locs[path] = locs[path + ("__key__",)] = Loc.option(text)
 
 
+def fragment_overrides(path: str | Path) -> list[str]:
+    """``--set`` overrides from a YAML fragment of a diagram (``divesim optimize``'s
+    ``optimize_best.yaml``): ``blocks: {BLOCK: {PARAM: VALUE, ...}, ...}``, optionally
+    ``simulation: {KEY: VALUE}``."""
+    file = str(path)
+    try:
+        text = Path(path).read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UserError(f"--set-file: cannot read {file}: {exc}") from None
+    data, locs = parse_yaml(text, file)
+    usage = ("a parameter file is a mapping 'blocks: {BLOCK: {PARAM: VALUE}}' "
+             "(optionally 'simulation: {KEY: VALUE}')")
+    if not isinstance(data, dict) or not data or set(data) - {"blocks", "simulation"}:
+        raise UserError(usage, Loc(file, 1, 1))
+    blocks, sim = data.get("blocks") or {}, data.get("simulation") or {}
+    for head, section in (("blocks", blocks), ("simulation", sim)):
+        if not isinstance(section, dict):
+            raise UserError(usage, _where(locs, (head,), file))
+    out = []
+    for block, params in blocks.items():
+        if not isinstance(params, dict):
+            raise UserError(f"{usage}; blocks.{block} is not a mapping of parameters",
+                            _where(locs, ("blocks", block), file))
+        out += [f"{block}.{k}={json.dumps(v)}" for k, v in params.items()]
+    return out + [f"simulation.{k}={json.dumps(v)}" for k, v in sim.items()]
+
+
 # ---------------------------------------------------------------- building
 def _number(value, what: str, loc: Loc) -> float:
     if isinstance(value, bool):
