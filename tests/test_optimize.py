@@ -160,6 +160,30 @@ def test_recovers_the_lqr_gain(lqr, tmp_path, cli):
     assert single == pytest.approx(res.best["values"][0], rel=1e-12)
 
 
+def test_a_named_parameter_is_tuned_and_its_fragment_applies(tmp_path, cli):
+    """--param params.NAME tunes a value of the diagram's parameters: section."""
+    path = tmp_path / "named.yaml"
+    path.write_text(LQR.replace("name: lqr\n", "name: named\nparameters: {K: 0.5}\n")
+                    .replace("ctrl:  {type: gain, k: 0.5}", "ctrl:  {type: gain, k: K}"))
+    code, out, err = cli("optimize", path, "--param", "params.K=0:3", "--track",
+                         "plant.y:zero.y", "--cost", COST, "--popsize", "4", "--maxiter", "2",
+                         "--no-polish", "--scheduler", "none", "--out", tmp_path / "o",
+                         "--no-progress")
+    assert code == 0, err
+    import yaml
+    meta = json.loads((tmp_path / "o" / "optimize.json").read_text())
+    k = meta["best"]["params"]["params.K"]
+    fragment = yaml.safe_load((tmp_path / "o" / "optimize_best.yaml").read_text())
+    assert fragment == {"parameters": {"K": k}}
+    code, _, err = cli("run", path, "--set-file", tmp_path / "o" / "optimize_best.yaml",
+                       "--out", tmp_path / "run", "--no-progress")
+    assert code == 0, err
+    one = np.load(tmp_path / "run" / "named.npz")
+    single = (auv_metrics.ise(one["t"], one["plant.y"])
+              + R * auv_metrics.ise(one["t"], one["neg.y"]))
+    assert single == pytest.approx(meta["best"]["cost"], rel=1e-12)
+
+
 def test_same_seed_same_history_and_another_seed_differs(lqr, tmp_path):
     kw = dict(popsize=4, maxiter=3, polish=False, scheduler="none", plot=False)
     optimize(lqr_problem(lqr), tmp_path / "a", seed=7, **kw)

@@ -41,6 +41,7 @@ from typing import Callable
 import numpy as np
 
 from ..core.errors import UserError
+from ..core.workspace import PREFIX as PARAMS
 from .batch import (batch_run, diagram_digest, dask_client, execute, metric_signals,
                     resolve_scheduler)
 from .cost import Cost, default_hint
@@ -532,8 +533,12 @@ def _x0(prob: Problem) -> np.ndarray | None:
     df = prob.scenarios[0].df
     u = []
     for p in prob.params:
-        v = df.diagram.blocks[p.block].param_values.get(p.param)
-        if not isinstance(v, (int, float)) or not p.low <= float(v) <= p.high:
+        if p.block == PARAMS:  # a named parameter: its value if it is a plain number
+            v = (df.data.get("parameters") or {}).get(p.param)
+        else:
+            v = df.diagram.blocks[p.block].param_values.get(p.param)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or \
+                not p.low <= float(v) <= p.high:
             return None
         u.append(float(p.to_unit(float(v))))
     return np.clip(np.array(u), 0.0, 1.0)

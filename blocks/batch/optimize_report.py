@@ -49,17 +49,26 @@ def best_yaml(result) -> str:
     """The best parameters as a diagram fragment (full precision)."""
     if result.best is None:
         return "# divesim optimize: no candidate had a finite cost\nblocks: {}\n"
+    from ..core.workspace import PREFIX
+    named: dict[str, float] = {}
     by_block: dict[str, dict] = {}
     for target, v in result.best_params.items():
         block, param = target.split(".")
-        by_block.setdefault(block, {})[param] = v
+        if block == PREFIX:
+            named[param] = v
+        else:
+            by_block.setdefault(block, {})[param] = v
     lines = [f"# divesim optimize: best cost {float(result.best['values'][0])!r} "
              f"(evaluation {result.best['eval']} of {len(result.history)}, {result.status})",
-             "# merge into the diagram's blocks, or run with:",
-             f"#   {set_options(result)}", "blocks:"]
-    for block, params in by_block.items():
-        lines.append(f"  {block}:")
-        lines.extend(f"    {k}: {v!r}" for k, v in params.items())
+             "# apply with --set-file THIS_FILE, or with:", f"#   {set_options(result)}"]
+    if named:
+        lines.append("parameters:")
+        lines.extend(f"  {k}: {v!r}" for k, v in named.items())
+    if by_block:
+        lines.append("blocks:")
+        for block, params in by_block.items():
+            lines.append(f"  {block}:")
+            lines.extend(f"    {k}: {v!r}" for k, v in params.items())
     return "\n".join(lines) + "\n"
 
 

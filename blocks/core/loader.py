@@ -206,8 +206,8 @@ def apply_overrides(data: dict, overrides: list[str], file: str, locs: dict | No
 
 def fragment_overrides(path: str | Path) -> list[str]:
     """``--set`` overrides from a YAML fragment of a diagram (``divesim optimize``'s
-    ``optimize_best.yaml``): ``blocks: {BLOCK: {PARAM: VALUE, ...}, ...}``, optionally
-    ``simulation: {KEY: VALUE}``."""
+    ``optimize_best.yaml``): ``blocks: {BLOCK: {PARAM: VALUE, ...}, ...}``,
+    ``parameters: {NAME: VALUE}`` and ``simulation: {KEY: VALUE}``, each optional."""
     file = str(path)
     try:
         text = Path(path).read_text()
@@ -215,11 +215,13 @@ def fragment_overrides(path: str | Path) -> list[str]:
         raise UserError(f"--set-file: cannot read {file}: {exc}") from None
     data, locs = parse_yaml(text, file)
     usage = ("a parameter file is a mapping 'blocks: {BLOCK: {PARAM: VALUE}}' "
-             "(optionally 'simulation: {KEY: VALUE}')")
-    if not isinstance(data, dict) or not data or set(data) - {"blocks", "simulation"}:
+             "(and/or 'parameters: {NAME: VALUE}', 'simulation: {KEY: VALUE}')")
+    if not isinstance(data, dict) or not data or \
+            set(data) - {"blocks", "parameters", "simulation"}:
         raise UserError(usage, Loc(file, 1, 1))
     blocks, sim = data.get("blocks") or {}, data.get("simulation") or {}
-    for head, section in (("blocks", blocks), ("simulation", sim)):
+    named = data.get("parameters") or {}
+    for head, section in (("blocks", blocks), ("parameters", named), ("simulation", sim)):
         if not isinstance(section, dict):
             raise UserError(usage, _where(locs, (head,), file))
     out = []
@@ -228,7 +230,8 @@ def fragment_overrides(path: str | Path) -> list[str]:
             raise UserError(f"{usage}; blocks.{block} is not a mapping of parameters",
                             _where(locs, ("blocks", block), file))
         out += [f"{block}.{k}={json.dumps(v)}" for k, v in params.items()]
-    return out + [f"simulation.{k}={json.dumps(v)}" for k, v in sim.items()]
+    return (out + [f"params.{k}={json.dumps(v)}" for k, v in named.items()]
+            + [f"simulation.{k}={json.dumps(v)}" for k, v in sim.items()])
 
 
 # ---------------------------------------------------------------- building
