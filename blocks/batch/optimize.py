@@ -40,7 +40,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..core.errors import UserError
+from ..core.errors import UserError, did_you_mean
 from ..core.workspace import PREFIX as PARAMS
 from .batch import (batch_run, diagram_digest, dask_client, execute, metric_signals,
                     resolve_scheduler)
@@ -268,13 +268,11 @@ def problem(dfs, params: list[Tuned], cost, corners: list[Axis] = (), over: str 
         names = df.diagram.compile().signal_names
         for s in c.signals():
             if s not in names:
-                from ..core.errors import did_you_mean
                 raise UserError(f"--cost: no signal '{s}' in {df.path}{did_you_mean(s, names)}")
         chosen = {"output": ys, "reference": rs, "control": actuator}
         for key, opt in (("output", "--track"), ("reference", "--track"),
                          ("control", "--actuator")):
             if chosen[key] and chosen[key] not in names:
-                from ..core.errors import did_you_mean
                 raise UserError(f"{opt}: no signal '{chosen[key]}' in {df.path}"
                                 f"{did_you_mean(chosen[key], names)}")
         try:
