@@ -609,11 +609,14 @@ def optimize(prob: Problem, out: str | Path, seed: int = 0, popsize: int = 15,
                 _check_first(ev, prob)
             return _penalised(c)
 
+        # scipy >= 1.15 takes rng=, older versions the same Generator as seed=
+        import inspect
+        key = "rng" if "rng" in inspect.signature(differential_evolution).parameters else "seed"
         try:
             res = differential_evolution(
                 f_de, [(0.0, 1.0)] * n, popsize=popsize, maxiter=maxiter, tol=tol,
-                rng=np.random.default_rng(int(seed)), polish=False, init="latinhypercube",
-                updating="deferred", vectorized=True, x0=_x0(prob))
+                polish=False, init="latinhypercube", updating="deferred", vectorized=True,
+                x0=_x0(prob), **{key: np.random.default_rng(int(seed))})
             de_info = {"message": str(res.message), "success": bool(res.success),
                        "generations": int(res.nit), "evaluations": int(res.nfev)}
             status = "converged" if res.success else "maxiter"
