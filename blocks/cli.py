@@ -145,10 +145,16 @@ def describe_block(cls) -> str:
     return "\n".join(lines)
 
 
-@command("fmu", "build the AUV plant FMU: divesim fmu build [--out DIR]")
+@command("fmu", "build the AUV plant FMU (divesim fmu build [--out DIR]) or export a "
+                "diagram as an FMU (divesim fmu export DIAGRAM ...)")
 def cmd_fmu(argv) -> int:
+    if argv and argv[0] == "export":
+        from fmu.export import main as export_main
+        return export_main(argv[1:])
     if not argv or argv[0] != "build":
-        raise UserError("usage: divesim fmu build [--out DIR] [--fmi-version 2.0]")
+        raise UserError("usage: divesim fmu build [--out DIR] [--fmi-version 2.0|3.0] | "
+                        "divesim fmu export DIAGRAM [--inputs B.P,...] [--outputs B.P,...] "
+                        "[--fmi-version 2.0|3.0] [--out DIR]")
     from fmu.build import main as build_main
     return build_main(argv[1:])
 

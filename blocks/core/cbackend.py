@@ -23,7 +23,8 @@ CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_int64, ctypes.c_int64, ctypes
                             _P, _P, _P)
 _ARGS = [ctypes.c_int64, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
          ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
-         ctypes.c_void_p, ctypes.c_void_p, CALLBACK]
+         ctypes.c_void_p, ctypes.c_void_p, CALLBACK, ctypes.c_void_p, ctypes.c_void_p,
+         ctypes.c_int64]
 
 
 def _ptr(a: np.ndarray):
@@ -119,7 +120,8 @@ class CRun:
     def chunk(self, k0: int, k1: int) -> int:
         k = self.fn(k0, k1, self.lanes, _ptr(self.X), _ptr(self.D), _ptr(self.L),
                     _ptr(self.log), self.rows, ctypes.cast(self.T, ctypes.c_void_p),
-                    _ptr(self.TN), _ptr(self.LC), _ptr(self.KBAD), self.cb)
+                    _ptr(self.TN), _ptr(self.LC), _ptr(self.KBAD), self.cb, None, None,
+                    self.sim.n_steps)
         if k == -2:
             err, self.error = self.error, None
             raise err

@@ -68,27 +68,41 @@ class _Untraceable(Exception):
 
 
 def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: list[int],
-             log_every: int, last_step: int, lanes: int | None = None) -> Generated:
-    """C source of the loop (see the module docstring); blocks must be initialized."""
+             log_every: int, last_step: int, lanes: int | None = None,
+             inputs: dict[int, str] | None = None, outputs: list[int] | None = None,
+             refuse_python_only: str | None = None) -> Generated:
+    """C source of the loop (see the module docstring); blocks must be initialized.
+
+    ``inputs`` maps signals to C expressions read instead of their producing
+    block (an FMU's inputs, ``U[i]``); ``outputs`` lists signals written to
+    ``Y`` at every step (an FMU's outputs). ``refuse_python_only`` (what is
+    being done, e.g. "exporting an FMU") refuses Python-only blocks as batch
+    runs do.
+    """
+    inputs = inputs or {}
     python_only: dict[int, str] = {}
     probe = Graph(lanes)
+    feeders = {schedule.producer(j)[0] for j in inputs}
     for b, blk in enumerate(schedule.blocks):
-        why = trace_block(blk, probe)
+        why = None if b in feeders else trace_block(blk, probe)
         if why is not None:
             python_only[b] = why
-    if lanes is not None and python_only:
+    refuse = refuse_python_only or ("batch runs on the C backend" if lanes is not None
+                                    else None)
+    if refuse and python_only:
         b, why = next(iter(python_only.items()))
         blk = schedule.blocks[b]
         raise DiagramError(f"backend c: block '{blk.name}' ({blk.type_name}) has no C form "
-                           f"({why}); batch runs on the C backend need C forms for every "
-                           "block: run this batch with backend python")
+                           f"({why}); {refuse} needs C forms for every block"
+                           + ("; run this batch with backend python" if refuse_python_only is None
+                              else ""))
     while True:
         try:
             with _no_gc():  # a large graph is many small objects: no cycles to collect
                 return _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step,
-                             lanes, python_only)
+                                 lanes, python_only, inputs, outputs or [])
         except _Untraceable as exc:  # traced alone but not in place: call it back
-            if lanes is not None or exc.b in python_only:
+            if refuse or exc.b in python_only:
                 blk = schedule.blocks[exc.b]
                 raise DiagramError(f"backend c: block '{blk.name}' ({blk.type_name}) has no "
                                    f"C form ({exc.why})") from None
@@ -107,7 +121,7 @@ def _no_gc():
 
 
 def _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step, lanes,
-              python_only) -> Generated:
+              python_only, inputs, outputs) -> Generated:
     s = schedule
     blocks = s.blocks
     g = Graph(lanes)
@@ -124,20 +138,24 @@ def _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step, l
         d_var[b] = [f"d{pos + i}" for i in range(n)]
         pos += n
     nx = s.n_states
-    bound = {b: BoundTrace(blocks[b]) for b in range(nb) if b not in python_only}
+    feeders = {s.producer(j)[0] for j in inputs}
+    bound = {b: BoundTrace(blocks[b]) for b in range(nb)
+             if b not in python_only and b not in feeders}
     try:
         return _emit(s, g, em, tableau, h, ratios, log_signals, log_every, last_step, lanes,
                      python_only, discrete, continuous, held, held_var, d_layout, d_var, nx,
-                     bound)
+                     bound, inputs, outputs)
     finally:
         for bt in bound.values():
             bt.restore()
 
 
 def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, python_only,
-          discrete, continuous, held, held_var, d_layout, d_var, nx, bound) -> Generated:
+          discrete, continuous, held, held_var, d_layout, d_var, nx, bound, inputs,
+          out_signals) -> Generated:
     blocks = s.blocks
     sig: dict[int, object] = {}                 # signal index -> node of its current value
+    fed = {s.producer(j)[0]: g.leaf(c) for j, c in inputs.items()}  # block -> input leaf
     poison = g.leaf("DV_UNAVAILABLE")           # an input not computed yet at this point
     for j, v in held_var.items():
         sig[j] = g.leaf(v)
@@ -181,6 +199,8 @@ def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, py
 
     def outputs(b, tnode, xs, tvar):
         blk = blocks[b]
+        if b in fed:
+            return [fed[b]]
         if b in python_only:
             return [g.leaf(c) for c in callback(b, 0, tvar, xs)]
         x = d_tuple[b] if blk.is_discrete else states(b, xs)
@@ -193,9 +213,11 @@ def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, py
              "const double *u, double *out);")
     L.append("int64_t dv_run(int64_t k0, int64_t k1, int64_t lanes, double *X, double *D, "
              "double *Lh, double *LOG, int64_t rows, const double *const *T, "
-             "const int64_t *TN, const double *LC, int64_t *KBAD, dv_cb cb)\n{")
+             "const int64_t *TN, const double *LC, int64_t *KBAD, dv_cb cb, const double *U, "
+             "double *Y, int64_t klast)\n{")
     L.append(f"  const double H = {literal(h)};")
-    L.append("  (void)T; (void)TN; (void)LC; (void)KBAD; (void)cb; (void)rows; (void)LOG;")
+    L.append("  (void)T; (void)TN; (void)LC; (void)KBAD; (void)cb; (void)rows; (void)LOG; "
+             "(void)U; (void)Y;")
     L.append("  for (int64_t lane = 0; lane < lanes; lane++) {")
     head_at = len(L)
     nd = sum(n for _, n in d_layout)
@@ -228,11 +250,18 @@ def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, py
             for o, n in enumerate(outputs(b, t_major, x_leaf, "t")):
                 sig[s.signal_of[(b, o)]] = n
     major_sig = dict(sig)
-    # -- log
+    # -- outputs (FMU) and log
+    if out_signals:
+        em.line("if (Y) {")
+        em.push()
+        for i, j in enumerate(out_signals):
+            em.line(f"  Y[{i}] = {em.expr(sig[j])};")
+        em.pop()
+        em.line("}")
     if log_every == 1:
-        em.line("{")
+        em.line("if (LOG) {")
     else:
-        em.line(f"if (k % {log_every} == 0) {{")
+        em.line(f"if (LOG && k % {log_every} == 0) {{")
     em.push()
     em.indent += "  "
     em.line(f"double *r = LOG + lane * rows + k / {log_every};")
@@ -251,7 +280,7 @@ def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, py
         else:
             em.line("  if (KBAD[lane] < 0) KBAD[lane] = k;")
         em.line("}")
-    em.line(f"if (k == {last_step}) break;")
+    em.line("if (k == klast) break;")
     # -- discrete updates
     for b in discrete:
         blk = blocks[b]

@@ -299,8 +299,13 @@ def build_block(name: str, spec: dict, full_name: str, env: dict, locs: dict, fi
     return block, where("__key__")
 
 
-def load(path: str | Path, overrides: list[str] | None = None) -> DiagramFile:
-    """Load, check and build a diagram file (``--set`` style ``overrides`` applied)."""
+def load(path: str | Path, overrides: list[str] | None = None,
+         check_wiring: bool = True) -> DiagramFile:
+    """Load, check and build a diagram file (``--set`` style ``overrides`` applied).
+
+    ``check_wiring=False`` skips compiling the diagram (``divesim fmu export``
+    turns unconnected inputs into FMU inputs).
+    """
     file = str(path)
     data, locs = read(file)
     if overrides:
@@ -325,7 +330,8 @@ def load(path: str | Path, overrides: list[str] | None = None) -> DiagramFile:
                         _where(locs, ("simulation", "t_end"), file))
     diagram = build(data, locs, file)
     try:
-        diagram.compile()
+        if check_wiring:
+            diagram.compile()
     except DiagramError as exc:
         raise UserError(exc.message, exc.loc or Loc(file)) from None
     outputs = data.get("outputs") or {}

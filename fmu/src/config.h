@@ -23,6 +23,9 @@
 /* The model has three continuous states z, theta, q, in this order, with
  * contiguous value references, and their derivatives likewise. */
 #define NX 3
+/* first value references of the state vector and of its derivative (cosimulation.c) */
+#define VR_STATES VR_z
+#define VR_DERIVATIVES VR_der_z
 
 #if VR_theta != VR_z + 1 || VR_q != VR_z + 2
 #error "params.h: the states must have contiguous value references z, theta, q"

@@ -319,9 +319,18 @@ CsStatus cs_do_step(ModelInstance *inst, const char *function, double t, double 
                  "(use %s to go back)", function, t, inst->time, inst->version->setFMUState);
         return cs_fail(inst);
     }
-    if (H > 0.0 && model_do_step(inst->r, H) < 0) {
-        logError(inst, "%s: the state became non-finite at t = %g", function, inst->time + H);
-        return cs_fail(inst);
+    if (H > 0.0) {
+        const long n = model_do_step(inst->r, H);
+        if (n == MODEL_STEP_NOT_MULTIPLE) {
+            logError(inst, "%s: communicationStepSize %g is not a whole number of the "
+                     "model's fixed steps", function, H);
+            return cs_fail(inst);
+        }
+        if (n < 0) {
+            logError(inst, "%s: the state became non-finite at t = %g", function,
+                     inst->time + H);
+            return cs_fail(inst);
+        }
     }
     inst->time = t + H;
     return CS_OK;
@@ -346,7 +355,7 @@ CsStatus cs_set_time(ModelInstance *inst, const char *function, double time) {
 CsStatus cs_set_continuous_states(ModelInstance *inst, const char *function, const double x[],
                                   size_t n, const char *arg) {
     if (invalidStateVector(inst, function, ContinuousTimeMode, n, arg, x)) return CS_ERROR;
-    memcpy(&inst->r[VR_z], x, NX * sizeof(double));
+    memcpy(&inst->r[VR_STATES], x, NX * sizeof(double));
     return CS_OK;
 }
 
@@ -354,7 +363,7 @@ CsStatus cs_get_continuous_states(ModelInstance *inst, const char *function, dou
                                   size_t n, const char *arg) {
     if (invalidStateVector(inst, function, CS_READABLE, n, arg, x)) return CS_ERROR;
     if (inst->state == InitializationMode) model_apply_initial_state(inst->r);
-    memcpy(x, &inst->r[VR_z], NX * sizeof(double));
+    memcpy(x, &inst->r[VR_STATES], NX * sizeof(double));
     return CS_OK;
 }
 
@@ -363,7 +372,7 @@ CsStatus cs_get_derivatives(ModelInstance *inst, const char *function, double dx
     if (invalidStateVector(inst, function, CS_READABLE, n, arg, dx)) return CS_ERROR;
     if (inst->state == InitializationMode) model_apply_initial_state(inst->r);
     model_update_derivatives(inst->r);
-    memcpy(dx, &inst->r[VR_der_z], NX * sizeof(double));
+    memcpy(dx, &inst->r[VR_DERIVATIVES], NX * sizeof(double));
     return CS_OK;
 }
 

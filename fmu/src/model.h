@@ -60,6 +60,10 @@ void model_rk4_step(double r[N_REAL], double h);
  * -1 if the state became non-finite. */
 long model_do_step(double r[N_REAL], double H);
 
+/* What model_do_step returns for a step H its fixed-step model cannot take
+ * (a generated diagram FMU: H not a whole number of the diagram's steps). */
+#define MODEL_STEP_NOT_MULTIPLE (-2L)
+
 /* Number of substeps model_do_step takes for a step H. */
 long model_substeps(double H, double h_int);
 

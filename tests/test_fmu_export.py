@@ -1,0 +1,119 @@
+"""divesim fmu export: a diagram as a Co-Simulation FMU from the C backend's generator."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+from blocks.core import Simulator
+from blocks.core.loader import load
+from fmu import build as fmubuild
+from fmu.export import export_fmu
+
+REPO = Path(__file__).resolve().parents[1]
+PLANT = """
+name: plant_only
+blocks:
+  plant: {type: auv_plant}
+wires: []
+simulation: {t_end: 20, dt: 0.001, solver: rk4}
+"""
+
+
+@pytest.fixture(scope="module")
+def plant_fmus(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("export")
+    (tmp / "plant.yaml").write_text(PLANT)
+    df = load(tmp / "plant.yaml", check_wiring=False)
+    gen = export_fmu(df, tmp, outputs=["plant.z", "plant.theta", "plant.q"])
+    return gen, fmubuild.build_fmu(tmp / "hand")
+
+
+def test_generated_plant_fmu_matches_the_hand_written_one(plant_fmus):
+    gen, hand = plant_fmus
+    assert validate_fmu(str(gen)) == []
+    md = read_model_description(str(gen))
+    assert [v.name for v in md.modelVariables] == ["plant.delta", "plant.d_q", "plant.z",
+                                                   "plant.theta", "plant.q"]
+    t = [0.0, 5.0, 20.0]
+    rows = list(zip(t, [0.1, -0.05, -0.05], [0.0, 2.0, 2.0]))
+    u_hand = np.array(rows, dtype=[("time", float), ("delta", float), ("d_q", float)])
+    u_gen = np.array(rows, dtype=[("time", float), ("plant.delta", float),
+                                  ("plant.d_q", float)])
+    a = simulate_fmu(str(hand), stop_time=20.0, output_interval=0.01, input=u_hand,
+                     start_values={"h_int": 0.001})
+    b = simulate_fmu(str(gen), stop_time=20.0, output_interval=0.01, input=u_gen)
+    for name in ("z", "theta", "q"):
+        scale = np.max(np.abs(a[name]))
+        assert scale > 1e-3
+        np.testing.assert_allclose(b[f"plant.{name}"], a[name], rtol=0, atol=1e-12 * scale)
+
+
+def test_whole_closed_loop_fmu_matches_the_native_run(tmp_path):
+    df = load(REPO / "diagrams" / "anfsmc_dive_5m_noise.yaml", ["simulation.t_end=5"])
+    fmu = export_fmu(df, tmp_path, outputs=["plant.z", "ctrl.u", "noise.y"], fmi_version="3.0")
+    assert validate_fmu(str(fmu)) == []
+    s = df.simulation
+    native = Simulator(df.diagram, s["dt"], 5.0, s["solver"], log_every=10).run(seed=s["seed"])
+    r = simulate_fmu(str(fmu), stop_time=5.0, output_interval=0.01)
+    for name in ("plant.z", "ctrl.u", "noise.y"):
+        np.testing.assert_allclose(r[name], native[name], rtol=1e-12, atol=1e-300)
+
+
+def test_controller_alone_follows_the_native_loop_step_by_step(tmp_path):
+    """The ANFSMC exported with its plant inputs as FMU inputs, driven by a tiny master."""
+    df = load(REPO / "diagrams" / "anfsmc_dive_5m.yaml", ["simulation.t_end=3"])
+    s = df.simulation
+    native = Simulator(df.diagram, s["dt"], 3.0, s["solver"], log_every=1).run()
+    fmu = export_fmu(df, tmp_path, inputs=["ctrl.z", "ctrl.theta", "ctrl.q"],
+                     outputs=["ctrl.u"], name="ctrl_only")
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    assert {"ctrl.z", "ctrl.theta", "ctrl.q", "ctrl.u"} <= set(vr)
+    import shutil
+    import tempfile
+    import zipfile
+    unzip = tempfile.mkdtemp(dir=tmp_path)
+    zipfile.ZipFile(fmu).extractall(unzip)
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="c")
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    dt = s["dt"]
+    got = []
+    for k in range(native.t.size):
+        slave.setReal([vr["ctrl.z"], vr["ctrl.theta"], vr["ctrl.q"]],
+                      [native["plant.z"][k], native["plant.theta"][k], native["plant.q"][k]])
+        got.append(slave.getReal([vr["ctrl.u"]])[0])
+        slave.doStep(k * dt, dt)
+    slave.terminate()
+    slave.freeInstance()
+    shutil.rmtree(unzip, ignore_errors=True)
+    np.testing.assert_allclose(got, native["ctrl.u"], rtol=1e-12, atol=1e-300)
+
+
+def test_python_only_block_and_unknown_port_are_user_errors(cli, tmp_path):
+    (tmp_path / "plant.yaml").write_text(PLANT)
+    code, out, err = cli("fmu", "export", tmp_path / "plant.yaml", "--outputs", "plant.zz",
+                         "--out", tmp_path)
+    assert code == 2 and "no output port 'plant.zz'" in err and "plant.z" in err
+    code, out, err = cli("fmu", "export", tmp_path / "plant.yaml", "--inputs", "plant.x",
+                         "--out", tmp_path)
+    assert code == 2 and "no input port 'x'" in err
+    fmu = fmubuild.build_fmu(tmp_path / "hand")
+    code, out, err = cli("fmu", "export", REPO / "diagrams" / "anfsmc_dive_5m_fmu.yaml",
+                         "--set", f"plant.path={fmu}", "--out", tmp_path)
+    assert code == 2 and "block 'plant' (fmu) has no C form" in err
+    assert "exporting an FMU" in err
+
+
+def test_a_step_that_is_not_a_multiple_of_dt_fails_clearly(plant_fmus):
+    gen, _ = plant_fmus
+    with pytest.raises(Exception):
+        simulate_fmu(str(gen), stop_time=0.01, output_interval=0.0015)
