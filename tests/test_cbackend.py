@@ -265,3 +265,55 @@ def test_a_step_into_a_continuous_block_switches_on_the_major_step():
     a, b = both(d, 0.1, 1.0)
     assert_agree(a, b, rtol=0.0)
     np.testing.assert_allclose(b["i.y"][-1], 2.0 * 0.7, rtol=1e-14)  # exactly 0.7 s of input
+
+
+class OpsProbe(Block):
+    """Every ops function and operator on a sequence of values (one per sample)."""
+    type_name = "test_ops_probe"
+    params = {}
+
+    def setup(self):
+        self.declare_output("y", feedthrough=False)
+        self.declare_discrete_state((0.0,), None, names=("i",))
+        self.values = [0.0]
+        self.xp, self.fp = [-1.0, -0.25, 0.0, 2.0], [3.0, -1.0, 0.5, 0.25]
+
+    def initialize(self, context):
+        self._vals = np.asarray(self.values, dtype=float)
+        self._next = np.roll(self._vals, 1)
+
+    def output(self, t, x, u):
+        o = self.ops
+        v = o.lookup(self._vals, x[0])
+        w = o.lookup(self._next, x[0])
+        terms = (o.clip(v, -0.5, w), o.where(v >= w, v - w, w * 0.5), o.minimum(v, w),
+                 o.maximum(v, -w), o.sign(v), o.abs(w), o.floor(v), o.interp(v, self.xp, self.fp),
+                 o.sin(v) * o.cos(w), o.tanh(v), o.exp(o.minimum(v, 50.0)),
+                 o.sqrt(o.abs(v)), o.bipolar_sigmoid(w), v / (1.0 + w * w), (v - w) ** 2,
+                 -v, o.where(v < 0.0, 1.0, 0.0), o.where(v == 0.0, 2.0, 0.0))
+        acc = 0.0
+        for k, term in enumerate(terms):
+            acc = acc + (k + 1.0) * term
+        return (acc,)
+
+    def update(self, t, x, u):
+        return (x[0] + 1.0,)
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+_PROBE = OpsProbe("p")
+_DIAGRAM = Diagram("probe")
+_DIAGRAM.add(_PROBE)
+_SIMS = {b: Simulator(_DIAGRAM, 1.0, 39.0, backend=b) for b in ("python", "c")}
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.lists(st.one_of(st.floats(-1e3, 1e3, allow_nan=False),
+                          st.sampled_from([0.0, -0.0, -1.0, -0.25, 2.0, 0.5, -0.5, 1e-300])),
+                min_size=40, max_size=40))
+def test_every_op_gives_the_same_bits_in_c(values):
+    _PROBE.values = values
+    a, b = (_SIMS[k].run() for k in ("python", "c"))
+    assert _SIMS["c"].c_python_only == {}  # really C, not a callback
+    np.testing.assert_array_equal(a["p.y"], b["p.y"])

@@ -117,3 +117,28 @@ def test_a_step_that_is_not_a_multiple_of_dt_fails_clearly(plant_fmus):
     gen, _ = plant_fmus
     with pytest.raises(Exception):
         simulate_fmu(str(gen), stop_time=0.01, output_interval=0.0015)
+
+
+def test_libcosim_runs_the_exported_closed_loop(tmp_path):
+    """The whole 5 m ANFSMC loop as one FMU in libcosim matches divesim's native run."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+    df = load(REPO / "diagrams" / "anfsmc_dive_5m.yaml", ["simulation.t_end=10"])
+    fmu = export_fmu(df, tmp_path, outputs=["plant.z", "ctrl.u"])
+    s = df.simulation
+    native = Simulator(df.diagram, s["dt"], 10.0, s["solver"], log_every=10).run()
+    log_output_level(CosimLogLevel.ERROR)
+    execution = CosimExecution.from_step_size(step_size=10_000_000)  # 10 ms
+    index = execution.add_local_slave(CosimLocalSlave(fmu_path=str(fmu), instance_name="loop"))
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    names = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
+    for second in range(1, 11):
+        assert execution.simulate_until(target_time=second * 10 ** 9)
+        z, u = observer.last_real_values(index, [names["plant.z"], names["ctrl.u"]])
+        k = int(np.argmin(np.abs(native.t - second)))
+        assert native.t[k] == pytest.approx(second)
+        np.testing.assert_allclose([z, u], [native["plant.z"][k], native["ctrl.u"][k]],
+                                   rtol=1e-9, atol=1e-12)
