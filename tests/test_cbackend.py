@@ -317,3 +317,47 @@ def test_every_op_gives_the_same_bits_in_c(values):
     a, b = (_SIMS[k].run() for k in ("python", "c"))
     assert _SIMS["c"].c_python_only == {}  # really C, not a callback
     np.testing.assert_array_equal(a["p.y"], b["p.y"])
+
+
+class PythonOnlyOscillator(Block):
+    """x'' = -sin(x) with math.sin on floats: continuous state, no C form."""
+    type_name = "test_python_only_pendulum"
+    params = {}
+
+    def setup(self):
+        self.declare_input("torque")
+        self.declare_output("angle", feedthrough=False)
+        self.declare_continuous_state(("x", "v"), (1.0, 0.0))
+
+    def output(self, t, x, u):
+        return (x[0],)
+
+    def derivatives(self, t, x, u):
+        return (x[1], -math.sin(float(x[0])) + u[0])
+
+
+def test_python_only_continuous_block_is_integrated_through_the_callback():
+    from blocks.std.sources import Sine
+    d = Diagram("pend")
+    d.add(Sine("s", amplitude=0.3))
+    d.add(PythonOnlyOscillator("p"))
+    d.connect("s.y", "p.torque")
+    a, b = both(d, 0.01, 5.0, python_only=["p"])
+    assert_agree(a, b, rtol=0.0)
+
+
+def test_a_blow_up_in_a_later_chunk_is_diagnosed_from_that_chunk():
+    from blocks.std.dynamic import Integrator
+    from blocks.std.math import Gain
+    d = Diagram("late")
+    d.add(Integrator("i", initial=1.0))
+    d.add(Gain("g", k=28.0))
+    d.connect("i.y", "g.u")
+    d.connect("g.y", "i.u")
+    msgs = []
+    for backend in ("python", "c"):
+        with pytest.raises(Divergence) as info:
+            Simulator(d, 1e-3, 30.0, log=["i.y"], backend=backend).run()
+        msgs.append((str(info.value), info.value.t))
+    assert msgs[0] == msgs[1]
+    assert 20.0 < msgs[1][1] < 30.0  # past the first C chunk of 20000 steps

@@ -21,8 +21,11 @@ from pathlib import Path
 from .errors import UserError
 
 #: IEEE semantics as Python's: no fused multiply-add, no fast-math; errno
-#: is not used, which lets the compiler treat libm functions as pure.
-FLAGS = ("-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-math-errno", "-std=c99")
+#: is not used, which lets the compiler treat libm functions as pure; pow
+#: stays a libm call as Python's ``**`` is (gcc would turn pow(x, 2.0) into
+#: x*x, which differs from glibc's pow in the last bit for some x).
+FLAGS = ("-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-math-errno",
+         "-fno-builtin-pow", "-std=c99")
 
 _loaded: dict[str, ctypes.CDLL] = {}
 #: CPU seconds of the last compiler run (the wall time also counts waiting for a busy machine)
