@@ -35,6 +35,21 @@ Timing: discrete blocks with sample period ``period``. The outputs are
 computed at a sample hit from the inputs at that instant (direct
 feedthrough) and held; the state update (gains, ``int e dt``, NN weights)
 uses the same sample.
+
+Presets: ``preset: paper`` is the paper's form as reproduced in
+docs/reproduction.md (no reference feed-forward, the S^2 descent of eqs
+(9)-(11), a fixed k_f in the FSMC); ``preset: tuned`` (the default) is the
+design of docs/controllers.md: reference feed-forward, one surface and
+reaching-gain policy shared by both blocks, surface adaptation frozen
+outside a boundary layer and never below its initial gains, and a network
+that learns outside a dead zone. A parameter given explicitly overrides the
+preset's value.
+
+Reference feed-forward (``feedforward: true``): with the optional inputs
+``z_d_dot`` and ``z_d_ddot`` (0 if unwired) the reference pitch and its
+rate are ``theta_d = -asin(sat(z_d_dot/u0))`` and
+``q_d = -z_d_ddot/(u0 cos theta_d)`` (0 while the ratio is saturated), and
+``S = Kp (z - z_d) - Ki (theta - theta_d) - Kd (q - q_d)``.
 """
 from __future__ import annotations
 
@@ -51,45 +66,106 @@ PAPER_CONVENTION = "S = Kp*(z - z_d) + Ki*theta + Kd*q"
 _PLANT = _table.defaults("printed")
 
 
-def _positive(v) -> bool:
-    return bool(np.all(np.asarray(v, dtype=float) > 0))
+#: Largest |z_d_dot/u0| the reference pitch follows (theta_d within +-64 deg).
+FF_SAT = 0.9
+
+#: Parameter values of each preset, by block type. A parameter whose value
+#: is not given takes its preset's value; ``tuned`` values come from the
+#: ``divesim optimize`` command of docs/controllers.md.
+_PAPER_SHARED = {"Kp": 1.0, "Ki": 7.5, "Kd": 9.375, "a": 1.0, "d": 0.5,
+                 "feedforward": False, "k1": 0.5, "p": 5.0}
+_TUNED_SHARED = {"Kp": 3.0, "Ki": 7.5, "Kd": 3.125, "a": 1.0, "d": 0.5,
+                 "feedforward": True, "k1": 0.5, "p": 5.0, "reaching": "eq17",
+                 "k_f": 0.5}
+PRESETS: dict[str, dict[str, dict]] = {
+    "anfsmc": {
+        "paper": {**_PAPER_SHARED, "reaching": "eq17", "k_f": 0.5, "adapt_law": "paper",
+                  "eta1": 0.001, "eta2": 0.0001, "eta3": 0.001, "sigma": 0.0,
+                  "phi": float("inf"), "nn_inputs": "e_edot", "k_eq": 0.3, "mu": 0.002,
+                  "dead_zone": 0.0},
+        "tuned": {**_TUNED_SHARED, "adapt_law": "tracking",
+                  "eta1": 0.1, "eta2": 0.1, "eta3": 0.1, "sigma": 0.1, "phi": 0.1,
+                  "nn_inputs": "reference", "k_eq": 0.3, "mu": 0.002, "dead_zone": 0.05},
+    },
+    "fsmc": {
+        "paper": {**_PAPER_SHARED, "reaching": "fixed", "k_f": 0.5},
+        "tuned": dict(_TUNED_SHARED),
+    },
+}
+PRESET_NAMES = ("tuned", "paper")
+
+
+def _preset_param() -> dict[str, Param]:
+    return {"preset": Param("tuned", "named parameter set: tuned (docs/controllers.md, from "
+                            "one `divesim optimize` run) or paper (the paper's form, "
+                            "docs/reproduction.md); explicit parameters override it",
+                            kind="str", choices=PRESET_NAMES)}
 
 
 def _fuzzy_params() -> dict[str, Param]:
     return {
-        "a": Param(1.0, "output universe [-a, a] of the fuzzy switching term (before the "
-                   "gain k_f)", min=0.0, open_min=True),
-        "d": Param(0.5, "dead band: base [-d, d] of the output set Z; N and P start at -d "
-                   "and +d (0 < d < a; Sect. 4.1 starts at a/2)", min=0.0, open_min=True),
+        "a": Param(None, "output universe [-a, a] of the fuzzy switching term (before the "
+                   "gain k_f; preset: 1)", min=0.0, open_min=True),
+        "d": Param(None, "dead band: base [-d, d] of the output set Z; N and P start at -d "
+                   "and +d (0 < d < a; Sect. 4.1 starts at a/2; preset: 0.5)",
+                   min=0.0, open_min=True),
         "breakpoints": Param(_fuzzy.DEFAULT_PEAKS, "peaks of the input sets NL, NS, ZE, PS, "
                              "PL on S (increasing; NL and PL saturate outside)",
                              kind="floats"),
     }
 
 
-def _surface_params(kp, ki, kd) -> dict[str, Param]:
+def _surface_params() -> dict[str, Param]:
     return {
-        "Kp": Param(kp, "depth coefficient of S (initial value for anfsmc)", "1/m",
+        "Kp": Param(None, "depth coefficient of S (initial value for anfsmc; preset)", "1/m",
                     min=0.0, open_min=True),
-        "Ki": Param(ki, "pitch coefficient of S (initial value for anfsmc)", "1/rad",
-                    min=0.0, open_min=True),
-        "Kd": Param(kd, "pitch-rate coefficient of S (initial value for anfsmc)", "s/rad",
-                    min=0.0, open_min=True),
+        "Ki": Param(None, "pitch coefficient of S (initial value for anfsmc; preset)",
+                    "1/rad", min=0.0, open_min=True),
+        "Kd": Param(None, "pitch-rate coefficient of S (initial value for anfsmc; preset)",
+                    "s/rad", min=0.0, open_min=True),
         "surface": Param("stable", "sign convention of S: stable (S = Kp(z - z_d) - Ki theta "
                          "- Kd q) or paper (eq (8) as printed, + Ki theta + Kd q: unstable, "
                          "kept so that `divesim check` can show it)", kind="str",
                          choices=("stable", "paper")),
+        "feedforward": Param(None, "use the inputs z_d_dot, z_d_ddot: reference pitch "
+                             "theta_d = -asin(sat(z_d_dot/u0)) and its rate in S and in "
+                             "u_eq (preset: tuned true, paper false)", kind="bool"),
+    }
+
+
+def _reaching_params() -> dict[str, Param]:
+    return {
+        "reaching": Param(None, "gain of the fuzzy term: eq17 (k_f = k1 (1/p + |S|)) or "
+                          "fixed (k_f); preset: shared eq17, paper fsmc fixed", kind="str",
+                          choices=("eq17", "fixed")),
+        "k1": Param(None, "gain of k_f = k1 (1/p + |S|), eq (17) (preset)", "rad", min=0.0),
+        "p": Param(None, "number of fuzzy partitions of S in eq (17) (preset: 5)",
+                   min=0.0, open_min=True),
+        "k_f": Param(None, "fixed gain of the fuzzy term, reaching = fixed (preset: 0.5)",
+                     "rad", min=0.0),
     }
 
 
 class _SlidingBase(Block):
-    """Shared ports, fuzzy switch and surface queries."""
+    """Shared ports, presets, reference feed-forward, surface and reaching law."""
+
+    def _apply_preset(self):
+        """Give every parameter left unset its preset's value."""
+        for name, value in PRESETS[self.type_name][self.preset].items():
+            if getattr(self, name) is None:
+                value = self.params[name].coerce(value, f"preset '{self.preset}' {name}")
+                setattr(self, name, value)
+                self.param_values[name] = value
 
     def _declare_inputs(self):
         self.declare_input("z_d", "m", "reference depth (positive down)")
         self.declare_input("z", "m", "depth (positive down)")
         self.declare_input("theta", "rad", "pitch (positive nose-up)")
         self.declare_input("q", "rad/s", "pitch rate")
+        self.declare_input("z_d_dot", "m/s", "reference depth rate (0 if unwired; used "
+                           "with feedforward)", default=0.0)
+        self.declare_input("z_d_ddot", "m/s2", "reference depth acceleration (0 if "
+                           "unwired; used with feedforward)", default=0.0)
 
     def _build_switch(self):
         try:
@@ -105,16 +181,44 @@ class _SlidingBase(Block):
             return c[3]
         return None
 
+    def _reference(self, u):
+        """``(z_d_dot, sin theta_d, theta_d, q_d)`` of the reference (zeros without
+        feed-forward)."""
+        if not self.feedforward:
+            return 0.0, 0.0, 0.0, 0.0
+        ops = self.ops
+        v, acc = u[4], u[5]
+        ratio = v / self.u0
+        sd = ops.clip(-ratio, -FF_SAT, FF_SAT)
+        cd = ops.sqrt(1.0 - sd * sd)
+        q_d = ops.where(ops.abs(ratio) < FF_SAT, -acc / (self.u0 * cd), 0.0 * acc)
+        return v, sd, ops.asin(sd), q_d
+
+    def _surface(self, kp, ki, kd, u):
+        """``(S, e, e_dot, theta_d, q_d)`` on the tracking errors."""
+        z_d, z, theta, q = u[0], u[1], u[2], u[3]
+        v, _, theta_d, q_d = self._reference(u)
+        e = z - z_d
+        s = kp * e + self._sigma * (ki * (theta - theta_d) + kd * (q - q_d))
+        e_dot = -self.u0 * self.ops.sin(theta) - v
+        return s, e, e_dot, theta_d, q_d
+
+    def _reaching_gain(self, s):
+        if self.reaching == "eq17":
+            return self.k1 * (1.0 / self.p + self.ops.abs(s))
+        return self.k_f + 0.0 * s
+
     def sliding_surface(self) -> dict:
         """The surface's linear coefficients in plant states (for ``check``).
 
         ``S = c_z (z - z_d) + c_theta theta + c_q q`` with ``c_z = Kp``,
-        ``c_theta = -Ki``, ``c_q = -Kd``. With ``z' = -u0 theta`` the sliding
-        dynamics are ``c_q s^2 + c_theta s - u0 c_z`` (Hurwitz iff the three
-        coefficients have one sign, here all negative). ``b0_sign`` is the
-        sign of ``B0 = dS'/d delta`` the switching term assumes (Table 1
-        pushes S to 0 only if B0 > 0). For anfsmc the gains are the initial
-        ones; the adapted gains stay in their positive boxes (``gain_bounds``).
+        ``c_theta = -Ki``, ``c_q = -Kd`` (for a constant reference). With
+        ``z' = -u0 theta`` the sliding dynamics are ``c_q s^2 + c_theta s -
+        u0 c_z`` (Hurwitz iff the three coefficients have one sign, here all
+        negative). ``b0_sign`` is the sign of ``B0 = dS'/d delta`` the
+        switching term assumes (Table 1 pushes S to 0 only if B0 > 0). For
+        anfsmc the gains are the initial ones; the adapted gains stay in their
+        positive boxes (``gain_bounds``).
         """
         kp, ki, kd, sg = self.Kp, self.Ki, self.Kd, self._sigma
         return {"Kp": kp, "Ki": ki, "Kd": kd,
@@ -127,52 +231,70 @@ class _SlidingBase(Block):
         return -1.0 if self.surface == "stable" else 1.0
 
 
+def _bound_params() -> dict[str, Param]:
+    out = {}
+    for name, unit in (("Kp", "1/m"), ("Ki", ""), ("Kd", "s")):
+        out[f"{name}_min"] = Param(None, f"lower bound of the adapted {name} (default "
+                                   f"{name}/2)", unit, min=0.0, open_min=True)
+        out[f"{name}_max"] = Param(None, f"upper bound of the adapted {name} (default "
+                                   f"2 {name})", unit, min=0.0, open_min=True)
+    return out
+
+
 @register
 class ANFSMC(_SlidingBase):
     """Adaptive neuro-fuzzy sliding-mode diving autopilot (Sect. 3-4).
 
     ``u = u_eq + u_fe``: ``u_eq`` from the 2-4-1 network trained online
-    with ``err = -S`` (eqs 18-30, learning rate fixed or eq 44); ``u_fe =
-    k_f * fuzzy(S)`` with Table 1 and ``k_f = k1 (1/p + |S|)`` (eqs 12-17);
-    ``S = Kp (z - z_d) - Ki theta - Kd q`` with gains adapted by eqs (9)-(11)
-    and projected onto [K_min, K_max]. See the module docstring for the
-    sign convention and its proof.
+    with ``err = -S`` (eqs 18-30, learning rate fixed or eq 44; no learning
+    while ``|S| <= dead_zone``); ``u_fe = k_f * fuzzy(S)`` with Table 1 and
+    the reaching gain shared with the FSMC (``k_f = k1 (1/p + |S|)``, eq 17);
+    ``S = Kp (z - z_d) - Ki (theta - theta_d) - Kd (q - q_d)`` with gains
+    adapted by ``adapt_law`` (eqs 9-11 or the tracking law) and projected
+    onto [K_min, K_max]. See the module docstring for the sign convention
+    and its proof.
     """
     type_name = "anfsmc"
     params = {
+        **_preset_param(),
         "period": Param(0.01, "sample period", "s", min=0.0, open_min=True),
-        **_surface_params(1.0, 7.5, 9.375),
-        "Kp_min": Param(0.5, "lower bound of Kp", "1/m", min=0.0, open_min=True),
-        "Kp_max": Param(2.0, "upper bound of Kp", "1/m", min=0.0, open_min=True),
-        "Ki_min": Param(3.75, "lower bound of Ki", min=0.0, open_min=True),
-        "Ki_max": Param(15.0, "upper bound of Ki", min=0.0, open_min=True),
-        "Kd_min": Param(4.6875, "lower bound of Kd", min=0.0, open_min=True),
-        "Kd_max": Param(18.75, "upper bound of Kd", min=0.0, open_min=True),
-        "eta1": Param(0.001, "adaptation rate of Kp, eq (9)", min=0.0),
-        "eta2": Param(0.0001, "adaptation rate of Ki, eq (10)", min=0.0),
-        "eta3": Param(0.001, "adaptation rate of Kd, eq (11)", min=0.0),
-        "adapt_law": Param("paper", "regressors of eqs (9)-(11): paper (e, int e dt, "
-                           "e'), gradient (-dS/dK: e, -theta, -q)", kind="str",
-                           choices=("paper", "gradient")),
-        "u0": Param(1.5, "nominal forward speed, for e' = -u0 sin(theta)", "m/s",
+        **_surface_params(),
+        **_bound_params(),
+        "adapt_law": Param(None, "surface adaptation: paper (eqs 9-11, K' = -eta S (e, "
+                           "int e dt, e')), gradient (-eta S dS/dK), tracking (K' = eta r^2 "
+                           "- sigma (K - K(0)) with r = (e, theta - theta_d, q - q_d)); all "
+                           "frozen while |S| > phi (preset)", kind="str",
+                           choices=("paper", "gradient", "tracking")),
+        "eta1": Param(None, "adaptation rate of Kp (preset)", min=0.0),
+        "eta2": Param(None, "adaptation rate of Ki (preset)", min=0.0),
+        "eta3": Param(None, "adaptation rate of Kd (preset)", min=0.0),
+        "sigma": Param(None, "sigma-modification rate of the tracking law: pulls the gains "
+                       "back to their initial values (preset)", "1/s", min=0.0),
+        "phi": Param(None, "boundary layer: the gains adapt only while |S| <= phi (preset: "
+                     "paper inf)", min=0.0),
+        "u0": Param(1.5, "nominal forward speed, for e' = -u0 sin(theta) and theta_d", "m/s",
                     min=0.0, open_min=True),
         **_fuzzy_params(),
-        "k1": Param(0.5, "gain of k_f = k1 (1/p + |S|), eq (17)", "rad", min=0.0),
-        "p": Param(5.0, "number of fuzzy partitions of S in eq (17)", min=0.0, open_min=True),
-        "k_eq": Param(0.3, "output scale of the network, eq (23) (bounds |u_eq|)", "rad",
-                      min=0.0),
-        "nn_inputs": Param("e_edot", "network inputs: e_edot (z - z_d, -u0 sin theta), "
-                           "S_Sdot (S and its backward difference), theta_q", kind="str",
-                           choices=("e_edot", "S_Sdot", "theta_q")),
+        **_reaching_params(),
+        "k_eq": Param(None, "output scale of the network, eq (23) (bounds |u_eq|; preset: "
+                      "0.3; 0 switches the network off)", "rad", min=0.0),
+        "nn_inputs": Param(None, "network inputs: e_edot (z - z_d, -u0 sin theta - "
+                           "z_d_dot), reference (theta_d, q_d: learns the reference's "
+                           "equivalent control), S_Sdot (S and its backward difference), "
+                           "theta_q (preset)", kind="str",
+                           choices=("e_edot", "reference", "S_Sdot", "theta_q")),
         "nn_bias": Param(False, "add biases to the network (the paper has none)",
                          kind="bool"),
         "nn_error": Param("-S", "signal replacing u_eq - u_hat in eqs (29)-(30): -S is "
                           "consistent with Table 1 (B0 > 0); S is the paper's literal one",
                           kind="str", choices=("-S", "S")),
+        "dead_zone": Param(None, "no learning while |S| <= dead_zone (size it to the noise "
+                           "on S; preset)", min=0.0),
         "learning": Param("adaptive", "learning rate: fixed (alpha) or adaptive (eq 44)",
                           kind="str", choices=("fixed", "adaptive")),
         "alpha": Param(0.5, "fixed learning rate", min=0.0),
-        "mu": Param(0.002, "mu of eq (44): output change per step is mu*err", min=0.0),
+        "mu": Param(None, "mu of eq (44): output change per step is mu*err (preset)",
+                    min=0.0),
         "alpha_max": Param(5.0, "upper bound of the adaptive learning rate", min=0.0),
         "w_max": Param(20.0, "projection bound |w| <= w_max of every weight",
                        min=0.0, open_min=True),
@@ -184,13 +306,18 @@ class ANFSMC(_SlidingBase):
     }
 
     def setup(self):
+        self._apply_preset()
         for name in ("Kp", "Ki", "Kd"):
-            lo, hi, v = (np.asarray(getattr(self, f"{name}_min")),
-                         np.asarray(getattr(self, f"{name}_max")),
-                         np.asarray(getattr(self, name)))
+            v = getattr(self, name)
+            for end, factor in (("min", 0.5), ("max", 2.0)):
+                if getattr(self, f"{name}_{end}") is None:
+                    setattr(self, f"{name}_{end}", factor * v)
+                    self.param_values[f"{name}_{end}"] = factor * v
+            lo, hi = (np.asarray(getattr(self, f"{name}_min")),
+                      np.asarray(getattr(self, f"{name}_max")))
             if np.any(lo > v) or np.any(v > hi):
                 raise DiagramError(f"block '{self.name}': need {name}_min <= {name} <= "
-                                   f"{name}_max, got {lo} <= {v} <= {hi}")
+                                   f"{name}_max, got {lo} <= {np.asarray(v)} <= {hi}")
         self._declare_inputs()
         for name, unit, doc in (
                 ("u", "rad", "stern-plane command u_eq + u_fe"),
@@ -224,71 +351,88 @@ class ANFSMC(_SlidingBase):
         if hit is not None:
             return hit
         ops = self.ops
-        z_d, z, theta, q = u
         kp, ki, kd, s_prev, started = x[0], x[1], x[2], x[4], x[5]
         W = x[6:]
-        e = z - z_d
-        s = kp * e + self._sigma * (ki * theta + kd * q)
-        k_f = self.k1 * (1.0 / self.p + ops.abs(s))
+        s, e, e_dot, theta_d, q_d = self._surface(kp, ki, kd, u)
+        k_f = self._reaching_gain(s)
         u_fe = k_f * self.switch(s, ops)
         if self.nn_inputs == "e_edot":
-            x1, x2 = e, -self.u0 * ops.sin(theta)
+            x1, x2 = e, e_dot
+        elif self.nn_inputs == "reference":
+            x1, x2 = theta_d + 0.0 * s, q_d + 0.0 * s
         elif self.nn_inputs == "S_Sdot":
             x1, x2 = s, started * (s - s_prev) / self.period
         else:
-            x1, x2 = theta, q
+            x1, x2 = u[2], u[3]
         u_eq, hidden, o = _nn.forward(ops, W, x1, x2, self.k_eq)
         J = _nn.jacobian(ops, W, x1, x2, self.k_eq, hidden, o, self.nn_bias)
         alpha = _nn.learning_rate(ops, J, self.learning, self.alpha, self.mu, self.alpha_max)
         out = (u_eq + u_fe, s, kp, ki, kd, k_f, u_eq, u_fe, alpha)
-        res = (out, e, s, J, alpha)
+        res = (out, e, s, J, alpha, theta_d, q_d)
         self._cache = (t, x, tuple(u), res)
         return res
 
     def output(self, t, x, u):
         return self._law(t, x, u)[0]
 
-    def update(self, t, x, u):
+    def _adapted_gains(self, x, u, e, s, theta_d, q_d):
+        """The gains after one sample of ``adapt_law`` (frozen while |S| > phi)."""
         ops = self.ops
-        _, e, s, J, alpha = self._law(t, x, u)
         T = self.period
         kp, ki, kd, int_e = x[0], x[1], x[2], x[3]
         theta, q = u[2], u[3]
-        if self.adapt_law == "paper":
-            r1, r2, r3 = e, int_e, -self.u0 * ops.sin(theta)
+        gate = ops.where(ops.abs(s) <= self.phi, 1.0, 0.0)
+        if self.adapt_law == "tracking":
+            e_th, e_q = theta - theta_d, q - q_d
+            dk = (self.eta1 * e * e - self.sigma * (kp - self.Kp),
+                  self.eta2 * e_th * e_th - self.sigma * (ki - self.Ki),
+                  self.eta3 * e_q * e_q - self.sigma * (kd - self.Kd))
         else:
-            r1, r2, r3 = e, -theta, -q
-        kp = ops.clip(kp - T * self.eta1 * s * r1, self.Kp_min, self.Kp_max)
-        ki = ops.clip(ki - T * self.eta2 * s * r2, self.Ki_min, self.Ki_max)
-        kd = ops.clip(kd - T * self.eta3 * s * r3, self.Kd_min, self.Kd_max)
-        step = alpha * (self._sign * s)
+            if self.adapt_law == "paper":
+                r = (e, int_e, -self.u0 * ops.sin(theta))
+            else:
+                r = (e, -theta, -q)
+            dk = (-self.eta1 * s * r[0], -self.eta2 * s * r[1], -self.eta3 * s * r[2])
+        return (ops.clip(kp + T * gate * dk[0], self.Kp_min, self.Kp_max),
+                ops.clip(ki + T * gate * dk[1], self.Ki_min, self.Ki_max),
+                ops.clip(kd + T * gate * dk[2], self.Kd_min, self.Kd_max))
+
+    def update(self, t, x, u):
+        ops = self.ops
+        _, e, s, J, alpha, theta_d, q_d = self._law(t, x, u)
+        kp, ki, kd = self._adapted_gains(x, u, e, s, theta_d, q_d)
+        learn = ops.where(ops.abs(s) > self.dead_zone, 1.0, 0.0)
+        step = alpha * (self._sign * s) * learn
         w_max = self.w_max
         W = tuple(ops.clip(w + step * g, -w_max, w_max) for w, g in zip(x[6:], J))
-        return (kp, ki, kd, int_e + T * e, s, 1.0 + 0.0 * s) + W
+        return (kp, ki, kd, x[3] + self.period * e, s, 1.0 + 0.0 * s) + W
 
 
 @register
 class FSMC(_SlidingBase):
     """Fuzzy sliding-mode autopilot with a fixed surface and a model-based u_eq.
 
-    ``S = Kp (z - z_d) - Ki theta - Kd q`` (fixed gains). ``u_eq`` solves
-    ``S' = 0`` on the nominal model (``z_d`` constant)::
+    ``S = Kp (z - z_d) - Ki (theta - theta_d) - Kd (q - q_d)`` (fixed gains;
+    theta_d = q_d = 0 without feed-forward). ``u_eq`` solves ``S' = 0`` on
+    the nominal model, with ``e' = -u0 sin(theta) - z_d_dot`` and the
+    reference pitch acceleration ``q_d'`` taken as 0::
 
-        m = I_y - C_Mqdot
-        S' = -Kp u0 sin(theta) - Ki q - Kd (B_zCB sin(theta) + C_Mq u0 q
-             + u0^2 C_Mds delta)/m
-        u_eq = -(m (Kp u0 sin(theta) + Ki q) + Kd (B_zCB sin(theta) + C_Mq u0 q))
-               / (Kd u0^2 C_Mds)
+        q' = a sin(theta) + b q + c delta,   a = B_zCB/m, b = C_Mq u0/m,
+        c = C_Mds u0^2/m,  m = I_y - C_Mqdot
+        u_eq = (Kp e' - Ki (q - q_d) - Kd (a sin(theta) + b q)) / (Kd c)
 
-    and ``u_fe = k_f * fuzzy(S)`` with the same Table-1 inference, fixed
-    ``k_f``. No adaptation, no state.
+    (for a constant reference: ``-(m (Kp u0 sin(theta) + Ki q) + Kd (B_zCB
+    sin(theta) + C_Mq u0 q)) / (Kd u0^2 C_Mds)``), and ``u_fe = k_f *
+    fuzzy(S)`` with the same Table-1 inference and the reaching gain policy
+    shared with the ANFSMC (``reaching``). No adaptation, no state.
     """
     type_name = "fsmc"
     params = {
+        **_preset_param(),
         "period": Param(0.01, "sample period", "s", min=0.0, open_min=True),
-        **_surface_params(1.0, 7.5, 9.375),
+        **_surface_params(),
         **_fuzzy_params(),
-        "k_f": Param(0.5, "fixed gain of the fuzzy switching term", "rad", min=0.0),
+        **_reaching_params(),
         "u0": Param(_PLANT["u0"], "nominal forward speed", "m/s", min=0.0, open_min=True),
         "I_y": Param(_PLANT["I_y"], "nominal pitch inertia", "kg.m2"),
         "B_zCB": Param(_PLANT["B_zCB"], "nominal restoring coefficient", "N.m"),
@@ -298,6 +442,7 @@ class FSMC(_SlidingBase):
     }
 
     def setup(self):
+        self._apply_preset()
         m = np.asarray(self.I_y - self.C_Mqdot)
         if np.any(m <= 0):
             raise DiagramError(f"block '{self.name}': I_y - C_Mqdot must be > 0, got {m}")
@@ -320,19 +465,24 @@ class FSMC(_SlidingBase):
 
     def output(self, t, x, u):
         ops = self.ops
-        z_d, z, theta, q = u
+        theta, q = u[2], u[3]
         sg = self._sigma
-        s = self.Kp * (z - z_d) + sg * (self.Ki * theta + self.Kd * q)
+        s, _, e_dot, _, q_d = self._surface(self.Kp, self.Ki, self.Kd, u)
         sn = ops.sin(theta)
         # S' = 0 solved for delta with the nominal model (sg = -1 gives the docstring's form)
-        u_eq = (self._m * (self.Kp * self.u0 * sn - sg * self.Ki * q)
-                - sg * self.Kd * (self.B_zCB * sn + self.C_Mq * self.u0 * q)) \
-            / (sg * self.Kd * self.u0 ** 2 * self.C_Mds)
-        u_fe = self.k_f * self.switch(s, ops)
+        if self.feedforward:
+            u_eq = -(self._m * (self.Kp * e_dot + sg * self.Ki * (q - q_d))
+                     + sg * self.Kd * (self.B_zCB * sn + self.C_Mq * self.u0 * q)) \
+                / (sg * self.Kd * self.u0 ** 2 * self.C_Mds)
+        else:   # the paper preset's expression, unchanged
+            u_eq = (self._m * (self.Kp * self.u0 * sn - sg * self.Ki * q)
+                    - sg * self.Kd * (self.B_zCB * sn + self.C_Mq * self.u0 * q)) \
+                / (sg * self.Kd * self.u0 ** 2 * self.C_Mds)
+        u_fe = self._reaching_gain(s) * self.switch(s, ops)
         return (u_eq + u_fe, s, u_eq, u_fe)
 
     def update(self, t, x, u):
         return ()
 
 
-__all__ = ["ANFSMC", "FSMC", "CONVENTION", "PAPER_CONVENTION"]
+__all__ = ["ANFSMC", "FSMC", "CONVENTION", "PAPER_CONVENTION", "PRESETS"]

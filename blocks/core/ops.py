@@ -57,7 +57,8 @@ def _bipolar_sigmoid(x):
 
 
 SCALAR = SimpleNamespace(
-    name="scalar", sin=math.sin, cos=math.cos, tan=math.tan, tanh=math.tanh,
+    name="scalar", sin=math.sin, cos=math.cos, asin=math.asin, tan=math.tan,
+    tanh=math.tanh,
     exp=math.exp, sqrt=math.sqrt, abs=abs, sign=_sign, clip=_clip, where=_where,
     minimum=min, maximum=max, interp=_interp_scalar, isfinite=math.isfinite,
     floor=math.floor, bipolar_sigmoid=_bipolar_sigmoid, lookup=_lookup_scalar,
@@ -78,7 +79,8 @@ def _bipolar_array(x):
 
 
 ARRAY = SimpleNamespace(
-    name="array", sin=np.sin, cos=np.cos, tan=np.tan, tanh=np.tanh, exp=np.exp,
+    name="array", sin=np.sin, cos=np.cos, asin=np.arcsin, tan=np.tan, tanh=np.tanh,
+    exp=np.exp,
     sqrt=np.sqrt, abs=np.abs, sign=np.sign, clip=np.clip, where=np.where,
     minimum=np.minimum, maximum=np.maximum, interp=_interp_array,
     isfinite=np.isfinite, floor=np.floor, bipolar_sigmoid=_bipolar_array,
