@@ -52,6 +52,8 @@ def test_every_float_parameter_of_every_block_runs_in_lanes(type_name):
         if name != type_name:
             continue
         default = REGISTRY[name].params[pname].default
+        if default is None:   # filled in by the block (a preset, a coefficient set)
+            default = getattr(REGISTRY[name]("b"), pname)
         v = 1.0 if default is None else float(default)
         vals = [0.9 * v, v, 1.1 * v] if v else [0.05, 0.0, 0.1]
         batch = Simulator(lone(name, {pname: np.array(vals)}), 0.01, 2.0, lanes=3).run(

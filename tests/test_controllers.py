@@ -81,7 +81,7 @@ def test_switching_term_drives_S_to_zero(z, th, q):
     """S * (S'(delta = u_fe) - S'(0)) < 0: the Table-1 term reduces |S| (eq 52)."""
     for blk in (ANFSMC("c", k_eq=0.0), FSMC("c")):
         out = dict(zip([p.name for p in blk.outputs],
-                       blk.output(0.0, blk.discrete.initial, (0.0, z, th, q))))
+                       blk.output(0.0, blk.discrete.initial, (0.0, z, th, q, 0.0, 0.0))))
         S, u_fe = out["S"], out["u_fe"]
         if abs(S) < 1e-6:
             continue
@@ -93,7 +93,7 @@ def test_switching_term_drives_S_to_zero(z, th, q):
 @given(z=st.floats(-6, 6), th=st.floats(-1.0, 1.0), q=st.floats(-0.5, 0.5))
 def test_fsmc_equivalent_control_zeroes_S_rate_on_nominal_plant(z, th, q):
     blk = FSMC("c")
-    u_eq = blk.output(0.0, (), (0.0, z, th, q))[2]
+    u_eq = blk.output(0.0, (), (0.0, z, th, q, 0.0, 0.0))[2]
     assert _surface_rate(blk, 0.0, (z, th, q), u_eq) == pytest.approx(0.0, abs=1e-9)
 
 
@@ -105,8 +105,8 @@ def _fd_gain(blk, x0):
         xp, xm = np.array(x0, float), np.array(x0, float)
         xp[i] += h
         xm[i] -= h
-        up = blk.output(0.0, blk.discrete.initial, (0.0, *xp))[0]
-        um = blk.output(0.0, blk.discrete.initial, (0.0, *xm))[0]
+        up = blk.output(0.0, blk.discrete.initial, (0.0, *xp, 0.0, 0.0))[0]
+        um = blk.output(0.0, blk.discrete.initial, (0.0, *xm, 0.0, 0.0))[0]
         K[0, i] = (up - um) / (2 * h)
     return K
 
@@ -214,7 +214,7 @@ def test_framework_matches_plain_rk4_loop():
         t = k * dt
         zs.append(x[0])
         if k % ratio == 0:
-            u = (h, x[0], x[1], x[2])
+            u = (h, x[0], x[1], x[2], 0.0, 0.0)
             delta = min(max(blk.output(t, xd, u)[0], -LIMIT), LIMIT)
             xd = blk.update(t, xd, u)
         k1 = plant_rhs(x, delta)
@@ -239,7 +239,7 @@ def test_parameter_checks():
     with pytest.raises(DiagramError):
         ANFSMC("c", a=1.0, d=1.0)
     with pytest.raises(DiagramError):
-        ANFSMC("c", Kp=3.0)           # above Kp_max
+        ANFSMC("c", Kp=3.0, Kp_max=2.0)   # above Kp_max (the default box is [Kp/2, 2 Kp])
     with pytest.raises(DiagramError):
         FSMC("c", breakpoints=[0, 1, 2])
     with pytest.raises(DiagramError):

@@ -93,10 +93,11 @@ PRESETS: dict[str, dict[str, dict]] = {
     },
 }
 PRESET_NAMES = ("tuned", "paper")
+DEFAULT_PRESET = "paper"
 
 
 def _preset_param() -> dict[str, Param]:
-    return {"preset": Param("tuned", "named parameter set: tuned (docs/controllers.md, from "
+    return {"preset": Param(DEFAULT_PRESET, "named parameter set: tuned (docs/controllers.md, from "
                             "one `divesim optimize` run) or paper (the paper's form, "
                             "docs/reproduction.md); explicit parameters override it",
                             kind="str", choices=PRESET_NAMES)}

@@ -1,0 +1,38 @@
+# The paper's form (ctrl preset: paper), as reproduced in docs/reproduction.md:
+# `divesim compare --diagrams diagrams/paper` regenerates its Table 2 analogue.
+name: anfsmc_dive_5m_noise
+description: >
+  ANFSMC, 5 m set-point dive with sampled Gaussian measurement noise on the depth fed to
+  the controller (Fig. 10, Table 2 case II): std 0.1 m, a new sample every 0.1 s (a 10 Hz
+  depth sensor), held between samples, seeded by simulation.seed. The plant's true depth
+  is plant.z; the controller sees zmeas.y. Stern plane limited to +-25 deg. The pair
+  anfsmc_dive_5m_noise.yaml / fsmc_dive_5m_noise.yaml differ only in this text and the
+  ctrl block; `divesim compare` runs both.
+blocks:
+  ref:   {type: step, t_step: 0.0, initial: 0.0, final: 5.0}
+  ctrl:  {type: anfsmc, preset: paper, period: 0.01}
+  stern: {type: saturation, lower: -25*deg, upper: 25*deg}
+  dq:    {type: constant, value: 0.0}
+  noise: {type: noise, mean: 0.0, std: 0.1, period: 0.1}
+  zmeas: {type: sum, signs: "++"}          # measured depth = z + noise
+  plant: {type: auv_plant, coefficients: printed}
+wires:
+  - ref.y -> ctrl.z_d
+  - plant.z -> zmeas.u1
+  - noise.y -> zmeas.u2
+  - zmeas.y -> ctrl.z
+  - plant.theta -> ctrl.theta
+  - plant.q -> ctrl.q
+  - ctrl.u -> stern.u
+  - stern.y -> plant.delta
+  - dq.y -> plant.d_q
+simulation: {t_end: 30, dt: 0.001, solver: rk4, log_every: 10, seed: 0}
+outputs:
+  log: all
+  plot:
+    - {title: "Depth (m, positive down)", signals: [ref.y, plant.z], ylabel: m}
+    - {title: "Pitch (deg)", signals: [plant.theta], ylabel: deg, scale: 57.29577951308232}
+    - {title: "Pitch rate (deg/s)", signals: [plant.q], ylabel: deg/s, scale: 57.29577951308232}
+    - {title: "Stern plane (deg)", signals: [stern.y], ylabel: deg, scale: 57.29577951308232}
+    - {title: "Sliding surface S", signals: [ctrl.S]}
+    - {title: "Measured depth fed to the controller (m)", signals: [zmeas.y, plant.z], ylabel: m}

@@ -1,0 +1,32 @@
+# The paper's form (ctrl preset: paper), as reproduced in docs/reproduction.md:
+# `divesim compare --diagrams diagrams/paper` regenerates its Table 2 analogue.
+name: anfsmc_sine_paper
+description: >
+  ANFSMC, the paper's sinusoid z_d = 2 sin(pi t) AS PRINTED (Fig. 6). It asks for up to 2
+  pi = 6.28 m/s of depth rate, 4.2x the |z'| <= u0 = 1.5 m/s the vehicle can do: it is
+  infeasible and `divesim check` warns. Initial state = initial desired state. Stern plane
+  limited to +-25 deg. The pair anfsmc_sine_paper.yaml / fsmc_sine_paper.yaml differ only
+  in this text and the ctrl block; `divesim compare` runs both.
+blocks:
+  ref:   {type: sine, amplitude: 2.0, frequency: 0.5}     # 2 sin(pi t)
+  ctrl:  {type: anfsmc, preset: paper, period: 0.01}
+  stern: {type: saturation, lower: -25*deg, upper: 25*deg}
+  dq:    {type: constant, value: 0.0}
+  plant: {type: auv_plant, coefficients: printed}
+wires:
+  - ref.y -> ctrl.z_d
+  - plant.z -> ctrl.z
+  - plant.theta -> ctrl.theta
+  - plant.q -> ctrl.q
+  - ctrl.u -> stern.u
+  - stern.y -> plant.delta
+  - dq.y -> plant.d_q
+simulation: {t_end: 20, dt: 0.001, solver: rk4, log_every: 10, seed: 0}
+outputs:
+  log: all
+  plot:
+    - {title: "Depth (m, positive down)", signals: [ref.y, plant.z], ylabel: m}
+    - {title: "Pitch (deg)", signals: [plant.theta], ylabel: deg, scale: 57.29577951308232}
+    - {title: "Pitch rate (deg/s)", signals: [plant.q], ylabel: deg/s, scale: 57.29577951308232}
+    - {title: "Stern plane (deg)", signals: [stern.y], ylabel: deg, scale: 57.29577951308232}
+    - {title: "Sliding surface S", signals: [ctrl.S]}
