@@ -164,3 +164,24 @@ def test_network_does_not_learn_inside_the_dead_zone():
         assert (abs(s) > blk.dead_zone) == moves
         new = blk.update(0.0, x, u)
         assert (tuple(new[w]) != tuple(x[w])) == moves
+
+
+@pytest.mark.parametrize("cls", [ANFSMC, FSMC], ids=["anfsmc", "fsmc"])
+def test_tuned_controllers_trace_to_c(cls):
+    """Every signal-dependent step goes through ops: the C backend takes the whole block."""
+    a = Simulator(sine_loop(cls("c", preset="tuned")), dt=0.01, t_end=5.0).run()
+    sim = Simulator(sine_loop(cls("c", preset="tuned")), dt=0.01, t_end=5.0, backend="c")
+    b = sim.run()
+    assert sim.c_python_only == {}
+    assert np.allclose(a["plant.z"], b["plant.z"], atol=1e-12)
+
+
+def test_paper_diagrams_differ_only_in_the_controller(repo):
+    import yaml
+    for scn in R.SCENARIOS:
+        pair = [yaml.safe_load((repo / "diagrams" / "paper" / f"{c}_{scn.key}.yaml").read_text())
+                for c in ("anfsmc", "fsmc")]
+        for d, c in zip(pair, ("anfsmc", "fsmc")):
+            assert d["blocks"].pop("ctrl") == {"type": c, "preset": "paper", "period": 0.01}
+            d.pop("name"), d.pop("description")
+        assert pair[0] == pair[1], scn.key

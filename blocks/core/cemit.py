@@ -22,7 +22,7 @@ from .trace import Sym
 
 _INFIX = {"add": "+", "sub": "-", "mul": "*", "div": "/", "lt": "<", "le": "<=",
           "gt": ">", "ge": ">=", "eq": "==", "ne": "!="}
-_LIBM = {"sin": "sin", "cos": "cos", "tan": "tan", "tanh": "tanh", "exp": "exp",
+_LIBM = {"sin": "sin", "cos": "cos", "asin": "asin", "tan": "tan", "tanh": "tanh", "exp": "exp",
          "sqrt": "sqrt", "abs": "fabs", "floor": "floor", "pow": "pow"}
 
 #: Helpers the emitted expressions call (static functions in the C source).

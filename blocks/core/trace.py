@@ -9,7 +9,7 @@ block's C form is generated from its Python code and the two cannot drift.
 
 What traces: ``+ - * / **``, unary ``-``, ``abs``, comparisons (``< <= > >=``
 with any operand; ``== !=`` against a number), and every function of
-:mod:`blocks.core.ops`: sin cos tan tanh exp sqrt abs sign clip where minimum
+:mod:`blocks.core.ops`: sin cos asin tan tanh exp sqrt abs sign clip where minimum
 maximum floor bipolar_sigmoid isfinite, ``interp`` over constant tables and
 ``lookup`` (an index into a per-run table, e.g. pre-drawn noise).
 
@@ -112,7 +112,7 @@ class Sym:
 
 
 #: Operations and their arity (leaves, constants and tables aside).
-UNARY = ("neg", "abs", "sin", "cos", "tan", "tanh", "exp", "sqrt", "floor", "sign",
+UNARY = ("neg", "abs", "sin", "cos", "asin", "tan", "tanh", "exp", "sqrt", "floor", "sign",
          "isfinite", "not")
 BINARY = ("add", "sub", "mul", "div", "pow", "lt", "le", "gt", "ge", "eq", "ne",
           "minimum", "maximum")
@@ -308,7 +308,8 @@ def _bipolar(x):
 
 TRACE = SimpleNamespace(
     name="trace",
-    sin=_unary("sin"), cos=_unary("cos"), tan=_unary("tan"), tanh=_tanh,
+    sin=_unary("sin"), cos=_unary("cos"), asin=_unary("asin"), tan=_unary("tan"),
+    tanh=_tanh,
     exp=_unary("exp"), sqrt=_unary("sqrt"), abs=_unary("abs"), sign=_unary("sign"),
     floor=_unary("floor"), isfinite=_unary("isfinite"),
     clip=_clip, where=_where, minimum=_binary("minimum"), maximum=_binary("maximum"),
