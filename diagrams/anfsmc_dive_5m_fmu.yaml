@@ -16,6 +16,8 @@ blocks:
   plant: {type: fmu, path: ../build/AUVDiving.fmu, start_values: {h_int: 0.001}}
 wires:
   - ref.y -> ctrl.z_d
+  - ref.y_dot -> ctrl.z_d_dot       # reference feed-forward (docs/controllers.md)
+  - ref.y_ddot -> ctrl.z_d_ddot
   - plant.z -> ctrl.z
   - plant.theta -> ctrl.theta
   - plant.q -> ctrl.q

@@ -16,6 +16,8 @@ blocks:
   plant: {type: auv_plant, coefficients: printed}
 wires:
   - ref.y -> ctrl.z_d
+  - ref.y_dot -> ctrl.z_d_dot       # reference feed-forward (docs/controllers.md)
+  - ref.y_ddot -> ctrl.z_d_ddot
   - plant.z -> zmeas.u1
   - noise.y -> zmeas.u2
   - zmeas.y -> ctrl.z

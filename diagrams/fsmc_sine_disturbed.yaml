@@ -17,6 +17,8 @@ blocks:
           k_Mds: 0.8, k_Mq: 1.2, k_Iy: 1.2, k_Mqdot: 1.2, k_B: 0.8}
 wires:
   - ref.y -> ctrl.z_d
+  - ref.y_dot -> ctrl.z_d_dot       # reference feed-forward (docs/controllers.md)
+  - ref.y_ddot -> ctrl.z_d_ddot
   - plant.z -> ctrl.z
   - plant.theta -> ctrl.theta
   - plant.q -> ctrl.q

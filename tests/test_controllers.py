@@ -158,7 +158,8 @@ CASES = [(cls, h) for cls in (FSMC, ANFSMC) for h in (2.0, 5.0)]
 
 @pytest.mark.parametrize("cls,h", CASES, ids=[f"{c.type_name}-{h:g}m" for c, h in CASES])
 def test_dives_settle_without_chattering(cls, h):
-    r = simulate(dive_diagram(cls("c"), h), t_end=40.0, dt=0.01)
+    """The paper preset's dives (the tuned ones: tests/test_controllers_design.py)."""
+    r = simulate(dive_diagram(cls("c", preset="paper"), h), t_end=40.0, dt=0.01)
     m = dive_metrics(r, h)
     assert m["settle"] < 20.0            # into +-2 % and stays there
     assert m["overshoot"] < 0.01
@@ -196,7 +197,8 @@ def test_anfsmc_adaptive_quantities_bounded_on_long_tracking():
 
 def test_paper_literal_nn_error_does_not_settle():
     """eqs (29)-(30) with err = S contradict Table 1's control direction."""
-    r = simulate(dive_diagram(ANFSMC("c", nn_error="S"), 2.0), t_end=40.0, dt=0.01)
+    r = simulate(dive_diagram(ANFSMC("c", preset="paper", nn_error="S"), 2.0), t_end=40.0,
+                 dt=0.01)
     assert abs(r["plant.z"][-1] - 2.0) > 0.1
 
 

@@ -185,3 +185,40 @@ def test_paper_diagrams_differ_only_in_the_controller(repo):
             assert d["blocks"].pop("ctrl") == {"type": c, "preset": "paper", "period": 0.01}
             d.pop("name"), d.pop("description")
         assert pair[0] == pair[1], scn.key
+
+
+# ------------------------------------------------------------- acceptance (shipped diagrams)
+@pytest.fixture(scope="module")
+def shipped():
+    keys = ("dive_2m", "dive_5m", "sine_slow")
+    return {(k, c): R.run_scenario(k, c, dt=R.QUICK_DT) for k in keys for c in ("anfsmc", "fsmc")}
+
+
+@pytest.mark.parametrize("ctrl", ["anfsmc", "fsmc"])
+def test_shipped_dives_are_fast_smooth_and_within_5_percent_overshoot(shipped, ctrl):
+    for key in ("dive_2m", "dive_5m"):
+        df, res = shipped[(key, ctrl)]
+        row = R.scenario_metrics(R.BY_KEY[key], df, res)
+        assert row["overshoot_pct"] <= 5.0 and row["tv_delta_rad"] <= 2.0, key
+        # well below the paper preset (ISE 12.8-13.2 and 85.7-90.1)
+        assert row["ISE"] < {"dive_2m": 7.8, "dive_5m": 69.5}[key]
+
+
+def test_shipped_anfsmc_tracks_the_slow_sinusoid_within_2_cm(shipped):
+    _, res = shipped[("sine_slow", "anfsmc")]
+    late = res.t >= res.t[-1] - 20.0                 # the last full period
+    e = res["ref.y"][late] - res["plant.z"][late]
+    assert np.sqrt(np.mean(e ** 2)) <= 0.02
+
+
+def test_ablation_command_switches_one_part_off_per_row(cli):
+    code, out, err = cli("ablation", "--quick", "--scenarios", "sine_slow")
+    assert code == 0, err
+    rows = [line.split(" | ") for line in out.splitlines()[2:]]
+    assert [r[1] for r in rows] == [v[0] for v in __import__(
+        "blocks.app.ablation", fromlist=["VARIANTS"]).VARIANTS]
+    rms = {r[1]: float(r[-1].strip(" |")) for r in rows}
+    # the network is what tracks the moving reference; without it the error grows
+    assert rms["network off"] > 5 * rms["ANFSMC (both parts)"]
+    code, _, err = cli("ablation", "--scenarios", "dive_9m")
+    assert code == 2 and "dive_9m" in err

@@ -14,7 +14,7 @@ def test_python_api_example_runs_and_settles(capsys):
     res = namespace["res"]
     assert res.t[-1] == 30.0
     assert abs(res["plant.z"][-1] - 5.0) < 0.01 * 5.0
-    assert capsys.readouterr().out.startswith("30.0 4.99")
+    assert capsys.readouterr().out.startswith("30.0 5.0")
 
 
 def test_the_readme_commands_are_the_ci_commands():

@@ -177,7 +177,7 @@ def test_compare_user_errors(cli, tmp_path):
 
 # ------------------------------------------------------------- tune
 def tune_args(repo, *extra):
-    return ("tune", repo / "diagrams" / "anfsmc_dive_2m.yaml", "--block", "ctrl",
+    return ("tune", repo / "diagrams" / "paper" / "anfsmc_dive_2m.yaml", "--block", "ctrl",
             "--set", "simulation.dt=0.01", "--set", "simulation.log_every=1", *extra)
 
 
@@ -208,7 +208,7 @@ def test_tune_reruns_match_a_direct_run(repo, tmp_path, cli):
                                   "--out", tmp_path))
     assert code == 0, err
     res = json.loads((tmp_path / "anfsmc_dive_2m_ctrl_tune.json").read_text())
-    _, r = R.run_scenario("dive_2m", "anfsmc", dt=QUICK)
+    _, r = R.run_scenario("dive_2m", "anfsmc", repo / "diagrams" / "paper", dt=QUICK)
     e = M.tracking_error(r["ref.y"], r["plant.z"])
     assert res["iaf0"] == pytest.approx(M.iae(r.t, e), rel=1e-12)
     assert res["itaf0"] == pytest.approx(M.itae(r.t, e), rel=1e-12)

@@ -74,8 +74,8 @@ FF_SAT = 0.9
 #: ``divesim optimize`` command of docs/controllers.md.
 _PAPER_SHARED = {"Kp": 1.0, "Ki": 7.5, "Kd": 9.375, "a": 1.0, "d": 0.5,
                  "feedforward": False, "k1": 0.5, "p": 5.0}
-_TUNED_SHARED = {"Kp": 3.0, "Ki": 7.5, "Kd": 3.125, "a": 1.0, "d": 0.5,
-                 "feedforward": True, "k1": 0.5, "p": 5.0, "reaching": "eq17",
+_TUNED_SHARED = {"Kp": 9.9040, "Ki": 24.951, "Kd": 10.479, "a": 1.0, "d": 0.63632,
+                 "feedforward": True, "k1": 0.30327, "p": 16.549, "reaching": "eq17",
                  "k_f": 0.5}
 PRESETS: dict[str, dict[str, dict]] = {
     "anfsmc": {
@@ -93,7 +93,7 @@ PRESETS: dict[str, dict[str, dict]] = {
     },
 }
 PRESET_NAMES = ("tuned", "paper")
-DEFAULT_PRESET = "paper"
+DEFAULT_PRESET = "tuned"
 
 
 def _preset_param() -> dict[str, Param]:
