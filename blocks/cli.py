@@ -156,7 +156,7 @@ def cmd_fmu(argv) -> int:
 #: Modules of the application layer that register commands with :func:`command`.
 #: Add a module here to add its commands; the libraries below never import this file.
 COMMAND_MODULES = ("blocks.app.compare", "blocks.app.sweep", "blocks.app.optimize",
-                   "blocks.app.linearize", "blocks.app.draw")
+                   "blocks.app.linearize", "blocks.app.draw", "blocks.app.bound")
 
 
 def _extra_commands() -> None:
