@@ -6,6 +6,7 @@ shipped controllers run by the simulator.
 """
 from __future__ import annotations
 
+import csv
 import itertools
 import json
 import math
@@ -241,3 +242,29 @@ def test_cli_bad_options_exit_2(cli, repo, tmp_path):
     assert code == 2 and "--cell" in err and "multiple" in err
     code, _, err = cli("bound", dive, "--starts", "zeros", "--out", tmp_path)
     assert code == 2 and "did you mean 'zero'" in err
+
+
+# ------------------------------------------------------- divesim compare
+def test_compare_prints_the_bound_with_each_controllers_ratio_and_caches_it(cli, tmp_path):
+    args = ("compare", "--quick", "--no-figures", "--scenarios", "dive_2m,sine_slow",
+            "--out", tmp_path)
+    code, out, err = cli(*args)
+    assert code == 0, err
+    assert "Against the open-loop optimum" in out and "infimum can only be lower" in out
+    with open(tmp_path / "table2.csv", newline="") as fh:
+        rows = {(r["scenario"], r["controller"]): r for r in csv.DictReader(fh)}
+    for ctrl in ("fsmc", "anfsmc"):
+        r = rows[("dive_2m", ctrl)]
+        for m in ("ISE", "IAE"):
+            opt, ratio = float(r[f"{m}_optimum"]), float(r[f"{m}_ratio"])
+            assert opt >= float(r[f"{m}_lower_bound"])  # the kinematic bound holds
+            assert ratio == pytest.approx(float(r[m]) / opt, rel=1e-5) and ratio > 1.0
+        assert rows[("sine_slow", ctrl)]["ISE_optimum"] == ""  # steps only
+    meta = json.loads((tmp_path / "compare.json").read_text())
+    assert meta["bounds"]["dive_2m"]["cached"] is False
+    assert list(meta["bounds"]) == ["dive_2m"]
+    first = (tmp_path / "table2.csv").read_bytes()
+    code, out, err = cli(*args)
+    assert code == 0, err
+    assert json.loads((tmp_path / "compare.json").read_text())["bounds"]["dive_2m"]["cached"]
+    assert (tmp_path / "table2.csv").read_bytes() == first

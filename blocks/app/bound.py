@@ -216,3 +216,77 @@ def cmd_bound(argv) -> int:
     print(report_text(res))
     print("wrote " + ", ".join(str(q) for q in paths))
     return 0
+
+
+# ---------------------------------------------------------------- for divesim compare
+#: Settings of the bounds ``divesim compare`` prints: full, and coarse under --quick.
+COMPARE_SETTINGS = {
+    "full": {"cell": 0.02, "substeps": None, "maxiter": 3000, "eps": None},
+    "quick": {"cell": 0.25, "substeps": 5, "maxiter": 150, "eps": (0.1, 0.01)},
+}
+CACHE_VERSION = 1  # bump when the method changes, so that old cache entries are not read
+
+
+def _digest(*arrays) -> str:
+    import hashlib
+    h = hashlib.sha256()
+    for a in arrays:
+        h.update(np.ascontiguousarray(np.asarray(a, dtype=float)).tobytes())
+    return h.hexdigest()
+
+
+def problem_key(prob, hz, settings: dict, starts: dict) -> str:
+    """A hash of everything the bound depends on: plant, box, reference, settings, starts."""
+    import hashlib
+    m = hz.model
+    data = {"version": CACHE_VERSION, "model": [m.u0, m.a, m.b, m.c, m.e], "x0": hz.x0,
+            "box": [prob.lower, prob.upper], "t_end": prob.t_end, "dt": prob.dt,
+            "solver": prob.solver, "cell": prob.cell, "substeps": prob.substeps,
+            "signals": _digest(hz.ref, hz.dq), "settings": repr(sorted(settings.items())),
+            "starts": {k: _digest(v) for k, v in sorted(starts.items())}}
+    return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
+
+
+def cached_bound(df, histories: dict, cache_dir: Path, mode: str = "full",
+                 reference: str = "ref.y", memo: dict | None = None) -> dict:
+    """The bound of a diagram file for ``divesim compare``, read from or written to a cache.
+
+    ``histories`` maps a start name to ``(t, delta)`` samples of a controller's
+    stern plane (each becomes a start, averaged per cell), besides the
+    bang-bang start. The summary (see :meth:`Bound.summary`) is stored as
+    ``cache_dir/KEY.json``, KEY a hash of the problem, the settings and the
+    starts; the returned dict has ``cached`` (True if it was read) and ``key``.
+    ``memo`` (a dict kept by the caller) shares one optimum between diagrams
+    with the same problem whatever their starts (e.g. the 5 m dive with and
+    without depth noise: the noise reaches only the controller); such a
+    result has ``shared_with`` (the diagram it was computed for).
+    """
+    from ..auv.bound import IAE_EPS, bound, horizon, per_cell, problem_from_file
+    from ..core.results import write_bytes
+    s = COMPARE_SETTINGS[mode]
+    prob = problem_from_file(df, cell=s["cell"], substeps=s["substeps"], reference=reference)
+    hz = horizon(prob)
+    base = problem_key(prob, hz, s, {})
+    if memo is not None and base in memo:
+        return {**memo[base], "shared_with": memo[base]["diagram"]}
+    starts = {name: per_cell(prob, t, d) for name, (t, d) in histories.items()}
+    key = problem_key(prob, hz, s, starts)
+    path = Path(cache_dir) / f"{key[:24]}.json"
+    if path.is_file():
+        try:
+            out = json.loads(path.read_text())
+        except ValueError:
+            out = None
+        if out is not None and out.get("key") == key:
+            out["cached"] = True
+            if memo is not None:
+                memo[base] = out
+            return out
+    b = bound(prob, starts=("bangbang",), extra_starts=starts, maxiter=s["maxiter"],
+              eps_schedule=s["eps"] or IAE_EPS)
+    out = {**b.summary(), "mode": mode, "key": key}
+    write_bytes(path, (json.dumps(out, indent=2) + "\n").encode())
+    out["cached"] = False
+    if memo is not None:
+        memo[base] = out
+    return out

@@ -69,7 +69,8 @@ BY_KEY = {s.key: s for s in SCENARIOS}
 
 COLUMNS = ("scenario", "controller", "diagram", "ISE", "IAE", "ITAE", "overshoot_pct",
            "settling_2pct_s", "max_abs_delta_deg", "energy_delta2_rad2s", "tv_delta_rad",
-           "paper_ISE", "paper_IAE", "ISE_lower_bound", "IAE_lower_bound")
+           "paper_ISE", "paper_IAE", "ISE_lower_bound", "IAE_lower_bound",
+           "ISE_optimum", "IAE_optimum", "ISE_ratio", "IAE_ratio")
 ADAPTIVE_COLUMNS = ("scenario",) + tuple(f"{n.split('.')[1]}_{m}" for n in ADAPTIVE
                                           for m in ("min", "max")) + ("all_finite",)
 
@@ -212,6 +213,7 @@ def markdown_table(rows: list[dict], settings: dict) -> str:
                     cells.append(_fmt(any_r[f"{metric}_lower_bound"], 3) if any_r else "—")
                 lines.append(f"| {s.title} | {who} | " + " | ".join(cells) + " |")
         lines.append("")
+    lines += bound_section(rows, settings)
     lines += ["## Every scenario", "",
               "| scenario | controller | ISE | IAE | ITAE | overshoot % | 2 % settling s "
               "| max abs(δ) deg | ∫δ² dt rad²s | TV(δ) rad | paper ISE | paper IAE "
@@ -229,6 +231,35 @@ def markdown_table(rows: list[dict], settings: dict) -> str:
             _fmt(r["ISE_lower_bound"], 3), _fmt(r["IAE_lower_bound"], 3)]) + " |")
     lines.append("")
     return "\n".join(lines)
+
+
+def bound_section(rows: list[dict], settings: dict) -> list[str]:
+    """The step scenarios against the open-loop optimum of ``divesim bound``."""
+    by = {(r["scenario"], r["controller"]): r for r in rows}
+    keys = [s.key for s in SCENARIOS if any(by.get((s.key, c), {}).get("ISE_optimum")
+                                              is not None for c, _ in CONTROLLERS)]
+    if not keys:
+        return []
+    b = settings.get("bound", {})
+    lines = ["## Against the open-loop optimum (`divesim bound`)", "",
+             f"The optimum is the best stern-plane history for the same plant, limits and "
+             f"reference ({b.get('text', '')}); see docs/bound.md. It is a local optimum of "
+             "a direct (open-loop, full-knowledge) problem: the true infimum can only be "
+             "lower, and no causal controller can beat the infimum, so a ratio is >= 1 only "
+             "up to that caveat. The kinematic bounds h^3/(3 u0) and h^2/(2 u0) are beside it.",
+             "", "| scenario | ISE optimum | ISE FSMC / opt | ISE ANFSMC / opt | ISE kinematic "
+             "| IAE optimum | IAE FSMC / opt | IAE ANFSMC / opt | IAE kinematic |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for key in keys:
+        f, a = by.get((key, "fsmc"), {}), by.get((key, "anfsmc"), {})
+        any_r = f or a
+        cells = []
+        for m in ("ISE", "IAE"):
+            cells += [_fmt(any_r[f"{m}_optimum"]), _fmt(f.get(f"{m}_ratio"), 3),
+                      _fmt(a.get(f"{m}_ratio"), 3), _fmt(any_r[f"{m}_lower_bound"], 3)]
+        lines.append(f"| {BY_KEY[key].title} | " + " | ".join(cells) + " |")
+    lines.append("")
+    return lines
 
 
 # ---------------------------------------------------------------- figures
@@ -363,12 +394,16 @@ def figures(runs: dict) -> dict[str, bytes]:
 # ---------------------------------------------------------------- compare
 def compare(out: Path, keys: list[str], dt: float | None = None, diagrams: Path = DIAGRAMS,
             with_figures: bool = True, command_line: str = "divesim compare",
-            seed: int | None = None) -> dict:
+            seed: int | None = None, bound: str | None = None) -> dict:
     """Run every scenario pair, write the tables (and figures) into ``out``.
 
     Returns ``{"rows", "adaptive", "files", "seconds"}``. Files are written
     atomically; ``compare.json`` (settings, versions, timings) is removed
     first and written last, so a folder without it is incomplete.
+
+    ``bound`` ("full", "quick" or None) adds the open-loop optimum of every step
+    scenario (:func:`blocks.app.bound.cached_bound`, cached in
+    ``out/bound_cache``) and each controller's ratio to it.
     """
     from ..core.results import package_versions, write_bytes
     start = time.perf_counter()
@@ -379,7 +414,7 @@ def compare(out: Path, keys: list[str], dt: float | None = None, diagrams: Path 
     if meta_path.exists():
         meta_path.unlink()
     overrides = [] if seed is None else [f"simulation.seed={int(seed)}"]
-    rows, adaptive, runs, runinfo = [], [], {}, []
+    rows, adaptive, runs, runinfo, dfs = [], [], {}, [], {}
     solver, steps = set(), set()
     for key in keys:
         scn = BY_KEY[key]
@@ -387,6 +422,7 @@ def compare(out: Path, keys: list[str], dt: float | None = None, diagrams: Path 
             t0 = time.perf_counter()
             df, res = run_scenario(key, ctrl, diagrams, dt, overrides)
             runs[(key, ctrl)] = res
+            dfs[(key, ctrl)] = df
             solver.add(res.solver)
             steps.add(res.dt)
             row = {"scenario": key, "controller": ctrl, "label": label,
@@ -400,8 +436,14 @@ def compare(out: Path, keys: list[str], dt: float | None = None, diagrams: Path 
                             "t_end": df.simulation["t_end"], "seed": res.seed,
                             "seconds": round(time.perf_counter() - t0, 3)})
     sim_seconds = time.perf_counter() - start
+    bounds = scenario_bounds(keys, rows, runs, dfs, out, bound) if bound else {}
     settings = {"command": command_line, "solver": "/".join(sorted(solver)),
                 "dt": "/".join(f"{s:g} s" for s in sorted(steps))}
+    if bound:
+        from .bound import COMPARE_SETTINGS
+        cs = COMPARE_SETTINGS[bound]
+        settings["bound"] = {"text": f"stern plane constant on {cs['cell']:g} s cells"
+                             + (", coarse --quick settings" if bound == "quick" else "")}
     files = {"table2.md": markdown_table(rows, settings).encode(),
              "table2.csv": csv_table(rows, COLUMNS).encode(),
              "adaptive.csv": csv_table(adaptive, ADAPTIVE_COLUMNS).encode()}
@@ -411,13 +453,42 @@ def compare(out: Path, keys: list[str], dt: float | None = None, diagrams: Path 
         write_bytes(out / name, data)
     seconds = time.perf_counter() - start
     meta = {"command": command_line, "scenarios": keys, "dt_override": dt,
-            "seed_override": seed,
+            "seed_override": seed, "bounds": bounds,
             "runs": runinfo, "simulation_seconds": round(sim_seconds, 3),
             "total_seconds": round(seconds, 3), "files": sorted(files),
             "versions": package_versions()}
     write_bytes(meta_path, (json.dumps(meta, indent=2) + "\n").encode())
     return {"rows": rows, "adaptive": adaptive, "files": sorted(files) + ["compare.json"],
             "seconds": seconds, "markdown": files["table2.md"].decode()}
+
+
+def scenario_bounds(keys, rows, runs, dfs, out: Path, mode: str) -> dict:
+    """The open-loop optimum of each step scenario, and each row's ratio to it.
+
+    Both controllers' stern-plane histories are starts. Scenarios with the same
+    problem (the noise scenario's plant, limits and reference are the 5 m
+    dive's) share one optimum within a run.
+    """
+    from .bound import cached_bound
+    found, memo = {}, {}
+    for key in keys:
+        if BY_KEY[key].kind != "step":
+            continue
+        hist = {c: (runs[(key, c)].t, runs[(key, c)]["stern.y"]) for c, _ in CONTROLLERS}
+        t0 = time.perf_counter()
+        b = cached_bound(dfs[(key, "anfsmc")], hist, out / "bound_cache", mode, memo=memo)
+        found[key] = {"ISE": b["costs"]["ise"]["ISE"], "IAE": b["costs"]["iae"]["IAE"],
+                      "cached": b["cached"], "mode": mode, "key": b["key"],
+                      "ise_status": b["costs"]["ise"]["message"],
+                      "iae_status": b["costs"]["iae"]["message"],
+                      "shared_with": b.get("shared_with"),
+                      "seconds": round(time.perf_counter() - t0, 3)}
+        for r in rows:
+            if r["scenario"] == key:
+                for m in ("ISE", "IAE"):
+                    r[f"{m}_optimum"] = found[key][m]
+                    r[f"{m}_ratio"] = r[m] / found[key][m]
+    return found
 
 
 def _positive_float(text: str) -> float:
@@ -453,6 +524,9 @@ def cmd_compare(argv) -> int:
                    help="replace every diagram's simulation.seed (only the noise scenario "
                         "draws random numbers; the diagrams use 0)")
     p.add_argument("--no-figures", action="store_true", help="tables only")
+    p.add_argument("--no-bound", action="store_true",
+                   help="skip the open-loop optimum of the step scenarios (divesim bound); it "
+                        "is cached in OUT/bound_cache, and --quick computes it coarsely")
     p.add_argument("--diagrams", default=str(DIAGRAMS), help="folder of the scenario diagrams")
     args = p.parse_args(argv)
     if args.scenarios.strip() in ("", "all"):
@@ -465,8 +539,9 @@ def cmd_compare(argv) -> int:
                                 f" the scenarios are {', '.join(BY_KEY)}")
     dt = args.dt if args.dt is not None else (QUICK_DT if args.quick else None)
     line = "divesim compare" + "".join(f" {a}" for a in argv)
+    bound = None if args.no_bound else ("quick" if args.quick else "full")
     res = compare(Path(args.out), keys, dt, Path(args.diagrams), not args.no_figures, line,
-                  args.seed)
+                  args.seed, bound)
     print(res["markdown"])
     print(f"wrote {', '.join(str(Path(args.out) / f) for f in res['files'])}")
     print(f"compare took {res['seconds']:.1f} s")

@@ -404,6 +404,7 @@ class Bound:
     controller_result: object
     notes: list
     seconds: float
+    eps_schedule: tuple = IAE_EPS
 
     def summary(self) -> dict:
         """A JSON-ready summary (no arrays)."""
@@ -412,7 +413,7 @@ class Bound:
                "box_rad": [p.lower, p.upper], "reference": p.reference,
                "disturbance": p.disturbance, "t_end": p.t_end, "dt": p.dt, "solver": p.solver,
                "cell": p.cell, "n_cells": p.n_cells, "substeps": p.substeps,
-               "optimisation_step": p.h, "iae_eps": list(IAE_EPS), "caveat": CAVEAT,
+               "optimisation_step": p.h, "iae_eps": list(self.eps_schedule), "caveat": CAVEAT,
                "controller": self.controller, "notes": self.notes,
                "seconds": round(self.seconds, 3), "costs": {}}
         for cost, run in self.best.items():
@@ -436,7 +437,8 @@ class Bound:
 
 
 def bound(p: Problem, costs=COSTS, starts=STARTS, extra_starts: dict | None = None,
-          maxiter: int = 3000, gtol: float = 1e-9, progress=None) -> Bound:
+          maxiter: int = 3000, gtol: float = 1e-9, progress=None,
+          eps_schedule=IAE_EPS) -> Bound:
     """Solve the open-loop problem for each cost from each start; keep the best.
 
     Parameters
@@ -450,6 +452,7 @@ def bound(p: Problem, costs=COSTS, starts=STARTS, extra_starts: dict | None = No
         on the gradient with respect to the normalised variables.
     progress : callable(str), optional
         Told about each run as it starts.
+    eps_schedule : decreasing eps (m) of the IAE continuation.
     """
     t0 = time.perf_counter()
     for c in costs:
@@ -487,7 +490,7 @@ def bound(p: Problem, costs=COSTS, starts=STARTS, extra_starts: dict | None = No
         if cost == "iae" and "ise" in best:
             todo["ise optimum"] = best["ise"].delta
         # the IAE: every start at the first eps, then the best one down the schedule
-        schedule = IAE_EPS[:1] if cost == "iae" else IAE_EPS
+        schedule = tuple(eps_schedule)[:1]
         for name, d0 in todo.items():
             if progress:
                 progress(f"{cost.upper()} from {name}")
@@ -495,11 +498,12 @@ def bound(p: Problem, costs=COSTS, starts=STARTS, extra_starts: dict | None = No
             runs.append(run)
             if cost not in best or run.value < best[cost].value:
                 best[cost] = run
-        if cost == "iae" and len(IAE_EPS) > 1:
+        if cost == "iae" and len(eps_schedule) > 1:
             first = best[cost]
             if progress:
                 progress(f"IAE from {first.start}: eps continuation")
-            run = optimise(p, hz, cost, first.start, first.delta, maxiter, gtol, IAE_EPS[1:])
+            run = optimise(p, hz, cost, first.start, first.delta, maxiter, gtol,
+                           tuple(eps_schedule)[1:])
             run.iterations += first.iterations
             run.evaluations += first.evaluations
             run.seconds += first.seconds
@@ -514,4 +518,4 @@ def bound(p: Problem, costs=COSTS, starts=STARTS, extra_starts: dict | None = No
         resim[cost] = resimulate(p, run.delta)
         figures[cost] = errors_of(p, resim[cost])
     return Bound(p, runs, best, figures, resim, ctrl, ctrl_res, notes,
-                 time.perf_counter() - t0)
+                 time.perf_counter() - t0, tuple(eps_schedule))
