@@ -163,7 +163,7 @@ def cmd_fmu(argv) -> int:
 #: Add a module here to add its commands; the libraries below never import this file.
 COMMAND_MODULES = ("blocks.app.compare", "blocks.app.sweep", "blocks.app.optimize",
                    "blocks.app.linearize", "blocks.app.draw", "blocks.app.robustness",
-                   "blocks.app.ablation")
+                   "blocks.app.ablation", "blocks.app.bound")
 
 
 def _extra_commands() -> None:
