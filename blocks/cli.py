@@ -111,10 +111,21 @@ def cmd_check(argv) -> int:
 def cmd_blocks(argv) -> int:
     p = argparse.ArgumentParser(prog="divesim blocks", description="List block types.")
     p.add_argument("type", nargs="?", help="show one block type only")
+    p.add_argument("--diagram", metavar="FILE",
+                   help="also the block types of this diagram's imports: (user blocks)")
     args = p.parse_args(argv)
     import blocks  # noqa: F401
+    from .core import plugins
     from .core.block import REGISTRY
     from .core.errors import did_you_mean
+    plugins.load_entry_points()   # user blocks of installed packages
+    if args.diagram:
+        from .core.loader import read
+        data, locs = read(args.diagram)
+        imports = data.get("imports") or []
+        if not isinstance(imports, list):
+            raise UserError(f"{args.diagram}: imports: must be a list of modules or .py files")
+        plugins.import_all(imports, locs, args.diagram)
     names = sorted(REGISTRY)
     if args.type:
         if args.type not in REGISTRY:
@@ -126,9 +137,15 @@ def cmd_blocks(argv) -> int:
 
 
 def describe_block(cls) -> str:
-    lines = [f"{cls.type_name}: {(cls.__doc__ or '').strip().splitlines()[0]}"]
+    from .core import plugins
+    doc = (cls.__doc__ or "").strip().splitlines()
+    lines = [f"{cls.type_name}: {doc[0] if doc else '(no description)'}"]
+    source = plugins.source(cls)
+    if source:
+        lines.append(f"  from: {source}")
     try:
-        inst = cls("example")
+        with plugins.guard(cls, "example", None):
+            inst = cls("example")
         ins = ", ".join(p.name if p.default is None else f"{p.name}={p.default:g}"
                         for p in inst.inputs) or "-"
         outs = ", ".join(p.name for p in inst.outputs) or "-"
