@@ -18,9 +18,20 @@ wires:
 simulation: {t_end: 30, dt: 0.001, solver: rk4, log_every: 10, seed: 0}
 outputs:
   log: all
+  final: [plant.z, plant.theta]
+  metrics:                 # printed by divesim run and written into the JSON
+    - {metric: ise, signal: plant.z, reference: ref.y}
+    - {metric: iae, signal: plant.z, reference: ref.y}
+    - {metric: overshoot, signal: plant.z, reference: ref.y}
+    - {metric: settling_time, signal: plant.z, reference: ref.y}
+    - {metric: max_abs, signal: auto.stern.y, name: max_abs_delta}
   plot:
-    - {title: "Depth (m, positive down)", signals: [ref.y, plant.z], ylabel: m}
-    - {title: "Pitch (deg)", signals: [plant.theta], ylabel: deg, scale: 57.29577951308232}
-    - {title: "Pitch rate (deg/s)", signals: [plant.q], ylabel: deg/s, scale: 57.29577951308232}
-    - {title: "Stern plane (deg)", signals: [auto.stern.y], ylabel: deg, scale: 57.29577951308232}
-    - {title: "Sliding surface S", signals: [auto.ctrl.S]}
+    - {title: "Depth (m, positive down)", ylabel: m, invert: true,
+       signals: [{signal: ref.y, label: reference}, {signal: plant.z, label: depth}]}
+    - {title: "Pitch (deg)", signals: [{signal: plant.theta, label: pitch}], ylabel: deg,
+       scale: 57.29577951308232}
+    - {title: "Pitch rate (deg/s)", signals: [{signal: plant.q, label: pitch rate}], ylabel: deg/s,
+       scale: 57.29577951308232}
+    - {title: "Stern plane (deg)", signals: [{signal: auto.stern.y, label: stern plane}], ylabel: deg,
+       scale: 57.29577951308232, limits: [-25, 25]}
+    - {title: "Sliding surface S", signals: [{signal: auto.ctrl.S, label: S}]}
