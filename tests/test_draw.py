@@ -39,7 +39,10 @@ def check_geometry(lay, diagram):
         if e.feedback:  # it runs back (leftwards) along a lane below every box
             runs = [(a, b) for a, b in zip(e.points, e.points[1:]) if a[1] == b[1] > bottom]
             assert any(b[0] < a[0] for a, b in runs), e
-    assert len(lay.edges) == len(diagram.wires)
+    # every wire is drawn, except those inside a collapsed subsystem (one box)
+    box = lambda name: name if name in lay.nodes else name.split(".")[0]  # noqa: E731
+    assert len(lay.edges) == sum(1 for w in diagram.wires
+                                 if box(w.src[0]) != box(w.dst[0]) or w.src[0] in lay.nodes)
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
@@ -55,11 +58,11 @@ def test_every_shipped_diagram_draws_to_svg_and_png(path, cli, tmp_path, fmu_fil
         assert code == 0, err
     root = ET.parse(tmp_path / "d.svg").getroot()
     texts = {t.text for t in root.iter("{http://www.w3.org/2000/svg}text")}
-    for name, blk in diagram.blocks.items():
-        assert name in texts and blk.type_name in texts
-        assert {p.name for p in blk.inputs + blk.outputs} <= texts
+    for name, node in lay.nodes.items():   # the blocks, a subsystem as one box
+        assert name in texts and node.kind in texts
+        assert set(node.inputs + node.outputs) <= texts
     rects = [r for r in root.iter("{http://www.w3.org/2000/svg}rect")]
-    assert len(rects) == len(diagram.blocks)
+    assert len(rects) == len(lay.nodes)
     assert (tmp_path / "d.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
