@@ -30,8 +30,8 @@ def test_shipped_subsystem_diagram_is_bit_identical_to_the_flat_one():
     flat_df, flat = run(ROOT / "diagrams" / "anfsmc_dive_5m.yaml", SHORT)
     sub_df, sub = run(ROOT / "diagrams" / "anfsmc_dive_5m_sub.yaml", SHORT)
     assert sorted(sub_df.diagram.blocks) == ["auto.ctrl", "auto.stern", "dq", "plant", "ref"]
-    renamed = {n.replace("auto.", "", 1): n for n in sub.names()}
-    assert sorted(renamed) == sorted(flat.names())
+    renamed = {n.replace("auto.", "", 1): n for n in sub.signals}
+    assert sorted(renamed) == sorted(flat.signals)
     np.testing.assert_array_equal(sub.t, flat.t)
     for name, sub_name in renamed.items():
         np.testing.assert_array_equal(sub[sub_name], flat[name], err_msg=name)
