@@ -132,3 +132,12 @@ def test_yaml_diagram_with_an_unwired_optional_input(tmp_path, monkeypatch, caps
     assert main(["run", str(path), "--out", str(tmp_path / "out"), "--no-progress"]) == 0
     header = (tmp_path / "out" / "opt.csv").read_text().splitlines()[0]
     assert "default" not in header
+
+
+@pytest.mark.parametrize("lanes", [None, 3])
+def test_the_c_backend_reads_the_default_too(lanes, tmp_path, monkeypatch):
+    monkeypatch.setenv("DIVESIM_CACHE_DIR", str(tmp_path))
+    kw = {"a": np.array([0.5, 1.0, 2.0])} if lanes else {}
+    py, c = (Simulator(loop(LeakyExpr, **kw), 0.01, 3.0, lanes=lanes, backend=b).run()
+             for b in ("python", "c"))
+    assert np.array_equal(py["b.y"], c["b.y"]) and np.array_equal(py["b.z"], c["b.z"])
