@@ -152,6 +152,9 @@ def main_c(repeat: int) -> int:
     print(f"divesim C backend, run()   : {mo * 1e3:8.3f} ms (median of {repeat})")
     print(f"ratio divesim C / hand-written C = {mo / mb:.2f}  (target <= 1.5); "
           f"final depth difference {err:.1e} m")
+    # on a shared, loaded machine the medians swing; the fastest runs show the code's cost
+    print(f"fastest runs: divesim C {min(ours) * 1e3:.3f} ms, hand-written C "
+          f"{min(base) * 1e3:.3f} ms, ratio {min(ours) / min(base):.2f}")
     return 0
 
 
