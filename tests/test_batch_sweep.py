@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import blocks.batch.batch as bb
+import blocks.batch.outputs as outputs
 from blocks.auv import metrics as auv_metrics
 from blocks.batch import metrics
 from blocks.batch.variants import SweepSpec, make_plan, parse_arg, spec_from_file, variant_seed
@@ -225,7 +226,7 @@ def test_outputs_are_atomic(noisy, tmp_path, monkeypatch):
         raise RuntimeError("disk full")
 
     # a failure while writing the plots: no JSON (incomplete), older files intact, no temp files
-    monkeypatch.setattr(bb, "plots", broken)
+    monkeypatch.setattr(outputs, "plots", broken)  # write_outputs lives there
     with pytest.raises(RuntimeError):
         bb.run_sweep(df, spec, out, scheduler="none", chunk=2, plot=True)
     assert not (out / "noisy_dive_sweep.json").exists()

@@ -12,18 +12,18 @@ parameters), never on where it ran, so the results are the same bit for bit.
 Every finished chunk is written at once (``OUT/NAME_sweep.parts/``); a
 sweep started again with the same plan skips the chunks already there.
 When all are done the per-variant CSV, the summary, the depth band and the
-plots are written atomically, the metadata JSON last.
+plots are written atomically, the metadata JSON last
+(:mod:`blocks.batch.outputs`); the measured signals are chosen by
+:mod:`blocks.batch.signals`.
 """
 from __future__ import annotations
 
 import contextlib
 import importlib.util
-import io
 import json
 import os
 import re
 import shutil
-import time
 import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -31,82 +31,18 @@ from typing import Callable
 
 import numpy as np
 
-from ..core.errors import UserError, did_you_mean
-from ..core.results import atomic_path, package_versions, write_bytes
+from ..core.errors import UserError
+from ..core.results import atomic_path, write_bytes
 from ..core.simulate import Result, Simulator
 from . import metrics as _metrics
 from .variants import Plan, SweepSpec, build_chunk, check_buildable, make_plan
 
 SCHEDULERS = ("auto", "local", "none")
 _ADDRESS = re.compile(r"^(tcp|tls)://[^\s:/]+:\d+$")
-
-
-# ---------------------------------------------------------------- signals
-def _wire_sources(diagram) -> dict[tuple[str, str], str]:
-    return {w.dst: f"{w.src[0]}.{w.src[1]}" for w in diagram.wires}
-
-
-def metric_signals(df, chosen: dict | None = None,
-                   need: tuple[str, ...] = ("output", "reference", "control"),
-                   options: dict | None = None) -> tuple[str, str, str]:
-    """(output, reference, control) signal names for the metrics.
-
-    Given ones are checked; missing ones are inferred: the output is the
-    ``z`` of the diagram's ``auv_plant``, the control the signal wired to its
-    ``delta``, the reference the signal wired to an input named ``z_d`` (a
-    controller's) or to the other input of a ``sum`` fed by the output.
-    One that cannot be inferred is an error if it is in ``need`` (``options``
-    names the option that gives it, for the message), else None.
-    """
-    chosen = {k: v for k, v in (chosen or {}).items() if v}
-    diagram = df.diagram
-    names = diagram.compile().signal_names
-    src = _wire_sources(diagram)
-    plants = [b for b in diagram.blocks.values() if b.type_name == "auv_plant"]
-    out = chosen.get("output") or (f"{plants[0].name}.z" if plants else None)
-    ctrl = chosen.get("control")
-    if ctrl is None and plants:
-        ctrl = src.get((plants[0].name, "delta"))
-    ref = chosen.get("reference")
-    if ref is None:
-        for (block, port), s in src.items():
-            if port == "z_d":
-                ref = s
-                break
-    if ref is None and out is not None:
-        for (block, port), s in src.items():
-            blk = diagram.blocks[block]
-            if s == out and blk.type_name == "sum":
-                others = [src.get((block, p.name)) for p in blk.inputs if p.name != port]
-                if others and others[0]:
-                    ref = others[0]
-                    break
-    picked = {"output": out, "reference": ref, "control": ctrl}
-    for key, name in picked.items():
-        if name is None:
-            if key not in need:
-                continue
-            option = (options or {}).get(key, f"--{key} BLOCK.PORT (or sweep.metrics.{key})")
-            raise UserError(f"cannot tell which signal is the {key} of the metrics in "
-                            f"{df.path}; name it with {option}")
-        if name not in names:
-            raise UserError(f"metrics {key}: no signal '{name}'{did_you_mean(name, names)}")
-    return out, ref, ctrl
-
-
-def signal_unit(df, name: str) -> str:
-    """The unit of an output port, or else of an input port it is wired to."""
-    block, port = name.rsplit(".", 1)
-    blk = df.diagram.blocks[block]
-    unit = next((p.unit for p in blk.outputs if p.name == port), "")
-    if not unit:
-        for w in df.diagram.wires:
-            if f"{w.src[0]}.{w.src[1]}" == name:
-                dst = df.diagram.blocks[w.dst[0]]
-                unit = next((p.unit for p in dst.inputs if p.name == w.dst[1] and p.unit), "")
-                if unit:
-                    break
-    return unit
+# signals and outputs live in their own modules; their names are re-exported here
+from .outputs import (describe, plots, summary, summary_csv, table_csv,  # noqa: F401,E402
+                      write_outputs)
+from .signals import metric_signals, signal_unit  # noqa: F401,E402
 
 
 # ---------------------------------------------------------------- one chunk
@@ -428,170 +364,3 @@ def _assemble(plan: Plan, signals, parts: list[dict]) -> SweepResult:
             "count": np.array(n)}
     m = {k: table[:, i] for i, k in enumerate(_metrics.NAMES)}
     return SweepResult(plan, tuple(signals), seeds, m, diverged_t, band)
-
-
-# ---------------------------------------------------------------- outputs
-def _fmt(v) -> str:
-    return repr(float(v)) if np.isfinite(v) else ("nan" if np.isnan(v) else
-                                                 ("inf" if v > 0 else "-inf"))
-
-
-def table_csv(result: SweepResult) -> str:
-    plan = result.plan
-    cols = ["variant", "seed"] + list(plan.values) + ["diverged", "t_diverged"] + \
-        list(_metrics.NAMES)
-    lines = [",".join(cols)]
-    for i in range(plan.n):
-        row = [str(i), str(int(result.seeds[i]))]
-        row += [_fmt(v[i]) for v in plan.values.values()]
-        row += ["1" if result.diverged[i] else "0", _fmt(result.diverged_t[i])]
-        row += [_fmt(result.metrics[k][i]) for k in _metrics.NAMES]
-        lines.append(",".join(row))
-    return "\n".join(lines) + "\n"
-
-
-def summary(result: SweepResult) -> dict[str, dict]:
-    """Per metric over the non-diverged variants with a finite value: n, mean, std
-    (sample, ddof=1), min, max."""
-    out = {}
-    for name, unit in _metrics.METRICS:
-        v = result.metrics[name]
-        v = v[np.isfinite(v)]
-        out[name] = {"unit": result.units.get(name, unit), "n": int(v.size),
-                     "mean": float(v.mean()) if v.size else float("nan"),
-                     "std": float(v.std(ddof=1)) if v.size > 1 else float("nan"),
-                     "min": float(v.min()) if v.size else float("nan"),
-                     "max": float(v.max()) if v.size else float("nan")}
-    return out
-
-
-def summary_csv(stats: dict) -> str:
-    lines = ["metric,unit,n,mean,std,min,max"]
-    for name, s in stats.items():
-        lines.append(",".join([name, s["unit"], str(s["n"])] +
-                              [_fmt(s[k]) for k in ("mean", "std", "min", "max")]))
-    return "\n".join(lines) + "\n"
-
-
-def _png(fig) -> bytes:
-    import matplotlib.pyplot as plt
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100)
-    plt.close(fig)
-    return buf.getvalue()
-
-
-def plots(result: SweepResult, title: str) -> dict[str, bytes]:
-    """PNG bytes: the mean +- sigma band of the output, metric histograms and scatter."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    out = {}
-    b = result.band
-    out_sig, ref_sig, _ = result.signals
-    fig, ax = plt.subplots(figsize=(8, 4))
-    ax.fill_between(b["t"], b["min"], b["max"], color="C0", alpha=0.12, label="min-max")
-    ax.fill_between(b["t"], b["mean"] - b["std"], b["mean"] + b["std"], color="C0",
-                    alpha=0.35, label="mean ± σ")
-    ax.plot(b["t"], b["mean"], color="C0", label=f"{out_sig} (mean)")
-    ax.plot(b["t"], b["reference"], "k--", lw=1, label=f"{ref_sig} (mean)")
-    if out_sig.endswith(".z"):
-        ax.invert_yaxis()  # depth positive down
-    ax.set_xlabel("t [s]")
-    ax.set_title(f"{title}: {int(b['count'])} of {result.plan.n} variants"
-                 f" ({int(result.diverged.sum())} diverged)", fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    out["band"] = _png(fig)
-    fig, axes = plt.subplots(2, 3, figsize=(11, 6))
-    for ax, name in zip(axes.flat, _metrics.NAMES):
-        unit = result.units.get(name, "")
-        v = result.metrics[name]
-        v = v[np.isfinite(v)]
-        if v.size:
-            ax.hist(v, bins=min(30, max(5, int(np.sqrt(v.size)))), color="C1", alpha=0.8)
-        ax.set_title(f"{name} [{unit}]", fontsize=9)
-        ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    out["hist"] = _png(fig)
-    if result.plan.values:
-        (xname, x), *rest = result.plan.values.items()
-        color = rest[0][1] if rest else None
-        fig, axes = plt.subplots(2, 3, figsize=(11, 6.5), layout="constrained")
-        for ax, name in zip(axes.flat, _metrics.NAMES):
-            unit = result.units.get(name, "")
-            v = result.metrics[name]
-            sc = ax.scatter(x, v, c=color, s=8, cmap="viridis" if rest else None)
-            ax.set_xlabel(xname, fontsize=8)
-            ax.set_title(f"{name} [{unit}]", fontsize=9)
-            ax.grid(True, alpha=0.3)
-        if rest:
-            fig.colorbar(sc, ax=axes, label=rest[0][0], shrink=0.8)
-        out["scatter"] = _png(fig)
-    return out
-
-
-def write_outputs(df, result: SweepResult, out: Path, stem: str, fingerprint: str,
-                  plot: bool = True) -> dict[str, Path]:
-    """Write the table, summary, band and plots atomically, then the JSON (last)."""
-    base = f"{stem}_sweep"
-    meta_path = out / f"{base}.json"
-    with contextlib.suppress(FileNotFoundError):
-        meta_path.unlink()
-    paths = {"csv": out / f"{base}.csv", "summary": out / f"{base}_summary.csv",
-             "band": out / f"{base}_band.npz"}
-    stats = summary(result)
-    write_bytes(paths["csv"], table_csv(result).encode())
-    write_bytes(paths["summary"], summary_csv(stats).encode())
-    with atomic_path(paths["band"]) as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez(fh, **result.band)
-    if plot:
-        for name, data in plots(result, stem).items():
-            paths[f"{name}_png"] = out / f"{base}_{name}.png"
-            write_bytes(paths[f"{name}_png"], data)
-    plan = result.plan
-    meta = {"diagram": df.path, "diagram_sha256": df.sha256, "overrides": df.overrides,
-            "variants": plan.n, "chunk": plan.chunk, "chunks": len(plan.chunks()),
-            "combine": plan.combine, "samples": plan.samples,
-            "axes": [a.describe() for a in plan.axes],
-            "simulation": {k: df.simulation[k] for k in ("t_end", "dt", "solver", "log_every")},
-            "seed": plan.base_seed, "draw_seed": plan.draw_seed,
-            "seeds": "variant i runs with seed SeedSequence(seed).spawn(n)[i]"
-                     ".generate_state(1, uint64)[0] >> 1 (column 'seed')",
-            "signals": dict(zip(("output", "reference", "control"), result.signals)),
-            "diverged": [int(i) for i in np.flatnonzero(result.diverged)],
-            "summary": stats, "fingerprint": fingerprint, "scheduler": result.scheduler,
-            "versions": package_versions(), "files": {k: p.name for k, p in paths.items()},
-            "written": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
-    write_bytes(meta_path, (json.dumps(meta, indent=2, default=str) + "\n").encode())
-    paths["json"] = meta_path
-    return paths
-
-
-def describe(result: SweepResult, df) -> str:
-    """A short report for the command line."""
-    plan = result.plan
-    lines = [f"swept {df.path}: {plan.n} variants in {len(plan.chunks())} chunks of <= "
-             f"{plan.chunk} ({len(result.ran)} run on '{result.scheduler}', "
-             f"{len(result.resumed)} resumed)"]
-    for a in plan.axes:
-        lines.append(f"  {a.describe()}")
-    bad = np.flatnonzero(result.diverged)
-    if bad.size:
-        lines.append(f"warning: {bad.size} variant(s) diverged (metrics NaN, 'diverged' = 1):")
-        for i in bad[:10]:
-            params = ", ".join(f"{k}={v[i]:.6g}" for k, v in plan.values.items())
-            lines.append(f"  variant {i} (seed {int(result.seeds[i])}{', ' if params else ''}"
-                         f"{params}) at t = {result.diverged_t[i]:.6g} s")
-        if bad.size > 10:
-            lines.append(f"  ... and {bad.size - 10} more")
-    stats = summary(result)
-    lines.append(f"  {'metric':16s} {'n':>6s} {'mean':>12s} {'std':>12s} {'min':>12s} "
-                 f"{'max':>12s}")
-    for name, s in stats.items():
-        lines.append(f"  {name:16s} {s['n']:6d} " + " ".join(
-            f"{s[k]:12.6g}" for k in ("mean", "std", "min", "max")))
-    lines.append("wrote " + ", ".join(str(p) for p in result.paths.values()))
-    return "\n".join(lines)
