@@ -6,6 +6,8 @@ Exit codes: 0 success, 1 a failed run (e.g. a NaN blow-up), 2 a user error
 from __future__ import annotations
 
 import argparse
+import os
+import signal
 import sys
 import time
 from pathlib import Path
@@ -180,7 +182,8 @@ def cmd_fmu(argv) -> int:
 #: Add a module here to add its commands; the libraries below never import this file.
 COMMAND_MODULES = ("blocks.app.compare", "blocks.app.sweep", "blocks.app.optimize",
                    "blocks.app.linearize", "blocks.app.draw", "blocks.app.robustness",
-                   "blocks.app.ablation", "blocks.app.bound")
+                   "blocks.app.ablation", "blocks.app.bound",
+                   "blocks.app.verify")
 
 
 def _extra_commands() -> None:
@@ -207,17 +210,34 @@ def main(argv=None) -> int:
         print(f"divesim: unknown command '{name}'{did_you_mean(name, COMMANDS)}; "
               "see divesim --help", file=sys.stderr)
         return 2
+    from .core import cleanup
+    cleanup.install_signal_handlers()
     try:
-        return COMMANDS[name][0](argv[1:])
+        try:
+            code = COMMANDS[name][0](argv[1:])
+            sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
+            return code
+        finally:
+            cleanup.remove_all()
     except UserError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except SimulationError as exc:
         print(f"run failed: {exc}", file=sys.stderr)
         return 1
-    except KeyboardInterrupt:
-        print("interrupted: nothing was written for the unfinished run", file=sys.stderr)
-        return 130
+    except BrokenPipeError:
+        # the reader went away (e.g. `divesim blocks | head -1`): stop quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 128 + signal.SIGPIPE
+    except KeyboardInterrupt as exc:
+        print(f"interrupted ({cleanup.signal_name(exc)}): nothing was written for the "
+              "unfinished run", file=sys.stderr)
+        return cleanup.exit_code(exc)
+    except OSError as exc:  # the file system refused something (full, read-only...)
+        where = f" ({exc.filename})" if exc.filename else ""
+        print(f"error: {exc.strerror or exc}{where}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

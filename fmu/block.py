@@ -39,6 +39,7 @@ import weakref
 import zipfile
 from pathlib import Path
 
+from blocks.core import cleanup
 from blocks.core.block import Block, Param, StateDeclaration, register
 from blocks.core.errors import DiagramError, SimulationError, did_you_mean
 from blocks.core.expr import ExpressionError, evaluate
@@ -149,6 +150,7 @@ def _release(instances: list, unzipdir: str | None, log=None) -> None:
     instances.clear()
     if unzipdir:
         shutil.rmtree(unzipdir, ignore_errors=True)
+        cleanup.unregister(unzipdir)
 
 
 @register
@@ -266,10 +268,12 @@ class FmuBlock(Block):
         if self._unzipdir is None:
             from fmpy import extract
             target = tempfile.mkdtemp(prefix=f"divesim-fmu-{self.name}-")
+            cleanup.register(target)  # removed on SIGINT/SIGTERM/SIGHUP too
             try:
                 extract(str(self._fmu_path), unzipdir=target)
             except Exception as exc:
                 shutil.rmtree(target, ignore_errors=True)
+                cleanup.unregister(target)
                 raise DiagramError(f"{self._where}: cannot extract the FMU: {exc}") from None
             self._unzipdir = target
             self._finalizer.detach()

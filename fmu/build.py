@@ -480,11 +480,28 @@ def main(argv: list[str] | None = None) -> int:
         args = parser.parse_args(sys.argv[1:] if argv is None else list(argv))
     except SystemExit as exc:  # argparse has printed the message
         return int(exc.code or 0)
+    from blocks.core.errors import UserError
+    from blocks.core.resultset import ResultSet, inside
+    out = Path(args.out)
+    folder, name = ((out.parent, out.name) if out.suffix.lower() == ".fmu"
+                    else (out, f"{MODEL_IDENTIFIER}.fmu"))
     try:
-        path = build_fmu(args.out, args.fmi_version)
+        if inside(Path(os.path.realpath(folder))):
+            # a bare file name: the one file is replaced atomically, no set folder
+            path = build_fmu(folder / name, args.fmi_version)
+        else:
+            # the FMU and its JSON (SHA-256) as a result set: locked, swapped in as a unit
+            with ResultSet(folder, f"{Path(name).stem}.json", expected_bytes=2_000_000) as rs:
+                build_fmu(rs.path(name), args.fmi_version)
+                rs.commit({"model": MODEL_IDENTIFIER, "fmi_version": args.fmi_version,
+                           "guid": instantiation_token(args.fmi_version), "files": [name]})
+            path = folder / name
     except FmuBuildError as exc:
         print(f"divesim fmu build: error: {exc}", file=sys.stderr)
         return 1
+    except UserError as exc:
+        print(f"divesim fmu build: error: {exc}", file=sys.stderr)
+        return 2
     except OSError as exc:
         print(f"divesim fmu build: error: cannot write the FMU: {exc}", file=sys.stderr)
         return 1

@@ -225,12 +225,13 @@ def test_outputs_are_atomic(noisy, tmp_path, monkeypatch):
     def broken(*a, **k):
         raise RuntimeError("disk full")
 
-    # a failure while writing the plots: no JSON (incomplete), older files intact, no temp files
+    # a failure while writing the plots: the previous complete set (JSON too) intact,
+    # no temp files (deliberately changed: the old JSON used to be removed)
     monkeypatch.setattr(outputs, "plots", broken)  # write_outputs lives there
     with pytest.raises(RuntimeError):
         bb.run_sweep(df, spec, out, scheduler="none", chunk=2, plot=True)
-    assert not (out / "noisy_dive_sweep.json").exists()
-    assert (out / "noisy_dive_sweep.csv").read_bytes() == before["noisy_dive_sweep.csv"]
+    assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before
+    assert "noisy_dive_sweep.json" in before
     assert not [p for p in out.rglob("*") if p.name.endswith(".part")]
     # a failure while writing a chunk leaves no chunk file
     monkeypatch.setattr(bb.np, "savez", broken)

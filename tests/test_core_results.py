@@ -46,16 +46,20 @@ def test_writes_csv_npz_and_json(tmp_path):
     assert leftovers(tmp_path) == []
 
 
-def test_metadata_is_renamed_into_place_last(tmp_path, monkeypatch):
-    order = []
-    real = os.replace
-
-    def spy(src, dst):
-        order.append(Path(dst).name)
-        real(src, dst)
-    monkeypatch.setattr(os, "replace", spy)
+def test_json_records_the_sha256_and_size_of_every_file(tmp_path):
+    import hashlib
     results.write_result(make_result(), tmp_path, "run", {}, extra={"run.png": b"png"})
-    assert order[-1] == "run.json" and sorted(order[:-1]) == ["run.csv", "run.npz", "run.png"]
+    manifest = json.loads((tmp_path / "run.json").read_text())["manifest"]
+    assert sorted(manifest) == ["run.csv", "run.npz", "run.png"]
+    for name, rec in manifest.items():
+        data = (tmp_path / name).read_bytes()
+        assert rec == {"sha256": hashlib.sha256(data).hexdigest(), "size": len(data)}
+
+
+def siblings(folder: Path) -> list[str]:
+    """Staging folders or lock files a result set left beside ``folder``."""
+    return sorted(p.name for p in folder.parent.iterdir()
+                  if p.name.startswith(f".{folder.name}."))
 
 
 def test_files_are_created_like_ordinary_files(tmp_path):
@@ -68,46 +72,97 @@ def test_files_are_created_like_ordinary_files(tmp_path):
 
 
 @pytest.mark.parametrize("exc", [RuntimeError("disk full"), KeyboardInterrupt()])
-def test_interrupted_npz_leaves_no_metadata_and_no_temp(tmp_path, monkeypatch, exc):
+def test_interrupted_npz_keeps_the_previous_set_and_no_temp(tmp_path, monkeypatch, exc):
+    out = tmp_path / "out"
+    results.write_result(make_result(), out, "run", {"tag": "old"})
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+
     def boom(fh, **arrays):
         fh.write(b"PK\x03\x04 half a zip")
         raise exc
     monkeypatch.setattr(np, "savez", boom)
     with pytest.raises(type(exc)):
-        results.write_result(make_result(), tmp_path, "run", {})
-    names = {p.name for p in tmp_path.iterdir()}
-    assert "run.json" not in names and "run.npz" not in names
-    assert leftovers(tmp_path) == []
-    if "run.csv" in names:  # written before the failure: it must be whole
-        assert len(np.loadtxt(tmp_path / "run.csv", delimiter=",", skiprows=1)) == 11
+        results.write_result(make_result(), out, "run", {"tag": "new"})
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert siblings(out) == []
 
 
-def test_interrupted_csv_leaves_no_partial_file(tmp_path, monkeypatch):
-    real = Path.write_bytes
+def test_a_write_error_names_the_folder_and_keeps_the_old_set(tmp_path, monkeypatch):
+    from blocks.core.errors import OutputError
+    out = tmp_path / "out"
+    results.write_result(make_result(), out, "run", {"tag": "old"})
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    real = results.csv_text
+    monkeypatch.setattr(results, "csv_text", lambda *a: real(*a) + "x" * 10)
 
-    def half(self, data):
-        real(self, data[: len(data) // 2])
-        raise OSError("no space left on device")
-    monkeypatch.setattr(Path, "write_bytes", half)
-    with pytest.raises(OSError):
-        results.write_result(make_result(), tmp_path, "run", {})
-    assert list(tmp_path.iterdir()) == []
+    def full(fh, **arrays):
+        raise OSError(28, "No space left on device")
+    monkeypatch.setattr(np, "savez", full)
+    with pytest.raises(OutputError, match=r"cannot write run.npz into the output folder "
+                       r".*out: No space left on device; the previous results there are kept"):
+        results.write_result(make_result(), out, "run", {"tag": "new"})
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert siblings(out) == []
 
 
-def test_failed_rewrite_removes_the_old_metadata(tmp_path, monkeypatch):
-    results.write_result(make_result(), tmp_path, "run", {})
-    assert (tmp_path / "run.json").exists()
-    real = os.replace
+def test_a_failed_swap_keeps_the_previous_set(tmp_path, monkeypatch):
+    """Deliberate change: a failed rewrite used to delete the old JSON; now the old set stays."""
+    from blocks.core import resultset
+    from blocks.core.errors import OutputError
+    out = tmp_path / "out"
+    results.write_result(make_result(), out, "run", {"tag": "old"})
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
 
-    def fail_on_json(src, dst):
-        if str(dst).endswith(".json"):
-            raise OSError("rename failed")
-        real(src, dst)
-    monkeypatch.setattr(os, "replace", fail_on_json)
-    with pytest.raises(OSError):
-        results.write_result(make_result(), tmp_path, "run", {})
-    assert not (tmp_path / "run.json").exists()  # the set is marked incomplete
-    assert leftovers(tmp_path) == []
+    def refuse(a, b):
+        raise OSError(5, "Input/output error")
+    monkeypatch.setattr(resultset, "_exchange", refuse)
+    with pytest.raises(OutputError, match="previous results there are kept"):
+        results.write_result(make_result(), out, "run", {"tag": "new"})
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert siblings(out) == []
+
+
+def test_other_files_in_the_folder_survive_and_stale_files_of_the_set_go(tmp_path):
+    out = tmp_path / "out"
+    results.write_result(make_result(), out, "run", {}, extra={"run.png": b"png"})
+    (out / "notes.txt").write_text("mine")
+    (out / "sub").mkdir()
+    (out / "sub" / "f").write_text("deep")
+    results.write_result(make_result(), out, "other", {})
+    results.write_result(make_result(), out, "run", {})  # no PNG this time
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["notes.txt", "other.csv", "other.json", "other.npz", "run.csv",
+                     "run.json", "run.npz", "sub"]
+    assert (out / "sub" / "f").read_text() == "deep"
+    assert (out / "notes.txt").read_text() == "mine"
+
+
+def test_the_fallback_swap_without_rename_exchange(tmp_path, monkeypatch):
+    from blocks.core import resultset
+    monkeypatch.setattr(resultset, "_exchange", lambda a, b: False)
+    out = tmp_path / "out"
+    results.write_result(make_result(), out, "run", {"tag": "old"})
+    results.write_result(make_result(), out, "run", {"tag": "new"})
+    assert json.loads((out / "run.json").read_text())["tag"] == "new"
+    assert siblings(out) == []
+
+
+def test_a_crash_between_the_fallback_renames_is_recovered(tmp_path):
+    """The old folder left at .out.old-* (no out) is put back by the next writer."""
+    out = tmp_path / "out"
+    results.write_result(make_result(), out, "run", {"tag": "old"})
+    os.rename(out, tmp_path / ".out.old-crash")
+    (tmp_path / ".out.new-crash").mkdir()  # a staging folder of the crashed run
+    with pytest.raises(RuntimeError):
+        with resultset_for(out):
+            raise RuntimeError
+    assert json.loads((out / "run.json").read_text())["tag"] == "old"
+    assert siblings(out) == []
+
+
+def resultset_for(out):
+    from blocks.core.resultset import ResultSet
+    return ResultSet(out, "run.json")
 
 
 def test_atomic_path_keeps_the_old_file_on_failure(tmp_path):

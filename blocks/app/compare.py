@@ -397,22 +397,29 @@ def compare(out: Path, keys: list[str], dt: float | None = None, diagrams: Path 
             seed: int | None = None, bound: str | None = None) -> dict:
     """Run every scenario pair, write the tables (and figures) into ``out``.
 
-    Returns ``{"rows", "adaptive", "files", "seconds"}``. Files are written
-    atomically; ``compare.json`` (settings, versions, timings) is removed
-    first and written last, so a folder without it is incomplete.
+    Returns ``{"rows", "adaptive", "files", "seconds"}``. The files and
+    ``compare.json`` (settings, versions, timings, every file's SHA-256) are
+    written as one set (:class:`~blocks.core.resultset.ResultSet`): the
+    folder is checked before the runs and replaced as a unit after them.
 
     ``bound`` ("full", "quick" or None) adds the open-loop optimum of every step
     scenario (:func:`blocks.app.bound.cached_bound`, cached in
     ``out/bound_cache``) and each controller's ratio to it.
     """
-    from ..core.results import package_versions, write_bytes
+    from ..core.resultset import ResultSet
     start = time.perf_counter()
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise UserError(f"--out {out} is a file; name a folder (it is created if missing)")
-    meta_path = out / "compare.json"
-    if meta_path.exists():
-        meta_path.unlink()
+    # the bound cache lives in the live folder: probe it too
+    with ResultSet(out, "compare.json", expected_bytes=(3_000_000 if with_figures else 100_000),
+                   probe_target=True) as rs:
+        res = _compare(rs, Path(out), keys, dt, diagrams, with_figures, command_line, seed,
+                       bound, start)
+    res["seconds"] = time.perf_counter() - start
+    return res
+
+
+def _compare(rs, out, keys, dt, diagrams, with_figures, command_line, seed, bound,
+             start) -> dict:
+    from ..core.results import package_versions
     overrides = [] if seed is None else [f"simulation.seed={int(seed)}"]
     rows, adaptive, runs, runinfo, dfs = [], [], {}, [], {}
     solver, steps = set(), set()
@@ -450,14 +457,14 @@ def compare(out: Path, keys: list[str], dt: float | None = None, diagrams: Path 
     if with_figures:
         files.update(figures(runs))
     for name, data in files.items():
-        write_bytes(out / name, data)
+        rs.write_bytes(name, data)
     seconds = time.perf_counter() - start
     meta = {"command": command_line, "scenarios": keys, "dt_override": dt,
             "seed_override": seed, "bounds": bounds,
             "runs": runinfo, "simulation_seconds": round(sim_seconds, 3),
             "total_seconds": round(seconds, 3), "files": sorted(files),
             "versions": package_versions()}
-    write_bytes(meta_path, (json.dumps(meta, indent=2) + "\n").encode())
+    rs.commit(meta)
     return {"rows": rows, "adaptive": adaptive, "files": sorted(files) + ["compare.json"],
             "seconds": seconds, "markdown": files["table2.md"].decode()}
 
@@ -597,7 +604,7 @@ def cmd_tune(argv) -> int:
     args = p.parse_args(argv)
     import blocks  # noqa: F401
     from ..core.loader import load
-    from ..core.results import write_bytes
+    from ..core.resultset import ResultSet
     from ..core.runner import simulator_for
     from ..auv.tuning import tune
 
@@ -633,25 +640,24 @@ def cmd_tune(argv) -> int:
     # follow-ups as one batch run (same trials and costs as one run at a time)
     run = speculative(dead_band_costs(df, args.block, cost=cost_of), d_min=d_min, d_max=d_max)
 
-    t0 = time.perf_counter()
-    res = tune(run, d0, outer_epochs=outer, inner_epochs=inner, d_min=d_min, d_max=d_max,
-               restart_from_best=args.restart_from_best, ties=args.ties)
-    seconds = time.perf_counter() - t0
     stem = f"{Path(args.diagram).stem}_{args.block}_tune"
     out = Path(args.out) if args.out else Path("results") / "tune"
-    if out.exists() and not out.is_dir():
-        raise UserError(f"--out {out} is a file; name a folder (it is created if missing)")
-    hist_cols = ("trial", "d", "iaf", "itaf", "improved", "next_d")
-    hist = [{"trial": str(i + 1), **h} for i, h in enumerate(res.history)]
-    summary = {"diagram": args.diagram, "diagram_sha256": df.sha256, "block": args.block,
-               "overrides": args.overrides, "signal": cost_text, "a": a,
-               "d0": res.d0, "iaf0": res.iaf0, "itaf0": res.itaf0,
-               "d": res.d, "iaf": res.iaf, "itaf": res.itaf,
-               "outer_epochs": outer, "inner_epochs": inner, "ties": args.ties,
-               "restart_from_best": args.restart_from_best, "d_min": d_min, "d_max": d_max,
-               "seconds": round(seconds, 3), "history": res.history}
-    write_bytes(out / f"{stem}.csv", csv_table(hist, hist_cols).encode())
-    write_bytes(out / f"{stem}.json", (json.dumps(summary, indent=2) + "\n").encode())
+    with ResultSet(out, f"{stem}.json", expected_bytes=200_000) as rs:
+        t0 = time.perf_counter()
+        res = tune(run, d0, outer_epochs=outer, inner_epochs=inner, d_min=d_min, d_max=d_max,
+                   restart_from_best=args.restart_from_best, ties=args.ties)
+        seconds = time.perf_counter() - t0
+        hist_cols = ("trial", "d", "iaf", "itaf", "improved", "next_d")
+        hist = [{"trial": str(i + 1), **h} for i, h in enumerate(res.history)]
+        summary = {"diagram": args.diagram, "diagram_sha256": df.sha256, "block": args.block,
+                   "overrides": args.overrides, "signal": cost_text, "a": a,
+                   "d0": res.d0, "iaf0": res.iaf0, "itaf0": res.itaf0,
+                   "d": res.d, "iaf": res.iaf, "itaf": res.itaf,
+                   "outer_epochs": outer, "inner_epochs": inner, "ties": args.ties,
+                   "restart_from_best": args.restart_from_best, "d_min": d_min, "d_max": d_max,
+                   "seconds": round(seconds, 3), "history": res.history}
+        rs.write_bytes(f"{stem}.csv", csv_table(hist, hist_cols).encode())
+        rs.commit(summary)
     print(f"tuning d of '{args.block}' in {args.diagram}: IAF = int |x| dt, ITAF = int t|x| dt "
           f"of x = {cost_text}")
     print(f"{'trial':>5} {'d':>10} {'IAF':>12} {'ITAF':>12}  saved  next d")

@@ -87,11 +87,12 @@ def cmd_sweep(argv) -> int:
         result = run_sweep(df, spec, out, scheduler=args.scheduler, chunk=args.chunk,
                            progress=progress, restart=args.restart, plot=not args.no_plot,
                            workers=args.workers)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        from ..core.cleanup import exit_code, signal_name
         progress.close()
-        print(f"interrupted: every finished chunk is kept in {out}; run the same command "
-              "again to resume", file=sys.stderr)
-        return 130
+        print(f"interrupted ({signal_name(exc)}): every finished chunk is kept in {out}; "
+              "run the same command again to resume", file=sys.stderr)
+        return exit_code(exc)
     progress.close()
     print(describe(result, df))
     return 0

@@ -32,6 +32,7 @@ from typing import Callable
 import numpy as np
 
 from ..core.errors import UserError
+from ..core.resultset import ResultSet
 from ..core.results import atomic_path, write_bytes
 from ..core.simulate import Result, Simulator
 from . import metrics as _metrics
@@ -298,36 +299,38 @@ def run_sweep(df, spec: SweepSpec, out: str | Path, scheduler: str = "auto",
               runner: Callable | None = None) -> SweepResult:
     """Run (or resume) a sweep of ``df`` and write its results into ``out``."""
     out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise UserError(f"--out {out} is a file; name a folder (it is created if missing)")
     resolve_scheduler(scheduler, 1)  # a bad name is an error before anything is written
     plan, signals = plan_sweep(df, spec, chunk)
-    stem = df.name or Path(df.path).stem
+    stem = Path(df.path).stem
     fingerprint = plan.fingerprint(diagram_digest(df), list(signals))
-    store = PartStore(out, stem, fingerprint, restart)
-    tasks = tasks_for(df, plan, signals, fingerprint)
-    finished = store.done() & set(range(len(tasks)))
-    pending = [t for t in tasks if t.index not in finished]
     steps = round(df.simulation["t_end"] / df.simulation["dt"]) + 1
-    work = sum(t.stop - t.start for t in pending) * steps
-    sched = resolve_scheduler(scheduler, len(pending), work) if pending else "none"
-    ran: list[int] = []
+    samples = steps // int(df.simulation["log_every"]) + 1
+    # table rows, the band and every chunk's band, and the plots
+    size = plan.n * 800 + samples * 6 * 8 * (len(plan.chunks()) + 1) + (2_000_000 if plot else 0)
+    with ResultSet(out, f"{stem}_sweep.json", expected_bytes=size, probe_target=True) as rs:
+        store = PartStore(out, stem, fingerprint, restart)
+        tasks = tasks_for(df, plan, signals, fingerprint)
+        finished = store.done() & set(range(len(tasks)))
+        pending = [t for t in tasks if t.index not in finished]
+        work = sum(t.stop - t.start for t in pending) * steps
+        sched = resolve_scheduler(scheduler, len(pending), work) if pending else "none"
+        ran: list[int] = []
 
-    def on_done(part):
-        store.write(part)
-        ran.append(int(part["index"]))
+        def on_done(part):
+            store.write(part)
+            ran.append(int(part["index"]))
 
-    base = sum(t.stop - t.start for t in tasks if t.index in finished)
-    sub = None
-    if progress is not None:
-        left = plan.n - base
-        sub = (lambda f: progress((base + f * left) / plan.n))
-    execute(pending, sched, on_done, sub, workers, runner)
-    parts = [store.load(t.index) for t in tasks]
-    result = _assemble(plan, signals, parts)
-    result.ran, result.resumed, result.scheduler = sorted(ran), sorted(finished), sched
-    result.units = _metrics.units(signal_unit(df, signals[0]), signal_unit(df, signals[2]))
-    result.paths = write_outputs(df, result, out, stem, fingerprint, plot)
+        base = sum(t.stop - t.start for t in tasks if t.index in finished)
+        sub = None
+        if progress is not None:
+            left = plan.n - base
+            sub = (lambda f: progress((base + f * left) / plan.n))
+        execute(pending, sched, on_done, sub, workers, runner)
+        parts = [store.load(t.index) for t in tasks]
+        result = _assemble(plan, signals, parts)
+        result.ran, result.resumed, result.scheduler = sorted(ran), sorted(finished), sched
+        result.units = _metrics.units(signal_unit(df, signals[0]), signal_unit(df, signals[2]))
+        result.paths = write_outputs(df, result, rs, stem, fingerprint, plot)
     return result
 
 

@@ -2,7 +2,6 @@
 each file atomically and the JSON last, and the text summary for the terminal."""
 from __future__ import annotations
 
-import contextlib
 import io
 import json
 import time
@@ -11,7 +10,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..core.results import atomic_path, package_versions, write_bytes
+from ..core.results import package_versions
 from . import metrics as _metrics
 
 if TYPE_CHECKING:
@@ -118,25 +117,20 @@ def plots(result: SweepResult, title: str) -> dict[str, bytes]:
     return out
 
 
-def write_outputs(df, result: SweepResult, out: Path, stem: str, fingerprint: str,
+def write_outputs(df, result, rs, stem: str, fingerprint: str,
                   plot: bool = True) -> dict[str, Path]:
-    """Write the table, summary, band and plots atomically, then the JSON (last)."""
+    """Write the table, summary, band and plots into ``rs``, then commit it (JSON last)."""
     base = f"{stem}_sweep"
-    meta_path = out / f"{base}.json"
-    with contextlib.suppress(FileNotFoundError):
-        meta_path.unlink()
-    paths = {"csv": out / f"{base}.csv", "summary": out / f"{base}_summary.csv",
-             "band": out / f"{base}_band.npz"}
+    names = {"csv": f"{base}.csv", "summary": f"{base}_summary.csv", "band": f"{base}_band.npz"}
     stats = summary(result)
-    write_bytes(paths["csv"], table_csv(result).encode())
-    write_bytes(paths["summary"], summary_csv(stats).encode())
-    with atomic_path(paths["band"]) as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez(fh, **result.band)
+    rs.write_bytes(names["csv"], table_csv(result).encode())
+    rs.write_bytes(names["summary"], summary_csv(stats).encode())
+    with rs.open(names["band"]) as fh:
+        np.savez(fh, **result.band)
     if plot:
         for name, data in plots(result, stem).items():
-            paths[f"{name}_png"] = out / f"{base}_{name}.png"
-            write_bytes(paths[f"{name}_png"], data)
+            names[f"{name}_png"] = f"{base}_{name}.png"
+            rs.write_bytes(names[f"{name}_png"], data)
     plan = result.plan
     meta = {"diagram": df.path, "diagram_sha256": df.sha256, "overrides": df.overrides,
             "variants": plan.n, "chunk": plan.chunk, "chunks": len(plan.chunks()),
@@ -149,10 +143,11 @@ def write_outputs(df, result: SweepResult, out: Path, stem: str, fingerprint: st
             "signals": dict(zip(("output", "reference", "control"), result.signals)),
             "diverged": [int(i) for i in np.flatnonzero(result.diverged)],
             "summary": stats, "fingerprint": fingerprint, "scheduler": result.scheduler,
-            "versions": package_versions(), "files": {k: p.name for k, p in paths.items()},
+            "versions": package_versions(), "files": names,
             "written": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
-    write_bytes(meta_path, (json.dumps(meta, indent=2, default=str) + "\n").encode())
-    paths["json"] = meta_path
+    final = rs.commit(meta)
+    paths = {k: final[n] for k, n in names.items()}
+    paths["json"] = final[rs.json_name]
     return paths
 
 

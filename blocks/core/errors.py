@@ -50,6 +50,10 @@ class ParamError(DiagramError):
         self.param = param
 
 
+class OutputError(UserError):
+    """An output folder that cannot be used (unwritable, full, or locked by another run)."""
+
+
 class SimulationError(Exception):
     """A run that failed (for example a NaN blow-up): exit code 1."""
 

@@ -1,9 +1,9 @@
-"""Write results atomically: CSV, NPZ and a metadata JSON (written last).
+"""Result files: CSV, NPZ and a metadata JSON, written as a set.
 
-Each file is written to a temporary name in the target folder and renamed
-into place, so an interrupted run never leaves a half-written file; the
-metadata JSON is renamed last and removed first, so a result set without it
-is known to be incomplete.
+A run's files are written through a :class:`~blocks.core.resultset.ResultSet`
+(locked, staged beside the output folder, swapped in as a unit, the JSON
+holding every file's SHA-256). :func:`atomic_path` and :func:`write_bytes`
+write a single file atomically (a temporary name, then a rename).
 """
 from __future__ import annotations
 
@@ -17,6 +17,8 @@ from importlib import metadata
 from pathlib import Path
 
 import numpy as np
+
+from .resultset import ResultSet
 
 PACKAGES = ("divesim", "numpy", "scipy", "control", "fmpy", "PyYAML", "matplotlib")
 
@@ -68,26 +70,34 @@ def csv_text(t: np.ndarray, signals: dict[str, np.ndarray]) -> str:
     return buf.getvalue()
 
 
-def write_result(result, out_dir: str | Path, stem: str, meta: dict,
-                 extra: dict[str, bytes] | None = None) -> dict[str, Path]:
-    """Write ``stem.csv``, ``stem.npz``, extra files, then ``stem.json``."""
-    out_dir = Path(out_dir)
-    meta_path = out_dir / f"{stem}.json"
-    with contextlib.suppress(FileNotFoundError):
-        meta_path.unlink()
-    paths = {"csv": out_dir / f"{stem}.csv", "npz": out_dir / f"{stem}.npz"}
-    write_bytes(paths["csv"], csv_text(result.t, result.signals).encode())
-    with atomic_path(paths["npz"]) as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez(fh, t=result.t, **result.signals)
+def expected_size(samples: int, columns: int, png: bool = False) -> int:
+    """A generous estimate of a run's result set in bytes (CSV + NPZ + PNG + JSON)."""
+    return int(samples) * (int(columns) + 1) * (25 + 8) + (500_000 if png else 0) + 16_384
+
+
+def write_run(rs: ResultSet, result, stem: str, meta: dict,
+              extra: dict[str, bytes] | None = None) -> dict[str, Path]:
+    """Write ``stem.csv``, ``stem.npz`` and extra files into ``rs`` and commit it."""
+    keys = {"csv": f"{stem}.csv", "npz": f"{stem}.npz"}
+    rs.write_bytes(keys["csv"], csv_text(result.t, result.signals).encode())
+    with rs.open(keys["npz"]) as fh:
+        np.savez(fh, t=result.t, **result.signals)
     for name, data in (extra or {}).items():
-        paths[name] = out_dir / name
-        write_bytes(paths[name], data)
+        keys[name] = name
+        rs.write_bytes(name, data)
     full = dict(meta)
     full.update({"solver": result.solver, "dt": result.dt, "seed": result.seed,
-                 "versions": package_versions(),
-                 "files": {k: p.name for k, p in paths.items()},
+                 "versions": package_versions(), "files": keys,
                  "signals": list(result.signals), "samples": int(result.t.size)})
-    write_bytes(meta_path, (json.dumps(full, indent=2, default=str) + "\n").encode())
-    paths["json"] = meta_path
+    final = rs.commit(full)
+    paths = {k: final[name] for k, name in keys.items()}
+    paths["json"] = final[rs.json_name]
     return paths
+
+
+def write_result(result, out_dir: str | Path, stem: str, meta: dict,
+                 extra: dict[str, bytes] | None = None) -> dict[str, Path]:
+    """Write the result set ``stem.{csv,npz,json}`` (and extra files) into ``out_dir``
+    as a unit (see :class:`~blocks.core.resultset.ResultSet`)."""
+    with ResultSet(out_dir, f"{stem}.json") as rs:
+        return write_run(rs, result, stem, meta, extra)

@@ -7,7 +7,8 @@ from pathlib import Path
 from .errors import DiagramError, UserError
 from .loader import DiagramFile, _where
 from .plot import default_panels, figure_png, panel_signals
-from .results import write_result
+from .results import expected_size, write_run
+from .resultset import ResultSet
 from .simulate import Simulator
 from .stability import check_loops
 from .summary import METRICS, compute_metrics, summary_lines
@@ -138,25 +139,31 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
 
 def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
              strict: bool = False) -> str:
-    """Run a diagram file and write its results into ``out``; a summary for the user."""
-    if out.exists() and not out.is_dir():
-        raise UserError(f"--out {out} is a file; name a folder (it is created if missing)")
-    warnings = run_checks(df).warnings
-    if warnings and strict:
-        raise UserError("check warnings with --strict:\n  " + "\n  ".join(warnings))
+    """Run a diagram file and write its results into ``out``; a summary for the user.
+
+    The output folder is locked and checked (writable, room for the expected
+    size) before anything runs; the results replace the previous ones as a
+    unit (see :class:`~blocks.core.resultset.ResultSet`).
+    """
     sim = simulator_for(df)
-    result = sim.run(seed=int(df.simulation["seed"]), progress=progress)
     stem = df.name or Path(df.path).stem  # the name: key names the results
-    extra = {}
-    if plot:
-        panels = panels_for(df, result.names)
-        extra[f"{stem}.png"] = figure_png(result.t, result.signals, panels, stem)
-    metrics = compute_metrics(df.outputs.get("metrics", []), result.t, result.signals)
-    meta = {"diagram": df.path, "diagram_sha256": df.sha256,
-            "t_end": df.simulation["t_end"], "log_every": df.simulation["log_every"],
-            "backend": df.simulation.get("backend", "python"),
-            "overrides": df.overrides, "warnings": warnings, "metrics": metrics}
-    paths = write_result(result, out, stem, meta, extra)
+    samples = sim.n_steps // sim.log_every + 1
+    size = expected_size(samples, len(sim.log_signals), plot)
+    with ResultSet(out, f"{stem}.json", expected_bytes=size) as rs:
+        warnings = run_checks(df).warnings
+        if warnings and strict:
+            raise UserError("check warnings with --strict:\n  " + "\n  ".join(warnings))
+        result = sim.run(seed=int(df.simulation["seed"]), progress=progress)
+        extra = {}
+        if plot:
+            panels = panels_for(df, result.names)
+            extra[f"{stem}.png"] = figure_png(result.t, result.signals, panels, stem)
+        metrics = compute_metrics(df.outputs.get("metrics", []), result.t, result.signals)
+        meta = {"diagram": df.path, "diagram_sha256": df.sha256,
+                "t_end": df.simulation["t_end"], "log_every": df.simulation["log_every"],
+                "backend": df.simulation.get("backend", "python"),
+                "overrides": df.overrides, "warnings": warnings, "metrics": metrics}
+        paths = write_run(rs, result, stem, meta, extra)
     lines = [f"warning: {w}" for w in warnings]
     lines.append(f"ran {stem} ({df.path}): {result.t.size} samples to t = {result.t[-1]:g} s")
     lines += summary_lines(finals_for(df), result.t, result.signals, metrics)

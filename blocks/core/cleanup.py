@@ -1,0 +1,72 @@
+"""Interrupts and temporary paths: SIGTERM and SIGHUP handled like SIGINT.
+
+:func:`install_signal_handlers` makes SIGTERM and SIGHUP raise
+:class:`Interrupted` (a :class:`KeyboardInterrupt`, as SIGINT raises), so that
+every ``finally`` and context manager on the way out runs: a result set's
+staging folder is removed, its lock released. Libraries register temporary
+paths they own (e.g. an extracted FMU) with :func:`register`;
+:func:`remove_all` deletes whatever is still registered.
+"""
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import signal
+import threading
+
+_PATHS: set[str] = set()
+_LOCK = threading.Lock()
+
+
+class Interrupted(KeyboardInterrupt):
+    """A termination signal (SIGTERM, SIGHUP) raised as an exception."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def exit_code(exc: KeyboardInterrupt) -> int:
+    """128 + the signal number (SIGINT for a plain KeyboardInterrupt)."""
+    return 128 + getattr(exc, "signum", signal.SIGINT)
+
+
+def signal_name(exc: KeyboardInterrupt) -> str:
+    return signal.Signals(getattr(exc, "signum", signal.SIGINT)).name
+
+
+def _raise(signum, frame):
+    raise Interrupted(signum)
+
+
+def install_signal_handlers() -> None:
+    """SIGTERM and SIGHUP raise :class:`Interrupted` in the main thread."""
+    if threading.current_thread() is not threading.main_thread():
+        return
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, _raise)
+
+
+def register(path: str | os.PathLike) -> None:
+    """Remember a temporary file or folder to delete if the program is interrupted."""
+    with _LOCK:
+        _PATHS.add(os.fspath(path))
+
+
+def unregister(path: str | os.PathLike) -> None:
+    with _LOCK:
+        _PATHS.discard(os.fspath(path))
+
+
+def remove_all() -> None:
+    """Delete every registered path that still exists."""
+    with _LOCK:
+        paths = list(_PATHS)
+        _PATHS.clear()
+    for p in paths:
+        if os.path.isdir(p) and not os.path.islink(p):
+            shutil.rmtree(p, ignore_errors=True)
+        else:
+            with contextlib.suppress(OSError):
+                os.unlink(p)
