@@ -211,7 +211,7 @@ def main(argv=None) -> int:
               "see divesim --help", file=sys.stderr)
         return 2
     from .core import cleanup
-    cleanup.install_signal_handlers()
+    previous = cleanup.install_signal_handlers()
     try:
         try:
             code = COMMANDS[name][0](argv[1:])
@@ -219,6 +219,7 @@ def main(argv=None) -> int:
             return code
         finally:
             cleanup.remove_all()
+            cleanup.restore_signal_handlers(previous)
     except UserError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -28,6 +28,8 @@ def _parse_at(text: str) -> dict[str, float]:
             at[key.strip()] = evaluate(value)
         except ExpressionError as exc:
             raise UserError(f"--at '{item}': {exc}") from None
+        if not np.isfinite(at[key.strip()]):
+            raise UserError(f"--at '{item}': the value must be finite")
     return at
 
 
@@ -74,6 +76,18 @@ def cmd_linearize(argv) -> int:
     if args.fmu and (args.block or args.overrides):
         raise UserError("divesim linearize: --block and --set apply to a diagram, not to --fmu")
     at = _parse_at(args.at)
+    import warnings
+    try:
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")
+            return _linearize(args, at)
+    except (ArithmeticError, ValueError, np.linalg.LinAlgError) as exc:
+        # strange values (overflow, a singular or non-finite matrix) are not a crash
+        raise UserError(f"cannot linearise at this point: {type(exc).__name__}: {exc}; check "
+                        "the parameter values and --at") from None
+
+
+def _linearize(args, at) -> int:
     if args.fmu:
         sys_, trim_text = _fmu(args, at)
     elif args.block:

@@ -114,11 +114,12 @@ def cmd_optimize(argv) -> int:
                           workers=args.workers, restart=args.restart,
                           max_evals=args.max_evals, progress=progress,
                           plot=not args.no_plot)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        from ..core.cleanup import exit_code, signal_name
         progress.close()
-        print(f"interrupted: every finished evaluation is kept in {out}; run the same "
-              "command again to resume", file=sys.stderr)
-        return 130
+        print(f"interrupted ({signal_name(exc)}): every finished evaluation is kept in {out}; "
+              "run the same command again to resume", file=sys.stderr)
+        return exit_code(exc)
     progress.close()
     print(describe(result))
     return 0

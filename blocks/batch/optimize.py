@@ -560,8 +560,6 @@ def optimize(prob: Problem, out: str | Path, seed: int = 0, popsize: int = 15,
     """
     from scipy.optimize import differential_evolution
     out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise UserError(f"--out {out} is a file; name a folder (it is created if missing)")
     for name, v, lo in (("popsize", popsize, 1), ("maxiter", maxiter, 0),
                         ("polish-iter", polish_iter, 0)):
         if isinstance(v, bool) or int(v) != v or v < lo:
@@ -579,58 +577,62 @@ def optimize(prob: Problem, out: str | Path, seed: int = 0, popsize: int = 15,
     steps = sum(round(s.df.simulation["t_end"] / s.df.simulation["dt"]) + 1
                 for s in prob.scenarios)
     sched = resolve_scheduler(scheduler, chunks, lanes * steps)  # work of one generation
-    cache = Cache(out / CACHE, prob.fingerprint(), prob.columns(), restart)
-    settings = {"seed": int(seed), "popsize": int(popsize), "maxiter": int(maxiter),
-                "tol": float(tol), "polish": bool(polish), "polish_iter": int(polish_iter),
-                "fd_step": float(fd_step), "max_evals": max_evals, "penalty": PENALTY,
-                "strategy": "best1bin", "init": "latinhypercube", "population": pop}
-    total_batches = maxiter + 1 + (polish_iter if polish else 0)
+    from ..core.resultset import ResultSet
+    from .optimize_report import FILES
+    # the folder is locked and checked before any evaluation; the cache lives in it
+    with ResultSet(out, FILES["json"], expected_bytes=2_000_000, probe_target=True) as rs:
+        cache = Cache(out / CACHE, prob.fingerprint(), prob.columns(), restart)
+        settings = {"seed": int(seed), "popsize": int(popsize), "maxiter": int(maxiter),
+                    "tol": float(tol), "polish": bool(polish), "polish_iter": int(polish_iter),
+                    "fd_step": float(fd_step), "max_evals": max_evals, "penalty": PENALTY,
+                    "strategy": "best1bin", "init": "latinhypercube", "population": pop}
+        total_batches = maxiter + 1 + (polish_iter if polish else 0)
 
-    def report(ev):
-        if progress is not None:
-            b = ev.best()
-            progress(min(1.0, ev.batches / total_batches),
-                     f"best {b['values'][0]:.6g}" if b else "")
-        if on_batch is not None:
-            on_batch(ev)
+        def report(ev):
+            if progress is not None:
+                b = ev.best()
+                progress(min(1.0, ev.batches / total_batches),
+                         f"best {b['values'][0]:.6g}" if b else "")
+            if on_batch is not None:
+                on_batch(ev)
 
-    to_x = (lambda U: np.column_stack([p.to_value(U[:, j]) for j, p in enumerate(prob.params)]))
-    status, de_info, polish_info = "converged", {}, {}
-    client_cm = dask_client(sched, workers, chunks) if sched != "none" else \
-        contextlib.nullcontext(None)
-    with client_cm as client:
-        ev = Evaluator(prob, cache, sched, client, workers, report, max_evals, runner)
-        first = {"done": False}
+        to_x = (lambda U: np.column_stack([p.to_value(U[:, j]) for j, p in enumerate(prob.params)]))
+        status, de_info, polish_info = "converged", {}, {}
+        client_cm = dask_client(sched, workers, chunks) if sched != "none" else \
+            contextlib.nullcontext(None)
+        with client_cm as client:
+            ev = Evaluator(prob, cache, sched, client, workers, report, max_evals, runner)
+            first = {"done": False}
 
-        def f_de(U):  # U: (params, population)
-            c = ev(to_x(np.asarray(U).T))
-            if not first["done"]:
-                first["done"] = True
-                _check_first(ev, prob)
-            return _penalised(c)
+            def f_de(U):  # U: (params, population)
+                c = ev(to_x(np.asarray(U).T))
+                if not first["done"]:
+                    first["done"] = True
+                    _check_first(ev, prob)
+                return _penalised(c)
 
-        # scipy >= 1.15 takes rng=, older versions the same Generator as seed=
-        import inspect
-        key = "rng" if "rng" in inspect.signature(differential_evolution).parameters else "seed"
-        try:
-            res = differential_evolution(
-                f_de, [(0.0, 1.0)] * n, popsize=popsize, maxiter=maxiter, tol=tol,
-                polish=False, init="latinhypercube", updating="deferred", vectorized=True,
-                x0=_x0(prob), **{key: np.random.default_rng(int(seed))})
-            de_info = {"message": str(res.message), "success": bool(res.success),
-                       "generations": int(res.nit), "evaluations": int(res.nfev)}
-            status = "converged" if res.success else "maxiter"
-            if polish and polish_iter > 0:
-                ev.phase = "polish"
-                polish_info = _polish(ev, prob, to_x, polish_iter, fd_step)
-        except StopSearch:
-            status = "stopped"
-    best = ev.best()
-    result = OptimizeResult(prob, ev.history, best, status, de_info, polish_info, sched,
-                            ev.computed, ev.cached, ev.batches, time.monotonic() - started,
-                            settings)
-    from .optimize_report import write_outputs
-    result.paths = write_outputs(result, out, plot)
+            # scipy >= 1.15 takes rng=, older versions the same Generator as seed=
+            import inspect
+            key = "rng" if "rng" in inspect.signature(differential_evolution).parameters else "seed"
+            try:
+                res = differential_evolution(
+                    f_de, [(0.0, 1.0)] * n, popsize=popsize, maxiter=maxiter, tol=tol,
+                    polish=False, init="latinhypercube", updating="deferred", vectorized=True,
+                    x0=_x0(prob), **{key: np.random.default_rng(int(seed))})
+                de_info = {"message": str(res.message), "success": bool(res.success),
+                           "generations": int(res.nit), "evaluations": int(res.nfev)}
+                status = "converged" if res.success else "maxiter"
+                if polish and polish_iter > 0:
+                    ev.phase = "polish"
+                    polish_info = _polish(ev, prob, to_x, polish_iter, fd_step)
+            except StopSearch:
+                status = "stopped"
+        best = ev.best()
+        result = OptimizeResult(prob, ev.history, best, status, de_info, polish_info, sched,
+                                ev.computed, ev.cached, ev.batches, time.monotonic() - started,
+                                settings)
+        from .optimize_report import write_outputs
+        result.paths = write_outputs(result, rs, plot)
     return result
 
 

@@ -7,7 +7,6 @@ and ``optimize.json`` last (a result without it is incomplete).
 """
 from __future__ import annotations
 
-import contextlib
 import csv
 import io
 import json
@@ -16,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.results import package_versions, write_bytes
+from ..core.results import package_versions
 
 FILES = {"history": "optimize_history.csv", "convergence_png": "optimize_convergence.png",
          "best": "optimize_best.yaml", "json": "optimize.json"}
@@ -131,22 +130,20 @@ def summary(result) -> dict:
         "versions": package_versions(), "written": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
 
 
-def write_outputs(result, out: Path, plot: bool = True) -> dict[str, Path]:
-    """Write the history, plot and best parameters atomically, then the JSON (last)."""
-    out = Path(out)
-    paths = {k: out / v for k, v in FILES.items()}
-    with contextlib.suppress(FileNotFoundError):
-        paths["json"].unlink()
-    write_bytes(paths["history"], history_csv(result).encode())
-    write_bytes(paths["best"], best_yaml(result).encode())
+def write_outputs(result, rs, plot: bool = True) -> dict[str, Path]:
+    """Write the history, plot and best parameters into the result set ``rs``, then
+    commit it: the JSON (with every file's SHA-256) and the swap into place."""
+    names = dict(FILES)
+    rs.write_bytes(names["history"], history_csv(result).encode())
+    rs.write_bytes(names["best"], best_yaml(result).encode())
     if plot:
-        write_bytes(paths["convergence_png"], convergence_png(result))
+        rs.write_bytes(names["convergence_png"], convergence_png(result))
     else:
-        del paths["convergence_png"]
+        del names["convergence_png"]
     meta = summary(result)
-    meta["files"] = {k: p.name for k, p in paths.items()}
-    write_bytes(paths["json"], (json.dumps(meta, indent=2, default=str) + "\n").encode())
-    return paths
+    meta["files"] = names
+    final = rs.commit(meta)
+    return {k: final[n] for k, n in names.items()}
 
 
 def describe(result) -> str:

@@ -29,6 +29,7 @@ from .errors import DiagramError, ParamError, did_you_mean
 from .expr import ExpressionError, evaluate
 
 KINDS = ("float", "int", "bool", "str", "floats", "matrix")
+MAX_INT = 2 ** 63 - 1  # integer parameters (counts, seeds) fit in an int64
 
 
 @dataclass(frozen=True)
@@ -40,7 +41,9 @@ class Param:
     rows of numbers). Numbers may be written as
     arithmetic (``pi/6``). ``min``/``max`` bound numeric values (inclusive,
     or exclusive with ``open_min``/``open_max``). A ``float`` parameter may
-    hold a numpy array of variants in a batch run.
+    hold a numpy array of variants in a batch run. Every number must be
+    finite (NaN is never accepted) unless ``allow_inf`` declares that the
+    parameter is a bound that may be absent (``inf``, e.g. a saturation limit).
     """
     default: Any
     doc: str = ""
@@ -51,6 +54,7 @@ class Param:
     open_min: bool = False
     open_max: bool = False
     choices: tuple[str, ...] | None = None
+    allow_inf: bool = False
 
     def coerce(self, value: Any, what: str) -> Any:
         """``value`` checked and converted, or a :class:`ValueError` naming ``what``."""
@@ -59,19 +63,24 @@ class Param:
             if isinstance(value, np.ndarray) and value.ndim == 1:
                 value = value.astype(float)
                 for v in value:
+                    self._check_finite(float(v), what)
                     self._check_range(float(v), what)
                 return value
             value = _number(value, what)
+            self._check_finite(value, what)
             self._check_range(value, what)
             return value
         if kind == "int":
             if isinstance(value, bool) or not isinstance(value, (int, float, str)):
                 raise ValueError(f"{what} must be an integer, got {_show(value)}")
             number = _number(value, what)
+            if not math.isfinite(number) or abs(number) > MAX_INT:
+                raise ValueError(f"{what} must be an integer of at most {MAX_INT:.3g} in "
+                                 f"magnitude, got {_show(value)}")
             if number != int(number):
                 raise ValueError(f"{what} must be an integer, got {_show(value)}")
             self._check_range(number, what)
-            return int(number)
+            return int(value) if isinstance(value, int) else int(number)
         if kind == "bool":
             if not isinstance(value, bool):
                 raise ValueError(f"{what} must be true or false, got {_show(value)}")
@@ -91,7 +100,8 @@ class Param:
             except TypeError:
                 raise ValueError(f"{what} must be a list of numbers, got {_show(value)}") from None
             out = tuple(_number(v, f"{what}[{i}]") for i, v in enumerate(items))
-            for v in out:
+            for i, v in enumerate(out):
+                self._check_finite(v, f"{what}[{i}]")
                 self._check_range(v, what)
             return out
         if kind == "matrix":
@@ -101,10 +111,18 @@ class Param:
                                  f"[[0, 1], [-2, -3]], got {_show(value)}")
             rows = tuple(tuple(_number(v, f"{what}[{i}][{j}]") for j, v in enumerate(r))
                          for i, r in enumerate(value))
+            for i, r in enumerate(rows):
+                for j, v in enumerate(r):
+                    self._check_finite(v, f"{what}[{i}][{j}]")
             if len({len(r) for r in rows}) > 1:
                 raise ValueError(f"{what}: rows have different lengths")
             return rows
         raise AssertionError(kind)
+
+    def _check_finite(self, v: float, what: str) -> None:
+        if math.isinf(v) and not self.allow_inf:
+            raise ValueError(f"{what} must be finite, got {v:g}; inf is accepted only for "
+                             "a bound that may be absent (`divesim blocks` marks them)")
 
     def _check_range(self, v: float, what: str) -> None:
         lo, hi = self.min, self.max
@@ -120,6 +138,8 @@ class Param:
             bits.append(self.unit)
         if self.choices:
             bits.append("|".join(self.choices))
+        if self.allow_inf:
+            bits.append("inf allowed")
         return f"[{', '.join(bits)}] default {self.default!r}. {self.doc}".strip()
 
 
@@ -132,7 +152,10 @@ def _number(value: Any, what: str) -> float:
     if isinstance(value, bool):
         raise ValueError(f"{what} must be a number, got {_show(value)}")
     if isinstance(value, (int, float, np.floating, np.integer)):
-        number = float(value)
+        try:
+            number = float(value)
+        except OverflowError:  # a YAML integer with hundreds of digits
+            raise ValueError(f"{what} is too large, got {_show(value)}") from None
     elif isinstance(value, str):
         try:
             number = evaluate(value)
@@ -241,8 +264,9 @@ class Block:
 
         The block's outputs are computed at its sample hits and held between them.
         """
-        if period is not None and not period > 0:
-            raise DiagramError(f"block '{self.name}': sample period must be > 0, got {period}")
+        if period is not None and not (period > 0 and math.isfinite(period)):
+            raise DiagramError(f"block '{self.name}': sample period must be a finite number "
+                               f"> 0 s, got {period}")
         self.discrete = StateDeclaration(tuple(names), tuple(initial),
                                          None if period is None else float(period))
 

@@ -40,12 +40,17 @@ def _raise(signum, frame):
     raise Interrupted(signum)
 
 
-def install_signal_handlers() -> None:
-    """SIGTERM and SIGHUP raise :class:`Interrupted` in the main thread."""
+def install_signal_handlers() -> dict:
+    """SIGTERM and SIGHUP raise :class:`Interrupted` in the main thread; the
+    previous handlers are returned (for :func:`restore_signal_handlers`)."""
     if threading.current_thread() is not threading.main_thread():
-        return
-    for sig in (signal.SIGTERM, signal.SIGHUP):
-        signal.signal(sig, _raise)
+        return {}
+    return {sig: signal.signal(sig, _raise) for sig in (signal.SIGTERM, signal.SIGHUP)}
+
+
+def restore_signal_handlers(previous: dict) -> None:
+    for sig, handler in previous.items():
+        signal.signal(sig, handler)
 
 
 def register(path: str | os.PathLike) -> None:

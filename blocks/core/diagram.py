@@ -186,25 +186,34 @@ class Schedule:
             ft = block.feedthrough_inputs()
             deps.append([(self.producer(self.input_signals[bi][ii])[0], ii) for ii in sorted(ft)])
         order: list[int] = []
-        state = [0] * n  # 0 new, 1 on stack, 2 done
-        stack_path: list[tuple[int, int]] = []
-
-        def visit(b: int) -> None:
-            state[b] = 1
-            for src, ii in deps[b]:
-                if state[src] == 1:
-                    raise DiagramError(self._loop_message(stack_path + [(b, ii)], src),
-                                       self.wire_at[(b, ii)].loc)
-                if state[src] == 0:
-                    stack_path.append((b, ii))
-                    visit(src)
-                    stack_path.pop()
-            state[b] = 2
-            order.append(b)
-
-        for b in range(n):
-            if state[b] == 0:
-                visit(b)
+        state = [0] * n  # 0 new, 1 on the walk, 2 done
+        # Depth-first post-order with an explicit stack (a chain of 100,000
+        # feedthrough blocks must not exhaust Python's recursion limit).
+        for root in range(n):
+            if state[root]:
+                continue
+            state[root] = 1
+            stack = [[root, 0]]  # (block, index of its next dependency)
+            path: list[tuple[int, int]] = []  # (block, input index) edges walked
+            while stack:
+                top = stack[-1]
+                b, i = top
+                if i < len(deps[b]):
+                    top[1] += 1
+                    src, ii = deps[b][i]
+                    if state[src] == 1:
+                        raise DiagramError(self._loop_message(path + [(b, ii)], src),
+                                           self.wire_at[(b, ii)].loc)
+                    if state[src] == 0:
+                        state[src] = 1
+                        path.append((b, ii))
+                        stack.append([src, 0])
+                else:
+                    stack.pop()
+                    state[b] = 2
+                    order.append(b)
+                    if path:
+                        path.pop()
         return order
 
     def _loop_message(self, path: list[tuple[int, int]], start: int) -> str:

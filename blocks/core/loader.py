@@ -56,8 +56,9 @@ def _to_data(node, path: tuple, locs: dict, file: str, walk: dict | None = None)
     walk = walk if walk is not None else {"active": set(), "count": 0}
     walk["count"] += 1
     if walk["count"] > MAX_NODES:
+        # the file itself is smaller (see _prescan): aliases multiplied it
         raise UserError(f"the diagram expands to more than {MAX_NODES} YAML nodes "
-                        "(aliases nested too deeply?)", _loc(node, file))
+                        "through its aliases (aliases nested too deeply?)", _loc(node, file))
     locs[path] = _loc(node, file)
     kind = type(node)
     if kind in _COLLECTION_TAGS:
@@ -92,10 +93,47 @@ def _loc(node, file) -> Loc:
     return Loc(file, node.start_mark.line + 1, node.start_mark.column + 1)
 
 
+MAX_DEPTH = 50  # a diagram nests about 5 levels (blocks > name > matrix > row > value)
+MAX_BLOCKS = 10_000  # loading and compiling stays within seconds up to about this size
+#: libyaml's parser where PyYAML has it (fast), else PyYAML's own; both safe.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def _prescan(text: str, file: str) -> None:
+    """Refuse deep nesting and huge files from the event stream, before composing.
+
+    Composing is recursive (deep nesting would exhaust the stack) and slow on
+    huge files; the event stream is produced without recursion. A syntax error
+    stops the scan: composing reports it.
+    """
+    depth = nodes = 0
+    starts = (yaml.MappingStartEvent, yaml.SequenceStartEvent)
+    ends = (yaml.MappingEndEvent, yaml.SequenceEndEvent)
+    try:
+        for event in yaml.parse(text, Loader=_LOADER):
+            if isinstance(event, starts):
+                depth += 1
+                nodes += 1
+                if depth > MAX_DEPTH:
+                    raise UserError(f"the YAML is nested more than {MAX_DEPTH} levels deep; "
+                                    "a diagram needs about 5", _loc(event, file))
+            elif isinstance(event, ends):
+                depth -= 1
+            elif isinstance(event, (yaml.ScalarEvent, yaml.AliasEvent)):
+                nodes += 1
+            if nodes > MAX_NODES:
+                raise UserError(f"the file holds more than {MAX_NODES} YAML values: too large "
+                                f"for a diagram (divesim takes at most {MAX_BLOCKS} blocks)",
+                                _loc(event, file))
+    except yaml.YAMLError:
+        return
+
+
 def parse_yaml(text: str, file: str) -> tuple[Any, dict]:
     """Plain data and a map from key paths to locations."""
+    _prescan(text, file)
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        node = yaml.compose(text, Loader=_LOADER)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         loc = Loc(file, mark.line + 1, mark.column + 1) if mark else Loc(file)
@@ -318,6 +356,10 @@ def load(path: str | Path, overrides: list[str] | None = None,
                         _where(locs, (key, "__key__"), file))
     from .subsystem import embed
     embed(data, locs, file)
+    if len(data["blocks"]) > MAX_BLOCKS:
+        raise UserError(f"the diagram has {len(data['blocks'])} blocks; divesim takes at most "
+                        f"{MAX_BLOCKS} (loading and compiling grow with the size)",
+                        _where(locs, ("blocks",), file))
     sim = dict(SIMULATION_DEFAULTS)
     sim.update(data.get("simulation") or {})
     for key in ("t_end", "dt"):

@@ -102,9 +102,21 @@ def finals_for(df: DiagramFile) -> list[tuple[str, str]]:
 
 
 def run_checks(df: DiagramFile) -> CheckReport:
+    """Every check of :data:`CHECKS`. A check that cannot be done for these values
+    (an overflow, a singular matrix, a failed trim...) adds a warning "cannot
+    check: ..." and the others go on; user errors (e.g. a bad sweep section) stop."""
+    import warnings
     report = CheckReport()
     for check in CHECKS:
-        check(df, report)
+        try:
+            with warnings.catch_warnings(), np.errstate(all="ignore"):
+                warnings.simplefilter("ignore")
+                check(df, report)
+        except UserError:
+            raise
+        except Exception as exc:  # advisory checks never stop a run on strange values
+            what = (check.__doc__ or check.__name__).strip().splitlines()[0].rstrip(".")
+            report.warnings.append(f"cannot check: {what}: {type(exc).__name__}: {exc}")
     return report
 
 

@@ -15,6 +15,7 @@ from .diagram import Diagram, Schedule
 from .errors import DiagramError, SimulationError, did_you_mean
 
 CHUNK = 2000  # steps between progress reports
+MAX_STEPS = 1e12  # more steps than any run could finish (and than an int64 counter needs)
 BACKENDS = ("python", "c")
 
 
@@ -109,6 +110,9 @@ def steps_per_period(period: float | None, dt: float, what: str, loc=None) -> in
     if period is None:
         return 1
     ratio = period / dt
+    if not (math.isfinite(ratio) and ratio <= MAX_STEPS):
+        raise DiagramError(f"{what}: sample period {period:g} s is more than {MAX_STEPS:.0e} "
+                           f"base steps of dt = {dt:g} s; make it shorter", loc)
     m = round(ratio)
     if m < 1 or abs(ratio - m) > 1e-9 * max(1.0, ratio):
         raise DiagramError(f"{what}: sample period {period:g} s is not a multiple of the "
@@ -145,6 +149,9 @@ class Simulator:
             raise DiagramError(f"dt must be a positive number of seconds, got {dt}")
         if not (t_end >= 0 and math.isfinite(t_end)):
             raise DiagramError(f"t_end must be >= 0 s, got {t_end}")
+        if not t_end / dt <= MAX_STEPS:
+            raise DiagramError(f"t_end / dt = {t_end:g} s / {dt:g} s is more than {MAX_STEPS:.0e} "
+                               "steps; make dt larger or t_end shorter")
         n = round(t_end / dt)
         if abs(n * dt - t_end) > 1e-9 * max(1.0, t_end):
             raise DiagramError(f"t_end = {t_end:g} s is not a whole number of steps of "
@@ -341,17 +348,35 @@ class Simulator:
         """Re-run the failed chunk with a check after every block call."""
         X, D, L, _ = start
         if any(not getattr(b, "rerunnable", True) for b in self.schedule.blocks):
-            self._raise_from_state(k_bad, X)
+            self._raise_from_state(k_bad, X, L)
         tab = codegen.SOLVERS[self.solver]
         src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
                                self.log_every, self.n_steps, batch=False, checked=True)
         checked = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
-        checked(k0, min(k1, k_bad + 1), X, D, L, [].append)
-        self._raise_from_state(k_bad, X)
+        _, X, _, L = checked(k0, min(k1, k_bad + 1), X, D, L, [].append)
+        self._raise_from_state(k_bad, X, L)
 
-    def _raise_from_state(self, k_bad, X):
-        raise Divergence(f"the run diverged (a NaN or inf) at t = {k_bad * self.dt:.6g} s "
-                         f"(step {k_bad}); reduce dt or check the parameters", t=k_bad * self.dt)
+    def _raise_from_state(self, k_bad, X, L=()):
+        """No block call gave a NaN or inf: name the state or held signal that did, or
+        the largest one (finite values near the float limit overflow when summed)."""
+        t = k_bad * self.dt
+        sched = self.schedule
+        held = [(b.name, p.name) for b in sched.blocks if b.is_discrete for p in b.outputs]
+        named = ([tuple(n.split(".", 1)) + ("state",) for n in sched.state_names]
+                 + [h + ("output",) for h in held])
+        values = [np.max(np.abs(np.asarray(v, dtype=float))) for v in tuple(X) + tuple(L)]
+        pairs = list(zip(named, values))
+        if pairs:
+            with np.errstate(invalid="ignore"):
+                bad = [p for p in pairs if not np.isfinite(p[1])]
+            (block, port, kind), v = bad[0] if bad else max(pairs, key=lambda p: p[1])
+            if bad or v > 1e300:
+                how = _show_bad(v) if bad else f"{v:.3g}, too close to the float limit 1.8e308"
+                raise Divergence(f"the run diverged at t = {t:.6g} s (step {k_bad}): {kind} "
+                                 f"'{block}.{port}' is {how}; check the block's parameters "
+                                 "and initial values, or reduce dt", block, port, t)
+        raise Divergence(f"the run diverged (a NaN or inf) at t = {t:.6g} s "
+                         f"(step {k_bad}); reduce dt or check the parameters", t=t)
 
 
 def _show_bad(v) -> str:

@@ -55,7 +55,8 @@ class Product(Block):
 class Saturation(Block):
     """y = u limited to [lower, upper]."""
     type_name = "saturation"
-    params = {"lower": Param(-1.0, "lower limit"), "upper": Param(1.0, "upper limit")}
+    params = {"lower": Param(-1.0, "lower limit (-inf: none)", allow_inf=True),
+              "upper": Param(1.0, "upper limit (inf: none)", allow_inf=True)}
 
     def setup(self):
         if np.any(np.asarray(self.lower) > np.asarray(self.upper)):
@@ -87,8 +88,10 @@ class RateLimiter(Block):
     sample is limited against ``initial``.
     """
     type_name = "rate_limiter"
-    params = {"rising": Param(1.0, "largest rising rate", "1/s", min=0.0),
-              "falling": Param(-1.0, "largest falling rate (<= 0)", "1/s", max=0.0),
+    params = {"rising": Param(1.0, "largest rising rate (inf: none)", "1/s", min=0.0,
+                              allow_inf=True),
+              "falling": Param(-1.0, "largest falling rate (<= 0; -inf: none)", "1/s", max=0.0,
+                               allow_inf=True),
               "initial": Param(0.0, "output before the first sample"),
               "period": Param(None, "sample period (default: base step dt)", "s",
                               min=0.0, open_min=True)}
