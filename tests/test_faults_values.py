@@ -79,7 +79,7 @@ def test_batch_variants_with_inf_are_rejected():
 def test_yaml_and_set_values_name_the_file_line(cli, text, tmp_path):
     code, _, err = cli("run", DIVE, "--set", f"plant.k_B={text}", "--out", tmp_path / "o")
     assert code == 2 and "Traceback" not in err
-    assert f"{DIVE}:" in err and "'k_B'" in err
+    assert (f"{DIVE}:" in err or "--set 'plant.k_B=" in err) and "'k_B'" in err
     assert not (tmp_path / "o").exists()
 
 

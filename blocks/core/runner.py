@@ -4,6 +4,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from .errors import DiagramError, UserError
 from .loader import DiagramFile, _where
 from .plot import default_panels, figure_png, panel_signals
