@@ -61,11 +61,19 @@ def test_every_numeric_parameter_rejects_nan_and_inf_unless_declared():
     assert trials > 200 and accepted >= 4
 
 
-def test_the_bounds_that_may_be_absent_are_the_saturation_and_rate_limits():
+def test_the_bounds_that_may_be_absent_are_the_limits():
     declared = sorted(f"{t}.{k}" for t, cls in REGISTRY.items()
                       for k, spec in cls.params.items() if spec.allow_inf)
     assert declared == ["rate_limiter.falling", "rate_limiter.rising",
+                        "reference_model.accel_max", "reference_model.rate_max",
                         "saturation.lower", "saturation.upper"]
+
+
+def test_every_default_is_accepted():
+    for name, cls in REGISTRY.items():
+        for key, spec in cls.params.items():
+            if isinstance(spec.default, float) and math.isinf(spec.default):
+                assert spec.allow_inf, f"{name}.{key}: an inf default must be declared"
 
 
 def test_batch_variants_with_inf_are_rejected():

@@ -53,6 +53,33 @@ def restore_signal_handlers(previous: dict) -> None:
         signal.signal(sig, handler)
 
 
+@contextlib.contextmanager
+def deferred_signals():
+    """Hold SIGINT, SIGTERM and SIGHUP until the block is done, then act on the first.
+
+    (``pthread_sigmask`` is not enough: the kernel hands a signal sent to the
+    process to any thread that does not block it.) Outside the main thread,
+    where handlers cannot be changed, this does nothing.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    pending: list[int] = []
+    sigs = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+    old = {sig: signal.signal(sig, lambda n, frame: pending.append(n)) for sig in sigs}
+    try:
+        yield
+    finally:
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
+        if pending:
+            handler = old[pending[0]]
+            if callable(handler):
+                handler(pending[0], None)
+            elif handler == signal.SIG_DFL:
+                signal.raise_signal(pending[0])
+
+
 def register(path: str | os.PathLike) -> None:
     """Remember a temporary file or folder to delete if the program is interrupted."""
     with _LOCK:

@@ -24,7 +24,7 @@
    the old folder is renamed to ``P/.OUT.old-*`` and the new one renamed into
    place: ``OUT`` is then missing for the moment between the two renames, and
    a crash in that moment leaves the old folder at ``.OUT.old-*``, put back
-   by the next writer. SIGINT, SIGTERM and SIGHUP are blocked during the swap.
+   by the next writer. SIGINT, SIGTERM and SIGHUP wait until the swap is done.
 
 A failure (an exception, an interrupt) before the swap removes the staging
 folder and leaves ``OUT`` as it was. A reader that opens several files of a
@@ -43,17 +43,16 @@ import hashlib
 import json
 import os
 import shutil
-import signal
 import sys
 import tempfile
 import time
 from pathlib import Path
 
+from .cleanup import deferred_signals
 from .errors import OutputError
 
 #: Bytes kept free beyond the expected size of a set.
 SPACE_MARGIN = 1 << 20
-_SIGNALS = {signal.SIGINT, signal.SIGTERM, signal.SIGHUP}
 
 
 def _umask() -> int:
@@ -360,12 +359,9 @@ class ResultSet:
         try:
             self._carry_over(names)
             _fsync_dir(staging)
-            old_mask = signal.pthread_sigmask(signal.SIG_BLOCK, _SIGNALS)
-            try:
+            with deferred_signals():  # an interrupt waits for the swap to finish
                 self._swap()
                 self.committed = True
-            finally:
-                signal.pthread_sigmask(signal.SIG_SETMASK, old_mask)
         except OSError as exc:
             raise OutputError(f"cannot move the results into the output folder {self.shown}: "
                               f"{_why(exc)}; the previous results there are kept") from None

@@ -32,9 +32,9 @@ class ReferenceModel(Block):
     params = {"wn": Param(1.0, "natural frequency", "rad/s", min=0.0, open_min=True),
               "zeta": Param(1.0, "damping ratio", min=0.0, open_min=True),
               "rate_max": Param(math.inf, "largest |y'|, in units of u per s (inf: no limit)",
-                                min=0.0, open_min=True),
+                                min=0.0, open_min=True, allow_inf=True),
               "accel_max": Param(math.inf, "largest |y''|, in units of u per s^2 "
-                                 "(inf: no limit)", min=0.0, open_min=True),
+                                 "(inf: no limit)", min=0.0, open_min=True, allow_inf=True),
               "initial": Param(0.0, "y at t = 0 (y' starts at 0)")}
 
     def setup(self):

@@ -1,0 +1,176 @@
+"""Fault suite, interrupts: SIGTERM, SIGINT and SIGHUP at several points of a run and a sweep.
+
+In-process trials send the signal to this process at a chosen point (the
+command's handlers turn it into an exception, as for a real signal); the
+subprocess trials send it from outside to a running ``python -m blocks run``.
+"""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pytest
+
+import blocks.batch.batch as bb
+from blocks.core import resultset
+from blocks.core.simulate import Simulator
+
+REPO = Path(__file__).resolve().parents[1]
+DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"
+NOISY = REPO / "tests" / "data" / "noisy_dive.yaml"
+SIGNALS = [signal.SIGTERM, signal.SIGINT, signal.SIGHUP]
+
+
+def beside(folder: Path) -> list[str]:
+    return sorted(p.name for p in folder.parent.iterdir() if p.name.startswith(f".{folder.name}."))
+
+
+def snapshot(folder: Path) -> dict:
+    return {p.name: p.read_bytes() for p in folder.iterdir() if p.is_file()} \
+        if folder.exists() else {}
+
+
+def kill_self(sig):
+    os.kill(os.getpid(), sig)
+    time.sleep(1)  # the handler runs at the next bytecode; never reached
+
+
+@pytest.fixture
+def private_tmp(tmp_path, monkeypatch):
+    """The temporary folder of the process, to see that nothing is left in it."""
+    t = tmp_path / "tmp"
+    t.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(t))
+    return t
+
+
+POINTS = {  # where in `divesim run` the signal arrives
+    "simulating": lambda mp, sig: mp.setattr(Simulator, "run", lambda *a, **k: kill_self(sig)),
+    "writing": lambda mp, sig: mp.setattr(resultset.ResultSet, "commit",
+                                          lambda *a, **k: kill_self(sig)),
+    "swapping": None,  # signals are blocked during the swap: see its own test
+}
+
+
+@pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: s.name)
+@pytest.mark.parametrize("point", ["simulating", "writing"])
+def test_a_run_interrupted_keeps_the_previous_set(cli, tmp_path, monkeypatch, private_tmp,
+                                                   sig, point):
+    out = tmp_path / "out"
+    assert cli("run", DIVE, "--set", "simulation.t_end=1", "--out", out, "--no-progress")[0] == 0
+    before = snapshot(out)
+    POINTS[point](monkeypatch, sig)
+    code, text, err = cli("run", DIVE, "--set", "simulation.t_end=1", "--out", out,
+                          "--no-progress")
+    assert code == 128 + sig
+    assert err.strip().count("\n") == 0 and f"interrupted ({sig.name})" in err
+    assert "Traceback" not in err
+    assert snapshot(out) == before and beside(out) == []
+    assert list(private_tmp.iterdir()) == []
+
+
+def test_a_signal_during_the_swap_waits_for_it(cli, tmp_path, monkeypatch):
+    """SIGTERM while the folders are exchanged: delivered after, the new set is whole."""
+    out = tmp_path / "out"
+    assert cli("run", DIVE, "--set", "simulation.t_end=1", "--out", out, "--no-progress")[0] == 0
+    real = resultset.ResultSet._swap
+
+    def swap_under_fire(self):
+        os.kill(os.getpid(), signal.SIGTERM)  # blocked: pending until the swap is done
+        real(self)
+    monkeypatch.setattr(resultset.ResultSet, "_swap", swap_under_fire)
+    code, _, err = cli("run", DIVE, "--set", "simulation.t_end=2", "--out", out,
+                       "--no-progress")
+    assert code == 143 and "interrupted (SIGTERM)" in err
+    meta = json.loads((out / "anfsmc_dive_5m.json").read_text())
+    assert meta["t_end"] == 2  # the new set went in whole
+    assert cli("verify", out)[0] == 0 and beside(out) == []
+
+
+@pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: s.name)
+def test_an_fmu_run_interrupted_removes_the_extracted_fmu(cli, tmp_path, monkeypatch,
+                                                          private_tmp, sig):
+    from fmu.build import build_fmu
+    fmu = build_fmu(tmp_path / "build")
+    text = (REPO / "diagrams" / "anfsmc_dive_5m_fmu.yaml").read_text()
+    diagram = tmp_path / "d" / "dive_fmu.yaml"
+    diagram.parent.mkdir()
+    diagram.write_text(text.replace("../build/AUVDiving.fmu", str(fmu)))
+    real = Simulator.run
+    seen = []
+
+    def in_the_run(fraction):
+        seen.extend(p.name for p in private_tmp.iterdir())  # the FMU is extracted by now
+        kill_self(sig)
+    monkeypatch.setattr(Simulator, "run",
+                        lambda self, *a, **k: real(self, *a, **{**k, "progress": in_the_run}))
+    code, _, err = cli("run", diagram, "--set", "simulation.t_end=0.5", "--out",
+                       tmp_path / "out", "--no-progress")
+    assert code == 128 + sig, err
+    assert any(n.startswith("divesim-fmu-") for n in seen), seen
+    assert list(private_tmp.iterdir()) == []
+
+
+# ---------------------------------------------------------------- sweeps
+SWEEP = ["sweep", NOISY, "--sweep", "k.k=0.3:0.7:6", "--chunk", "2", "--scheduler", "none",
+         "--no-plot", "--no-progress"]
+
+
+@pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: s.name)
+@pytest.mark.parametrize("after", [0, 1, 2, "outputs"])
+def test_an_interrupted_sweep_keeps_its_finished_chunks_and_resumes(cli, tmp_path,
+                                                                    monkeypatch, sig, after):
+    out = tmp_path / "sw"
+    real_write = bb.PartStore.write
+    written = []
+
+    def write(self, part):
+        if after != "outputs" and len(written) == after:
+            kill_self(sig)
+        real_write(self, part)
+        written.append(int(part["index"]))
+    monkeypatch.setattr(bb.PartStore, "write", write)
+    if after == "outputs":
+        monkeypatch.setattr(bb, "write_outputs", lambda *a, **k: kill_self(sig))
+    code, _, err = cli(*SWEEP, "--out", out)
+    assert code == 128 + sig and f"interrupted ({sig.name})" in err
+    assert "every finished chunk is kept" in err and "Traceback" not in err
+    parts = sorted(p.name for p in (out / "noisy_dive_sweep.parts").glob("chunk_*.npz"))
+    assert len(parts) == len(written) == (3 if after == "outputs" else after)
+    assert not list(out.glob("*.json")) and beside(out) == []
+    monkeypatch.undo()
+    code, text, err = cli(*SWEEP, "--out", out)
+    assert code == 0, err
+    assert f"{len(written)} resumed" in text
+    assert cli("verify", out)[0] == 0
+
+
+# ---------------------------------------------------------------- real signals
+@pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: s.name)
+def test_a_real_signal_from_outside(tmp_path, sig):
+    """A batch scheduler's SIGTERM (or Ctrl-C, or a closed terminal) during a long run."""
+    out = tmp_path / "out"
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    env = dict(os.environ, PYTHONPATH=str(REPO), TMPDIR=str(tmp))
+    proc = subprocess.Popen([sys.executable, "-m", "blocks", "run", str(DIVE), "--set",
+                             "simulation.t_end=2000", "--out", str(out), "--no-progress"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    lock = tmp_path / ".out.lock"
+    deadline = time.monotonic() + 120
+    while not lock.exists() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)  # waiting for the run to start (not a timing assertion)
+    assert lock.exists(), proc.stderr.read().decode() if proc.poll() is not None else "slow"
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=120)
+    err = err.decode()
+    assert proc.returncode == 128 + sig, err
+    assert err.strip().count("\n") == 0 and f"interrupted ({sig.name})" in err
+    assert beside(out) == [] and list(tmp.iterdir()) == []
+    assert not out.exists() or list(out.iterdir()) == []
