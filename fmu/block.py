@@ -30,6 +30,7 @@ naming the block and the file.
 """
 from __future__ import annotations
 
+import math
 import os
 import re
 import shlex
@@ -92,6 +93,9 @@ def parse_start_values(text: str | dict | None) -> dict[str, float | int | bool]
                 out[name] = evaluate(str(value))
             except ExpressionError as exc:
                 raise ValueError(f"value of '{name}': {exc}") from None
+        v = out[name]
+        if isinstance(v, (int, float)) and not isinstance(v, bool) and not math.isfinite(v):
+            raise ValueError(f"value of '{name}' must be finite, got {v}")
     return out
 
 

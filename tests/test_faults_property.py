@@ -10,7 +10,7 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from blocks.cli import main
@@ -21,7 +21,7 @@ LINES = SMALL.splitlines()
 HOSTILE = [".nan", ".inf", "-.inf", "1e400", "-1e400", "1e308", "-1e308", "0", "-1", "1e-320",
            "abc", "[]", "{}", "null", "true", "[1, [2, [3]]]", "'" + "x" * 300 + "'", "&a [*a]",
            "!!python/object:os.system ls", "pi/0", "2**5000", "0x10", "-0.0", "1e13",
-           "[1.0, -1000.0]", "[1.0, 1.0]", "0.5", "2.0", "euler"]
+           "[1.0, -3000.0]", "[1.0, 1.0]", "0.5", "2.0", "euler"]
 KEYS = ["k.k", "sat.lower", "sat.upper", "g.num", "g.den", "n.std", "n.period", "ref.final",
         "simulation.t_end", "simulation.dt", "simulation.seed", "simulation.log_every",
         "simulation.solver", "nosuch.k", "k", "k.nosuch", "simulation"]
@@ -85,6 +85,9 @@ COUNT = {"examples": 0, "codes": {}}
 
 @settings(max_examples=150, deadline=None, suppress_health_check=list(HealthCheck))
 @given(text=mutated(), argv=command_line())
+@example(text=SMALL, argv=["run", "{diagram}", "--set", "g.den=[1.0, -3000.0]", "--out", "{out}",
+                           "--no-progress"])  # a blow-up: exit 1, no JSON
+@example(text=SMALL, argv=["run", "{diagram}", "--out", "{out}", "--plot", "--no-progress"])
 def test_any_diagram_any_command_line(capsys, text, argv):
     tmp = Path(tempfile.mkdtemp(prefix="divesim-prop-"))
     try:
@@ -92,7 +95,8 @@ def test_any_diagram_any_command_line(capsys, text, argv):
         diagram.parent.mkdir()
         diagram.write_text(text)
         out = tmp / "out"
-        full = [a.format(diagram=diagram, out=out, tmp=tmp) for a in argv]
+        full = [a.replace("{diagram}", str(diagram)).replace("{out}", str(out))
+                .replace("{tmp}", str(tmp)) for a in argv]
         try:
             code = main(full)
         except SystemExit as exc:  # argparse: usage errors exit 2

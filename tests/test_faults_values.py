@@ -151,3 +151,11 @@ def test_a_check_that_crashes_reports_cannot_check_and_the_others_go_on(monkeypa
 def test_linearize_never_crashes(cli, args):
     code, _, err = cli("linearize", DIVE, *args)
     assert code in (0, 2) and "Traceback" not in err, err
+
+
+@pytest.mark.parametrize("text", ["u0=inf", "u0=1e400", "h_int=-inf", {"u0": math.nan}])
+def test_fmu_start_values_must_be_finite(text):
+    from fmu.block import parse_start_values
+    with pytest.raises(ValueError, match="must be finite"):
+        parse_start_values(text)
+    assert parse_start_values("u0=1.8, flag=true") == {"u0": 1.8, "flag": True}
