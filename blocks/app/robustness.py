@@ -199,7 +199,7 @@ def cmd_robustness(argv) -> int:
     args = p.parse_args(argv)
     import blocks  # noqa: F401  (registers the block types)
     from ..core.loader import load
-    from ..core.results import write_bytes
+    from ..core.resultset import ResultSet
     factors = tuple(f.strip() for f in args.factors.split(",") if f.strip())
     if not factors:
         raise UserError("--factors: name at least one parameter, e.g. plant.k_B")
@@ -209,16 +209,21 @@ def cmd_robustness(argv) -> int:
     dfs = [load(path, args.overrides) for path in paths]
     out = Path(args.out)
     reports = []
-    for df in dfs:
-        progress = Progress(not args.no_progress, label=Path(df.path).stem)
-        try:
-            reports.append(robustness(df, factors, args.spread, out, args.scheduler,
-                                      args.plot, progress))
-        finally:
-            progress.close()
-    text = markdown(reports, args.spread)
-    write_bytes(out / "robustness.md", text.encode())
-    write_bytes(out / "robustness.csv", summary_csv(reports).encode())
+    # the summary and its JSON are one result set; each diagram's corners are a
+    # sweep set of their own in OUT/NAME, kept in place when the summary is swapped in
+    with ResultSet(out, "robustness.json", expected_bytes=1_000_000, probe_target=True) as rs:
+        for df in dfs:
+            progress = Progress(not args.no_progress, label=Path(df.path).stem)
+            try:
+                reports.append(robustness(df, factors, args.spread, out, args.scheduler,
+                                          args.plot, progress))
+            finally:
+                progress.close()
+        text = markdown(reports, args.spread)
+        rs.write_bytes("robustness.md", text.encode())
+        rs.write_bytes("robustness.csv", summary_csv(reports).encode())
+        rs.commit({"diagrams": [r.diagram for r in reports], "factors": list(factors),
+                   "spread": args.spread, "files": ["robustness.md", "robustness.csv"]})
     print(text, end="")
     bad = [Path(r.diagram).stem for r in reports if r.diverged.any()]
     if bad:
