@@ -1,6 +1,7 @@
 """``divesim bound``: the open-loop optimum of a dive diagram (see blocks/auv/bound.py).
 
-Writes into ``--out``: ``NAME_bound_history.csv`` (the stern plane per cell),
+Writes into ``--out``, as one result set (:class:`~blocks.core.resultset.ResultSet`):
+``NAME_bound_history.csv`` (the stern plane per cell),
 ``NAME_bound.csv`` and ``NAME_bound.npz`` (the trajectories at the diagram's
 dt), ``NAME_bound.png`` (depth against reference, and the stern plane, for the
 optimum and the diagram's controller) and ``NAME_bound.json``, written last.
@@ -141,13 +142,10 @@ def figure(b) -> bytes:
     return buf.getvalue()
 
 
-def write_outputs(b, out: Path, stem: str, meta: dict) -> list[Path]:
-    """History, trajectories, figure, then the JSON summary (removed first, written last)."""
-    from ..core.results import atomic_path, csv_text, package_versions, write_bytes
+def write_outputs(b, rs, stem: str, meta: dict) -> list[Path]:
+    """History, trajectories, figure and the JSON summary, as the result set ``rs``."""
+    from ..core.results import csv_text, package_versions
     p = b.problem
-    json_path = out / f"{stem}.json"
-    if json_path.exists():
-        json_path.unlink()
     edges = np.arange(p.n_cells + 1) * p.cell
     hist = {"t_start": edges[:-1], "t_stop": edges[1:]}
     for cost, run in b.best.items():
@@ -156,12 +154,11 @@ def write_outputs(b, out: Path, stem: str, meta: dict) -> list[Path]:
     if b.controller_result is not None:
         r = b.controller_result
         hist["delta_controller"] = per_cell(p, r.t, r[p.delta_signal])
-    paths = [out / f"{stem}_history.csv", out / f"{stem}.csv", out / f"{stem}.npz",
-             out / f"{stem}.png"]
+    paths = [f"{stem}_history.csv", f"{stem}.csv", f"{stem}.npz", f"{stem}.png"]
     buf = io.StringIO()
     np.savetxt(buf, np.column_stack(list(hist.values())), delimiter=",", comments="",
                header=",".join(hist), fmt="%.17g")
-    write_bytes(paths[0], buf.getvalue().encode())
+    rs.write_bytes(paths[0], buf.getvalue().encode())
     first = next(iter(b.resimulated.values()))
     traj = {p.reference: first[p.reference]}
     pl = p.plant.name
@@ -173,16 +170,14 @@ def write_outputs(b, out: Path, stem: str, meta: dict) -> list[Path]:
         r = b.controller_result
         traj["controller.z"] = r[f"{pl}.z"]
         traj["controller.delta"] = r[p.delta_signal]
-    write_bytes(paths[1], csv_text(first.t, traj).encode())
-    with atomic_path(paths[2]) as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez(fh, t=first.t, t_cell=edges[:-1], **traj,
-                     **{f"history.{k}": v for k, v in hist.items() if k.startswith("delta")})
-    write_bytes(paths[3], figure(b))
-    summary = {**meta, **b.summary(), "files": [q.name for q in paths],
-               "versions": package_versions()}
-    write_bytes(json_path, (json.dumps(summary, indent=2, default=float) + "\n").encode())
-    return paths + [json_path]
+    rs.write_bytes(paths[1], csv_text(first.t, traj).encode())
+    with rs.open(paths[2]) as fh:
+        np.savez(fh, t=first.t, t_cell=edges[:-1], **traj,
+                 **{f"history.{k}": v for k, v in hist.items() if k.startswith("delta")})
+    rs.write_bytes(paths[3], figure(b))
+    summary = {**meta, **b.summary(), "files": paths, "versions": package_versions()}
+    final = rs.commit(json.loads(json.dumps(summary, default=float)))
+    return [final[q] for q in paths] + [final[rs.json_name]]
 
 
 @command("bound", "the open-loop optimum (best stern-plane history) of a dive diagram")
@@ -205,14 +200,14 @@ def cmd_bound(argv) -> int:
     df = load_diagram(args)
     stem = f"{Path(args.diagram).stem}_bound"
     out = Path(args.out) if args.out else Path("results") / stem
-    if out.exists() and not out.is_dir():
-        raise UserError(f"--out {out} is a file; name a folder (it is created if missing)")
     prob = problem_from_file(df, cell=args.cell, substeps=args.substeps, reference=args.ref)
-    res = bound(prob, costs_of(args.cost), starts, maxiter=args.maxiter,
-                progress=lambda s: print(f"  optimising: {s}", file=sys.stderr, flush=True))
-    meta = {"command": "divesim bound " + " ".join(argv), "diagram_path": df.path,
-            "diagram_sha256": df.sha256, "overrides": df.overrides}
-    paths = write_outputs(res, out, stem, meta)
+    from ..core.resultset import ResultSet
+    with ResultSet(out, f"{stem}.json", expected_bytes=2_000_000) as rs:  # checked first
+        res = bound(prob, costs_of(args.cost), starts, maxiter=args.maxiter,
+                    progress=lambda s: print(f"  optimising: {s}", file=sys.stderr, flush=True))
+        meta = {"command": "divesim bound " + " ".join(argv), "diagram_path": df.path,
+                "diagram_sha256": df.sha256, "overrides": df.overrides}
+        paths = write_outputs(res, rs, stem, meta)
     print(report_text(res))
     print("wrote " + ", ".join(str(q) for q in paths))
     return 0

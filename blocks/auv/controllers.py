@@ -272,7 +272,7 @@ class ANFSMC(_SlidingBase):
         "sigma": Param(None, "sigma-modification rate of the tracking law: pulls the gains "
                        "back to their initial values (preset)", "1/s", min=0.0),
         "phi": Param(None, "boundary layer: the gains adapt only while |S| <= phi (preset: "
-                     "paper inf)", min=0.0),
+                     "paper inf)", min=0.0, allow_inf=True),
         "u0": Param(1.5, "nominal forward speed, for e' = -u0 sin(theta) and theta_d", "m/s",
                     min=0.0, open_min=True),
         **_fuzzy_params(),
