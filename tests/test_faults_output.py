@@ -246,8 +246,7 @@ def test_a_full_file_system_exits_2_before_simulating(tmp_path, cli, monkeypatch
         code, _, err = cli("run", SMALL, "--out", mnt / "res")
         assert code == 2 and not ran
         assert f"the output folder {mnt / 'res'} has" in err and "MB free" in err
-        assert [p.name for p in mnt.iterdir()] == ["res"]  # only the (empty) folder itself
-        assert list((mnt / "res").iterdir()) == []
+        assert list(mnt.iterdir()) == []  # nothing at all: no folder, staging or lock
 
 
 def test_a_disk_filling_up_during_the_run_keeps_the_previous_set(tmp_path, cli, monkeypatch):

@@ -242,6 +242,7 @@ class ResultSet:
         self.target = Path(os.path.realpath(out))
         self.staging: Path | None = None
         self.committed = False
+        self.created = False
         self.lock = OutputLock(self.target, self.shown)
 
     # ------------------------------------------------------------ opening
@@ -265,6 +266,7 @@ class ResultSet:
                   "which is no longer running", file=sys.stderr)
         try:
             self._recover()
+            self.created = not t.exists()
             t.mkdir(exist_ok=True)
             self.staging = Path(tempfile.mkdtemp(prefix=f".{t.name}.new-", dir=t.parent))
             os.chmod(self.staging, 0o777 & ~_umask())  # mkdtemp makes 0700
@@ -413,6 +415,8 @@ class ResultSet:
                 self.staging = None
             with contextlib.suppress(OSError):
                 self._recover()
+                if self.created and not self.committed:
+                    self.target.rmdir()  # made for this run and still empty: a failure leaves none
         finally:
             self.lock.release()
 
