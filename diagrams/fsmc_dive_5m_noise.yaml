@@ -3,7 +3,8 @@ description: >
   FSMC, 5 m set-point dive with sampled Gaussian measurement noise on the depth fed to the
   controller (Fig. 10, Table 2 case II): std 0.1 m, a new sample every 0.1 s (a 10 Hz
   depth sensor), held between samples, seeded by simulation.seed. The plant's true depth
-  is plant.z; the controller sees zmeas.y. Stern plane limited to +-25 deg. The pair
+  is plant.z; a depth observer (obs: complementary, tau = 5 s) fuses zmeas.y with
+  -u0 sin(theta), and the controller sees obs.z_hat. Stern plane limited to +-25 deg. The pair
   anfsmc_dive_5m_noise.yaml / fsmc_dive_5m_noise.yaml differ only in this text and the
   ctrl block; `divesim compare` runs both.
 blocks:
@@ -13,6 +14,7 @@ blocks:
   dq:    {type: constant, value: 0.0}
   noise: {type: noise, mean: 0.0, std: 0.1, period: 0.1}
   zmeas: {type: sum, signs: "++"}          # measured depth = z + noise
+  obs:   {type: depth_observer, method: complementary, tau: 5.0}   # z_hat for the controller
   plant: {type: auv_plant, coefficients: printed}
 wires:
   - ref.y -> ctrl.z_d
@@ -20,7 +22,9 @@ wires:
   - ref.y_ddot -> ctrl.z_d_ddot
   - plant.z -> zmeas.u1
   - noise.y -> zmeas.u2
-  - zmeas.y -> ctrl.z
+  - zmeas.y -> obs.z_meas
+  - plant.theta -> obs.theta
+  - obs.z_hat -> ctrl.z
   - plant.theta -> ctrl.theta
   - plant.q -> ctrl.q
   - ctrl.u -> stern.u
@@ -46,5 +50,7 @@ outputs:
     - {title: "Stern plane (deg)", signals: [{signal: stern.y, label: stern plane}], ylabel: deg,
        scale: 57.29577951308232, limits: [-25, 25]}
     - {title: "Sliding surface S", signals: [{signal: ctrl.S, label: S}]}
-    - {title: "Measured depth fed to the controller (m)", ylabel: m, invert: true,
-       signals: [{signal: zmeas.y, label: measured depth}, {signal: plant.z, label: depth}]}
+    - {title: "Measured depth, its estimate fed to the controller, depth (m)", ylabel: m, invert: true,
+       signals: [{signal: zmeas.y, label: measured depth},
+                 {signal: obs.z_hat, label: estimate fed to the controller},
+                 {signal: plant.z, label: depth}]}

@@ -190,7 +190,7 @@ def test_paper_diagrams_differ_only_in_the_controller(repo):
 # ------------------------------------------------------------- acceptance (shipped diagrams)
 @pytest.fixture(scope="module")
 def shipped():
-    keys = ("dive_2m", "dive_5m", "sine_slow")
+    keys = ("dive_2m", "dive_5m", "sine_slow", "dive_5m_noise")
     return {(k, c): R.run_scenario(k, c, dt=R.QUICK_DT) for k in keys for c in ("anfsmc", "fsmc")}
 
 
@@ -210,6 +210,14 @@ def test_shipped_anfsmc_tracks_the_slow_sinusoid_within_2_cm(shipped):
     e = res["ref.y"][late] - res["plant.z"][late]
     assert np.sqrt(np.mean(e ** 2)) <= 0.02
 
+
+
+@pytest.mark.parametrize("ctrl", ["anfsmc", "fsmc"])
+def test_noise_costs_under_2_percent_ise_and_under_5_rad_of_stern_plane(shipped, ctrl):
+    clean = R.scenario_metrics(R.BY_KEY["dive_5m"], *shipped[("dive_5m", ctrl)])
+    noisy = R.scenario_metrics(R.BY_KEY["dive_5m_noise"], *shipped[("dive_5m_noise", ctrl)])
+    assert abs(noisy["ISE"] / clean["ISE"] - 1.0) <= 0.02
+    assert noisy["tv_delta_rad"] <= 5.0
 
 def test_ablation_command_switches_one_part_off_per_row(cli):
     code, out, err = cli("ablation", "--quick", "--scenarios", "sine_slow")
