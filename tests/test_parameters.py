@@ -1,6 +1,7 @@
 """The parameters: section: named values, their use in blocks, --set params.NAME, sweeps."""
 from __future__ import annotations
 
+import math
 import re
 import subprocess
 import sys
@@ -205,3 +206,19 @@ def test_any_cycle_is_found_and_named(n, data):
     m = re.search(r"cycle: ([\w >-]+);", str(info.value))
     found = m.group(1).split(" -> ")
     assert found[0] == found[-1] and sorted(found[:-1]) == sorted(cycle)
+
+
+def test_optimize_tunes_a_named_parameter(cli, tmp_path):
+    """k.y = K (1 - exp(-t/tau)); the K minimising the ISE of k.y - 1.5 over [0, 2] is
+    1.5 * int(x) / int(x^2) (least squares), computed here in closed form."""
+    path = write(tmp_path, LAG)
+    code, out, err = cli("optimize", path, "--param", "params.K=0.5:3", "--cost",
+                         "ise(k.y - 1.5)", "--maxiter", "3", "--popsize", "4",
+                         "--scheduler", "none", "--no-plot", "--no-progress",
+                         "--out", tmp_path / "opt")
+    assert code == 0, err
+    T, tau = 2.0, 0.5
+    int_x = T - tau * (1 - math.exp(-T / tau))
+    int_x2 = T - 2 * tau * (1 - math.exp(-T / tau)) + tau / 2 * (1 - math.exp(-2 * T / tau))
+    best = float(re.search(r"--set params\.K=([0-9.e+-]+)", out).group(1))
+    assert best == pytest.approx(1.5 * int_x / int_x2, rel=1e-4)
