@@ -180,9 +180,9 @@ def cmd_fmu(argv) -> int:
 
 #: Modules of the application layer that register commands with :func:`command`.
 #: Add a module here to add its commands; the libraries below never import this file.
-COMMAND_MODULES = ("blocks.app.compare", "blocks.app.sweep", "blocks.app.optimize",
-                   "blocks.app.linearize", "blocks.app.draw", "blocks.app.robustness",
-                   "blocks.app.ablation", "blocks.app.bound",
+COMMAND_MODULES = ("blocks.app.compare", "blocks.app.tune", "blocks.app.sweep",
+                   "blocks.app.optimize", "blocks.app.linearize", "blocks.app.draw",
+                   "blocks.app.robustness", "blocks.app.ablation", "blocks.app.bound",
                    "blocks.app.verify")
 
 
