@@ -301,7 +301,7 @@ def run_sweep(df, spec: SweepSpec, out: str | Path, scheduler: str = "auto",
     out = Path(out)
     resolve_scheduler(scheduler, 1)  # a bad name is an error before anything is written
     plan, signals = plan_sweep(df, spec, chunk)
-    stem = Path(df.path).stem
+    stem = df.name or Path(df.path).stem  # the name: key names the results
     fingerprint = plan.fingerprint(diagram_digest(df), list(signals))
     steps = round(df.simulation["t_end"] / df.simulation["dt"]) + 1
     samples = steps // int(df.simulation["log_every"]) + 1
