@@ -37,6 +37,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from .cemit import PRELUDE, CEmitter, literal
+from .codegen import stage_blocks
 from .errors import DiagramError
 from .trace import BoundTrace, Graph, TraceError, trace_block
 
@@ -303,16 +304,7 @@ def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, py
         em.pop()
         em.line("}")
     # -- Runge-Kutta stages
-    needed: set[int] = set()
-    todo = [s.producer(j)[0] for b in continuous for j in s.input_signals[b]] + continuous
-    while todo:
-        b = todo.pop()
-        if b in needed or blocks[b].is_discrete:
-            continue
-        needed.add(b)
-        todo.extend(s.producer(j)[0] for j in s.input_signals[b])
-    constant = {b for b in range(len(blocks)) if blocks[b].is_constant}
-    minor = [b for b in s.order if b in needed and blocks[b].outputs and b not in constant]
+    minor, constant = stage_blocks(s, blocks, continuous)
     sig = dict(major_sig)
     for i in range(len(tab.c)):
         if i == 0:

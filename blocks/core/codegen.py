@@ -45,6 +45,25 @@ SOLVERS = {
 }
 
 
+def stage_blocks(s, blocks, continuous: list[int]) -> tuple[list[int], set[int]]:
+    """The blocks evaluated at the Runge-Kutta stages, in schedule order, and the constant ones.
+
+    A stage evaluates the non-discrete, non-constant blocks with outputs that feed a
+    derivative, directly or through other non-discrete blocks (both backends use this).
+    """
+    needed: set[int] = set()
+    todo = [s.producer(j)[0] for b in continuous for j in s.input_signals[b]] + continuous
+    while todo:
+        b = todo.pop()
+        if b in needed or blocks[b].is_discrete:
+            continue
+        needed.add(b)
+        todo.extend(s.producer(j)[0] for j in s.input_signals[b])
+    constant = {b for b in range(len(blocks)) if blocks[b].is_constant}
+    minor = [b for b in s.order if b in needed and blocks[b].outputs and b not in constant]
+    return minor, constant
+
+
 def _tuple(names: list[str]) -> str:
     if not names:
         return "E"
@@ -127,18 +146,7 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
         ks = [f"k{stage}_{name[1:]}" for name in states(b, "x")]
         return call(b, "derivative", ks, prefix, tvar, "        ")
 
-    # Blocks evaluated at the Runge-Kutta stages: non-discrete blocks that feed
-    # a derivative, directly or through other non-discrete blocks.
-    needed: set[int] = set()
-    todo = [s.producer(j)[0] for b in continuous for j in s.input_signals[b]] + continuous
-    while todo:
-        b = todo.pop()
-        if b in needed or blocks[b].is_discrete:
-            continue
-        needed.add(b)
-        todo.extend(s.producer(j)[0] for j in s.input_signals[b])
-    constant = {b for b in range(len(blocks)) if blocks[b].is_constant}
-    minor = [b for b in s.order if b in needed and blocks[b].outputs and b not in constant]
+    minor, constant = stage_blocks(s, blocks, continuous)
     if lean:
         invariant = set(held)  # signals that keep their major-step value over the stages
         for b in s.order:
