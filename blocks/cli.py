@@ -48,6 +48,18 @@ class Progress:
             sys.stderr.write("\n")
 
 
+def positive_float(text: str, unit: str = "") -> float:
+    """An argparse ``type``: a positive number, arithmetic allowed (``1/50``)."""
+    from .core.expr import ExpressionError, evaluate
+    try:
+        v = evaluate(text)
+    except ExpressionError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+    if not v > 0:
+        raise argparse.ArgumentTypeError(f"must be > 0{' ' + unit if unit else ''}, got {text}")
+    return v
+
+
 def _add_diagram_args(p: argparse.ArgumentParser, required: bool = True) -> None:
     p.add_argument("diagram", nargs=None if required else "?", help="YAML diagram file")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="B.P=V",

@@ -17,21 +17,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cli import _add_diagram_args, command, load_diagram
+from ..cli import _add_diagram_args, command, load_diagram, positive_float
 from ..core.errors import UserError
 
 DEG = 180.0 / math.pi
 
 
 def _cell(text: str) -> float:
-    from ..core.expr import ExpressionError, evaluate
-    try:
-        v = evaluate(text)
-    except ExpressionError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
-    if not v > 0:
-        raise argparse.ArgumentTypeError(f"must be > 0 s, got {text}")
-    return v
+    return positive_float(text, "s")
 
 
 def add_bound_args(p: argparse.ArgumentParser) -> None:

@@ -10,7 +10,7 @@ import argparse
 import time
 from pathlib import Path
 
-from ..cli import command
+from ..cli import command, positive_float
 from ..core.errors import UserError, did_you_mean
 from .scenarios import (ADAPTIVE, ADAPTIVE_COLUMNS, BY_KEY, COLUMNS, CONTROLLERS,  # noqa: F401
                         DIAGRAMS, QUICK_DT, SCENARIOS, Scenario, adaptive_ranges,
@@ -125,17 +125,6 @@ def scenario_bounds(keys, rows, runs, dfs, out: Path, mode: str) -> dict:
     return found
 
 
-def _positive_float(text: str) -> float:
-    from ..core.expr import ExpressionError, evaluate
-    try:
-        v = evaluate(text)
-    except ExpressionError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
-    if not v > 0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
-    return v
-
-
 @command("compare", "run FSMC against ANFSMC over every scenario: Table 2 and Figs. 5-10")
 def cmd_compare(argv) -> int:
     p = argparse.ArgumentParser(
@@ -148,7 +137,7 @@ def cmd_compare(argv) -> int:
     p.add_argument("--scenarios", default="all",
                    help="comma-separated scenario keys (default all): "
                         + ", ".join(BY_KEY))
-    p.add_argument("--dt", type=_positive_float, default=None,
+    p.add_argument("--dt", type=positive_float, default=None,
                    help="replace every diagram's base step (s); it must divide the 0.01 s "
                         "controller period and the noise period")
     p.add_argument("--quick", action="store_true",
