@@ -149,3 +149,22 @@ def test_exact_centroid_matches_skfuzzy_random(s, a, r):
 def test_nan_propagates():
     sw = fuzzy.DeadbandSwitch()
     assert math.isnan(sw(float("nan")))
+
+
+def test_cached_table_is_bit_identical_to_a_fresh_build(tmp_path, monkeypatch):
+    """The table read back from the user cache (a new process would) equals a fresh
+    build bit for bit; a damaged entry is rebuilt, not trusted."""
+    monkeypatch.setenv("DIVESIM_CACHE_DIR", str(tmp_path))
+    args = ((-1.0, -0.4, 0.1, 0.5, 1.2), fuzzy.deadband_sets(1.0, 0.3), 257, 1e-6)
+    fresh = fuzzy._build_table(*args)
+    fuzzy._table.cache_clear()
+    first = fuzzy._table(*args)            # computes and stores
+    entries = list((tmp_path / "fuzzy").iterdir())
+    assert len(entries) == 1
+    fuzzy._table.cache_clear()
+    again = fuzzy._table(*args)            # reads the stored entry
+    assert first == fresh and again == fresh
+    entries[0].write_bytes(np.arange(16, dtype="<f8").tobytes())  # not a table of these peaks
+    fuzzy._table.cache_clear()
+    assert fuzzy._table(*args) == fresh
+    fuzzy._table.cache_clear()

@@ -236,6 +236,24 @@ def _kinks(peaks: tuple[float, ...], sets: tuple[Triangle, ...]) -> list[float]:
 @lru_cache(maxsize=64)
 def _table(peaks: tuple[float, ...], sets: tuple[Triangle, ...],
            points: int, tol: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """:func:`_build_table`, kept in the user cache (``fuzzy`` folder) keyed by its
+    arguments and this module's source: the same bits, without the 0.3 s of
+    building it again in each new process."""
+    from blocks.core import usercache
+    name = usercache.key(peaks, sets, points, tol, usercache.source_stamp(__file__)) + ".f64"
+    raw = usercache.read("fuzzy", name)
+    if raw is not None and len(raw) % 16 == 0 and raw:
+        v = np.frombuffer(raw, dtype="<f8")
+        xs = v[:v.size // 2]
+        if xs[0] == peaks[0] and xs[-1] == peaks[4] and np.all(np.diff(xs) > 0):
+            return tuple(xs.tolist()), tuple(v[v.size // 2:].tolist())
+    xs, fs = _build_table(peaks, sets, points, tol)
+    usercache.write("fuzzy", name, np.asarray(xs + fs, dtype="<f8").tobytes())
+    return xs, fs
+
+
+def _build_table(peaks: tuple[float, ...], sets: tuple[Triangle, ...],
+                 points: int, tol: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
     """Adaptive table of the exact map: kinks + ``points`` uniform nodes,
     then intervals are halved until linear interpolation misses the exact
     value at every interval midpoint by at most ``tol``."""

@@ -1,7 +1,7 @@
 """Compile generated C into a shared library, cached by content hash.
 
-The library for a source lives in ``$XDG_CACHE_HOME/divesim/c`` (default
-``~/.cache/divesim/c``; ``DIVESIM_CACHE_DIR`` overrides the folder), named
+The library for a source lives in the ``c`` folder of divesim's user cache
+(:mod:`blocks.core.usercache`: ``~/.cache/divesim/c`` by default), named
 by the SHA-256 of the source and the compiler command, so a rerun of the
 same diagram loads it without compiling. Writes are atomic (a temporary
 file renamed into place), so concurrent runs may share the cache.
@@ -18,6 +18,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+from . import usercache
 from .errors import UserError
 
 #: IEEE semantics as Python's: no fused multiply-add, no fast-math; errno
@@ -33,11 +34,7 @@ last_compile_cpu = 0.0
 
 
 def cache_dir() -> Path:
-    env = os.environ.get("DIVESIM_CACHE_DIR")
-    if env:
-        return Path(env)
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "divesim" / "c"
+    return usercache.folder("c")
 
 
 def compiler() -> str:

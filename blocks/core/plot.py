@@ -10,10 +10,14 @@ from __future__ import annotations
 
 import io
 
-import matplotlib
 
-matplotlib.use("Agg")  # files only, never a window
-import matplotlib.pyplot as plt  # noqa: E402
+def pyplot():
+    """``matplotlib.pyplot`` on the Agg backend (files only, never a window), imported
+    on first use: it costs about half a second, and most runs draw nothing."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
 
 
 def panel_signals(panel: dict) -> list[tuple[str, str]]:
@@ -56,6 +60,7 @@ def draw_panel(ax, t, signals: dict, panel: dict) -> None:
 
 def figure_png(t, signals: dict, panels: list[dict], title: str = "") -> bytes:
     """Render ``panels`` to PNG bytes, one subplot each, sharing the time axis."""
+    plt = pyplot()
     fig, axes = plt.subplots(len(panels), 1, figsize=(8, 2.2 * len(panels) + 0.6),
                              sharex=True, squeeze=False)
     for ax, panel in zip(axes[:, 0], panels):
