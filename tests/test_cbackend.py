@@ -168,7 +168,7 @@ def test_rerun_hits_the_cache(cache):
     s2 = Simulator(df.diagram, 0.01, 1.0, backend="c")
     s2.run()
     assert s2.c_timing["compiled"] is False
-    assert any(cache.glob("dv_*.so"))
+    assert any((cache / "c").glob("dv_*.so"))  # DIVESIM_CACHE_DIR is the cache root
 
 
 def test_unknown_backend_is_a_user_error():
