@@ -24,9 +24,11 @@ The hot path calls the FMU's C functions (fmi2SetReal, fmi2DoStep,
 fmi2GetReal) through the ctypes function pointers fmpy resolved, with
 preallocated value-reference and value arrays, and checks the status codes
 itself; the inputs are set only when they change (an FMU keeps its inputs).
-Every problem a user can fix (missing file, no binary for this platform, GUID
-mismatch, unknown variable) is a :class:`~blocks.core.errors.DiagramError`
-naming the block and the file.
+Every problem a user can fix (missing file, a hostile or malformed archive,
+no binary for this platform, GUID mismatch, unknown variable) is a
+:class:`~blocks.core.errors.DiagramError` naming the block and the file. The
+archive is checked and extracted (only what is needed, within limits) by
+:mod:`fmu.archive`.
 """
 from __future__ import annotations
 
@@ -37,7 +39,6 @@ import shlex
 import shutil
 import tempfile
 import weakref
-import zipfile
 from pathlib import Path
 
 from blocks.core import cleanup
@@ -190,8 +191,7 @@ class FmuBlock(Block):
     def setup(self):
         from blocks.core.extras import require
         require("fmpy", None, f"fmu block '{self.name}'")
-        from fmpy import read_model_description, supported_platforms
-        from fmpy import platform as host_platform
+        from .archive import open_fmu
 
         self._instances: list = []
         self._unzipdir: str | None = None
@@ -201,24 +201,17 @@ class FmuBlock(Block):
         if not self.path:
             raise DiagramError(f"block '{self.name}' (fmu): parameter 'path' is required "
                                "(the .fmu file)")
-        if not path.is_file():
-            raise DiagramError(f"{self._where}: no such file{_build_hint(path)}")
-        try:
-            md = read_model_description(str(path), validate=False)
-        except zipfile.BadZipFile:
-            raise DiagramError(f"{self._where}: not an FMU (not a zip archive)") from None
-        except Exception as exc:
-            raise DiagramError(f"{self._where}: cannot read modelDescription.xml: {exc}") from None
+        # the archive is checked (limits, names, modelDescription.xml) before anything is used
+        archive = open_fmu(path, where=self._where, error=DiagramError, hint=_build_hint(path))
+        md = archive.md
         if md.fmiVersion != "2.0":
             raise DiagramError(f"{self._where}: FMI {md.fmiVersion} is not supported; "
                                "the fmu block runs FMI 2.0 Co-Simulation FMUs")
         if md.coSimulation is None:
             raise DiagramError(f"{self._where}: the FMU has no Co-Simulation interface "
                                "(Model Exchange only)")
-        platforms = [p for p in supported_platforms(str(path)) if p != "c-code"]
-        if host_platform not in platforms:
-            raise DiagramError(f"{self._where}: no binary for this platform ({host_platform}); "
-                               f"the FMU has: {', '.join(platforms) or 'none (sources only)'}")
+        archive.require_binary(md.coSimulation.modelIdentifier)
+        self._archive = archive
         self._md = md
         self._fmu_path = path
         by_name = {v.name: v for v in md.modelVariables}
@@ -270,15 +263,17 @@ class FmuBlock(Block):
     # ---------------------------------------------------------------- running
     def _extract(self) -> str:
         if self._unzipdir is None:
-            from fmpy import extract
             target = tempfile.mkdtemp(prefix=f"divesim-fmu-{self.name}-")
             cleanup.register(target)  # removed on SIGINT/SIGTERM/SIGHUP too
             try:
-                extract(str(self._fmu_path), unzipdir=target)
-            except Exception as exc:
+                self._archive.extract(target)  # only what is needed, bounded
+            except BaseException as exc:
                 shutil.rmtree(target, ignore_errors=True)
                 cleanup.unregister(target)
-                raise DiagramError(f"{self._where}: cannot extract the FMU: {exc}") from None
+                if isinstance(exc, OSError):  # e.g. a full temporary folder
+                    raise DiagramError(f"{self._where}: cannot extract the FMU into "
+                                       f"{tempfile.gettempdir()}: {exc}") from None
+                raise
             self._unzipdir = target
             self._finalizer.detach()
             self._finalizer = weakref.finalize(self, _release, self._instances, target,

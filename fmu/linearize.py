@@ -32,6 +32,7 @@ from typing import Mapping
 
 import numpy as np
 
+from blocks.core import cleanup
 from blocks.core.errors import UserError, did_you_mean
 
 from .block import start_variable
@@ -65,53 +66,41 @@ class FmuLinearization:
                           outputs=[label(n) for n in self.outputs])
 
 
-def _read(path) -> tuple:
+def _read(path):
     from blocks.core.extras import require
     require("fmpy", None, "linearising an FMU")
-    from fmpy import read_model_description
+    from .archive import open_fmu
     path = Path(path)
-    if not path.is_file():
-        hint = ("; build it with: divesim fmu build --out " + str(path.parent)
-                if path.name == "AUVDiving.fmu" else "")
-        raise UserError(f"FMU '{path}': no such file{hint}")
-    try:
-        md = read_model_description(str(path), validate=False)
-    except Exception as exc:
-        raise UserError(f"FMU '{path}': cannot read its modelDescription.xml: {exc}") from None
-    if md.fmiVersion not in ("2.0", "3.0"):
-        raise UserError(f"FMU '{path}': FMI {md.fmiVersion} is not supported (2.0 and 3.0 are)")
+    hint = ("; build it with: divesim fmu build --out " + str(path.parent)
+            if path.name == "AUVDiving.fmu" else "")
+    archive = open_fmu(path, hint=hint)  # limits, names and modelDescription.xml checked
+    md = archive.md
     me = md.modelExchange
     if me is None:
         raise UserError(f"FMU '{path}': no Model Exchange interface; linearising needs it")
-    if not _provides_directional_derivatives(path, md):
+    if not _provides_directional_derivatives(archive):
         raise UserError(f"FMU '{path}': its Model Exchange interface provides no directional "
                         "derivatives")
-    return path, md
+    archive.require_binary(me.modelIdentifier)
+    return archive
 
 
-def _provides_directional_derivatives(path: Path, md) -> bool:
+def _provides_directional_derivatives(archive) -> bool:
+    md = archive.md
     if md.modelExchange.providesDirectionalDerivative:
         return True
     if md.fmiVersion != "3.0":
         return False
     # fmpy (0.3.x) reads FMI 3.0's providesDirectionalDerivatives under the FMI 2.0
     # name providesDirectionalDerivative and so never sets it (FMPy issue #878):
-    # read the attribute from modelDescription.xml here.
-    import zipfile
-    from xml.etree import ElementTree
-    try:
-        with zipfile.ZipFile(path) as zf:
-            root = ElementTree.fromstring(zf.read("modelDescription.xml"))
-    except (OSError, KeyError, zipfile.BadZipFile, ElementTree.ParseError):
-        return False
-    me = root.find("ModelExchange")
+    # read the attribute from modelDescription.xml (as the archive check parsed it).
+    me = archive.root.find("ModelExchange")
     return me is not None and me.get("providesDirectionalDerivatives") in ("true", "1")
 
 
 def signals(path) -> tuple[list[str], list[str], list[str]]:
     """The FMU's (states, Real inputs, Real outputs) by variable name, in order."""
-    _, md = _read(path)
-    return _signals(md)
+    return _signals(_read(path).md)
 
 
 def _signals(md):
@@ -250,10 +239,10 @@ def linearization(path, x=None, u=None, start_values=None, t: float = 0.0) -> Fm
     start values). ``start_values`` sets parameters (a mapping or
     ``"name=value, ..."``) before initialization, as the ``fmu`` block does.
     """
-    from fmpy import extract
     from fmu.block import parse_start_values
 
-    path, md = _read(path)
+    archive = _read(path)
+    path, md = archive.path, archive.md
     states, inputs, outputs = _signals(md)
     try:
         starts = parse_start_values(start_values)
@@ -267,12 +256,14 @@ def linearization(path, x=None, u=None, start_values=None, t: float = 0.0) -> Fm
     vr_u = [by_name[n].valueReference for n in inputs]
     vr_y = [by_name[n].valueReference for n in outputs]
     unzipdir = tempfile.mkdtemp(prefix="divesim-linearize-")
+    cleanup.register(unzipdir)  # removed on SIGINT/SIGTERM/SIGHUP too
     session = None
     try:
         try:
-            extract(str(path), unzipdir=unzipdir)
-        except Exception as exc:
-            raise UserError(f"FMU '{path}': cannot extract it: {exc}") from None
+            archive.extract(unzipdir)  # only what is needed, bounded
+        except OSError as exc:  # e.g. a full temporary folder
+            raise UserError(f"FMU '{path}': cannot extract it into {tempfile.gettempdir()}: "
+                            f"{exc}") from None
         session = _Session(path, md, unzipdir)
         session.initialize(starts, float(t))
         x0 = session.states(len(states))
@@ -292,6 +283,7 @@ def linearization(path, x=None, u=None, start_values=None, t: float = 0.0) -> Fm
         if session is not None:
             session.close()
         shutil.rmtree(unzipdir, ignore_errors=True)
+        cleanup.unregister(unzipdir)
     return FmuLinearization(md.modelName, J[:n, :n], J[:n, n:], J[n:, :n], J[n:, n:],
                             states, inputs, outputs, dict(zip(states, x0)), dict(zip(inputs, u0)),
                             tuple(dx0), tuple(y0))
