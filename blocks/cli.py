@@ -90,6 +90,9 @@ def cmd_run(argv) -> int:
     p.add_argument("--plot", action="store_true", help="also write a PNG of the plotted signals")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--strict", action="store_true", help="treat check warnings as errors")
+    p.add_argument("--stream", action="store_true",
+                   help="write the log to the NPZ chunk by chunk while the run goes on "
+                        "(memory stays small for long runs; the same files)")
     p.add_argument("--backend", choices=("python", "c"), default=None,
                    help="python (default) or c: compile the loop to C (needs a C compiler; "
                         "same results, see docs/c-backend.md); overrides simulation.backend")
@@ -101,7 +104,8 @@ def cmd_run(argv) -> int:
     out = Path(args.out) if args.out else Path("results") / df.name
     progress = Progress(not args.no_progress)
     try:
-        summary = run_file(df, out, plot=args.plot, progress=progress, strict=args.strict)
+        summary = run_file(df, out, plot=args.plot, progress=progress, strict=args.strict,
+                           stream=args.stream)
     finally:
         progress.close()
     print(summary)

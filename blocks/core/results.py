@@ -61,12 +61,21 @@ def write_bytes(path: str | Path, data: bytes) -> None:
         tmp.write_bytes(data)
 
 
+def write_csv(fh, t: np.ndarray, signals: dict[str, np.ndarray], rows: int = 50_000) -> None:
+    """Write ``t`` and the signals as CSV to ``fh`` (text or binary), ``rows`` rows at a
+    time (the text of a long run is never held in memory as a whole)."""
+    names = list(signals)
+    for a in range(0, max(1, len(t)), rows):
+        b = a + rows
+        cols = (np.column_stack([t[a:b]] + [signals[n][a:b] for n in names]) if names
+                else t[a:b, None])
+        np.savetxt(fh, cols, delimiter=",", header=",".join(["t"] + names) if a == 0 else "",
+                   comments="", fmt="%.17g")
+
+
 def csv_text(t: np.ndarray, signals: dict[str, np.ndarray]) -> str:
     buf = io.StringIO()
-    names = list(signals)
-    cols = np.column_stack([t] + [signals[n] for n in names]) if names else t[:, None]
-    np.savetxt(buf, cols, delimiter=",", header=",".join(["t"] + names), comments="",
-               fmt="%.17g")
+    write_csv(buf, t, signals)
     return buf.getvalue()
 
 
@@ -76,12 +85,18 @@ def expected_size(samples: int, columns: int, png: bool = False) -> int:
 
 
 def write_run(rs: ResultSet, result, stem: str, meta: dict,
-              extra: dict[str, bytes] | None = None) -> dict[str, Path]:
-    """Write ``stem.csv``, ``stem.npz`` and extra files into ``rs`` and commit it."""
+              extra: dict[str, bytes] | None = None, npz_written: bool = False
+              ) -> dict[str, Path]:
+    """Write ``stem.csv``, ``stem.npz`` and extra files into ``rs`` and commit it.
+
+    ``npz_written``: the run was streamed into ``rs.path(stem + ".npz")`` already.
+    """
     keys = {"csv": f"{stem}.csv", "npz": f"{stem}.npz"}
-    rs.write_bytes(keys["csv"], csv_text(result.t, result.signals).encode())
-    with rs.open(keys["npz"]) as fh:
-        np.savez(fh, t=result.t, **result.signals)
+    with rs.open(keys["csv"]) as fh:
+        write_csv(fh, result.t, result.signals)
+    if not npz_written:
+        with rs.open(keys["npz"]) as fh:
+            np.savez(fh, t=result.t, **result.signals)
     for name, data in (extra or {}).items():
         keys[name] = name
         rs.write_bytes(name, data)

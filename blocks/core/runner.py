@@ -152,12 +152,13 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
 
 
 def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
-             strict: bool = False) -> str:
+             strict: bool = False, stream: bool = False) -> str:
     """Run a diagram file and write its results into ``out``; a summary for the user.
 
     The output folder is locked and checked (writable, room for the expected
     size) before anything runs; the results replace the previous ones as a
-    unit (see :class:`~blocks.core.resultset.ResultSet`).
+    unit (see :class:`~blocks.core.resultset.ResultSet`). ``stream``: the log
+    goes to the set's NPZ chunk by chunk while the run goes on (same files).
     """
     sim = simulator_for(df)
     stem = df.name or Path(df.path).stem  # the name: key names the results
@@ -167,7 +168,8 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         warnings = run_checks(df).warnings
         if warnings and strict:
             raise UserError("check warnings with --strict:\n  " + "\n  ".join(warnings))
-        result = sim.run(seed=int(df.simulation["seed"]), progress=progress)
+        npz = rs.path(f"{stem}.npz") if stream else None
+        result = sim.run(seed=int(df.simulation["seed"]), progress=progress, stream=npz)
         extra = {}
         if plot:
             panels = panels_for(df, result.names)
@@ -177,7 +179,7 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
                 "t_end": df.simulation["t_end"], "log_every": df.simulation["log_every"],
                 "backend": df.simulation.get("backend", "python"),
                 "overrides": df.overrides, "warnings": warnings, "metrics": metrics}
-        paths = write_run(rs, result, stem, meta, extra)
+        paths = write_run(rs, result, stem, meta, extra, npz_written=stream)
     lines = [f"warning: {w}" for w in warnings]
     lines.append(f"ran {stem} ({df.path}): {result.t.size} samples to t = {result.t[-1]:g} s")
     lines += summary_lines(finals_for(df), result.t, result.signals, metrics)

@@ -3,18 +3,19 @@ from __future__ import annotations
 
 import math
 import zlib
-from contextlib import contextmanager
+import os
+from contextlib import contextmanager, suppress
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 import numpy as np
 
-from . import codegen, plugins
+from . import codegen, logbuf, plugins
 from . import ops as _ops
 from .diagram import Diagram, Schedule
 from .errors import DiagramError, SimulationError, did_you_mean
 
-CHUNK = 2000  # steps between progress reports
+CHUNK = 2000  # most steps between progress reports (fewer if the logged rows are large)
 MAX_STEPS = 1e12  # more steps than any run could finish (and than an int64 counter needs)
 BACKENDS = ("python", "c")
 
@@ -220,10 +221,15 @@ class Simulator:
         return np.array(np.broadcast_to(np.asarray(value, dtype=float), (self.lanes,)))
 
     def run(self, seed: int = 0, seeds: Sequence[int] | None = None,
-            progress: Callable[[float], None] | None = None) -> Result:
-        """Run from t = 0 to t_end; ``progress`` gets the fraction done."""
+            progress: Callable[[float], None] | None = None, stream=None) -> Result:
+        """Run from t = 0 to t_end; ``progress`` gets the fraction done.
+
+        ``stream``: a path; the log is written there chunk by chunk as an NPZ
+        (``t`` and one array per signal, as :func:`numpy.savez`) and the result's
+        arrays are read-only memory maps of it (see :mod:`blocks.core.logbuf`).
+        """
         with self._user_errors():
-            return self._run(seed, seeds, progress)
+            return self._run(seed, seeds, progress, stream)
 
     @contextmanager
     def _user_errors(self):
@@ -238,30 +244,57 @@ class Simulator:
                 raise
             raise failure from None
 
-    def _run(self, seed, seeds, progress) -> Result:
+    @property
+    def log_names(self) -> list[str]:
+        """The logged signals' names, in logging order."""
+        return [self.schedule.signal_names[j] for j in self.log_signals]
+
+    def _log(self, stream):
+        samples = self.n_steps // self.log_every + 1
+        if stream is None:
+            return logbuf.MemoryLog(self.log_names, samples, self.lanes)
+        return logbuf.StreamLog(self.log_names, samples, self.lanes, stream)
+
+    def _run(self, seed, seeds, progress, stream=None) -> Result:
         X, D, L = self._initial(seed, seeds)
         if self.backend == "c":
-            return self._run_c(X, D, L, seed, seeds, progress)
-        rows: list = []
+            return self._run_c(X, D, L, seed, seeds, progress, stream)
+        rows: list = []  # one chunk's logged rows, copied into the log after the chunk
         if self.lanes is not None:
             self._bad_first = np.full(self.lanes, np.nan)
         last = self.n_steps
+        step = logbuf.chunk_steps(CHUNK, len(self.log_signals), self.lanes, self.log_every)
         k = 0
-        with np.errstate(all="ignore"):
+        with logbuf.opened(self._log(stream)) as log, np.errstate(all="ignore"):
             while k <= last:
-                k1 = min(k + CHUNK, last + 1)
-                start = (X, D, L, len(rows))
+                k1 = min(k + step, last + 1)
+                start = (X, D, L, 0)
                 k_bad, X, D, L = self._fast(k, k1, X, D, L, rows.append)
                 if k_bad >= 0:
                     self._diagnose(start, k, k1, k_bad)
+                log.add(rows)
+                rows.clear()
                 k = k1
                 if progress is not None:
                     progress(min(1.0, k / (last + 1)))
-        result = self._result(rows, seed)
-        self._check_log(result, seed, seeds)
+            t, signals = log.finish()
+        result = Result(t, signals, self.solver, self.dt, seed, self._bad_first)
+        if not log.finite:
+            self._checked_log(result, seed, seeds, stream)
         return result
 
-    def _run_c(self, X, D, L, seed, seeds, progress) -> Result:
+    def _checked_log(self, result, seed, seeds, stream) -> None:
+        """:meth:`_check_log`; a streamed NPZ of a run that fails there is removed."""
+        try:
+            self._check_log(result, seed, seeds)
+        except BaseException:
+            if stream is not None:
+                result.signals.clear()
+                with suppress(FileNotFoundError):
+                    os.unlink(stream)
+            raise
+
+    def _run_c(self, X, D, L, seed, seeds, progress, stream=None) -> Result:
         """The run on the C backend (see blocks.core.cbackend); same results, same errors."""
         from . import cbackend
         crun = cbackend.CRun(self, X, D, L, self._c_prepared)
@@ -282,7 +315,7 @@ class Simulator:
                 k = k1
                 if progress is not None:
                     progress(min(1.0, k / (last + 1)))
-        names = [self.schedule.signal_names[j] for j in self.log_signals]
+        names = self.log_names
         log = crun.log  # (t + signals, lanes, samples): each signal's series is contiguous
         t = log[0, 0]
         if single:
@@ -292,8 +325,14 @@ class Simulator:
             signals = {n: log[i + 1] for i, n in enumerate(names)}
             bad = np.where(crun.KBAD >= 0, crun.KBAD * self.dt, np.nan)
             result = Result(t, signals, self.solver, self.dt, seed, bad)
-        if not np.isfinite(log).all():
-            self._check_log(result, seed, seeds)
+        finite = bool(np.isfinite(log).all())
+        if stream is not None:  # the C loop logs into memory; the NPZ is written after it
+            with logbuf.opened(logbuf.StreamLog(names, len(t), self.lanes, stream)) as out:
+                out.add_arrays(result.t, result.signals)
+                result.t, result.signals = out.finish()
+            del log
+        if not finite:
+            self._checked_log(result, seed, seeds, stream)
         return result
 
     def final_state(self, seed: int = 0) -> tuple:
@@ -303,22 +342,6 @@ class Simulator:
             with np.errstate(all="ignore"):
                 _, X, _, _ = self._fast(0, self.n_steps + 1, X, D, L, lambda row: None)
         return X
-
-    def _result(self, rows, seed) -> Result:
-        names = [self.schedule.signal_names[j] for j in self.log_signals]
-        if self.lanes is None:
-            data = np.array(rows, dtype=float).reshape(len(rows), len(names) + 1)
-            t = data[:, 0].copy()
-            signals = {n: data[:, i + 1].copy() for i, n in enumerate(names)}
-        else:
-            t = np.array([r[0] for r in rows])
-            signals = {}
-            for i, n in enumerate(names):
-                out = np.empty((len(rows), self.lanes))
-                for k, r in enumerate(rows):
-                    out[k] = r[i + 1]  # a scalar or an array of variants
-                signals[n] = np.ascontiguousarray(out.T)
-        return Result(t, signals, self.solver, self.dt, seed, self._bad_first)
 
     def _check_log(self, result: Result, seed, seeds) -> None:
         """A NaN in a logged signal the states did not see also stops the run.
@@ -389,7 +412,7 @@ def _show_bad(v) -> str:
 def simulate(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",
              log: Sequence[str] | None = None, log_every: int = 1, seed: int = 0,
              progress: Callable[[float], None] | None = None,
-             backend: str = "python") -> Result:
+             backend: str = "python", stream=None) -> Result:
     """Simulate ``diagram`` from 0 to ``t_end`` with a fixed step ``dt``.
 
     Parameters
@@ -406,10 +429,13 @@ def simulate(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",
         Seed for every random block (each block draws from its own stream).
     backend : {"python", "c"}
         ``c`` compiles the loop to C (see docs/c-backend.md); same results.
+    stream : path, optional
+        Write the log to this NPZ chunk by chunk (memory stays bounded); the
+        result's arrays are then read-only memory maps of it.
 
     Returns
     -------
     Result
     """
     sim = Simulator(diagram, dt, t_end, solver, log, log_every, backend=backend)
-    return sim.run(seed=seed, progress=progress)
+    return sim.run(seed=seed, progress=progress, stream=stream)
