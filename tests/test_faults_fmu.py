@@ -283,11 +283,13 @@ def test_2_0_label_on_a_3_0_document(cli, real3, tmp_path, private_tmp, command)
             r'labelled fmiVersion "2\.0" but written as FMI 3\.0 \(instantiationToken')
 
 
-def test_a_3_0_fmu_in_the_2_0_block_is_refused_by_name(cli, real3, tmp_path, private_tmp):
-    refused(cli, "run", real3, tmp_path, private_tmp,
-            r"FMI 3\.0 is not supported; the fmu block runs FMI 2\.0")
-    code, err = attempt(cli, "linearize", real3, tmp_path)  # linearize takes FMI 3.0
-    assert code == 0, err
+def test_a_3_0_fmu_passes_the_archive_checks_in_run_and_linearize(cli, real3, tmp_path,
+                                                                   private_tmp):
+    # the fmu block runs FMI 3.0 now (tests/test_fmu_import.py checks its results)
+    for command in ("run", "linearize"):
+        code, err = attempt(cli, command, real3, tmp_path)
+        assert code == 0, err
+    assert list(private_tmp.iterdir()) == []
 
 
 @pytest.mark.parametrize("command", COMMANDS)
