@@ -23,7 +23,7 @@ import linecache
 import re
 from dataclasses import dataclass
 
-from . import expressions
+from . import expressions, ops, passes
 
 
 @dataclass(frozen=True)
@@ -75,7 +75,8 @@ def _targets(names: list[str]) -> str:
 
 
 def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_signals: list[int],
-             log_every: int, last_step: int, batch: bool = False, checked: bool = False) -> str:
+             log_every: int, last_step: int, batch: bool = False, checked: bool = False,
+             check_chunks: bool = False) -> str:
     """Source of ``make(**functions) -> run_chunk``, and the values it binds.
 
     ``run_chunk(k0, k1, X, D, L, append)`` advances steps ``k0 <= k < k1``
@@ -84,6 +85,12 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     step whose signals were not finite. ``X`` holds the continuous states,
     ``D`` the discrete state tuples, ``L`` the held outputs of discrete
     blocks. ``ratios`` maps each discrete block to its period in steps.
+
+    A single run that is not ``checked`` is rewritten by :mod:`blocks.core.passes`
+    (same values, less work). With ``check_chunks`` it checks the states only
+    at the end of the chunk (a NaN or inf in a state stays one) and the held
+    outputs at their sample hits, and ``k_bad`` is then only some step of the
+    chunk: the caller re-runs the chunk checked at every step to find it.
     """
     s = schedule
     blocks = s.blocks
@@ -97,6 +104,8 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     # from inputs that are held over the step, and a repeated call of a
     # function on one state variable. The values are the same bits.
     lean = batch and not checked
+    single = not batch and not checked  # rewritten by the passes at the end
+    check_chunks = single and check_chunks
     used = {sig[j] for j in log_signals} | {sig[j] for b in range(len(blocks))
                                             for j in s.input_signals[b]}
 
@@ -181,7 +190,14 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     L.append("        k = k0")
     for b in sorted(constant):
         L.extend(call_output(b, "x", "k0 * H", "        "))
-    L.append("        for k in range(k0, k1):")
+    ret = (f"{_tuple(xs)}, {_tuple([f'd{b}' for b in discrete])}, "
+           f"{_tuple([sig[j] for j in held])}")
+    if check_chunks and held:
+        L.append("        bad = False")
+    if single:  # the last step (outputs only) after the loop: no test in every step
+        L.append(f"        for k in range(k0, min(k1, {last_step})):")
+    else:
+        L.append("        for k in range(k0, k1):")
     L.append(f"            t = k * {h!r}")
     major_at = len(L)
     for b in s.order:
@@ -196,6 +212,9 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
             L.append(f"{ind}fin = isfinite({' + '.join(outputs(b))})")
             L.append(f"{ind}if not fin.all():")
             L.append(f"{ind}    bad(k, fin)")
+        if check_chunks and blocks[b].is_discrete and blocks[b].outputs:
+            L.append(f"{ind}if not isfinite({' + '.join(outputs(b))}):")
+            L.append(f"{ind}    bad = True")
     logged = ["t"] + [sig[j] for j in log_signals]
     if log_every == 1:
         L.append(f"            append({_tuple(logged)})")
@@ -203,7 +222,7 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
         L.append(f"            if k % {log_every} == 0:")
         L.append(f"                append({_tuple(logged)})")
     watch = xs + ([] if lean else [sig[j] for j in held])
-    if watch and not checked:
+    if watch and not checked and not check_chunks:
         expr = " + ".join(watch)
         if batch:
             L.append(f"            fin = isfinite({expr})")
@@ -211,10 +230,11 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
             L.append("                bad(k, fin)")
         else:
             L.append(f"            if not isfinite({expr}):")
-            L.append(f"                return k, {_tuple(xs)}, {_tuple([f'd{b}' for b in discrete])}, "
-                     f"{_tuple([sig[j] for j in held])}")
-    L.append(f"            if k == {last_step}:")
-    L.append("                break")
+            L.append(f"                return k, {ret}")
+    last_pass = L[major_at:]
+    if not single:
+        L.append(f"            if k == {last_step}:")
+        L.append("                break")
     for b in discrete:
         ind = "            "
         if ratios[b] > 1:
@@ -255,11 +275,29 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
                            for i, w in enumerate(tab.b_num))
         body.append(f"        x{n} = x{n} + {h / tab.b_den!r} * ({terms})")
     L.extend("    " + line for line in body)
-    L.append(f"        return -1, {_tuple(xs)}, {_tuple([f'd{b}' for b in discrete])}, "
-             f"{_tuple([sig[j] for j in held])}")
+    if single:
+        L.append(f"        if k1 > {last_step}:")
+        L.append(f"            k = {last_step}")
+        L.append(f"            t = k * {h!r}")
+        L.extend(last_pass)
+    if check_chunks and (xs or held):
+        tests = (["bad"] if held else []) + ([f"not isfinite({' + '.join(xs)})"] if xs else [])
+        L.append(f"        if {' or '.join(tests)}:")
+        L.append(f"            return k1 - 1, {ret}")
+    L.append(f"        return -1, {ret}")
     L.append("    return run_chunk")
     L[values_at:values_at] = [f"    {key} = V['{key}']" for key in values]
-    return "\n".join(L) + "\n", values
+    source = "\n".join(L) + "\n"
+    if single:
+        source = _optimize(source)
+    return source, values
+
+
+def _optimize(source: str) -> str:
+    """The single-run loop rewritten by :mod:`blocks.core.passes` (floats: inline forms)."""
+    local = {f"F_{n}": n for n in expressions.FUNCTIONS}
+    fold = {name: getattr(ops.SCALAR, n) for name, n in local.items()}
+    return passes.optimize(source, "run_chunk", set(local) | {"isfinite"}, local, fold)
 
 
 _SHARED = re.compile(r"F_(sin|cos|tan|tanh|exp|sqrt|abs|sign|floor|bipolar_sigmoid)"

@@ -234,7 +234,8 @@ def _block_of_line(line: str, schedule):
     m = _TARGET.match(line)
     if not m:
         return None
-    first = m.group(1).split(",")[0].strip()
+    # a temporary of the optimised loop is named after the line it was taken from
+    first = re.sub(r"__\d+$", "", m.group(1).split(",")[0].strip())
     if re.fullmatch(r"s\d+", first):
         return schedule.producer(int(first[1:]))[0]
     if re.fullmatch(r"k\d+_\d+", first):

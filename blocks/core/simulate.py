@@ -174,10 +174,16 @@ class Simulator:
         for block in schedule.blocks:
             block.bind_ops(self.ops)
         tab = codegen.SOLVERS[solver]
+        # a single run checks finiteness once per chunk if a failed chunk can be re-run
+        chunks = lanes is None and all(getattr(b, "rerunnable", True) for b in schedule.blocks)
         self.generated = codegen.generate(schedule, tab, dt, self.ratios, self.log_signals,
-                                       log_every, n, batch=lanes is not None)
+                                          log_every, n, batch=lanes is not None,
+                                          check_chunks=chunks)
         self._bad_first: np.ndarray | None = None
         self._fast = codegen.build(self.generated, schedule, self.ops, self._chk, self._bad)
+        self._steps = None  # the loop checked at every step (built when a chunk fails)
+        if chunks:
+            self._fast = self._chunk_checked(self._fast)
 
     # -- failure handling --------------------------------------------------
     def _chk(self, k, t, b, what, values):
@@ -201,6 +207,32 @@ class Simulator:
     def _bad(self, k, finite):
         newly = (~finite) & np.isnan(self._bad_first)
         self._bad_first[newly] = k * self.dt
+
+    def _chunk_checked(self, fast):
+        """``fast`` (checking a chunk's finiteness at its end), re-run checked at every
+        step when the chunk fails: ``k_bad`` and the errors are those of a loop that
+        stops at the first step with a NaN or inf."""
+        def run_chunk(k0, k1, X, D, L, append):
+            try:
+                k_bad, *end = fast(k0, k1, X, D, L, append)
+            except Exception:  # it ran on past a NaN, maybe into an error
+                k_bad, *_ = self._stepwise()(k0, k1, X, D, L, _discard)
+                if k_bad < 0:
+                    raise
+                return k_bad, X, D, L
+            if k_bad >= 0:  # some step of the chunk: find it
+                k_bad, *_ = self._stepwise()(k0, k1, X, D, L, _discard)
+            # k_bad < 0 now: the states turned at the chunk's end, the next chunk's first step
+            return (k_bad, *end)
+        return run_chunk
+
+    def _stepwise(self):
+        if self._steps is None:
+            tab = codegen.SOLVERS[self.solver]
+            src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
+                                   self.log_every, self.n_steps)
+            self._steps = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
+        return self._steps
 
     # -- running -----------------------------------------------------------
     def _initial(self, seed: int, seeds):
@@ -400,6 +432,10 @@ class Simulator:
                                  "and initial values, or reduce dt", block, port, t)
         raise Divergence(f"the run diverged (a NaN or inf) at t = {t:.6g} s "
                          f"(step {k_bad}); reduce dt or check the parameters", t=t)
+
+
+def _discard(row) -> None:
+    pass
 
 
 def _show_bad(v) -> str:
