@@ -408,15 +408,18 @@ def _is_pure(node, pure: set[str]) -> bool:
     return True
 
 
-def _dead(stmts, live: set[str], pure: set[str], after_loop: set[str] | None = None):
+def _dead(stmts, live: set[str], pure: set[str], after_loop: set[str] | None = None,
+          forward: bool = False):
     """``stmts`` without assignments of pure values nothing reads; and what is live before.
 
     ``live`` is what is read after ``stmts``, ``after_loop`` what is read after the
-    enclosing loop (where a ``break`` goes).
+    enclosing loop (where a ``break`` goes). With ``forward``, a value read once
+    is also moved into the statement that reads it (:func:`_forward`).
     """
-    out = []
+    out, afters = [], []
     live = set(live)
     for stmt in reversed(stmts):
+        after = set(live)
         if isinstance(stmt, ast.Assign):
             targets = assigned([stmt])
             if _is_pure(stmt.value, pure):
@@ -428,8 +431,8 @@ def _dead(stmts, live: set[str], pure: set[str], after_loop: set[str] | None = N
             live -= targets
             live |= reads(stmt.value)
         elif isinstance(stmt, ast.If):
-            body, lb = _dead(stmt.body, live, pure, after_loop)
-            orelse, lo = _dead(stmt.orelse, live, pure, after_loop)
+            body, lb = _dead(stmt.body, live, pure, after_loop, forward)
+            orelse, lo = _dead(stmt.orelse, live, pure, after_loop, forward)
             if not body and not orelse and _is_pure(stmt.test, pure):
                 continue
             stmt = ast.If(test=stmt.test, body=body or [ast.Pass()], orelse=orelse)
@@ -438,7 +441,7 @@ def _dead(stmts, live: set[str], pure: set[str], after_loop: set[str] | None = N
             target = assigned([stmt.target])
             inside = set()
             while True:  # what the body reads before writing, round the loop
-                body, lin = _dead(stmt.body, live | inside, pure, live)
+                body, lin = _dead(stmt.body, live | inside, pure, live, forward)
                 lin -= target
                 if lin <= inside:
                     break
@@ -455,8 +458,52 @@ def _dead(stmts, live: set[str], pure: set[str], after_loop: set[str] | None = N
         else:
             live |= reads(stmt)
         out.append(stmt)
+        afters.append(after)
     out.reverse()
-    return out, live
+    afters.reverse()
+    return (_forward(out, afters, pure) if forward else out), live
+
+
+def _forward(stmts, afters, pure: set[str]) -> list:
+    """``stmts`` with each pure ``v = e`` that one later statement reads once, and
+    nothing after it, moved into that read (one store and load less).
+
+    Only pure assignments of other names may stand between them, and none of them
+    may change a name ``e`` reads; ``afters[i]`` is what is live after ``stmts[i]``.
+    """
+    stmts = list(stmts)
+    gone = set()
+    for i, stmt in enumerate(stmts):
+        if not (isinstance(stmt, ast.Assign) and len(stmt.targets) == 1
+                and isinstance(stmt.targets[0], ast.Name) and _is_pure(stmt.value, pure)):
+            continue
+        v, operands = stmt.targets[0].id, reads(stmt.value)
+        for j in range(i + 1, len(stmts)):
+            if j in gone:
+                continue
+            other = stmts[j]
+            uses = sum(1 for n in ast.walk(other) if isinstance(n, ast.Name) and n.id == v
+                       and isinstance(n.ctx, ast.Load))
+            if uses or v in assigned([other]):
+                if (uses == 1 and isinstance(other, (ast.Assign, ast.Expr, ast.Return))
+                        and (v not in afters[j] or v in assigned([other]))):
+                    stmts[j] = _Substitute(v, stmt.value).visit(other)
+                    gone.add(i)
+                break
+            if not (isinstance(other, ast.Assign) and _is_pure(other.value, pure)
+                    and not assigned([other]) & operands):
+                break
+    return [s for i, s in enumerate(stmts) if i not in gone]
+
+
+class _Substitute(ast.NodeTransformer):
+    def __init__(self, name: str, value: ast.expr):
+        self.name, self.value = name, value
+
+    def visit_Name(self, node):
+        if node.id == self.name and isinstance(node.ctx, ast.Load):
+            return self.value
+        return node
 
 
 # ------------------------------------------------------------------ driver
@@ -479,6 +526,6 @@ def optimize(source: str, function: str, pure: set[str], inline: dict[str, str] 
     counting = _Numbering(pure, inline, fold)
     counting.block(body)
     body = _Numbering(pure, inline, fold, counting.reused).block(body)
-    body, _ = _dead(body, set(), pure)
+    body, _ = _dead(body, set(), pure, forward=True)
     fn.body = body or [ast.Pass()]
     return ast.unparse(ast.fix_missing_locations(tree)) + "\n"
