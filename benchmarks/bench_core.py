@@ -1,9 +1,11 @@
 """Benchmark: divesim's compiled loop against a hand-written plain-Python RK4 loop.
 
 The loop is step -> sum -> gain -> saturation -> AUV plant, 20 s at dt = 1 ms
-with RK4, every signal logged at every step in both. Both are timed in this
-process, interleaved, and the ratio of medians is printed (machines here are
-shared and noisy: only the ratio means anything).
+with RK4, the same signals (t, reference, z, theta, q, stern angle) logged at
+every step in both (``--log-all`` logs every output port in divesim). Both
+are timed in this process, interleaved, and the ratio of medians is printed
+(machines here are shared and noisy: only the ratio means anything), with
+the ratio of the fastest runs beside it.
 
     python benchmarks/bench_core.py [--repeat 5]
     python benchmarks/bench_core.py --backend c [--repeat 20]
@@ -28,6 +30,7 @@ from blocks.std.sources import Constant, Step
 from blocks.auv.plant import AUVPlant
 
 T_END, DT, K, LIMIT, DEPTH = 20.0, 1e-3, 0.5, 0.4363, 5.0
+LOG = ["ref.y", "plant.z", "plant.theta", "plant.q", "sat.y"]  # what the hand loops log
 
 
 def divesim_diagram() -> Diagram:
@@ -134,8 +137,7 @@ def hand_written_c():
 
 
 def main_c(repeat: int) -> int:
-    log = ["ref.y", "plant.z", "plant.theta", "plant.q", "sat.y"]
-    sim = Simulator(divesim_diagram(), DT, T_END, log=log, backend="c")
+    sim = Simulator(divesim_diagram(), DT, T_END, log=LOG, backend="c")
     hand = hand_written_c()
     res, rows = sim.run(), hand()  # compile (or load from the cache) outside the timing
     ours, base = [], []
@@ -162,10 +164,11 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--backend", choices=("python", "c"), default="python")
+    ap.add_argument("--log-all", action="store_true", help="log every output port in divesim")
     args = ap.parse_args(argv)
     if args.backend == "c":
         return main_c(max(args.repeat, 20))
-    sim = Simulator(divesim_diagram(), DT, T_END)
+    sim = Simulator(divesim_diagram(), DT, T_END, log=None if args.log_all else LOG)
     ours, base = [], []
     for _ in range(args.repeat):
         t0 = time.perf_counter()
@@ -178,8 +181,10 @@ def main(argv=None) -> int:
     mo, mb = statistics.median(ours), statistics.median(base)
     print(f"hand-written RK4 loop : {mb * 1e3:8.1f} ms (median of {args.repeat})")
     print(f"divesim Simulator.run : {mo * 1e3:8.1f} ms (median of {args.repeat})")
-    print(f"ratio divesim / hand-written = {mo / mb:.2f}  (target <= 2.0); "
+    print(f"ratio divesim / hand-written = {mo / mb:.2f}  (target <= 0.6); "
           f"final depth difference {err:.1e} m")
+    print(f"fastest runs: divesim {min(ours) * 1e3:.1f} ms, hand-written {min(base) * 1e3:.1f} ms, "
+          f"ratio {min(ours) / min(base):.2f}")
     return 0
 
 
