@@ -78,10 +78,19 @@ def _bipolar_array(x):
     return np.tanh(0.5 * x)
 
 
+try:  # the ufunc behind np.clip, without its Python argument checks (same bits, 3x faster)
+    from numpy._core.umath import clip as _clip_array
+except ImportError:  # numpy < 2
+    try:
+        from numpy.core.umath import clip as _clip_array
+    except ImportError:
+        _clip_array = np.clip
+
+
 ARRAY = SimpleNamespace(
     name="array", sin=np.sin, cos=np.cos, asin=np.arcsin, tan=np.tan, tanh=np.tanh,
     exp=np.exp,
-    sqrt=np.sqrt, abs=np.abs, sign=np.sign, clip=np.clip, where=np.where,
+    sqrt=np.sqrt, abs=np.abs, sign=np.sign, clip=_clip_array, where=np.where,
     minimum=np.minimum, maximum=np.maximum, interp=_interp_array,
     isfinite=np.isfinite, floor=np.floor, bipolar_sigmoid=_bipolar_array,
     lookup=_lookup_array,
