@@ -1,7 +1,7 @@
 """Export a diagram as an FMI 2.0 or 3.0 Co-Simulation FMU, from the C backend's generator.
 
-``divesim fmu export DIAGRAM [--inputs B.P,...] [--outputs B.P,...]
-[--fmi-version 2.0|3.0] [--out DIR] [--name ID]``
+``divesim fmu export DIAGRAM [--subsystem NAME] [--inputs B.P,...]
+[--outputs B.P,...] [--fmi-version 2.0|3.0] [--out DIR] [--name ID]``
 
 The FMU's ``model.c`` is the C backend's loop (:mod:`blocks.core.cgen`) for
 the diagram: the same schedule, solver and step, with every block's C traced
@@ -17,9 +17,12 @@ the hand-written FMI wrappers (``cosimulation.c``, ``fmi2Functions.c``,
 * **Stepping**: a ``doStep`` of ``H`` takes ``H / dt`` steps of the diagram's
   solver (``H`` must be a whole number of steps, else the step fails with a
   message); outputs are those of the diagram at the new communication point.
-* **Parameters**: block parameters are compiled in as constants (fixed;
-  re-export to change them). Pre-drawn noise is drawn with the diagram's
-  seed for ``t_end`` (beyond it, the last draw is held).
+* **Parameters**: the tunable ones (:mod:`fmu.params`) are FMU parameters
+  read at run time from the variable array; the others are compiled in and
+  shown as constants. Pre-drawn noise is drawn with the diagram's seed for
+  ``t_end`` (beyond it, the last draw is held).
+* ``--subsystem NAME``: only that flattened subsystem, its inports and
+  outports as the FMU's inputs and outputs.
 * Only Co-Simulation is declared. Python-only blocks (no C form) are refused
   with a message naming them.
 """
@@ -32,6 +35,7 @@ import sys
 import tempfile
 import uuid
 import zipfile
+from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
@@ -42,53 +46,177 @@ from . import build as _build
 SHARED = ("model.h", "cosimulation.h", "cosimulation.c")
 
 
+_BASE = {"kg": {"kg": 1}, "m": {"m": 1}, "s": {"s": 1}, "A": {"A": 1}, "K": {"K": 1},
+         "mol": {"mol": 1}, "cd": {"cd": 1}, "rad": {"rad": 1},
+         "N": {"kg": 1, "m": 1, "s": -2}}
+
+
+def base_unit(unit: str) -> dict[str, int] | None:
+    """SI base-unit exponents of a unit written like ``kg.m2``, ``1/m``, ``N.m``, ``m/s2``.
+
+    None for a unit this cannot read (it is then declared without a BaseUnit).
+    """
+    num, _, den = unit.partition("/")
+    out: dict[str, int] = {}
+    for sign, text in ((1, num), (-1, den)):
+        for factor in filter(None, text.split(".")):
+            if factor == "1":
+                continue
+            sym = factor.rstrip("0123456789-")
+            power = int(factor[len(sym):] or 1)
+            if sym not in _BASE:
+                return None
+            for k, e in _BASE[sym].items():
+                out[k] = out.get(k, 0) + sign * power * e
+    return {k: e for k, e in out.items() if e}
+
+
+def prefix_of(subsystem: str | None) -> str:
+    return f"{subsystem}." if subsystem else ""
+
+
 def _identifier(name: str) -> str:
     out = "".join(c if c.isalnum() or c == "_" else "_" for c in name)
     return out if out and not out[0].isdigit() else f"m_{out}"
+
+
+@dataclass
+class Var:
+    """One real variable of the FMU."""
+    name: str
+    kind: str      # input, output, tunable, constant or local
+    c: str         # its C name (prefix and number)
+    start: float = 0.0
+    unit: str = ""
+    doc: str = ""
+
+
+@dataclass
+class Interface:
+    """What part of a diagram an FMU holds and what its ports are."""
+    keep: list[str]                            # the blocks exported
+    inputs: list[tuple[str, list[tuple[str, str]]]]  # FMU input -> the leaf inputs it feeds
+    outputs: list[tuple[str, str]]             # FMU output -> the signal "block.port"
+
+
+def _input_port(src, ref: str, option: str, keep=None) -> tuple[str, str]:
+    from blocks.core.diagram import split_port
+    b, p = split_port(ref)
+    names = [n for n in src.blocks if keep is None or n in keep]
+    if b not in names:
+        raise UserError(f"{option}: no block '{b}'{did_you_mean(b, names)}")
+    ports = [q.name for q in src.blocks[b].inputs]
+    if p not in ports:
+        raise UserError(f"{option}: block '{b}' has no input port '{p}'{did_you_mean(p, ports)}")
+    return b, p
+
+
+def interface(src, inputs=None, outputs=None, subsystem: str | None = None,
+              keep: list[str] | None = None) -> Interface:
+    """The FMU's blocks and ports (see the module docstring).
+
+    ``subsystem`` exports one flattened subsystem (its inports and outports
+    by their own names); ``keep`` (a list of block names, :mod:`fmu.ssp`)
+    exports those blocks, every wire into them cut into an FMU input named
+    by the input port it fed.
+    """
+    prefix = ""
+    if subsystem is not None:
+        ports = src.subsystems.get(subsystem)
+        if ports is None:
+            raise UserError(f"--subsystem: no subsystem '{subsystem}'"
+                            f"{did_you_mean(subsystem, src.subsystems)}"
+                            + ("" if src.subsystems else " (the diagram has none)"))
+        prefix = subsystem + "."
+        keep = [n for n in src.blocks if n.startswith(prefix)]
+    keep = list(src.blocks) if keep is None else keep
+    kept = set(keep)
+    chosen: list[tuple[str, list[tuple[str, str]]]] = []
+    taken: set[tuple[str, str]] = set()
+
+    def add(name, targets):
+        chosen.append((name, targets))
+        taken.update(targets)
+
+    if subsystem is not None:
+        for port, targets in ports.inputs.items():
+            leaves = [(t.rsplit(".", 1)[0], t.rsplit(".", 1)[1]) for t, _ in targets]
+            if leaves:
+                add(port, leaves)
+    for ref in inputs or []:
+        b, p = _input_port(src, ref, "--inputs", kept)
+        if (b, p) not in taken:
+            add(ref[len(prefix):] if ref.startswith(prefix) else ref, [(b, p)])
+    wired = {}
+    for w in src.wires:
+        wired.setdefault(w.dst, w.src)
+    for b in keep:
+        for q in src.blocks[b].inputs:
+            if (b, q.name) in taken:
+                continue
+            origin = wired.get((b, q.name))
+            if origin is None or origin[0] not in kept:  # unconnected, or fed from outside
+                add(f"{b[len(prefix):]}.{q.name}", [(b, q.name)])
+    signals = [f"{b}.{q.name}" for b in keep for q in src.blocks[b].outputs]
+    outs: list[tuple[str, str]] = []
+    for ref in outputs or []:
+        if subsystem is not None and ref in ports.outputs:
+            outs.append((ref, ports.outputs[ref]))
+            continue
+        full = ref if ref in signals else prefix + ref
+        if full not in signals:
+            shown = signals if subsystem is None else list(ports.outputs) + [
+                n[len(prefix):] for n in signals]
+            raise UserError(f"--outputs: no output port '{ref}'{did_you_mean(ref, shown)}")
+        outs.append((full[len(prefix):], full))
+    if not outputs:
+        if subsystem is not None:
+            outs = list(ports.outputs.items())
+        else:
+            outs = [(n, n) for n in signals]
+    names = [n for n, _ in chosen] + [n for n, _ in outs]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise UserError(f"FMU variable names must be unique; {dup} is both an input and an "
+                        "output (or named twice)")
+    return Interface(keep, chosen, outs)
 
 
 class Export:
     """A diagram prepared for export: the modified diagram, its variables and its C."""
 
     def __init__(self, df, inputs: list[str] | None = None, outputs: list[str] | None = None,
-                 name: str | None = None):
+                 name: str | None = None, subsystem: str | None = None,
+                 keep: list[str] | None = None, tunable: bool = True):
+        from blocks.core import cgen
         from blocks.core.codegen import SOLVERS
-        from blocks.core.diagram import Diagram, split_port
+        from blocks.core.diagram import Diagram
         from blocks.core.simulate import RunContext, steps_per_period
         from blocks.std.sources import Constant
-        from blocks.core import cgen
+
+        from .params import block_params
         src = df.diagram
-        self.name = _identifier(name or Path(df.path).stem)
+        default = Path(df.path).stem + (f"_{subsystem.replace('.', '_')}" if subsystem else "")
+        self.name = _identifier(name or default)
         sim = df.simulation
         self.dt, self.solver = float(sim["dt"]), sim["solver"]
-        # which input ports become FMU inputs
-        chosen = []
-        for ref in inputs or []:
-            b, p = split_port(ref)
-            if b not in src.blocks:
-                raise UserError(f"--inputs: no block '{b}'{did_you_mean(b, src.blocks)}")
-            ports = [q.name for q in src.blocks[b].inputs]
-            if p not in ports:
-                raise UserError(f"--inputs: block '{b}' has no input port '{p}'"
-                                f"{did_you_mean(p, ports)}")
-            chosen.append((b, p))
-        wired = {w.dst for w in src.wires}
-        for b, blk in src.blocks.items():
-            for q in blk.inputs:
-                if (b, q.name) not in wired and (b, q.name) not in chosen:
-                    chosen.append((b, q.name))
+        self.t_end, self.seed = float(sim["t_end"]), int(sim["seed"])
+        itf = interface(src, inputs, outputs, subsystem, keep)
+        self.interface = itf
+        cut = {t for _, targets in itf.inputs for t in targets}
+        kept = set(itf.keep)
         d = Diagram(src.name)
-        for blk in src.blocks.values():
-            d.add(blk, src.block_locs.get(blk.name))
+        for b in itf.keep:
+            d.add(src.blocks[b], src.block_locs.get(b))
         for w in src.wires:
-            if w.dst not in chosen:
+            if w.src[0] in kept and w.dst[0] in kept and w.dst not in cut:
                 d.wires.append(w)
-        self.inputs = [f"{b}.{p}" for b, p in chosen]
         feeders = []
-        for i, (b, p) in enumerate(chosen):
+        for i, (_, targets) in enumerate(itf.inputs):
             feeder = f"__fmu_input_{i}"
             d.add(Constant(feeder))
-            d.connect(f"{feeder}.y", f"{b}.{p}")
+            for b, p in targets:
+                d.connect(f"{feeder}.y", f"{b}.{p}")
             feeders.append(feeder)
         try:
             schedule = d.compile()
@@ -96,66 +224,101 @@ class Export:
             raise UserError(exc.message, exc.loc) from None
         index = {n: j for j, n in enumerate(schedule.signal_names)}
         feeder_signals = {index[f"{f}.y"]: f"U[{i}]" for i, f in enumerate(feeders)}
-        if outputs:
-            for ref in outputs:
-                if ref not in index or ref.startswith("__fmu_input_"):
-                    raise UserError(f"--outputs: no output port '{ref}'"
-                                    f"{did_you_mean(ref, [n for n in index if '__' not in n])}")
-            out_signals = [index[r] for r in outputs]
-        else:
-            out_signals = [j for j, n in enumerate(schedule.signal_names)
-                           if not n.startswith("__fmu_input_")]
-        self.outputs = [schedule.signal_names[j] for j in out_signals]
-        names = self.inputs + self.outputs
-        dup = {n for n in names if names.count(n) > 1}
-        if dup:
-            raise UserError(f"FMU variable names must be unique; {sorted(dup)} is both an "
-                            "input and an output port name")
+        out_signals = [index[ref] for _, ref in itf.outputs]
+        self.inputs = [n for n, _ in itf.inputs]
+        self.outputs = [n for n, _ in itf.outputs]
+        port_unit, port_default = {}, {}
+        for b in itf.keep:
+            blk = src.blocks[b]
+            port_unit.update({f"{b}.{q.name}": q.unit for q in blk.outputs})
+            port_unit.update({(b, q.name): q.unit for q in blk.inputs})
+            port_default.update({(b, q.name): q.default or 0.0 for q in blk.inputs})
+        self.units = {n: port_unit.get(targets[0], "") for n, targets in itf.inputs}
+        self.units.update({n: port_unit.get(ref, "") for n, ref in itf.outputs})
+        self.input_start = [float(port_default[targets[0]]) for _, targets in itf.inputs]
         ratios = {b: steps_per_period(blk.discrete.period, self.dt, f"block '{blk.name}'")
                   for b, blk in enumerate(schedule.blocks) if blk.is_discrete}
+        contexts = {}
         for blk in schedule.blocks:
-            blk.initialize(RunContext(self.dt, float(sim["t_end"]), int(sim["seed"]), blk.name))
+            contexts[blk.name] = RunContext(self.dt, self.t_end, self.seed, blk.name)
+            blk.initialize(contexts[blk.name])
+        # block parameters: tunable ones are read from LC[i] = r[VR_P + i]
+        found = []
+        for b in itf.keep:
+            found += block_params(src.blocks[b], contexts[b]) if tunable else []
+        at = {blk.name: i for i, blk in enumerate(schedule.blocks)}
+        tun = [p for p in found if p.tunable]
         self.schedule = schedule
-        self.gen = cgen.generate(schedule, SOLVERS[self.solver], self.dt, ratios, [], 1, 0,
-                                 None, inputs=feeder_signals, outputs=out_signals,
-                                 refuse_python_only="exporting an FMU")
+
+        def generate(tun):
+            wanted: dict[int, dict[str, str]] = {}
+            for i, p in enumerate(tun):
+                wanted.setdefault(at[p.block], {})[p.attr] = f"LC[{i}]"
+            gen = cgen.generate(schedule, SOLVERS[self.solver], self.dt, ratios, [], 1, 0, None,
+                                inputs=feeder_signals, outputs=out_signals,
+                                refuse_python_only="exporting an FMU", params=wanted)
+            return gen, gen.params == wanted
+
+        self.gen, complete = generate(tun)
+        if not complete:  # a block's code could not take them: number the rest again
+            tun = [p for p in tun if at[p.block] in self.gen.params]
+            self.gen, _ = generate(tun)
+        self.tunable = tun
+        used = {(p.block, p.attr) for p in tun}
+        self.constants = [p for p in found if (p.block, p.attr) not in used]
+        strip = len(prefix_of(subsystem))
+        self.param_name = lambda p: f"{p.block[strip:]}.{p.attr}"  # noqa: E731
+        names = self.inputs + self.outputs + [self.param_name(p) for p in found]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise UserError(f"FMU variable names must be unique; {dup} name a port and a "
+                            "parameter")
         blocks = schedule.blocks
         self.x0 = [float(v) for blk in blocks for v in blk.continuous.initial]
         self.d0 = [float(v) for b, n in self.gen.d_layout for v in blocks[b].discrete.initial]
         self.n_held = len(self.gen.held)
 
     # ------------------------------------------------------------ variables
-    def variables(self) -> list[tuple[str, str, str]]:
-        """(name, kind, C name) in value-reference order: inputs, outputs, internal state."""
-        out = [(n, "input", f"U{i}") for i, n in enumerate(self.inputs)]
-        out += [(n, "output", f"Y{i}") for i, n in enumerate(self.outputs)]
-        out += [(f"_x{i}", "local", f"X{i}") for i in range(len(self.x0))]
-        out += [(f"_d{i}", "local", f"D{i}") for i in range(len(self.d0))]
-        out += [(f"_l{i}", "local", f"L{i}") for i in range(self.n_held)]
-        out.append(("_k", "local", "K"))
+    def variables(self) -> list[Var]:
+        """Every real of the FMU in value-reference order: ports, parameters, internal state."""
+        out = [Var(n, "input", f"U{i}", self.input_start[i], self.units[n])
+               for i, n in enumerate(self.inputs)]
+        out += [Var(n, "output", f"Y{i}", 0.0, self.units[n])
+                for i, n in enumerate(self.outputs)]
+        out += [Var(self.param_name(p), "tunable", f"P{i}", p.value, p.unit, p.doc)
+                for i, p in enumerate(self.tunable)]
+        out += [Var(self.param_name(p), "constant", f"C{i}", p.value, p.unit,
+                    p.doc + " (compiled in)") for i, p in enumerate(self.constants)]
+        out += [Var(f"_x{i}", "local", f"X{i}") for i in range(len(self.x0))]
+        out += [Var(f"_d{i}", "local", f"D{i}") for i in range(len(self.d0))]
+        out += [Var(f"_l{i}", "local", f"L{i}") for i in range(self.n_held)]
+        out.append(Var("_k", "local", "K"))
         return out
 
     def params_h(self, token: str) -> str:
+        from blocks.core.cemit import literal
         vs = self.variables()
-        kinds = {"input": "KIND_INPUT", "output": "KIND_STATE", "local": "KIND_DERIVATIVE"}
+        kinds = {"input": "KIND_INPUT", "output": "KIND_STATE", "tunable": "KIND_TUNABLE",
+                 "constant": "KIND_DERIVATIVE", "local": "KIND_DERIVATIVE"}
         first = {}
-        for i, (_, kind, c) in enumerate(vs):
-            first.setdefault(c.rstrip("0123456789"), i)
-        lines = [f"/* params.h -- GENERATED by divesim fmu export: do not edit */",
+        for i, v in enumerate(vs):
+            first.setdefault(v.c.rstrip("0123456789"), i)
+        lines = ["/* params.h -- GENERATED by divesim fmu export: do not edit */",
                  "#ifndef DV_PARAMS_H", "#define DV_PARAMS_H",
                  f'#define INSTANTIATION_TOKEN "{token}"',
                  f"#define N_REAL {len(vs)}",
                  f"#define N_IN {len(self.inputs)}", f"#define N_OUT {len(self.outputs)}",
+                 f"#define N_P {len(self.tunable)}",
                  f"#define N_X {len(self.x0)}", f"#define N_D {len(self.d0)}",
                  f"#define N_L {self.n_held}"]
-        for prefix in ("U", "Y", "X", "D", "L", "K"):
+        for prefix in ("U", "Y", "P", "X", "D", "L", "K"):
             lines.append(f"#define VR_{prefix} {first.get(prefix, 0)}")
         lines.append("#define REAL_START_VALUES { \\")
-        lines += [f"    0.0, /* {n} */ \\" for n, _, _ in vs]
+        lines += [f"    {literal(v.start)}, /* {v.name} */ \\" for v in vs]
         lines += ["}", "#define REAL_NAMES { \\"]
-        lines += [f'    "{n}", \\' for n, _, _ in vs]
+        lines += [f'    "{v.name}", \\' for v in vs]
         lines += ["}", "#define REAL_KINDS { \\"]
-        lines += [f"    {kinds[k]}, \\" for _, k, _ in vs]
+        lines += [f"    {kinds[v.kind]}, \\" for v in vs]
         lines += ["}", "#endif", ""]
         return "\n".join(lines)
 
@@ -169,6 +332,7 @@ class Export:
             "#define KIND_DERIVATIVE 2  /* internal state of the loop: calculated */",
             "#define KIND_INPUT      3",
             "#define KIND_PARAMETER  4",
+            "#define KIND_TUNABLE    5  /* a tunable parameter: settable at any time */",
             '#include "params.h"',
             "/* Co-Simulation only: no continuous states are exposed for Model Exchange */",
             "#define NX 0",
@@ -204,8 +368,8 @@ class Export:
 /* outputs at the current step from the current inputs (a step of length 0) */
 static int64_t dv_outputs(double r[N_REAL]) {
     int64_t k = (int64_t)r[VR_K];
-    return dv_run(k, k + 1, 1, &r[VR_X], &r[VR_D], &r[VR_L], 0, 0, TABLES, ROWS, 0, 0, 0,
-                  &r[VR_U], &r[VR_Y], k);
+    return dv_run(k, k + 1, 1, &r[VR_X], &r[VR_D], &r[VR_L], 0, 0, TABLES, ROWS, &r[VR_P], 0,
+                  0, &r[VR_U], &r[VR_Y], k);
 }
 
 void model_set_start_values(double r[N_REAL]) {
@@ -260,45 +424,74 @@ long model_do_step(double r[N_REAL], double H) {
     int64_t k = (int64_t)r[VR_K];
     if (fabs(n * DT - H) > 1e-9 * (H > 1.0 ? H : 1.0)) return MODEL_STEP_NOT_MULTIPLE;
     if (dv_run(k, k + (int64_t)n + 1, 1, &r[VR_X], &r[VR_D], &r[VR_L], 0, 0, TABLES, ROWS,
-               0, 0, 0, &r[VR_U], &r[VR_Y], k + (int64_t)n) >= 0) return -1;
+               &r[VR_P], 0, 0, &r[VR_U], &r[VR_Y], k + (int64_t)n) >= 0) return -1;
     r[VR_K] = (double)(k + (int64_t)n);
     return (long)n;
 }
 """])
 
     # ------------------------------------------------------------ XML
+    def _units(self, vs) -> list[str]:
+        units = sorted({v.unit for v in vs if v.unit and v.kind != "local"})
+        if not units:
+            return []
+        lines = ["  <UnitDefinitions>"]
+        for u in units:
+            exps = base_unit(u)
+            base = "" if exps is None else \
+                "<BaseUnit" + "".join(f' {k}="{e}"' for k, e in exps.items()) + "/>"
+            lines.append(f"    <Unit name={quoteattr(u)}>{base}</Unit>")
+        return lines + ["  </UnitDefinitions>"]
+
     def model_description(self, token: str, version: str) -> str:
+        num = _build._number
         vs = self.variables()
         desc = quoteattr(f"divesim diagram {self.schedule.diagram.name}: {self.solver}, "
                          f"dt = {self.dt:g} s; a doStep takes H/dt steps")
-        exp = f'<DefaultExperiment startTime="0" stepSize="{self.dt!r}"/>'
+        exp = f'<DefaultExperiment startTime="0" stopTime="{self.t_end!r}" stepSize="{self.dt!r}"/>'
+        shown = [(vr, v) for vr, v in enumerate(vs) if v.kind != "local"]
+
+        def attrs(v):
+            text = f"name={quoteattr(v.name)}"
+            if v.doc:
+                text += f" description={quoteattr(v.doc)}"
+            return text
+
+        def unit(v):
+            return f" unit={quoteattr(v.unit)}" if v.unit else ""
+
+        cs_caps = ('canHandleVariableCommunicationStepSize="true" ')
         if version == "2.0":
             lines = ['<?xml version="1.0" encoding="UTF-8"?>',
                      f'<fmiModelDescription fmiVersion="2.0" modelName="{self.name}" '
                      f'guid="{token}" description={desc} generationTool="divesim fmu export" '
                      'variableNamingConvention="structured" numberOfEventIndicators="0">',
-                     f'  <CoSimulation modelIdentifier="{self.name}" '
-                     'canHandleVariableCommunicationStepSize="true" '
+                     f'  <CoSimulation modelIdentifier="{self.name}" {cs_caps}'
                      'canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" '
                      'canSerializeFMUstate="true">',
                      '    <SourceFiles>',
                      *[f'      <File name="{f}"/>' for f in _build.c_sources("2.0")],
-                     '    </SourceFiles>', '  </CoSimulation>', f'  {exp}',
+                     '    </SourceFiles>', '  </CoSimulation>', *self._units(vs), f'  {exp}',
                      '  <ModelVariables>']
-            for vr, (n, kind, _) in enumerate(vs):
-                if kind == "local":
-                    continue
-                if kind == "input":
-                    lines.append(f'    <ScalarVariable name={quoteattr(n)} valueReference="{vr}" '
-                                 'causality="input" variability="continuous">'
-                                 '<Real start="0.0"/></ScalarVariable>')
+            for vr, v in shown:
+                head = f'    <ScalarVariable {attrs(v)} valueReference="{vr}" '
+                if v.kind == "input":
+                    lines.append(head + 'causality="input" variability="continuous">'
+                                 f'<Real start="{num(v.start)}"{unit(v)}/></ScalarVariable>')
+                elif v.kind == "output":
+                    lines.append(head + 'causality="output" variability="continuous" '
+                                 f'initial="calculated"><Real{unit(v)}/></ScalarVariable>')
+                elif v.kind == "tunable":
+                    lines.append(head + 'causality="parameter" variability="tunable" '
+                                 f'initial="exact"><Real start="{num(v.start)}"{unit(v)}/>'
+                                 '</ScalarVariable>')
                 else:
-                    lines.append(f'    <ScalarVariable name={quoteattr(n)} valueReference="{vr}" '
-                                 'causality="output" variability="continuous" '
-                                 'initial="calculated"><Real/></ScalarVariable>')
+                    lines.append(head + 'causality="local" variability="constant" '
+                                 f'initial="exact"><Real start="{num(v.start)}"{unit(v)}/>'
+                                 '</ScalarVariable>')
             lines.append('  </ModelVariables>')
-            outs = [i + 1 for i, (_, k, _) in enumerate(v for v in vs if v[1] != "local")
-                    if k == "output"]
+            index = {vr: i + 1 for i, (vr, _) in enumerate(shown)}
+            outs = [index[vr] for vr, v in shown if v.kind == "output"]
             lines += ['  <ModelStructure>', '    <Outputs>',
                       *[f'      <Unknown index="{i}"/>' for i in outs], '    </Outputs>',
                       '    <InitialUnknowns>',
@@ -310,21 +503,27 @@ long model_do_step(double r[N_REAL], double H) {
                  f'<fmiModelDescription fmiVersion="3.0" modelName="{self.name}" '
                  f'instantiationToken="{token}" description={desc} '
                  'generationTool="divesim fmu export" variableNamingConvention="structured">',
-                 f'  <CoSimulation modelIdentifier="{self.name}" '
-                 'canHandleVariableCommunicationStepSize="true" hasEventMode="false" '
+                 f'  <CoSimulation modelIdentifier="{self.name}" {cs_caps}hasEventMode="false" '
                  'canGetAndSetFMUState="true" canSerializeFMUState="true"/>',
-                 f'  {exp}', '  <ModelVariables>',
+                 *self._units(vs), f'  {exp}', '  <ModelVariables>',
                  f'    <Float64 name="time" valueReference="{len(vs)}" causality="independent" '
                  'variability="continuous"/>']
-        for vr, (n, kind, _) in enumerate(vs):
-            if kind == "input":
-                lines.append(f'    <Float64 name={quoteattr(n)} valueReference="{vr}" '
-                             'causality="input" variability="continuous" start="0.0"/>')
-            elif kind == "output":
-                lines.append(f'    <Float64 name={quoteattr(n)} valueReference="{vr}" '
-                             'causality="output" variability="continuous" initial="calculated"/>')
+        for vr, v in shown:
+            head = f'    <Float64 {attrs(v)} valueReference="{vr}" '
+            if v.kind == "input":
+                lines.append(head + 'causality="input" variability="continuous" '
+                             f'start="{num(v.start)}"{unit(v)}/>')
+            elif v.kind == "output":
+                lines.append(head + 'causality="output" variability="continuous" '
+                             f'initial="calculated"{unit(v)}/>')
+            elif v.kind == "tunable":
+                lines.append(head + 'causality="parameter" variability="tunable" '
+                             f'start="{num(v.start)}"{unit(v)}/>')
+            else:
+                lines.append(head + 'causality="local" variability="constant" '
+                             f'start="{num(v.start)}"{unit(v)}/>')
         lines.append('  </ModelVariables>')
-        outs = [vr for vr, (_, k, _) in enumerate(vs) if k == "output"]
+        outs = [vr for vr, v in shown if v.kind == "output"]
         lines += ['  <ModelStructure>',
                   *[f'    <Output valueReference="{vr}"/>' for vr in outs],
                   *[f'    <InitialUnknown valueReference="{vr}"/>' for vr in outs],
@@ -377,9 +576,10 @@ long model_do_step(double r[N_REAL], double H) {
         return target
 
 
-def export_fmu(df, out, inputs=None, outputs=None, fmi_version="2.0", name=None) -> Path:
+def export_fmu(df, out, inputs=None, outputs=None, fmi_version="2.0", name=None,
+               subsystem=None, tunable=True) -> Path:
     """Export a loaded diagram file as an FMU; returns its path (see the module docstring)."""
-    return Export(df, inputs, outputs, name).write(out, fmi_version)
+    return Export(df, inputs, outputs, name, subsystem, tunable=tunable).write(out, fmi_version)
 
 
 def main(argv: list[str]) -> int:
@@ -395,6 +595,9 @@ def main(argv: list[str]) -> int:
                    help="signals that become FMU outputs (default: every output port)")
     p.add_argument("--fmi-version", choices=_build.FMI_VERSIONS, default="2.0")
     p.add_argument("--out", default="build", metavar="DIR", help="folder or .fmu path")
+    p.add_argument("--subsystem", default=None, metavar="NAME",
+                   help="export only this subsystem (its inports and outports are the FMU's "
+                        "inputs and outputs)")
     p.add_argument("--name", default=None, help="model identifier (default: the file name)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="B.P=V")
     args = p.parse_args(argv)
@@ -402,7 +605,7 @@ def main(argv: list[str]) -> int:
     split = lambda s: [x.strip() for x in s.split(",") if x.strip()]  # noqa: E731
     try:
         path = export_fmu(df, args.out, split(args.inputs) or None, split(args.outputs) or None,
-                          args.fmi_version, args.name)
+                          args.fmi_version, args.name, args.subsystem)
     except _build.FmuBuildError as exc:
         print(f"divesim fmu export: error: {exc}", file=sys.stderr)
         return 1

@@ -37,8 +37,8 @@ def test_generated_plant_fmu_matches_the_hand_written_one(plant_fmus):
     gen, hand = plant_fmus
     assert validate_fmu(str(gen)) == []
     md = read_model_description(str(gen))
-    assert [v.name for v in md.modelVariables] == ["plant.delta", "plant.d_q", "plant.z",
-                                                   "plant.theta", "plant.q"]
+    assert [v.name for v in md.modelVariables if v.causality in ("input", "output")] == [
+        "plant.delta", "plant.d_q", "plant.z", "plant.theta", "plant.q"]
     t = [0.0, 5.0, 20.0]
     rows = list(zip(t, [0.1, -0.05, -0.05], [0.0, 2.0, 2.0]))
     u_hand = np.array(rows, dtype=[("time", float), ("delta", float), ("d_q", float)])
@@ -142,3 +142,86 @@ def test_libcosim_runs_the_exported_closed_loop(tmp_path):
         assert native.t[k] == pytest.approx(second)
         np.testing.assert_allclose([z, u], [native["plant.z"][k], native["ctrl.u"][k]],
                                    rtol=1e-9, atol=1e-12)
+
+
+def _drive(fmu, inputs, outputs, n, dt):
+    """Step ``fmu`` n times by dt with ``inputs(k) -> {name: value}``; the outputs at each k."""
+    import shutil
+    import tempfile
+    import zipfile
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzip = tempfile.mkdtemp()
+    zipfile.ZipFile(fmu).extractall(unzip)
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="c")
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    got = []
+    for k in range(n):
+        values = inputs(k)
+        slave.setReal([vr[name] for name in values], list(values.values()))
+        got.append(slave.getReal([vr[name] for name in outputs]))
+        slave.doStep(k * dt, dt)
+    slave.terminate()
+    slave.freeInstance()
+    shutil.rmtree(unzip, ignore_errors=True)
+    return np.array(got)
+
+
+def test_subsystem_exports_with_its_inports_and_outports(tmp_path):
+    """--subsystem auto: the autopilot alone, driven with the native loop's signals."""
+    df = load(REPO / "diagrams" / "anfsmc_dive_5m_sub.yaml", ["simulation.t_end=2"])
+    s = df.simulation
+    native = Simulator(df.diagram, s["dt"], 2.0, s["solver"], log_every=1).run()
+    fmu = export_fmu(df, tmp_path, subsystem="auto")
+    assert fmu.name == "anfsmc_dive_5m_sub_auto.fmu"
+    assert validate_fmu(str(fmu)) == []
+    md = read_model_description(str(fmu))
+    ports = {v.name: v.causality for v in md.modelVariables if v.causality != "parameter"
+             and v.variability != "constant"}
+    assert ports == {"z_d": "input", "z": "input", "theta": "input", "q": "input",
+                     "ctrl.z_d_dot": "input", "ctrl.z_d_ddot": "input",
+                     "delta": "output", "S": "output"}
+    units = {v.name: v.unit for v in md.modelVariables}
+    assert units["z"] == "m" and units["q"] == "rad/s" and units["ctrl.u0"] == "m/s"
+
+    def inputs(k):
+        return {"z_d": native["ref.y"][k], "z": native["plant.z"][k],
+                "theta": native["plant.theta"][k], "q": native["plant.q"][k]}
+    got = _drive(fmu, inputs, ["delta", "S"], native.t.size, s["dt"])
+    np.testing.assert_allclose(got[:, 0], native["auto.stern.y"], rtol=1e-12, atol=1e-300)
+    np.testing.assert_allclose(got[:, 1], native["auto.ctrl.S"], rtol=1e-12, atol=1e-300)
+    assert np.ptp(got[:, 1]) > 0.1  # a signal that moves (delta saturates at first)
+
+
+def test_tunable_parameters_change_the_run_as_set_does(tmp_path):
+    """Tunable parameters set in fmpy give the native run of the same --set, bit for bit."""
+    df = load(REPO / "diagrams" / "anfsmc_dive_5m.yaml", ["simulation.t_end=4"])
+    fmu = export_fmu(df, tmp_path, outputs=["plant.z", "stern.y"], name="loop")
+    md = read_model_description(str(fmu))
+    kind = {v.name: (v.causality, v.variability) for v in md.modelVariables}
+    assert kind["stern.upper"] == ("parameter", "tunable")
+    assert kind["ctrl.eta1"] == ("parameter", "tunable")
+    # setup() derives state or tables from these: compiled in, shown as constants
+    for name in ("plant.u0", "plant.z0", "ctrl.Kp", "ctrl.period"):
+        assert kind[name] == ("local", "constant")
+    values = {"stern.upper": 0.2, "ctrl.eta1": 0.3, "ref.final": 3.0}
+    d2 = load(REPO / "diagrams" / "anfsmc_dive_5m.yaml",
+              ["simulation.t_end=4"] + [f"{k}={v}" for k, v in values.items()])
+    s = d2.simulation
+    native = Simulator(d2.diagram, s["dt"], 4.0, s["solver"], log_every=10).run()
+    default = Simulator(df.diagram, s["dt"], 4.0, s["solver"], log_every=10).run()
+    r = simulate_fmu(str(fmu), stop_time=4.0, output_interval=0.01, start_values=values)
+    for name in ("plant.z", "stern.y"):
+        np.testing.assert_allclose(r[name], native[name], rtol=1e-12, atol=1e-300)
+        assert np.max(np.abs(native[name] - default[name])) > 1e-3  # the values mattered
+    assert np.max(r["stern.y"]) == pytest.approx(0.2)
+
+
+def test_unknown_subsystem_is_a_user_error(cli, tmp_path):
+    code, out, err = cli("fmu", "export", REPO / "diagrams" / "anfsmc_dive_5m_sub.yaml",
+                         "--subsystem", "autp", "--out", tmp_path)
+    assert code == 2 and "no subsystem 'autp'" in err and "auto" in err

@@ -53,6 +53,7 @@ class Generated:
     n_states: int
     log_width: int
     notes: list[str] = field(default_factory=list)
+    params: dict[int, dict[str, str]] = field(default_factory=dict)  # run-time parameters used
 
 
 def _trace(b, call, bound, *args, tk=None):
@@ -71,16 +72,24 @@ class _Untraceable(Exception):
 def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: list[int],
              log_every: int, last_step: int, lanes: int | None = None,
              inputs: dict[int, str] | None = None, outputs: list[int] | None = None,
-             refuse_python_only: str | None = None) -> Generated:
+             refuse_python_only: str | None = None,
+             params: dict[int, dict[str, str]] | None = None) -> Generated:
     """C source of the loop (see the module docstring); blocks must be initialized.
 
     ``inputs`` maps signals to C expressions read instead of their producing
     block (an FMU's inputs, ``U[i]``); ``outputs`` lists signals written to
     ``Y`` at every step (an FMU's outputs). ``refuse_python_only`` (what is
     being done, e.g. "exporting an FMU") refuses Python-only blocks as batch
-    runs do.
+    runs do. ``params`` maps a block index to ``{attribute: C expression}``:
+    those scalar attributes are read at run time (an FMU's tunable
+    parameters, ``LC[i]``) instead of being folded as constants. A block
+    whose code cannot take a symbol there (Python branching on it) keeps its
+    values as constants; ``Generated.params`` says what was used and
+    ``Generated.notes`` why a block's were dropped.
     """
     inputs = inputs or {}
+    params = dict(params or {})
+    notes: list[str] = []
     python_only: dict[int, str] = {}
     probe = Graph(lanes)
     feeders = {schedule.producer(j)[0] for j in inputs}
@@ -100,9 +109,17 @@ def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: l
     while True:
         try:
             with _no_gc():  # a large graph is many small objects: no cycles to collect
-                return _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step,
-                                 lanes, python_only, inputs, outputs or [])
+                gen = _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step,
+                                lanes, python_only, inputs, outputs or [], params)
+            gen.notes += notes
+            gen.params = params
+            return gen
         except _Untraceable as exc:  # traced alone but not in place: call it back
+            if exc.b in params:  # its run-time parameters are the reason: fold them
+                blk = schedule.blocks[exc.b]
+                notes.append(f"block '{blk.name}': parameters {', '.join(params.pop(exc.b))} "
+                             f"compiled as constants ({exc.why})")
+                continue
             if refuse or exc.b in python_only:
                 blk = schedule.blocks[exc.b]
                 raise DiagramError(f"backend c: block '{blk.name}' ({blk.type_name}) has no "
@@ -122,7 +139,7 @@ def _no_gc():
 
 
 def _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step, lanes,
-              python_only, inputs, outputs) -> Generated:
+              python_only, inputs, outputs, params) -> Generated:
     s = schedule
     blocks = s.blocks
     g = Graph(lanes)
@@ -142,6 +159,9 @@ def _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step, l
     feeders = {s.producer(j)[0] for j in inputs}
     bound = {b: BoundTrace(blocks[b]) for b in range(nb)
              if b not in python_only and b not in feeders}
+    for b, attrs in params.items():  # after BoundTrace saved them: restored after
+        for attr, c in (attrs.items() if b in bound else ()):
+            setattr(blocks[b], attr, g.leaf(c))
     try:
         return _emit(s, g, em, tableau, h, ratios, log_signals, log_every, last_step, lanes,
                      python_only, discrete, continuous, held, held_var, d_layout, d_var, nx,

@@ -46,6 +46,8 @@ class Diagram:
         self.blocks: dict[str, Block] = {}
         self.wires: list[Wire] = []
         self.block_locs: dict[str, Loc] = {}
+        #: flattened subsystems by path: their interface (blocks.core.subsystem.Ports)
+        self.subsystems: dict[str, object] = {}
 
     def add(self, block: Block, loc: Loc | None = None) -> Block:
         if block.name in self.blocks:

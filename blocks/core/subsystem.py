@@ -14,7 +14,9 @@ an error naming it) into the parent's data when the diagram is loaded, so
 that the data alone describes the diagram (a sweep's workers rebuild it
 without reading files). :func:`flatten` adds the leaf blocks under their
 path (``auto.ctrl``) and the wires between leaves: nothing of the subsystem
-is left at run time. The locations of a subsystem's keys point into its own
+is left at run time but its interface, ``Diagram.subsystems[path]`` (a
+:class:`Ports`: which leaf inputs each inport feeds, which leaf output each
+outport is), which ``divesim fmu export --subsystem`` reads. The locations of a subsystem's keys point into its own
 file.
 """
 from __future__ import annotations
@@ -181,5 +183,7 @@ def _subsystem(diagram, name, spec, env, locs, file, base, prefix) -> Ports:
         except ExpressionError as exc:
             raise UserError(f"parameter '{key}' of subsystem '{name}': {exc}",
                             _where(locs, at, file)) from None
-    return flatten(diagram, child, locs, child[FILE], base + ("blocks", name, EMBED),
-                   f"{prefix}{name}.", given)
+    ports = flatten(diagram, child, locs, child[FILE], base + ("blocks", name, EMBED),
+                    f"{prefix}{name}.", given)
+    diagram.subsystems[prefix + name] = ports
+    return ports
