@@ -1,34 +1,45 @@
-"""The ``fmu`` block: an FMI 2.0 Co-Simulation FMU inside a divesim diagram.
+"""The ``fmu`` block: an FMI 2.0 or 3.0 FMU inside a divesim diagram.
 
 YAML::
 
     plant:
       type: fmu
       path: ../build/AUVDiving.fmu    # relative to the diagram file's folder
-      step: 0.01                      # communication step, s (default: the base step dt)
+      interface: co-simulation        # or model-exchange; default auto (CS if there)
+      step: 0.01                      # CS communication step, s (default: the base step dt)
       start_values: "u0=1.8, z0=1"    # parameters of the FMU, name=value pairs
 
-The FMU's Real inputs and outputs become the block's ports (same names). The
-block is discrete with period ``step``: at each sample hit ``t`` its outputs
-are the FMU outputs held since the previous hit (no direct feedthrough), then
-the block sets the FMU inputs to its input values, calls ``doStep(t, step)``
-and stores the new outputs as its next state. This is the usual
-co-simulation (Jacobi) scheme: an FMU output at ``t`` reflects the inputs up
-to ``t - step``.
+The FMU's inputs and outputs become the block's ports (same names); Integer
+and Boolean variables become float signals (rules in :mod:`fmu.fmi`), String
+and Binary ones have no port.
+
+Co-Simulation: the block is discrete with period ``step``: at each sample
+hit ``t`` its outputs are the FMU outputs held since the previous hit (no
+direct feedthrough), then the block sets the FMU inputs to its input values,
+calls ``doStep(t, step)`` and stores the new outputs as its next state. This
+is the usual co-simulation (Jacobi) scheme: an FMU output at ``t`` reflects
+the inputs up to ``t - step``.
+
+Model Exchange: the FMU's continuous states are the block's continuous
+states, integrated by the diagram's solver; each ``derivatives`` and
+``output`` call sets time, states and inputs (those that changed) and reads
+the derivatives or outputs. The block counts the solver's stages to know a
+step boundary (the first ``output`` call after the last stage), where it
+calls ``completedIntegratorStep`` and handles step and time events.
 
 In a YAML diagram a relative ``path`` is relative to the diagram file's folder
 (the loader resolves the parameters a block lists in ``file_params``); from
 Python it is relative to the working directory.
 
-The hot path calls the FMU's C functions (fmi2SetReal, fmi2DoStep,
-fmi2GetReal) through the ctypes function pointers fmpy resolved, with
-preallocated value-reference and value arrays, and checks the status codes
-itself; the inputs are set only when they change (an FMU keeps its inputs).
-Every problem a user can fix (missing file, a hostile or malformed archive,
-no binary for this platform, GUID mismatch, unknown variable) is a
-:class:`~blocks.core.errors.DiagramError` naming the block and the file. The
-archive is checked and extracted (only what is needed, within limits) by
-:mod:`fmu.archive`.
+The hot path calls the FMU's C functions through the ctypes function
+pointers fmpy resolved, with preallocated value-reference and value arrays
+(:class:`fmu.fmi.Instance`), and checks the status codes itself; in
+Co-Simulation the inputs are set only when they change (an FMU keeps its
+inputs). Every problem a user can fix (missing file, a hostile or malformed
+archive, no binary for this platform, GUID mismatch, unknown variable, wrong
+interface or type) is a :class:`~blocks.core.errors.DiagramError` naming the
+block and the file. The archive is checked and extracted (only what is
+needed, within limits) by :mod:`fmu.archive`.
 """
 from __future__ import annotations
 
@@ -46,6 +57,8 @@ from blocks.core.block import Block, Param, StateDeclaration, register
 from blocks.core.errors import DiagramError, SimulationError, did_you_mean
 from blocks.core.expr import ExpressionError, evaluate
 
+from . import fmi
+
 
 def start_variable(by_name: dict, name: str, value, input_hint: str):
     """The model variable a start value ``name = value`` sets, or a ValueError saying why not."""
@@ -57,9 +70,48 @@ def start_variable(by_name: dict, name: str, value, input_hint: str):
         raise ValueError(f"'{name}' is {'an' if v.causality[0] in 'aeiou' else 'a'} "
                          f"{v.causality}, not a parameter"
                          + (f"; {input_hint}" if v.causality == "input" else ""))
-    if v.type in ("Integer", "Enumeration") and value != int(value):
+    if (v.type in ("Integer", "Enumeration") and isinstance(value, (int, float))
+            and value != int(value)):
         raise ValueError(f"'{name}' is an Integer, got {value!r}")
     return v
+
+
+def parse_start_items(text: str | dict | None) -> list[tuple[str, object]]:
+    """``"u0=1.8, tag=abc"`` (or a mapping) as ``[("u0", "1.8"), ("tag", "abc")]``, unevaluated.
+
+    Raises :class:`ValueError` naming an item that is not ``name=value``.
+    """
+    if text is None:
+        return []
+    if isinstance(text, dict):
+        return list(text.items())
+    items = []
+    for part in (p.strip() for p in str(text).replace(";", ",").split(",")):
+        if not part:
+            continue
+        name, eq, value = part.partition("=")
+        if not eq or not name.strip():
+            raise ValueError(f"'{part}' is not name=value")
+        items.append((name.strip(), value.strip()))
+    return items
+
+
+def start_number(name: str, value):
+    """One start value as a number or bool: arithmetic (``pi/6``) or ``true``/``false``."""
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, (int, float)):
+        out = value
+    elif isinstance(value, str) and value.lower() in ("true", "false"):
+        return value.lower() == "true"
+    else:
+        try:
+            out = evaluate(str(value))
+        except ExpressionError as exc:
+            raise ValueError(f"value of '{name}': {exc}") from None
+    if not math.isfinite(out):
+        raise ValueError(f"value of '{name}' must be finite, got {out}")
+    return out
 
 
 def parse_start_values(text: str | dict | None) -> dict[str, float | int | bool]:
@@ -68,36 +120,7 @@ def parse_start_values(text: str | dict | None) -> dict[str, float | int | bool]
     Values may be arithmetic (``pi/6``) or ``true``/``false``. Raises
     :class:`ValueError` with a message naming the bad item.
     """
-    if text is None:
-        return {}
-    if isinstance(text, dict):
-        items = list(text.items())
-    else:
-        items = []
-        for part in (p.strip() for p in str(text).replace(";", ",").split(",")):
-            if not part:
-                continue
-            name, eq, value = part.partition("=")
-            if not eq or not name.strip():
-                raise ValueError(f"'{part}' is not name=value")
-            items.append((name.strip(), value.strip()))
-    out: dict[str, float | int | bool] = {}
-    for name, value in items:
-        if isinstance(value, bool):
-            out[name] = value
-        elif isinstance(value, (int, float)):
-            out[name] = value
-        elif isinstance(value, str) and value.lower() in ("true", "false"):
-            out[name] = value.lower() == "true"
-        else:
-            try:
-                out[name] = evaluate(str(value))
-            except ExpressionError as exc:
-                raise ValueError(f"value of '{name}': {exc}") from None
-        v = out[name]
-        if isinstance(v, (int, float)) and not isinstance(v, bool) and not math.isfinite(v):
-            raise ValueError(f"value of '{name}' must be finite, got {v}")
-    return out
+    return {name: start_number(name, value) for name, value in parse_start_items(text)}
 
 
 def _port_name(variable_name: str) -> str:
@@ -120,7 +143,7 @@ def _build_hint(path: Path) -> str:
 
 
 class _Log:
-    """fmi2 callbacks collecting the FMU's log messages (for error reports)."""
+    """fmi2 callbacks (and the fmi3 logger) collecting the FMU's log messages (for error reports)."""
 
     def __init__(self):
         from fmpy import calloc, free
@@ -134,6 +157,10 @@ class _Log:
                 self.messages.append(text)
                 del self.messages[:-20]
 
+        def log_message(env, status, category, message):  # the FMI 3.0 logger
+            logger(env, None, status, category, message)
+
+        self.log_message = log_message
         self.callbacks = fmi2CallbackFunctions()
         self.callbacks.logger = fmi2CallbackLoggerTYPE(logger)
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
@@ -160,21 +187,26 @@ def _release(instances: list, unzipdir: str | None, log=None) -> None:
 
 @register
 class FmuBlock(Block):
-    """An FMI 2.0 Co-Simulation FMU as a discrete block.
+    """An FMI 2.0 or 3.0 FMU: discrete in Co-Simulation, continuous in Model Exchange.
 
-    Ports are the FMU's Real inputs and outputs. ``step`` is the
+    Ports are the FMU's Real, Integer and Boolean inputs and outputs.
+    ``interface`` picks Co-Simulation or Model Exchange (``auto``:
+    Co-Simulation if the FMU has it). ``step`` is the Co-Simulation
     communication step (default: the diagram's base step ``dt``); it must be
     a whole multiple of ``dt``. ``start_values`` sets FMU parameters, as
     ``"name=value, name=value"``.
     """
     type_name = "fmu"
     params = {
-        "path": Param("", "path of the .fmu file (FMI 2.0 Co-Simulation); in a diagram, "
+        "path": Param("", "path of the .fmu file (FMI 2.0 or 3.0); in a diagram, "
                           "relative to the diagram's folder", kind="str"),
         "step": Param(None, "communication step (default: the base step dt)", "s",
                       min=0.0, open_min=True),
         "start_values": Param("", "FMU parameters as 'name=value, ...' (e.g. 'u0=1.8, "
                                   "h_int=5e-4')", kind="str"),
+        "interface": Param("auto", "co-simulation or model-exchange; auto: co-simulation "
+                                   "if the FMU has it", kind="str",
+                           choices=("auto", "co-simulation", "model-exchange")),
     }
     rerunnable = False  # the FMU holds state the framework cannot replay
     #: In a YAML diagram a relative ``path`` is relative to the diagram's folder
@@ -204,61 +236,128 @@ class FmuBlock(Block):
         # the archive is checked (limits, names, modelDescription.xml) before anything is used
         archive = open_fmu(path, where=self._where, error=DiagramError, hint=_build_hint(path))
         md = archive.md
-        if md.fmiVersion != "2.0":
-            raise DiagramError(f"{self._where}: FMI {md.fmiVersion} is not supported; "
-                               "the fmu block runs FMI 2.0 Co-Simulation FMUs")
-        if md.coSimulation is None:
-            raise DiagramError(f"{self._where}: the FMU has no Co-Simulation interface "
-                               "(Model Exchange only)")
-        archive.require_binary(md.coSimulation.modelIdentifier)
+        version = md.fmiVersion  # "2.0" or "3.0" (fmu.archive refuses others)
+        self._interface = self._pick_interface(md)
+        archive.require_binary((md.modelExchange if self._interface == "model-exchange"
+                                else md.coSimulation).modelIdentifier)
         self._archive = archive
         self._md = md
         self._fmu_path = path
+        self._v3 = version.startswith("3.")
+        me = self._interface == "model-exchange"
         by_name = {v.name: v for v in md.modelVariables}
 
-        inputs = [v for v in md.modelVariables if v.causality == "input"]
-        outputs = [v for v in md.modelVariables if v.causality == "output"]
-        for v in inputs + outputs:
-            if v.type != "Real":
-                raise DiagramError(f"{self._where}: {v.causality} '{v.name}' is of type "
-                                   f"{v.type}; the fmu block supports Real inputs and outputs")
+        inputs, outputs = [], []
+        self._unported: dict[tuple[str, str], str] = {}  # (kind, port) -> why it has no port
+        for v in md.modelVariables:
+            if v.causality not in ("input", "output"):
+                continue
+            problem = fmi.port_problem(v, version)
+            if problem is not None:
+                self._unported[(v.causality, _port_name(v.name))] = (
+                    f"{v.causality} '{v.name}' of FMU {path.name} is {problem}; leave it "
+                    "unwired (the FMU keeps its start value)")
+                continue
+            (inputs if v.causality == "input" else outputs).append(v)
         if not outputs:
-            raise DiagramError(f"{self._where}: the FMU has no outputs")
+            raise DiagramError(f"{self._where}: the FMU has no outputs"
+                               + (" a float signal can carry (Real, Integer, Boolean)"
+                                  if self._unported else ""))
         ports = [_port_name(v.name) for v in inputs + outputs]
         if len(set(ports)) != len(ports):
             raise DiagramError(f"{self._where}: variable names collide as port names: {ports}")
         for v in inputs:
             self.declare_input(_port_name(v.name), v.unit or "", v.description or "")
+        depends = {u.variable.name: u.dependencies for u in md.outputs}
+        input_names = {v.name for v in inputs}
         for v in outputs:
+            deps = depends.get(v.name)
+            if not me:
+                through = False  # co-simulation: outputs held over a step
+            elif deps is None:  # no dependencies given: all inputs
+                through = True
+            else:
+                through = tuple(_port_name(d.name) for d in deps if d.name in input_names)
             self.declare_output(_port_name(v.name), v.unit or "", v.description or "",
-                                feedthrough=False)
+                                feedthrough=through)
 
         try:
-            starts = parse_start_values(self.start_values)
+            items = parse_start_items(self.start_values)
         except ValueError as exc:
             raise DiagramError(f"{self._where}: parameter 'start_values': {exc}") from None
         self._starts = []
-        for name, value in starts.items():
+        for name, raw in items:
             try:
-                v = start_variable(by_name, name, value, "wire its port instead")
+                v = start_variable(by_name, name, None, "wire its port instead")
+                if v.type in ("String", "Binary"):
+                    value = raw.strip().strip("\"'") if isinstance(raw, str) else raw
+                else:
+                    value = start_number(name, raw)
+                value = fmi.start_value(v, value, version)
             except ValueError as exc:
                 raise DiagramError(f"{self._where}: start_values: {exc}") from None
             self._starts.append((v, value))
 
-        from fmpy.fmi2 import fmi2Real, fmi2ValueReference
+        self._in_channels = fmi.Channel.group(inputs, version, "Set")
+        self._out_channels = fmi.Channel.group(outputs, version, "Get")
         self._n_in, self._n_out = len(inputs), len(outputs)
-        self._vr_in = (fmi2ValueReference * max(1, self._n_in))(*[v.valueReference for v in inputs])
-        self._vr_out = (fmi2ValueReference * self._n_out)(*[v.valueReference for v in outputs])
-        self._u_buf = (fmi2Real * max(1, self._n_in))()
-        self._y_buf = (fmi2Real * self._n_out)()
         self._input_names = [v.name for v in inputs]
         self._output_names = [v.name for v in outputs]
         self._H = self.step
-        # The outputs at t = 0 are only known once the FMU is initialized
-        # (initialize() replaces this placeholder).
-        self.declare_discrete_state((0.0,) * self._n_out, self.step,
-                                    names=tuple(_port_name(n) for n in self._output_names))
+        if me:
+            self._setup_states(md)
+        else:
+            # The outputs at t = 0 are only known once the FMU is initialized
+            # (initialize() replaces this placeholder).
+            self.declare_discrete_state((0.0,) * self._n_out, self.step,
+                                        names=tuple(_port_name(n) for n in self._output_names))
         self._finalizer = weakref.finalize(self, _release, self._instances, None, self._log)
+
+    def _pick_interface(self, md) -> str:
+        """The interface the block runs: the ``interface`` parameter, checked, or the default."""
+        has = {"co-simulation": md.coSimulation is not None,
+               "model-exchange": md.modelExchange is not None}
+        wanted = self.interface if self.interface != "auto" else ("co-simulation" if has["co-simulation"] else
+                                    "model-exchange")
+        if not has[wanted]:
+            other = "model-exchange" if wanted == "co-simulation" else "co-simulation"
+            hint = (f"; set interface: {other}" if has[other]
+                    else "; it has neither interface")
+            raise DiagramError(f"{self._where}: the FMU has no "
+                               f"{'Co-Simulation' if wanted == 'co-simulation' else 'Model Exchange'}"
+                               f" interface (it is {'Model Exchange' if has['model-exchange'] else 'Co-Simulation'}"
+                               f" only){hint}")
+        if wanted == "model-exchange":
+            if self.step is not None:
+                raise DiagramError(f"{self._where}: parameter 'step' is the co-simulation "
+                                   "communication step; in Model Exchange the diagram's solver "
+                                   "integrates the FMU at its dt (remove 'step')")
+            if md.numberOfEventIndicators:
+                raise DiagramError(
+                    f"{self._where}: FMU {Path(self.path).name} has "
+                    f"{md.numberOfEventIndicators} event indicator(s) (state events), which "
+                    "the fmu block does not handle in Model Exchange"
+                    + ("; use interface: co-simulation" if has["co-simulation"] else ""))
+        return wanted
+
+    def _setup_states(self, md) -> None:
+        """Model Exchange: the FMU's continuous states become the block's."""
+        states = [d.variable.derivative for d in md.derivatives]
+        if any(s is None for s in states):
+            raise DiagramError(f"{self._where}: modelDescription.xml lists a derivative "
+                               "without its state")
+        names = [_port_name(s.name) for s in states]
+        if len(set(names)) != len(names):
+            raise DiagramError(f"{self._where}: state names collide: {names}")
+        initial = []
+        for s in states:
+            try:
+                initial.append(float(s.start) if s.start is not None else 0.0)
+            except (TypeError, ValueError):
+                initial.append(0.0)
+        # the values after initialization replace these start values (initialize())
+        self.declare_continuous_state(names, initial)
+        self._n_states = len(states)
 
     # ---------------------------------------------------------------- running
     def _extract(self) -> str:
@@ -281,20 +380,28 @@ class FmuBlock(Block):
         return self._unzipdir
 
     def _new_instance(self, lane: int | None):
-        from fmpy.fmi2 import FMU2Slave
+        if self._v3:
+            from fmpy.fmi3 import FMU3Model as Model, FMU3Slave as Slave
+        else:
+            from fmpy.fmi2 import FMU2Model as Model, FMU2Slave as Slave
+        me = self._interface == "model-exchange"
         unzipdir = self._extract()
         name = self.name if lane is None else f"{self.name}[{lane}]"
+        kind = self._md.modelExchange if me else self._md.coSimulation
         try:
-            fmu = FMU2Slave(guid=self._md.guid, unzipDirectory=unzipdir,
-                            modelIdentifier=self._md.coSimulation.modelIdentifier,
-                            instanceName=name)
+            fmu = (Model if me else Slave)(guid=self._md.guid, unzipDirectory=unzipdir,
+                                           modelIdentifier=kind.modelIdentifier,
+                                           instanceName=name)
         except Exception as exc:
             raise DiagramError(f"{self._where}: cannot load the FMU's binary: {exc}") from None
         try:
-            fmu.instantiate(callbacks=self._log.callbacks)
+            if self._v3:
+                fmu.instantiate(logMessage=self._log.log_message)
+            else:
+                fmu.instantiate(callbacks=self._log.callbacks)
         except Exception:
             detail = self._log.take()
-            if "guid" in detail.lower():
+            if "guid" in detail.lower() or "token" in detail.lower():
                 raise DiagramError(f"{self._where}: the FMU refused to instantiate (GUID "
                                    f"mismatch between modelDescription.xml and its binary; "
                                    f"rebuild the FMU){detail}") from None
@@ -308,10 +415,17 @@ class FmuBlock(Block):
             raise DiagramError(f"{self._where}: {what} failed{self._log.take() or ': ' + str(exc)}") \
                 from None
 
+    @property
     def analysis_surrogate(self):
-        """The FMU's Model Exchange linearisation at its start values (directional
-        derivatives), as a continuous affine block for linear analysis (``check``,
-        ``linearize``): the co-simulation block itself has no continuous states."""
+        """Co-Simulation: a method giving the FMU's Model Exchange linearisation at its
+        start values (directional derivatives) as a continuous affine block for linear
+        analysis (``check``, ``linearize``), since the co-simulation block has no
+        continuous states. None in Model Exchange: the block is linearised itself."""
+        if self._interface == "model-exchange":
+            return None
+        return self._surrogate
+
+    def _surrogate(self):
         from blocks.core.surrogate import LinearSurrogate
 
         from .linearize import linearization
@@ -326,6 +440,7 @@ class FmuBlock(Block):
         """(Re)instantiate or reset the FMU, set its parameters and initialize it."""
         lanes = getattr(context, "lanes", None)
         count = 1 if lanes is None else int(lanes)
+        me = self._interface == "model-exchange"
         self._H = float(self.step) if self.step is not None else float(context.dt)
         while len(self._instances) > count:
             self._instances.pop().freeInstance()
@@ -339,77 +454,236 @@ class FmuBlock(Block):
         while len(self._instances) < count:
             self._instances.append(self._new_instance(None if lanes is None else
                                                       len(self._instances)))
-        initial = []
+        pre = "fmi3" if self._v3 else "fmi2"
+        self._hot, initial = [], []
+        self._next_event: list = []
         for fmu in self._instances:
-            self._call("fmi2SetupExperiment", fmu.setupExperiment, None, 0.0, None)
-            self._call("fmi2EnterInitializationMode", fmu.enterInitializationMode)
+            if self._v3:
+                self._call("fmi3EnterInitializationMode", fmu.enterInitializationMode,
+                           None, 0.0, None)
+            else:
+                self._call("fmi2SetupExperiment", fmu.setupExperiment, None, 0.0, None)
+                self._call("fmi2EnterInitializationMode", fmu.enterInitializationMode)
             for v, value in self._starts:
-                setter = {"Real": fmu.setReal, "Integer": fmu.setInteger,
-                          "Enumeration": fmu.setInteger, "Boolean": fmu.setBoolean}.get(v.type)
-                if setter is None:
-                    raise DiagramError(f"{self._where}: start_values: '{v.name}' is of type "
-                                       f"{v.type}, which the fmu block cannot set")
-                cast = float if v.type == "Real" else (bool if v.type == "Boolean" else int)
-                self._call(f"setting {v.name} = {value!r}", setter, [v.valueReference],
-                           [cast(value)])
-            self._call("fmi2ExitInitializationMode", fmu.exitInitializationMode)
-            initial.append(self._call("reading the outputs", fmu.getReal, list(self._vr_out)))
-        # The hot path calls the C functions fmpy resolved (argtypes set) directly,
-        # with the preallocated arrays, and checks the status itself.
-        self._hot = [(f.component, f.dll.fmi2SetReal, f.dll.fmi2DoStep, f.dll.fmi2GetReal)
-                     for f in self._instances]
+                self._call(f"setting {v.name} = {value!r}", self._setter(fmu, v.type),
+                           [v.valueReference], [value])
+            self._call(f"{pre}ExitInitializationMode", fmu.exitInitializationMode)
+            # The hot path calls the C functions fmpy resolved (argtypes set) directly,
+            # with preallocated arrays, and checks the status itself.
+            inst = fmi.Instance(fmu, self._interface, self._v3, self._in_channels,
+                                self._out_channels, getattr(self, "_n_states", 0))
+            if me:
+                changed, stop, t_next = self._call("the event iteration after initialization",
+                                                   inst.settle)
+                if stop:
+                    raise DiagramError(f"{self._where}: the FMU asked to terminate during "
+                                       "initialization")
+                self._next_event.append(t_next)
+                initial.append(self._call(f"{pre}GetContinuousStates", inst.initial_states))
+            else:
+                y = inst.get_outputs()
+                if isinstance(y, str):
+                    raise DiagramError(f"{self._where}: reading the outputs ({y}) failed"
+                                       f"{self._log.take()}")
+                initial.append(y)
+            self._hot.append(inst)
         self._u_last = None  # inputs last given to the FMU(s): set again only on change
+        self._at = None  # ME: the (t, x, u) last set in the FMU
+        n_stages = None
+        solver = getattr(context, "solver", None)
+        if me and solver is not None:
+            from blocks.core.codegen import SOLVERS
+            n_stages = len(SOLVERS[solver].c)
+        self._n_stages, self._stage_calls = n_stages, 0
+        self._dt = float(context.dt)
         if lanes is None:
             values = tuple(float(v) for v in initial[0])
         else:
             import numpy as np
-            values = tuple(np.array([row[i] for row in initial]) for i in range(self._n_out))
-        self.discrete = StateDeclaration(self.discrete.names, values, self.discrete.period)
+            values = tuple(np.array([row[i] for row in initial])
+                           for i in range(len(initial[0])))
+        if me:
+            self.continuous = StateDeclaration(self.continuous.names, values)
+        else:
+            self.discrete = StateDeclaration(self.discrete.names, values, self.discrete.period)
 
+    def _setter(self, fmu, fmi_type: str):
+        """fmpy's setter of an FMI type (String and Binary included)."""
+        if fmi_type in ("String", "Binary"):
+            return getattr(fmu, f"set{fmi_type}")
+        suffix = fmi.types_of(self._md.fmiVersion)[fmi_type][1]
+        return getattr(fmu, f"set{suffix}")
+
+    # ------------------------------------------------------- co-simulation
     def output(self, t, x, u):
+        if self._interface == "model-exchange":
+            return self._me_output(t, x, u)
         return x  # a tuple: the FMU outputs at the end of the previous step
 
     def update(self, t, x, u):
         if len(self._hot) > 1:
             return self._update_lanes(t, u)
-        comp, set_real, do_step, get_real = self._hot[0]
-        n_in = self._n_in
-        if n_in and u != self._u_last:  # an FMU keeps its inputs until they are set again
-            self._u_buf[0:n_in] = u
-            if set_real(comp, self._vr_in, n_in, self._u_buf) > 1:
-                raise self._step_error(t, "fmi2SetReal")
+        inst = self._hot[0]
+        if self._n_in and u != self._u_last:  # an FMU keeps its inputs until they are set again
+            self._set_inputs(inst, t, u)
             self._u_last = u
-        yb = self._y_buf
-        if do_step(comp, t, self._H, 1) > 1:
+        if inst.do_step(t, self._H) > 1:
             self._u_last = None
             raise self._step_error(t, "doStep")
-        if get_real(comp, self._vr_out, self._n_out, yb) > 1:
-            raise self._step_error(t, "fmi2GetReal")
-        return tuple(yb[:])
+        if self._v3 and inst._flags[1]:
+            raise self._step_error(t, "doStep (the FMU asked to terminate)")
+        y = inst.get_outputs()
+        if isinstance(y, str):
+            raise self._step_error(t, y)
+        return tuple(y)
+
+    def _set_inputs(self, inst, t, u, lane=None) -> None:
+        try:
+            failed = inst.set_inputs(u)
+        except ValueError as exc:
+            raise self._input_error(t, u, exc, lane) from None
+        if failed:
+            raise self._step_error(t, failed, lane)
+
+    def _input_error(self, t, u, exc, lane) -> SimulationError:
+        """Which input could not be converted (an Integer or Boolean port)."""
+        for ch in self._in_channels:
+            for p in ch.positions:
+                try:
+                    ch.convert(u[p])
+                except ValueError as bad:
+                    where = self._where if lane is None else f"{self._where}, variant {lane}"
+                    return SimulationError(
+                        f"{where}: input '{self.inputs[p].name}' ({ch.suffix}) at t = {t:.6g} s: "
+                        f"{bad}; an {ch.suffix} input takes the signal rounded half away "
+                        "from zero" if ch.kind == "int" else
+                        f"{where}: input '{self.inputs[p].name}' (Boolean) at t = {t:.6g} s: {bad}")
+        return SimulationError(f"{self._where}: at t = {t:.6g} s: {exc}")
 
     def _update_lanes(self, t, u):
         import numpy as np
-        n_in, n_out, ub, yb = self._n_in, self._n_out, self._u_buf, self._y_buf
         lanes = len(self._hot)
         columns = [np.broadcast_to(np.asarray(v, dtype=float), (lanes,)) for v in u]
         rows = []
-        for lane, (comp, set_real, do_step, get_real) in enumerate(self._hot):
-            for i in range(n_in):
-                ub[i] = float(columns[i][lane])
-            if n_in and set_real(comp, self._vr_in, n_in, ub) > 1:
-                raise self._step_error(t, "fmi2SetReal", lane)
-            if do_step(comp, t, self._H, 1) > 1:
+        for lane, inst in enumerate(self._hot):
+            if self._n_in:
+                self._set_inputs(inst, t, [float(c[lane]) for c in columns], lane)
+            if inst.do_step(t, self._H) > 1:
                 raise self._step_error(t, "doStep", lane)
-            if get_real(comp, self._vr_out, n_out, yb) > 1:
-                raise self._step_error(t, "fmi2GetReal", lane)
-            rows.append(yb[:])
+            y = inst.get_outputs()
+            if isinstance(y, str):
+                raise self._step_error(t, y, lane)
+            rows.append(y)
         return tuple(np.array(col) for col in zip(*rows))
 
     def _step_error(self, t, what, lane=None) -> SimulationError:
         where = self._where if lane is None else f"{self._where}, variant {lane}"
         detail = self._log.take() or " (the FMU logged no message)"
-        return SimulationError(f"{where}: {what} at t = {t:.6g} s (step {self._H:g} s) "
-                               f"failed{detail}")
+        step = (f"step {self._H:g} s" if self._interface == "co-simulation"
+                else "Model Exchange")
+        return SimulationError(f"{where}: {what} at t = {t:.6g} s ({step}) failed{detail}")
+
+    # ------------------------------------------------------- model exchange
+    def _me_set(self, inst, t, x, u, lane=None) -> None:
+        """Give the FMU time, states and inputs (each only if it changed)."""
+        at = self._at if lane is None else None
+        if at is None or at[0] != t:
+            if inst.set_time(t) > 1:
+                raise self._step_error(t, "setTime", lane)
+        if at is None or at[1] != x:
+            inst.x[:inst.n] = x
+            if inst.n and inst.set_states() > 1:
+                raise self._step_error(t, "setContinuousStates", lane)
+        if self._n_in and (at is None or at[2] != u):
+            self._set_inputs(inst, t, u, lane)
+        if lane is None:
+            self._at = (t, x, u)
+
+    def _me_output(self, t, x, u):
+        if len(self._hot) > 1:
+            return self._me_lanes(t, x, u, "output")
+        inst = self._hot[0]
+        self._me_set(inst, t, x, u)
+        if self._n_stages is not None and self._stage_calls >= self._n_stages:
+            self._stage_calls = 0  # a major step: the integrator step to t is complete
+            self._step_done(inst, t, 0)
+        y = inst.get_outputs()
+        if isinstance(y, str):
+            raise self._step_error(t, y)
+        return tuple(y)
+
+    def derivatives(self, t, x, u):
+        if len(self._hot) > 1:
+            return self._me_lanes(t, x, u, "derivatives")
+        inst = self._hot[0]
+        self._me_set(inst, t, x, u)
+        self._stage_calls += 1
+        if inst.derivatives() > 1:
+            raise self._step_error(t, "getDerivatives")
+        return tuple(inst.dx[:inst.n])
+
+    def _me_lanes(self, t, x, u, what):
+        import numpy as np
+        lanes = len(self._hot)
+        xs = [np.broadcast_to(np.asarray(v, dtype=float), (lanes,)) for v in x]
+        us = [np.broadcast_to(np.asarray(v, dtype=float), (lanes,)) for v in u]
+        major = what == "output" and self._n_stages is not None \
+            and self._stage_calls >= self._n_stages
+        if what == "output" and major:
+            self._stage_calls = 0
+        elif what == "derivatives":
+            self._stage_calls += 1
+        rows = []
+        for lane, inst in enumerate(self._hot):
+            self._me_set(inst, t, tuple(float(c[lane]) for c in xs),
+                         tuple(float(c[lane]) for c in us), lane)
+            if what == "output":
+                if major:
+                    self._step_done(inst, t, lane)
+                y = inst.get_outputs()
+                if isinstance(y, str):
+                    raise self._step_error(t, y, lane)
+                rows.append(list(y))
+            else:
+                if inst.derivatives() > 1:
+                    raise self._step_error(t, "getDerivatives", lane)
+                rows.append(inst.dx[:inst.n])
+        return tuple(np.array(col) for col in zip(*rows))
+
+    def _step_done(self, inst, t, lane: int) -> None:
+        """At a step boundary: completedIntegratorStep, then a due time or step event."""
+        where = self._where if len(self._hot) == 1 else f"{self._where}, variant {lane}"
+        try:
+            enter, stop = inst.completed_step()
+        except Exception:
+            raise self._step_error(t, "completedIntegratorStep",
+                                   None if len(self._hot) == 1 else lane) from None
+        if stop:
+            raise SimulationError(f"{where}: the FMU asked to terminate the simulation at "
+                                  f"t = {t:.6g} s{self._log.take()}")
+        t_next = self._next_event[lane]
+        due = t_next is not None and t >= t_next - 1e-9 * self._dt
+        if not (enter or due):
+            return
+        try:
+            changed, stop, t_next = inst.event_update()
+        except Exception:
+            raise self._step_error(t, "the event iteration",
+                                   None if len(self._hot) == 1 else lane) from None
+        if stop:
+            raise SimulationError(f"{where}: the FMU asked to terminate the simulation at "
+                                  f"an event at t = {t:.6g} s{self._log.take()}")
+        if changed:
+            raise SimulationError(
+                f"{where}: at an event at t = {t:.6g} s the FMU changed the values of its "
+                "continuous states, which the diagram's solver owns; the fmu block cannot "
+                "apply that in Model Exchange (use interface: co-simulation)")
+        self._next_event[lane] = t_next
+        self._at = None  # the event may have changed what the FMU computes
+
+    def missing_port_hint(self, kind: str, port: str) -> str | None:
+        """Why a wire to ``port`` finds no port (a String or Binary variable), or None."""
+        return self._unported.get((kind, port))
 
     def close(self) -> None:
         """Free the FMU instances and the extracted files now (also done on garbage collection)."""

@@ -309,6 +309,11 @@ class Block:
     jacobian = None
 
     # ------------------------------------------------------------ queries
+    def missing_port_hint(self, kind: str, port: str) -> str | None:
+        """Why this block has no ``kind`` ("input"/"output") port ``port``, for the
+        error of a wire naming it (None: the usual "did you mean"). Override."""
+        return None
+
     @property
     def is_discrete(self) -> bool:
         return self.discrete is not None

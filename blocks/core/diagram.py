@@ -170,6 +170,10 @@ class Schedule:
             hint = (f"; '{port}' is an {'input' if kind == 'output' else 'output'}, "
                     f"wires go from an output to an input" if port in [p.name for p in other]
                     else did_you_mean(port, names) if names else f"; it has no {kind}s")
+            explain = getattr(block, "missing_port_hint", None)
+            note = explain(kind, port) if callable(explain) else None
+            if note:
+                hint = f": {note}"
             raise DiagramError(f"wire '{wire}': block '{name}' ({block.type_name}) has no "
                                f"{kind} port '{port}'{hint}", wire.loc)
         return index[name], names.index(port)

@@ -37,6 +37,7 @@ class RunContext:
     block_name: str
     lanes: int | None = None
     seeds: tuple[int, ...] | None = None  # one per variant in a batch run
+    solver: str | None = None  # the fixed-step solver of the run (None outside a run)
 
     def rng(self, lane: int | None = None) -> np.random.Generator:
         """This block's own generator: depends only on the seed and block name."""
@@ -206,7 +207,8 @@ class Simulator:
     def _initial(self, seed: int, seeds):
         sched = self.schedule
         for block in sched.blocks:
-            block.initialize(RunContext(self.dt, self.t_end, seed, block.name, self.lanes, seeds))
+            block.initialize(RunContext(self.dt, self.t_end, seed, block.name, self.lanes, seeds,
+                                        self.solver))
         X, D, L = [], [], []
         for block in sched.blocks:
             X.extend(self._lane(v) for v in block.continuous.initial)
