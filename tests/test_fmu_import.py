@@ -73,24 +73,35 @@ def me_only(plant2, tmp_path_factory) -> Path:
     return repackage(plant2, tmp_path_factory.mktemp("me") / "AUVDiving_ME.fmu", drop_cs)
 
 
-@pytest.fixture(scope="module")
-def types_fmu(tmp_path_factory) -> Path:
+def compile_fmu(root: Path, xml: str, source: str, platform_dir: str, name: str) -> Path:
+    """A test FMU from tests/data/fmu_types: its modelDescription.xml and gcc's binary."""
     if shutil.which("gcc") is None:
         pytest.skip("gcc not found")
-    root = tmp_path_factory.mktemp("types")
     tree = root / "tree"
-    (tree / "binaries" / "linux64").mkdir(parents=True)
-    shutil.copy(TYPES_SRC / "modelDescription.xml", tree)
+    (tree / "binaries" / platform_dir).mkdir(parents=True)
+    shutil.copy(TYPES_SRC / xml, tree / "modelDescription.xml")
     subprocess.run(["gcc", "-std=c99", "-O2", "-fPIC", "-shared", "-Wall",
-                    f"-I{fmubuild.fmi_headers_dir()}", str(TYPES_SRC / "types.c"),
-                    "-o", str(tree / "binaries" / "linux64" / "types.so"), "-lm"],
+                    f"-I{fmubuild.fmi_headers_dir()}", str(TYPES_SRC / source),
+                    "-o", str(tree / "binaries" / platform_dir / f"{name}.so"), "-lm"],
                    check=True, capture_output=True)
-    out = root / "types.fmu"
+    out = root / f"{name}.fmu"
     with zipfile.ZipFile(out, "w") as zf:
         for f in sorted(tree.rglob("*")):
             if f.is_file():
                 zf.write(f, f.relative_to(tree).as_posix())
     return out
+
+
+@pytest.fixture(scope="module")
+def types_fmu(tmp_path_factory) -> Path:
+    return compile_fmu(tmp_path_factory.mktemp("types"), "modelDescription.xml", "types.c",
+                       "linux64", "types")
+
+
+@pytest.fixture(scope="module")
+def types3_fmu(tmp_path_factory) -> Path:
+    return compile_fmu(tmp_path_factory.mktemp("types3"), "modelDescription3.xml", "types3.c",
+                       "x86_64-linux", "types3")
 
 
 # ------------------------------------------------------------------ helpers
@@ -172,6 +183,27 @@ def test_model_exchange_matches_solve_ivp(which, request):
     assert np.ptp(res["plant.z"]) > 0.1
 
 
+def test_model_exchange_plant_in_the_shipped_closed_loop_matches_native(me_only, tmp_path):
+    """The ANFSMC 5 m dive with the ME-only plant FMU in place of auv_plant: the same
+    RK4 integrates the same equations, so the loops agree to rounding."""
+    native = Path(__file__).resolve().parents[1] / "diagrams" / "anfsmc_dive_5m.yaml"
+    text = native.read_text()
+    line = "  plant: {type: auv_plant, coefficients: printed}"
+    assert line in text
+    mine = tmp_path / "anfsmc_dive_5m.yaml"
+    mine.write_text(text.replace(line, f"  plant: {{type: fmu, path: '{me_only}'}}"))
+    runs = []
+    for path in (native, mine):
+        df = load(path)
+        sim = df.simulation
+        runs.append(Simulator(df.diagram, sim["dt"], 10.0, sim["solver"]).run(seed=sim["seed"]))
+    dev = max(float(np.max(np.abs(runs[0][n] - runs[1][n])))
+              for n in ("plant.z", "plant.theta", "plant.q", "ctrl.u"))
+    print(f"ANFSMC loop, ME plant FMU vs native auv_plant, 10 s: max |dev| = {dev:.3g}")
+    assert dev <= 1e-9
+    assert np.max(runs[1]["plant.z"]) > 3.0  # it dives
+
+
 def test_model_exchange_only_fmu_refuses_co_simulation(me_only):
     with pytest.raises(DiagramError, match=r"AUVDiving_ME.fmu'\): the FMU has no Co-Simulation "
                                            r"interface \(it is Model Exchange only\); set "
@@ -251,6 +283,73 @@ def test_model_exchange_batch_and_c_backend_match_the_single_run(types_fmu):
         assert np.array_equal(c[name], one[name]), name
         assert np.array_equal(lanes[name][0], one[name]) and \
             np.array_equal(lanes[name][1], one[name]), name
+
+
+#: FMI 3.0 inputs of types3.c: (port, dtype, source block and its parameters); the
+#: values are near or at the ends of each type's range, and halves (rounded away from 0)
+T3_INPUTS = [
+    ("x32", np.float32, "sine", {"amplitude": 1.3, "frequency": 2.0}),
+    ("i8", np.int8, "step", {"t_step": 0.4, "initial": 100.5, "final": -128.4}),
+    ("u8", np.uint8, "constant", {"value": 254.5}),
+    ("i16", np.int16, "step", {"t_step": 0.7, "initial": -300.5, "final": 12}),
+    ("u16", np.uint16, "constant", {"value": 65535}),
+    ("i32", np.int32, "constant", {"value": -2147483648}),
+    ("u32", np.uint32, "constant", {"value": 4294967295}),
+    ("i64", np.int64, "constant", {"value": -4e15}),
+    ("u64", np.uint64, "constant", {"value": 2.0 ** 53}),
+    ("flag", np.bool_, "step", {"t_step": 0.5, "initial": 0, "final": -1}),
+]
+T3_STARTS = {"gain": 2, "name": "hello", "key": "0a0b0c"}  # Int16, String, Binary
+
+
+def types3_diagram(block):
+    d = Diagram("types3")
+    for port, _, kind, params in T3_INPUTS:
+        d.add(REGISTRY[kind](port, **params))
+    d.add(block)
+    for port, *_ in T3_INPUTS:
+        d.connect(f"{port}.y", f"f.{port}")
+    return d
+
+
+def test_fmi3_types_co_simulation_match_fmpy(types3_fmu):
+    block = FmuBlock("f", path=str(types3_fmu), start_values=T3_STARTS)
+    assert [p.name for p in block.inputs] == [p for p, *_ in T3_INPUTS]  # text, blob: no port
+    res = run(types3_diagram(block), 1.0)
+    sig = np.zeros(len(res.t), dtype=[("time", float)] + [(p, t) for p, t, *_ in T3_INPUTS])
+    sig["time"] = res.t
+    for port, dtype, *_ in T3_INPUTS:
+        v = res[f"{port}.y"]
+        sig[port] = v != 0 if dtype is np.bool_ else v if port == "x32" else _round_ref(v)
+    assert sig["i8"][0] == 101 and sig["i8"][-1] == -128 and sig["u8"][0] == 255
+    ref = fmpy.simulate_fmu(str(types3_fmu), stop_time=1.0, output_interval=DT,
+                            start_values=T3_STARTS, input=sig)
+    assert len(ref) == len(res.t)
+    # from the first step on: at t = 0 the block shows the outputs after initialization
+    # under the inputs' start values (its inputs at t = 0 are set by the first doStep),
+    # fmpy sets the inputs during initialization
+    dev = {o: float(np.max(np.abs(res[f"f.{o}"][1:] - ref[o][1:].astype(float))))
+           for o in ("s", "y32", "sum", "o_i8", "o_u64", "o_flag", "plen")}
+    rel = {o: d / max(1.0, float(np.max(np.abs(ref[o].astype(float))))) for o, d in dev.items()}
+    print(f"types3 FMU (FMI 3.0) CS vs fmpy simulate_fmu: max |dev| / max(1, |range|) = {rel}")
+    assert max(rel.values()) <= 1e-12
+    assert set(res["f.plen"]) == {8.0}  # len("hello") + 3 bytes of key: both start values set
+    assert res["f.o_i8"][-1] == 128 - 256 and set(res["f.o_flag"][res.t >= 0.501]) == {0.0}
+
+
+def test_fmi3_types_model_exchange(types3_fmu):
+    block = FmuBlock("f", path=str(types3_fmu), start_values=T3_STARTS,
+                     interface="model-exchange")
+    res = run(types3_diagram(block), 1.0)
+    # y32 = 2 x32 in float32, at the same instant (direct feedthrough)
+    want = (np.float32(2.0) * res["x32.y"].astype(np.float32)).astype(float)
+    assert np.array_equal(res["f.y32"], want)
+    # der(s) = sum is constant over each step (the step sources switch at major steps),
+    # so the exact solution is the running sum of dt * sum
+    exact = np.concatenate([[0.0], np.cumsum(DT * res["f.sum"][:-1])])
+    dev = float(np.max(np.abs(res["f.s"] - exact)) / np.max(np.abs(exact)))
+    print(f"types3 FMU (FMI 3.0) ME: max relative |s - exact| = {dev:.3g}")
+    assert dev <= 1e-12
 
 
 # ------------------------------------------------------------------ rules and errors
