@@ -343,6 +343,12 @@ class FmuBlock(Block):
     def _setup_states(self, md) -> None:
         """Model Exchange: the FMU's continuous states become the block's."""
         states = [d.variable.derivative for d in md.derivatives]
+        if not states:
+            # the step boundaries (completedIntegratorStep, time events) are found by
+            # counting derivative calls, which a block without states never gets
+            raise DiagramError(f"{self._where}: FMU {Path(self.path).name} has no continuous "
+                               "states; the fmu block runs Model Exchange FMUs with at least "
+                               "one (use interface: co-simulation)")
         if any(s is None for s in states):
             raise DiagramError(f"{self._where}: modelDescription.xml lists a derivative "
                                "without its state")
@@ -530,7 +536,7 @@ class FmuBlock(Block):
         if inst.do_step(t, self._H) > 1:
             self._u_last = None
             raise self._step_error(t, "doStep")
-        if self._v3 and inst._flags[1]:
+        if inst.terminated():
             raise self._step_error(t, "doStep (the FMU asked to terminate)")
         y = inst.get_outputs()
         if isinstance(y, str):

@@ -185,9 +185,10 @@ class Instance:
 
     ``interface`` is "co-simulation" or "model-exchange". Set ``inputs`` and
     read ``outputs`` with :meth:`set_inputs` and :meth:`get_outputs`; in
-    Co-Simulation, :meth:`do_step`; in Model Exchange, :meth:`set_time`,
-    :meth:`set_states`, :meth:`derivatives`, :meth:`completed_step` and
-    :meth:`event_update`. The hot-path methods return the FMI status (> 1 is
+    Co-Simulation, ``do_step(t, h)`` and ``terminated()`` (FMI 3.0: the last
+    step asked to terminate); in Model Exchange, ``set_time(t)``,
+    ``set_states()`` (from ``x``), ``derivatives()`` (into ``dx``), :meth:`set_time`,
+    :meth:`completed_step` and :meth:`event_update`. The hot-path methods return the FMI status (> 1 is
     a failure) so that the block can name the call that failed.
     """
 
@@ -208,9 +209,11 @@ class Instance:
                 step, refs = dll.fmi3DoStep, [ctypes.byref(f) for f in self._flags]
                 last = ctypes.byref(self._last)
                 self.do_step = lambda t, h: step(comp, t, h, True, *refs, last)
+                self.terminated = lambda: self._flags[1].value
             else:
                 step = dll.fmi2DoStep
                 self.do_step = lambda t, h: step(comp, t, h, 1)
+                self.terminated = lambda: False
         else:
             pre = "fmi3" if v3 else "fmi2"
             self.x = (ctypes.c_double * max(1, n_states))()

@@ -13,6 +13,7 @@ equations written out here (Model Exchange with RK4 at dt = 1 ms: 1e-6).
 from __future__ import annotations
 
 import math
+import re
 import shutil
 import subprocess
 import zipfile
@@ -202,6 +203,26 @@ def test_model_exchange_plant_in_the_shipped_closed_loop_matches_native(me_only,
     print(f"ANFSMC loop, ME plant FMU vs native auv_plant, 10 s: max |dev| = {dev:.3g}")
     assert dev <= 1e-9
     assert np.max(runs[1]["plant.z"]) > 3.0  # it dives
+
+
+def test_model_exchange_block_reruns_and_linearises(me_only):
+    """A second run resets the FMU (same bits); the block linearised by finite
+    differences matches the FMU's analytic directional derivatives."""
+    from blocks.core.linearize import linearize_block
+    from blocks.core.simulate import RunContext
+    from fmu.linearize import linearization
+
+    block = FmuBlock("plant", path=str(me_only), start_values="u0=1.8")
+    sim = Simulator(plant_diagram(block), DT, 1.0, "rk4")
+    first, second = sim.run(), sim.run()
+    assert all(np.array_equal(first[n], second[n]) for n in first.names)
+    block.initialize(RunContext(DT, 1.0, 0, "plant"))
+    x, u = (0.3, 0.2, -0.1), (0.05, 0.01)
+    sys = linearize_block(block, x, u)
+    lin = linearization(me_only, x=list(x), u=list(u), start_values="u0=1.8")
+    for got, want in zip((sys.A, sys.B, sys.C, sys.D), (lin.A, lin.B, lin.C, lin.D)):
+        assert np.allclose(got, want, rtol=0, atol=1e-7)
+    assert block.analysis_surrogate is None  # linear analysis uses the block itself
 
 
 def test_model_exchange_only_fmu_refuses_co_simulation(me_only):
@@ -422,3 +443,9 @@ def test_model_exchange_refusals(types_fmu, plant2, tmp_path):
                                            r"co-simulation"):
         FmuBlock("plant", path=str(events), interface="model-exchange")
     FmuBlock("plant", path=str(events))  # co-simulation still runs it
+    stateless = repackage(types_fmu, tmp_path / "stateless.fmu", lambda xml: re.sub(
+        r"<Derivatives>.*?</Derivatives>", "", xml, flags=re.S))
+    with pytest.raises(DiagramError, match=r"stateless.fmu has no continuous states; the fmu "
+                                           r"block runs Model Exchange FMUs with at least one "
+                                           r"\(use interface: co-simulation\)"):
+        FmuBlock("f", path=str(stateless), interface="model-exchange")
