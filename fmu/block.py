@@ -593,6 +593,8 @@ class FmuBlock(Block):
     def _me_set(self, inst, t, x, u, lane=None) -> None:
         """Give the FMU time, states and inputs (each only if it changed)."""
         at = self._at if lane is None else None
+        if at is not None and at[0] == t and at[1] == x and at[2] == u:
+            return  # e.g. the derivatives right after the outputs at a stage
         if at is None or at[0] != t:
             if inst.set_time(t) > 1:
                 raise self._step_error(t, "setTime", lane)
@@ -659,11 +661,11 @@ class FmuBlock(Block):
     def _step_done(self, inst, t, lane: int) -> None:
         """At a step boundary: completedIntegratorStep, then a due time or step event."""
         where = self._where if len(self._hot) == 1 else f"{self._where}, variant {lane}"
-        try:
-            enter, stop = inst.completed_step()
-        except Exception:
+        done = inst.completed_step()
+        if done is None:
             raise self._step_error(t, "completedIntegratorStep",
-                                   None if len(self._hot) == 1 else lane) from None
+                                   None if len(self._hot) == 1 else lane)
+        enter, stop = done
         if stop:
             raise SimulationError(f"{where}: the FMU asked to terminate the simulation at "
                                   f"t = {t:.6g} s{self._log.take()}")
