@@ -99,13 +99,13 @@ def run(fmu_path: str, repeat: int) -> int:
                         ("fmu_me", "FMU plant loop, ME"), ("rest", "loop without plant")):
         print(f"  {label:22s}: {per[name]:6.2f} us/step")
     print(f"  plant's own cost      : native {own_native:.2f} us/step, FMU {own_fmu:.2f} us/step")
-    print(f"whole-loop ratio FMU / native = {loop_ratio:.2f}")
-    print(f"plant cost ratio FMU / native = {own_fmu / own_native:.2f}  (target <= {TARGET:g}); "
-          f"largest state difference {err:.1e}")
     own_me = per["fmu_me"] - per["rest"]
     print(f"Model Exchange: plant cost {own_me:.2f} us/step, ratio ME / native = "
           f"{own_me / own_native:.2f}, ME / co-simulation = {own_me / own_fmu:.2f}; "
-          f"largest state difference {err_me:.1e}")
+          f"states within {err_me:.1e} of the native loop")
+    print(f"whole-loop ratio FMU / native = {loop_ratio:.2f}")
+    print(f"plant cost ratio FMU / native = {own_fmu / own_native:.2f}  (target <= {TARGET:g}); "
+          f"largest state difference {err:.1e}")
     return 0
 
 

@@ -283,9 +283,10 @@ def test_2_0_label_on_a_3_0_document(cli, real3, tmp_path, private_tmp, command)
             r'labelled fmiVersion "2\.0" but written as FMI 3\.0 \(instantiationToken')
 
 
-def test_a_3_0_fmu_in_the_2_0_block_is_refused_by_name(cli, real3, tmp_path, private_tmp):
-    refused(cli, "run", real3, tmp_path, private_tmp,
-            r"FMI 3\.0 is not supported; the fmu block runs FMI 2\.0")
+def test_a_3_0_fmu_runs_in_the_block_and_linearize(cli, real3, tmp_path, private_tmp):
+    # the fmu block imports FMI 3.0 since issue 13 (it refused it before)
+    code, err = attempt(cli, "run", real3, tmp_path)
+    assert code == 0, err
     code, err = attempt(cli, "linearize", real3, tmp_path)  # linearize takes FMI 3.0
     assert code == 0, err
 
