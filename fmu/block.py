@@ -552,19 +552,18 @@ class FmuBlock(Block):
             raise self._step_error(t, failed, lane)
 
     def _input_error(self, t, u, exc, lane) -> SimulationError:
-        """Which input could not be converted (an Integer or Boolean port)."""
+        """Which input could not be converted (an integer or Boolean port), and why."""
+        where = self._where if lane is None else f"{self._where}, variant {lane}"
         for ch in self._in_channels:
             for p in ch.positions:
                 try:
                     ch.convert(u[p])
                 except ValueError as bad:
-                    where = self._where if lane is None else f"{self._where}, variant {lane}"
-                    return SimulationError(
-                        f"{where}: input '{self.inputs[p].name}' ({ch.suffix}) at t = {t:.6g} s: "
-                        f"{bad}; an {ch.suffix} input takes the signal rounded half away "
-                        "from zero" if ch.kind == "int" else
-                        f"{where}: input '{self.inputs[p].name}' (Boolean) at t = {t:.6g} s: {bad}")
-        return SimulationError(f"{self._where}: at t = {t:.6g} s: {exc}")
+                    rule = (" (an integer input is the signal rounded half away from zero)"
+                            if ch.kind == "int" else "")
+                    return SimulationError(f"{where}: input '{self.inputs[p].name}' "
+                                           f"({ch.suffix}) at t = {t:.6g} s: {bad}{rule}")
+        return SimulationError(f"{where}: at t = {t:.6g} s: {exc}")
 
     def _update_lanes(self, t, u):
         import numpy as np

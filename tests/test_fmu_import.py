@@ -36,7 +36,7 @@ from blocks.core.loader import load
 from blocks.core.simulate import Simulator
 from fmu import build as fmubuild
 from fmu.block import FmuBlock
-from fmu.fmi import round_half_away, to_integer
+from fmu.fmi import round_half_away, to_boolean, to_integer
 
 TYPES_SRC = Path(__file__).parent / "data" / "fmu_types"
 DT = 1e-3
@@ -389,6 +389,10 @@ def test_rounding_examples_and_ranges():
         to_integer(255.5, ctypes.c_uint8)
     with pytest.raises(ValueError, match="not a finite number"):
         to_integer(float("nan"), ctypes.c_int32)
+    assert [to_boolean(v) for v in (0.0, -0.0, 1.0, -1.0, 1e-300, 0.4)] == \
+        [False, False, True, True, True, True]
+    with pytest.raises(ValueError, match="NaN is neither true nor false"):
+        to_boolean(float("nan"))
 
 
 def test_bad_integer_input_names_the_port(types_fmu):
