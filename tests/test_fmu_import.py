@@ -393,6 +393,29 @@ def test_fmi3_types_model_exchange(types3_fmu):
     assert dev <= 1e-12
 
 
+def test_an_exported_diagram_fmu_runs_as_a_block(tmp_path):
+    """``divesim fmu export`` of a part of tests/data/small.yaml (FMI 3.0): its dotted
+    variable names (``g.u``) become ports (``g_u``); the block matches fmpy."""
+    from fmu.export import export_fmu
+
+    df = load(Path(__file__).parent / "data" / "small.yaml")
+    path = export_fmu(df, tmp_path, inputs=["g.u"], outputs=["g.y"], fmi_version="3.0",
+                      name="lag")
+    block = FmuBlock("f", path=str(path), step=0.01)
+    assert [p.name for p in block.inputs] == ["g_u"] and [p.name for p in block.outputs] == ["g_y"]
+    d = Diagram("drive")
+    d.add(REGISTRY["sine"]("u", amplitude=2.0, frequency=0.5))
+    d.add(block)
+    d.connect("u.y", "f.g_u")
+    res = Simulator(d, 0.01, 3.0, "rk4").run()
+    sig = np.zeros(len(res.t), dtype=[("time", float), ("g.u", float)])
+    sig["time"], sig["g.u"] = res.t, res["u.y"]
+    ref = fmpy.simulate_fmu(str(path), stop_time=3.0, output_interval=0.01, input=sig)
+    dev = float(np.max(np.abs(res["f.g_y"] - ref["g.y"])))
+    print(f"exported FMI 3.0 FMU as a block vs fmpy: max |dev| = {dev:.3g}")
+    assert dev <= 1e-12 and np.ptp(res["f.g_y"]) > 0.5
+
+
 # ------------------------------------------------------------------ rules and errors
 @given(st.floats(min_value=-1e9, max_value=1e9, allow_nan=False))
 def test_rounding_is_half_away_from_zero(v):
