@@ -76,7 +76,7 @@ def _targets(names: list[str]) -> str:
 
 def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_signals: list[int],
              log_every: int, last_step: int, batch: bool = False, checked: bool = False,
-             check_chunks: bool = False) -> str:
+             check_chunks: bool = False, optimize: bool = True) -> str:
     """Source of ``make(**functions) -> run_chunk``, and the values it binds.
 
     ``run_chunk(k0, k1, X, D, L, append)`` advances steps ``k0 <= k < k1``
@@ -91,6 +91,8 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     at the end of the chunk (a NaN or inf in a state stays one) and the held
     outputs at their sample hits, and ``k_bad`` is then only some step of the
     chunk: the caller re-runs the chunk checked at every step to find it.
+    ``optimize=False`` leaves out the rewriting: each block's values keep a
+    statement of their own, so an exception's line names its block.
     """
     s = schedule
     blocks = s.blocks
@@ -288,7 +290,7 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     L.append("    return run_chunk")
     L[values_at:values_at] = [f"    {key} = V['{key}']" for key in values]
     source = "\n".join(L) + "\n"
-    if single:
+    if single and optimize:
         source = _optimize(source)
     return source, values
 

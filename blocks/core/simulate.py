@@ -230,8 +230,9 @@ class Simulator:
     def _stepwise(self):
         if self._steps is None:
             tab = codegen.SOLVERS[self.solver]
+            # not rewritten by the passes: an exception's line then names its block
             src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
-                                   self.log_every, self.n_steps)
+                                   self.log_every, self.n_steps, optimize=False)
             self._steps = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
         return self._steps
 
