@@ -36,6 +36,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from blocks.auv import plant_table
+from blocks.core.results import atomic_path
 
 MODEL_IDENTIFIER = "AUVDiving"
 MODEL_NAME = "AUVDiving"
@@ -442,20 +443,12 @@ def build_fmu(out_path: str | Path, fmi_version: str = "2.0") -> Path:
             (sources / name).write_text(text)
         library = Path(tmp) / f"{MODEL_IDENTIFIER}.so"
         compile_binary(sources, library, fmi_version)
-        fd, partial = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-        try:
-            with os.fdopen(fd, "wb") as handle, zipfile.ZipFile(handle, "w") as zf:
-                _zip_write(zf, "modelDescription.xml", xml.encode())
-                _zip_write(zf, f"binaries/{binary_dir}/{MODEL_IDENTIFIER}.so",
-                           library.read_bytes(), executable=True)
-                for name in sorted(files):
-                    _zip_write(zf, f"sources/{name}", files[name].encode())
-            os.chmod(partial, 0o644)
-            os.replace(partial, target)
-        except BaseException:
-            if os.path.exists(partial):
-                os.unlink(partial)
-            raise
+        with atomic_path(target, 0o644) as partial, zipfile.ZipFile(partial, "w") as zf:
+            _zip_write(zf, "modelDescription.xml", xml.encode())
+            _zip_write(zf, f"binaries/{binary_dir}/{MODEL_IDENTIFIER}.so",
+                       library.read_bytes(), executable=True)
+            for name in sorted(files):
+                _zip_write(zf, f"sources/{name}", files[name].encode())
     return target
 
 

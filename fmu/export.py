@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import argparse
 import hashlib
-import os
 import sys
 import tempfile
 import uuid
@@ -40,6 +39,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from blocks.core.errors import DiagramError, UserError, did_you_mean
+from blocks.core.results import atomic_path
 
 from . import build as _build
 
@@ -565,14 +565,12 @@ long model_do_step(double r[N_REAL], double H) {
                 (sources / n).write_text(text)
             library = Path(tmp) / f"{self.name}.so"
             _build.compile_binary(sources, library, version)
-            partial = target.with_suffix(".fmu.tmp")
-            with zipfile.ZipFile(partial, "w") as zf:
+            with atomic_path(target, 0o644) as partial, zipfile.ZipFile(partial, "w") as zf:
                 _build._zip_write(zf, "modelDescription.xml", xml.encode())
                 _build._zip_write(zf, f"binaries/{binary_dir}/{self.name}.so",
                                   library.read_bytes(), executable=True)
                 for n in sorted(files):
                     _build._zip_write(zf, f"sources/{n}", files[n].encode())
-            os.replace(partial, target)
         return target
 
 

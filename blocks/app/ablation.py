@@ -74,6 +74,6 @@ def cmd_ablation(argv) -> int:
                                   Path(args.diagrams)))
     print(text, end="")
     if args.out:
-        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.out).write_text(text)
+        from ..core.results import write_bytes
+        write_bytes(args.out, text.encode())  # atomic: the old file or the new one
     return 0

@@ -41,6 +41,7 @@ from typing import Callable
 import numpy as np
 
 from ..core.errors import UserError, did_you_mean
+from ..core.results import write_bytes
 from ..core.workspace import PREFIX as PARAMS
 from .batch import (batch_run, diagram_digest, dask_client, execute, metric_signals,
                     resolve_scheduler)
@@ -358,7 +359,7 @@ class Cache:
             text = path.read_text()
             if not text.endswith("\n"):  # a batch cut short: drop it, so appends stay lines
                 text = text[:text.rfind("\n") + 1]
-                path.write_text(text)
+                write_bytes(path, text.encode())  # atomic: never lose the whole journal
             lines = text.splitlines()
             if not lines:
                 path.unlink()  # cut short before its header: nothing in it

@@ -40,19 +40,36 @@ def _umask() -> int:
 
 
 @contextlib.contextmanager
-def atomic_path(path: str | Path):
-    """Yield a temporary path beside ``path``; rename it onto ``path`` on success."""
+def atomic_path(path: str | Path, mode: int = 0o666):
+    """Yield a temporary path beside ``path``; rename it onto ``path`` on success.
+
+    The one way divesim writes a single file (``draw -o``, ``linearize --json``,
+    ``fmu build``, ``fmu export``, ...): the file is written as
+    ``.NAME.XXXX.part`` in the same folder, flushed to disk, and
+    ``os.replace``d onto ``path``, so a reader sees the old file or the new
+    one, never half of one. On any failure (including an interrupt) the
+    temporary file is removed and the previous ``path`` is left as it was.
+    ``mode`` (less the umask) is the new file's permission bits.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
     os.close(fd)
     try:
         yield Path(tmp)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; results are ordinary files
+        os.chmod(tmp, mode & ~_umask())  # mkstemp makes 0600; results are ordinary files
+        fd = os.open(tmp, os.O_RDONLY)
+        try:
+            os.fsync(fd)  # the data is on disk before the name points at it
+        finally:
+            os.close(fd)
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as exc:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
+        if isinstance(exc, OSError) and exc.errno and exc.filename in (None, tmp):
+            # name the file the user asked for, not the temporary one (now gone)
+            raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from None
         raise
 
 
