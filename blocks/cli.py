@@ -208,8 +208,7 @@ def _extra_commands() -> None:
         importlib.import_module(module)
 
 
-def main(argv=None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
+def _dispatch(argv: list[str]) -> int:
     _extra_commands()
     if not argv or argv[0] in ("-h", "--help"):
         print("usage: divesim COMMAND [options]\n\ncommands:")
@@ -226,11 +225,17 @@ def main(argv=None) -> int:
         print(f"divesim: unknown command '{name}'{did_you_mean(name, COMMANDS)}; "
               "see divesim --help", file=sys.stderr)
         return 2
+    return COMMANDS[name][0](argv[1:])
+
+
+def main(argv=None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
     from .core import cleanup
-    previous = cleanup.install_signal_handlers()
+    previous = cleanup.install_signal_handlers()  # before the command modules are imported
     try:
         try:
-            code = COMMANDS[name][0](argv[1:])
+            code = _dispatch(argv)
+            cleanup.check_interrupted()  # a signal whose exception a library swallowed
             sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
             return code
         finally:

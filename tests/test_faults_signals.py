@@ -165,13 +165,48 @@ def test_an_interrupted_sweep_keeps_its_finished_chunks_and_resumes(cli, tmp_pat
     assert cli("verify", out)[0] == 0
 
 
+def test_an_interrupt_the_command_handled_is_reported_once(cli, tmp_path, monkeypatch):
+    """sweep prints its own message; the check for swallowed signals must not add one."""
+    real_write = bb.PartStore.write
+
+    def write(self, part):
+        real_write(self, part)
+        kill_self(signal.SIGINT)
+    monkeypatch.setattr(bb.PartStore, "write", write)
+    code, _, err = cli(*SWEEP, "--out", tmp_path / "sw")
+    assert code == 130 and err.strip().count("\n") == 0, err
+    assert "every finished chunk is kept" in err
+
+
+def test_a_swallowed_interrupt_is_acted_on_at_the_next_chunk(cli, tmp_path, monkeypatch):
+    """A library that eats the KeyboardInterrupt (as a pybind11 module init did):
+    the run still stops, at the simulator's next chunk, and writes nothing."""
+    from blocks.core import runner
+    real_checks = runner.run_checks
+
+    def checks_that_swallow(df):
+        try:
+            kill_self(signal.SIGINT)
+        except KeyboardInterrupt:
+            pass  # what the library did
+        return real_checks(df)
+    monkeypatch.setattr(runner, "run_checks", checks_that_swallow)
+    steps = []
+    real_run = Simulator.run
+    monkeypatch.setattr(Simulator, "run", lambda self, *a, **k: real_run(
+        self, *a, **{**k, "progress": steps.append}))
+    out = tmp_path / "out"
+    code, _, err = cli("run", DIVE, "--set", "simulation.t_end=10", "--out", out,
+                       "--no-progress")
+    assert code == 130 and "interrupted (SIGINT)" in err, err
+    assert steps == []  # stopped at the end of the first chunk, before its progress
+    assert not out.exists() and beside(out) == []
+
+
 # ---------------------------------------------------------------- real signals
-# SIGINT from outside is left out: a Ctrl-C sent in the first moments of a run
-# was seen to be lost (the run completed, exit 0) or to kill the process after
-# its message (-2); an open bug, recorded in the issue. SIGINT is covered in-process.
-@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGHUP], ids=lambda s: s.name)
-def test_a_real_signal_from_outside(tmp_path, sig):
-    """A batch scheduler's SIGTERM (or Ctrl-C, or a closed terminal) during a long run."""
+def _start_run(tmp_path: Path):
+    """``python -m blocks run`` of a long dive, with TMPDIR private; returns once it
+    holds its output lock (the run has started: imports done, handlers installed)."""
     out = tmp_path / "out"
     tmp = tmp_path / "tmp"
     tmp.mkdir()
@@ -183,12 +218,43 @@ def test_a_real_signal_from_outside(tmp_path, sig):
     lock = tmp_path / ".out.lock"
     deadline = time.monotonic() + 120
     while not lock.exists() and proc.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.05)  # waiting for the run to start (not a timing assertion)
+        time.sleep(0.005)  # waiting for the run to start (not a timing assertion)
     assert lock.exists(), proc.stderr.read().decode() if proc.poll() is not None else "slow"
-    proc.send_signal(sig)
+    return proc, out, tmp
+
+
+def _interrupted_cleanly(proc, out, tmp, sig) -> None:
     _, err = proc.communicate(timeout=120)
     err = err.decode()
     assert proc.returncode == 128 + sig, err
     assert err.strip().count("\n") == 0 and f"interrupted ({sig.name})" in err
     assert beside(out) == [] and list(tmp.iterdir()) == []
     assert not out.exists() or list(out.iterdir()) == []
+
+
+@pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: s.name)
+def test_a_real_signal_from_outside(tmp_path, sig):
+    """A batch scheduler's SIGTERM (or Ctrl-C, or a closed terminal) during a long run."""
+    proc, out, tmp = _start_run(tmp_path)
+    proc.send_signal(sig)
+    _interrupted_cleanly(proc, out, tmp, sig)
+
+
+#: Delays (s) after the run took its lock: while it imports scipy and python-control
+#: for its checks, where a Ctrl-C used to be lost or to end in status -2 (see
+#: blocks/core/cleanup.py), and later in the simulation.
+DELAYS = (0.0, 0.2, 0.6, 1.2)
+#: Trials per delay; DIVESIM_SIGNAL_TRIALS=30 for a stress run (about 2-3 s a trial).
+TRIALS = int(os.environ.get("DIVESIM_SIGNAL_TRIALS", "1"))
+
+
+@pytest.mark.parametrize("delay", DELAYS)
+def test_ctrl_c_from_outside_in_the_first_moments_of_a_run(tmp_path, delay):
+    """SIGINT sent from outside soon after the start: never lost (exit 0), never -2."""
+    for trial in range(TRIALS):
+        folder = tmp_path / str(trial)
+        folder.mkdir()
+        proc, out, tmp = _start_run(folder)
+        time.sleep(delay)  # where in the start-up the signal lands (not a timing assertion)
+        proc.send_signal(signal.SIGINT)
+        _interrupted_cleanly(proc, out, tmp, signal.SIGINT)

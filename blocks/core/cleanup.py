@@ -1,11 +1,25 @@
 """Interrupts and temporary paths: SIGTERM and SIGHUP handled like SIGINT.
 
-:func:`install_signal_handlers` makes SIGTERM and SIGHUP raise
-:class:`Interrupted` (a :class:`KeyboardInterrupt`, as SIGINT raises), so that
-every ``finally`` and context manager on the way out runs: a result set's
-staging folder is removed, its lock released. Libraries register temporary
-paths they own (e.g. an extracted FMU) with :func:`register`;
-:func:`remove_all` deletes whatever is still registered.
+:func:`install_signal_handlers` makes SIGINT, SIGTERM and SIGHUP raise
+:class:`Interrupted` (a :class:`KeyboardInterrupt`), so that every
+``finally`` and context manager on the way out runs: a result set's staging
+folder is removed, its lock released. Libraries register temporary paths
+they own (e.g. an extracted FMU) with :func:`register`; :func:`remove_all`
+deletes whatever is still registered.
+
+SIGINT goes through the same handler rather than Python's own, for two
+reasons. (1) CPython sets a process-wide "unhandled KeyboardInterrupt" flag
+whenever a plain ``KeyboardInterrupt`` leaves code run by ``exec()`` of a
+string (scipy's import runs ``exec("from numpy import *")``), even if it is
+caught later, and ``python -m`` then kills itself with SIGINT at exit: status
+-2 after our message instead of 130. The flag is set for that exact type
+only, not for :class:`Interrupted`. (2) The handler also records the signal,
+and long loops call :func:`check_interrupted` (the simulator between chunks,
+a result set before its swap, the command line after the command): an
+interrupt raised where a library swallows it is not lost but acted on at the
+next such point. (Seen: a Ctrl-C landing while scipy.optimize imports its
+pybind11 extension ``_highspy._core``, during the checks' import of
+python-control, vanished and the run went on to exit 0.)
 """
 from __future__ import annotations
 
@@ -16,6 +30,7 @@ import signal
 import threading
 
 _PATHS: set[str] = set()
+_RECEIVED: list[int] = []  # signals whose handler ran since install_signal_handlers
 _LOCK = threading.Lock()
 
 
@@ -28,7 +43,11 @@ class Interrupted(KeyboardInterrupt):
 
 
 def exit_code(exc: KeyboardInterrupt) -> int:
-    """128 + the signal number (SIGINT for a plain KeyboardInterrupt)."""
+    """128 + the signal number (SIGINT for a plain KeyboardInterrupt).
+
+    Every handler of an interrupt asks this, so it also marks the recorded
+    signals handled (:func:`check_interrupted` does not raise them again)."""
+    _RECEIVED.clear()
     return 128 + getattr(exc, "signum", signal.SIGINT)
 
 
@@ -37,20 +56,34 @@ def signal_name(exc: KeyboardInterrupt) -> str:
 
 
 def _raise(signum, frame):
+    _RECEIVED.append(signum)
     raise Interrupted(signum)
 
 
 def install_signal_handlers() -> dict:
-    """SIGTERM and SIGHUP raise :class:`Interrupted` in the main thread; the
-    previous handlers are returned (for :func:`restore_signal_handlers`)."""
+    """SIGTERM, SIGHUP and (unless it is ignored, as in a background job) SIGINT
+    raise :class:`Interrupted` in the main thread and are recorded for
+    :func:`check_interrupted`; the previous handlers are returned (for
+    :func:`restore_signal_handlers`)."""
     if threading.current_thread() is not threading.main_thread():
         return {}
-    return {sig: signal.signal(sig, _raise) for sig in (signal.SIGTERM, signal.SIGHUP)}
+    _RECEIVED.clear()
+    sigs = [signal.SIGTERM, signal.SIGHUP]
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        sigs.append(signal.SIGINT)
+    return {sig: signal.signal(sig, _raise) for sig in sigs}
 
 
 def restore_signal_handlers(previous: dict) -> None:
     for sig, handler in previous.items():
         signal.signal(sig, handler)
+    _RECEIVED.clear()
+
+
+def check_interrupted() -> None:
+    """Raise :class:`Interrupted` if a signal came whose exception was swallowed."""
+    if _RECEIVED:
+        raise Interrupted(_RECEIVED[0])
 
 
 @contextlib.contextmanager

@@ -48,7 +48,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from .cleanup import deferred_signals
+from .cleanup import check_interrupted, deferred_signals
 from .errors import OutputError
 
 #: Bytes kept free beyond the expected size of a set.
@@ -361,6 +361,7 @@ class ResultSet:
         try:
             self._carry_over(names)
             _fsync_dir(staging)
+            check_interrupted()  # an interrupt some library swallowed: no swap
             with deferred_signals():  # an interrupt waits for the swap to finish
                 self._swap()
                 self.committed = True

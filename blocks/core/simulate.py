@@ -11,6 +11,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from . import codegen, logbuf, plugins
+from .cleanup import check_interrupted
 from . import ops as _ops
 from .diagram import Diagram, Schedule
 from .errors import DiagramError, SimulationError, did_you_mean
@@ -277,6 +278,7 @@ class Simulator:
                 log.add(rows)
                 rows.clear()
                 k = k1
+                check_interrupted()  # an interrupt some library swallowed
                 if progress is not None:
                     progress(min(1.0, k / (last + 1)))
             t, signals = log.finish()
@@ -315,6 +317,7 @@ class Simulator:
                 if k_bad >= 0:  # re-run the chunk in Python, checked, to name the culprit
                     self._diagnose((*crun.python_state(snap), 0), k, k1, k_bad)
                 k = k1
+                check_interrupted()  # an interrupt some library swallowed
                 if progress is not None:
                     progress(min(1.0, k / (last + 1)))
         names = self.log_names
