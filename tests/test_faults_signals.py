@@ -24,6 +24,7 @@ from blocks.core.simulate import Simulator
 REPO = Path(__file__).resolve().parents[1]
 DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"
 NOISY = REPO / "tests" / "data" / "noisy_dive.yaml"
+SMALL = REPO / "tests" / "data" / "small.yaml"
 SIGNALS = [signal.SIGTERM, signal.SIGINT, signal.SIGHUP]
 
 
@@ -163,6 +164,21 @@ def test_an_interrupted_sweep_keeps_its_finished_chunks_and_resumes(cli, tmp_pat
     assert code == 0, err
     assert f"{len(written)} resumed" in text
     assert cli("verify", out)[0] == 0
+
+
+@pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: s.name)
+def test_a_signal_while_taking_the_lock_leaves_no_lock_file(cli, tmp_path, monkeypatch, sig):
+    """The lock file exists from its open() on: a signal then must not leave it behind."""
+    real = resultset.os.pwrite
+
+    def pwrite(fd, data, offset):
+        os.kill(os.getpid(), sig)  # held until the lock is taken whole
+        return real(fd, data, offset)
+    monkeypatch.setattr(resultset.os, "pwrite", pwrite)
+    out = tmp_path / "out"
+    code, _, err = cli("run", SMALL, "--out", out, "--no-progress")
+    assert code == 128 + sig and f"interrupted ({sig.name})" in err, err
+    assert beside(out) == [] and not out.exists()
 
 
 def test_an_interrupt_the_command_handled_is_reported_once(cli, tmp_path, monkeypatch):

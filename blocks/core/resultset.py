@@ -260,11 +260,16 @@ class ResultSet:
         except OSError as exc:
             raise OutputError(f"cannot create the output folder {self.shown}: "
                               f"{_why(exc)}") from None
-        self.lock.acquire()
-        if self.lock.stale_pid:
-            print(f"note: {self.shown}: took over the lock of pid {self.lock.stale_pid}, "
-                  "which is no longer running", file=sys.stderr)
         try:
+            with deferred_signals():  # an interrupt never leaves a lock file behind
+                self.lock.acquire()
+        except BaseException:
+            self.lock.release()
+            raise
+        try:
+            if self.lock.stale_pid:
+                print(f"note: {self.shown}: took over the lock of pid {self.lock.stale_pid}, "
+                      "which is no longer running", file=sys.stderr)
             self._recover()
             self.created = not t.exists()
             t.mkdir(exist_ok=True)
