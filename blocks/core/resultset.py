@@ -48,7 +48,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from .cleanup import deferred_signals
+from .cleanup import check_interrupted, deferred_signals
 from .errors import OutputError
 
 #: Bytes kept free beyond the expected size of a set.
@@ -260,11 +260,16 @@ class ResultSet:
         except OSError as exc:
             raise OutputError(f"cannot create the output folder {self.shown}: "
                               f"{_why(exc)}") from None
-        self.lock.acquire()
-        if self.lock.stale_pid:
-            print(f"note: {self.shown}: took over the lock of pid {self.lock.stale_pid}, "
-                  "which is no longer running", file=sys.stderr)
         try:
+            with deferred_signals():  # an interrupt never leaves a lock file behind
+                self.lock.acquire()
+        except BaseException:
+            self.lock.release()
+            raise
+        try:
+            if self.lock.stale_pid:
+                print(f"note: {self.shown}: took over the lock of pid {self.lock.stale_pid}, "
+                      "which is no longer running", file=sys.stderr)
             self._recover()
             self.created = not t.exists()
             t.mkdir(exist_ok=True)
@@ -361,6 +366,7 @@ class ResultSet:
         try:
             self._carry_over(names)
             _fsync_dir(staging)
+            check_interrupted()  # an interrupt some library swallowed: no swap
             with deferred_signals():  # an interrupt waits for the swap to finish
                 self._swap()
                 self.committed = True
