@@ -31,6 +31,16 @@ def _ptr(a: np.ndarray):
     return a.ctypes.data_as(ctypes.c_void_p)
 
 
+def _rows(values, lanes: int) -> np.ndarray:
+    """Values (floats, or arrays of variants) as the columns of a (lanes, n) C array."""
+    if lanes == 1 and all(type(v) is float for v in values):  # a single run: no broadcasting
+        return np.array([values], dtype=float).reshape(1, len(values))
+    if not values:
+        return np.zeros((lanes, 0))
+    return np.ascontiguousarray(np.stack([np.broadcast_to(np.asarray(v, dtype=float), (lanes,))
+                                          for v in values], 1), dtype=float)
+
+
 class CRun:
     """One run's compiled loop and its arrays (the simulator drives it chunk by chunk)."""
 
@@ -57,19 +67,16 @@ class CRun:
         discrete = [b for b in range(len(blocks)) if blocks[b].is_discrete]
         self.discrete = discrete
         # state arrays, one row per variant
-        self.X = np.ascontiguousarray(np.stack([np.broadcast_to(v, (lanes,)) for v in X], 1)
-                                      if X else np.zeros((lanes, 0)), dtype=float)
+        self.X = _rows(X, lanes)
         dcols = []
         self.pystate = {}
         for b, d in zip(discrete, D):
             if b in gen.python_only:
                 self.pystate[b] = d
             else:
-                dcols.extend(np.broadcast_to(np.asarray(v, dtype=float), (lanes,)) for v in d)
-        self.D = np.ascontiguousarray(np.stack(dcols, 1) if dcols else np.zeros((lanes, 0)),
-                                      dtype=float)
-        self.L = np.ascontiguousarray(np.stack([np.broadcast_to(v, (lanes,)) for v in L], 1)
-                                      if L else np.zeros((lanes, 0)), dtype=float)
+                dcols.extend(d)
+        self.D = _rows(dcols, lanes)
+        self.L = _rows(L, lanes)
         self.rows = sim.n_steps // sim.log_every + 1
         self.log = np.empty((gen.log_width, lanes, self.rows))  # every entry is written
         g = gen.graph
