@@ -188,8 +188,8 @@ def cmd_fmu(argv) -> int:
         return export_main(argv[1:])
     if not argv or argv[0] != "build":
         raise UserError("usage: divesim fmu build [--out DIR] [--fmi-version 2.0|3.0] | "
-                        "divesim fmu export DIAGRAM [--inputs B.P,...] [--outputs B.P,...] "
-                        "[--fmi-version 2.0|3.0] [--out DIR]")
+                        "divesim fmu export DIAGRAM [--subsystem NAME] [--inputs B.P,...] "
+                        "[--outputs B.P,...] [--fmi-version 2.0|3.0] [--out DIR]")
     from fmu.build import main as build_main
     return build_main(argv[1:])
 
@@ -199,7 +199,7 @@ def cmd_fmu(argv) -> int:
 COMMAND_MODULES = ("blocks.app.compare", "blocks.app.tune", "blocks.app.sweep",
                    "blocks.app.optimize", "blocks.app.linearize", "blocks.app.draw",
                    "blocks.app.robustness", "blocks.app.ablation", "blocks.app.bound",
-                   "blocks.app.verify")
+                   "blocks.app.verify", "blocks.app.ssp")
 
 
 def _extra_commands() -> None:

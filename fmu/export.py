@@ -267,7 +267,13 @@ class Export:
         used = {(p.block, p.attr) for p in tun}
         self.constants = [p for p in found if (p.block, p.attr) not in used]
         strip = len(prefix_of(subsystem))
-        self.param_name = lambda p: f"{p.block[strip:]}.{p.attr}"  # noqa: E731
+
+        def param_name(p):
+            # "ctrl.eta1"; "ctrl.alpha_param" where the block also has a port "alpha"
+            blk = src.blocks[p.block]
+            ports = {q.name for q in blk.inputs} | {q.name for q in blk.outputs}
+            return f"{p.block[strip:]}.{p.attr}" + ("_param" if p.attr in ports else "")
+        self.param_name = param_name
         names = self.inputs + self.outputs + [self.param_name(p) for p in found]
         dup = sorted({n for n in names if names.count(n) > 1})
         if dup:

@@ -32,3 +32,141 @@ def cli(capsys):
         out, err = capsys.readouterr()
         return code, out, err
     return run
+
+
+# ---------------------------------------------------------------- exported FMUs
+HOST_C = r"""
+/* A bare FMI 2.0 co-simulation host: dlopen the binary, hold inputs, step, print outputs. */
+#include <dlfcn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include "fmi2FunctionTypes.h"
+
+#define LOAD(f) f##TYPE *f = (f##TYPE *)dlsym(lib, #f); \
+    if (!f) { fprintf(stderr, "missing %s\n", #f); return 2; }
+
+/* host SO GUID DT STEPS NIN VR VALUE ... NOUT VR ...: the outputs after the last step */
+int main(int argc, char **argv) {
+    fmi2CallbackFunctions cb = {NULL, calloc, free, NULL, NULL};
+    fmi2ValueReference vr[64];
+    fmi2Real value[64], t = 0.0, dt;
+    int nin, nout, k, steps, a = 6;
+    void *lib;
+    fmi2Component c;
+    if (argc < 7) return 2;
+    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
+    {
+    LOAD(fmi2Instantiate) LOAD(fmi2SetupExperiment) LOAD(fmi2EnterInitializationMode)
+    LOAD(fmi2ExitInitializationMode) LOAD(fmi2SetReal) LOAD(fmi2GetReal) LOAD(fmi2DoStep)
+    LOAD(fmi2Terminate) LOAD(fmi2FreeInstance)
+    dt = atof(argv[3]);
+    steps = atoi(argv[4]);
+    nin = atoi(argv[5]);
+    for (k = 0; k < nin; k++) {
+        vr[k] = (fmi2ValueReference)atol(argv[a++]);
+        value[k] = atof(argv[a++]);
+    }
+    c = fmi2Instantiate("host", fmi2CoSimulation, argv[2], "", &cb, fmi2False, fmi2True);
+    if (!c) return 3;
+    if (fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) != fmi2OK) return 4;
+    if (fmi2EnterInitializationMode(c) != fmi2OK) return 4;
+    if (nin && fmi2SetReal(c, vr, (size_t)nin, value) != fmi2OK) return 4;
+    if (fmi2ExitInitializationMode(c) != fmi2OK) return 4;
+    for (k = 0; k < steps; k++) {
+        if (fmi2DoStep(c, t, dt, fmi2True) != fmi2OK) return 5;
+        t = (k + 1) * dt;
+    }
+    nout = atoi(argv[a++]);
+    for (k = 0; k < nout; k++) vr[k] = (fmi2ValueReference)atol(argv[a++]);
+    if (fmi2GetReal(c, vr, (size_t)nout, value) != fmi2OK) return 6;
+    for (k = 0; k < nout; k++) printf("%.17g\n", value[k]);
+    fmi2Terminate(c);
+    fmi2FreeInstance(c);
+    }
+    dlclose(lib);
+    return 0;
+}
+"""
+
+
+@pytest.fixture(scope="session")
+def c_host(tmp_path_factory):
+    """A bare C host compiled with gcc (no Python at run time); see HOST_C."""
+    import subprocess
+    from fmu.build import fmi_headers_dir
+    tmp = tmp_path_factory.mktemp("host")
+    (tmp / "host.c").write_text(HOST_C)
+    exe = tmp / "host"
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-o", str(exe),
+                    str(tmp / "host.c"), f"-I{fmi_headers_dir()}", "-ldl"],
+                   check=True, capture_output=True, text=True)
+    return exe
+
+
+def check_exported_fmu(fmu, host, inputs: dict, outputs: list, steps: int, dt: float):
+    """Every check an exported FMI 2.0 FMU must pass; returns fmpy's final outputs.
+
+    ``fmpy validate`` and fmu-manipulation-toolbox's ``-check`` find nothing;
+    held ``inputs`` over ``steps`` steps of ``dt``: libcosim and the bare C
+    host give fmpy's outputs at the end to 1e-12 (relative).
+    """
+    import subprocess
+    import tempfile
+    import zipfile
+
+    import numpy as np
+    from fmpy import read_model_description, simulate_fmu
+    from fmpy.validation import validate_fmu
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+    fmu = str(fmu)
+    assert validate_fmu(fmu) == []
+    check = subprocess.run(
+        [sys.executable, "-c", "import sys; from fmu_manipulation_toolbox.cli.fmutool import "
+         "fmutool; sys.argv[0] = 'fmutool'; fmutool()", "-input", fmu, "-check"],
+        capture_output=True, text=True, timeout=120)
+    assert check.returncode == 0, check.stdout + check.stderr
+    assert "No semantic error" in check.stdout + check.stderr
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    ref = simulate_fmu(fmu, stop_time=steps * dt, step_size=dt, output_interval=dt,
+                       start_values=inputs, output=outputs)
+    want = np.array([ref[n][-1] for n in outputs])
+    assert abs(ref["time"][-1] - steps * dt) < 1e-9
+    # libcosim
+    log_output_level(CosimLogLevel.ERROR)
+    step_ns = round(dt * 1e9)
+    ex = CosimExecution.from_step_size(step_size=step_ns)
+    i = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu, instance_name="x"))
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    for name, value in inputs.items():
+        assert ex.real_initial_value(i, vr[name], value)
+    assert ex.simulate_until(target_time=steps * step_ns)
+    got = obs.last_real_values(i, [vr[n] for n in outputs])
+    np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-300)
+    # the bare C host
+    with tempfile.TemporaryDirectory() as unzip:
+        zipfile.ZipFile(fmu).extractall(unzip)
+        so = Path(unzip, "binaries", "linux64", md.coSimulation.modelIdentifier + ".so")
+        argv = [str(host), str(so), md.guid, repr(dt), str(steps), str(len(inputs))]
+        for name, value in inputs.items():
+            argv += [str(vr[name]), repr(float(value))]
+        argv += [str(len(outputs))] + [str(vr[n]) for n in outputs]
+        run = subprocess.run(argv, capture_output=True, text=True, timeout=60,
+                             env={"PATH": "/usr/bin:/bin"})
+    assert run.returncode == 0, run.stdout + run.stderr
+    np.testing.assert_allclose([float(x) for x in run.stdout.split()], want, rtol=1e-12,
+                               atol=1e-300)
+    return want
+
+
+@pytest.fixture(scope="session")
+def fmu_checks(c_host):
+    """``fmu_checks(fmu, inputs, outputs, steps, dt)``: :func:`check_exported_fmu`."""
+    def run(fmu, inputs, outputs, steps, dt):
+        return check_exported_fmu(fmu, c_host, inputs, outputs, steps, dt)
+    return run

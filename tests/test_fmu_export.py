@@ -225,3 +225,39 @@ def test_unknown_subsystem_is_a_user_error(cli, tmp_path):
     code, out, err = cli("fmu", "export", REPO / "diagrams" / "anfsmc_dive_5m_sub.yaml",
                          "--subsystem", "autp", "--out", tmp_path)
     assert code == 2 and "no subsystem 'autp'" in err and "auto" in err
+
+
+def test_exported_fmus_pass_every_checker_and_host(plant_fmus, fmu_checks):
+    """fmpy validate, fmu-manipulation-toolbox -check, libcosim and a bare C host agree.
+
+    (The exported controller gets the same checks in tests/test_ssp.py.)
+    """
+    gen, _ = plant_fmus
+    out = fmu_checks(gen, {"plant.delta": 0.1}, ["plant.z", "plant.theta", "plant.q"], 200,
+                     0.01)
+    assert out[0] > 0.1  # dived
+
+
+def test_fmpy_compile_rebuilds_an_exported_fmu_from_its_sources(plant_fmus, tmp_path):
+    """sources/ and buildDescription.xml are enough: fmpy's cmake build gives the same run."""
+    import shutil
+    import zipfile
+    if shutil.which("cmake") is None:
+        pytest.skip("fmpy compile needs cmake")
+    from fmpy.build import build_platform_binary
+    gen, _ = plant_fmus
+    work = tmp_path / "rebuild"
+    with zipfile.ZipFile(gen) as zf:
+        zf.extractall(work)
+        assert {"sources/buildDescription.xml", "sources/model.c", "sources/params.h",
+                "sources/fmi2Functions.c"} <= set(zf.namelist())
+    so = work / "binaries" / "linux64" / f"{gen.stem}.so"
+    so.unlink()
+    (tmp_path / "cmake").mkdir()
+    build_platform_binary(str(work), build_dir=str(tmp_path / "cmake"))
+    assert so.exists()
+    u = np.array([(0.0, 0.1)], dtype=[("time", float), ("plant.delta", float)])
+    a = simulate_fmu(str(gen), stop_time=5.0, output_interval=0.01, input=u)
+    b = simulate_fmu(str(work), stop_time=5.0, output_interval=0.01, input=u)
+    assert np.ptp(a["plant.z"]) > 1.0
+    np.testing.assert_allclose(b["plant.z"], a["plant.z"], rtol=1e-13, atol=1e-15)
