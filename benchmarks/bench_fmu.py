@@ -7,6 +7,8 @@ the diagram. It runs in three versions, timed in this process, interleaved:
 * native: the ``auv_plant`` block (inlined into the generated RK4 loop);
 * fmu:    AUVDiving.fmu, communication step = h_int = dt (one FMU RK4 step per
           base step; the two loops agree to rounding);
+* fmu_me: the same FMU in Model Exchange (``interface: model-exchange``): the
+          diagram's RK4 integrates its states, four derivative calls per step;
 * rest:   the plant replaced by constants (the cost of everything else).
 
 It prints per-step times (median of ``--repeat``), the whole-loop ratio
@@ -50,7 +52,11 @@ def diagrams(fmu_path: str) -> dict:
     for w in native.diagram.wires:
         if "plant" not in (w.src[0], w.dst[0]):
             rest.connect(".".join(w.src), ".".join(w.dst))
-    return {"native": native.diagram, "fmu": fmu.diagram, "rest": rest}
+    fmu_me = load(DIAGRAM.parent / "anfsmc_dive_5m_fmu.yaml",
+                  [f"plant.path={Path(fmu_path).resolve()}", "plant.interface=model-exchange",
+                   "plant.start_values="])
+    return {"native": native.diagram, "fmu": fmu.diagram, "fmu_me": fmu_me.diagram,
+            "rest": rest}
 
 
 def _given(spec: dict) -> dict:
@@ -83,15 +89,20 @@ def run(fmu_path: str, repeat: int) -> int:
             times[name].append(time.perf_counter() - t0)
     steps = sims["native"].n_steps + 1
     per = {name: statistics.median(ts) / steps * 1e6 for name, ts in times.items()}
-    err = max(float(np.max(np.abs(results["native"][f"plant.{p}"] - results["fmu"][f"plant.{p}"])))
-              for p in ("z", "theta", "q"))
+    err, err_me = (max(float(np.max(np.abs(results["native"][f"plant.{p}"]
+                                           - results[name][f"plant.{p}"])))
+                       for p in ("z", "theta", "q")) for name in ("fmu", "fmu_me"))
     loop_ratio = per["fmu"] / per["native"]
     own_native, own_fmu = per["native"] - per["rest"], per["fmu"] - per["rest"]
     print(f"{steps} steps of dt = {sim['dt']:g} s, median of {repeat} interleaved runs")
     for name, label in (("native", "native auv_plant loop"), ("fmu", "FMU plant loop"),
-                        ("rest", "loop without plant")):
+                        ("fmu_me", "FMU plant loop, ME"), ("rest", "loop without plant")):
         print(f"  {label:22s}: {per[name]:6.2f} us/step")
     print(f"  plant's own cost      : native {own_native:.2f} us/step, FMU {own_fmu:.2f} us/step")
+    own_me = per["fmu_me"] - per["rest"]
+    print(f"Model Exchange: plant cost {own_me:.2f} us/step, ratio ME / native = "
+          f"{own_me / own_native:.2f}, ME / co-simulation = {own_me / own_fmu:.2f}; "
+          f"states within {err_me:.1e} of the native loop")
     print(f"whole-loop ratio FMU / native = {loop_ratio:.2f}")
     print(f"plant cost ratio FMU / native = {own_fmu / own_native:.2f}  (target <= {TARGET:g}); "
           f"largest state difference {err:.1e}")

@@ -552,19 +552,18 @@ class FmuBlock(Block):
             raise self._step_error(t, failed, lane)
 
     def _input_error(self, t, u, exc, lane) -> SimulationError:
-        """Which input could not be converted (an Integer or Boolean port)."""
+        """Which input could not be converted (an integer or Boolean port), and why."""
+        where = self._where if lane is None else f"{self._where}, variant {lane}"
         for ch in self._in_channels:
             for p in ch.positions:
                 try:
                     ch.convert(u[p])
                 except ValueError as bad:
-                    where = self._where if lane is None else f"{self._where}, variant {lane}"
-                    return SimulationError(
-                        f"{where}: input '{self.inputs[p].name}' ({ch.suffix}) at t = {t:.6g} s: "
-                        f"{bad}; an {ch.suffix} input takes the signal rounded half away "
-                        "from zero" if ch.kind == "int" else
-                        f"{where}: input '{self.inputs[p].name}' (Boolean) at t = {t:.6g} s: {bad}")
-        return SimulationError(f"{self._where}: at t = {t:.6g} s: {exc}")
+                    rule = (" (an integer input is the signal rounded half away from zero)"
+                            if ch.kind == "int" else "")
+                    return SimulationError(f"{where}: input '{self.inputs[p].name}' "
+                                           f"({ch.suffix}) at t = {t:.6g} s: {bad}{rule}")
+        return SimulationError(f"{where}: at t = {t:.6g} s: {exc}")
 
     def _update_lanes(self, t, u):
         import numpy as np
@@ -593,6 +592,8 @@ class FmuBlock(Block):
     def _me_set(self, inst, t, x, u, lane=None) -> None:
         """Give the FMU time, states and inputs (each only if it changed)."""
         at = self._at if lane is None else None
+        if at is not None and at[0] == t and at[1] == x and at[2] == u:
+            return  # e.g. the derivatives right after the outputs at a stage
         if at is None or at[0] != t:
             if inst.set_time(t) > 1:
                 raise self._step_error(t, "setTime", lane)
@@ -659,11 +660,11 @@ class FmuBlock(Block):
     def _step_done(self, inst, t, lane: int) -> None:
         """At a step boundary: completedIntegratorStep, then a due time or step event."""
         where = self._where if len(self._hot) == 1 else f"{self._where}, variant {lane}"
-        try:
-            enter, stop = inst.completed_step()
-        except Exception:
+        done = inst.completed_step()
+        if done is None:
             raise self._step_error(t, "completedIntegratorStep",
-                                   None if len(self._hot) == 1 else lane) from None
+                                   None if len(self._hot) == 1 else lane)
+        enter, stop = done
         if stop:
             raise SimulationError(f"{where}: the FMU asked to terminate the simulation at "
                                   f"t = {t:.6g} s{self._log.take()}")

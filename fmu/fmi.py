@@ -21,6 +21,7 @@ from __future__ import annotations
 import ctypes
 import math
 from dataclasses import dataclass
+from functools import partial
 
 #: FMI type -> (C type, name of the get/set function suffix, kind); kind is
 #: "real", "int" or "bool". Types not listed (String, Binary, Clock) have no ports.
@@ -170,8 +171,8 @@ class Channel:
         """A function ``call() -> status`` moving ``buf`` to or from the FMU."""
         fn, vrs, n, buf = getattr(dll, self.fn_name), self.vrs, len(self.positions), self.buf
         if self.v3:
-            return lambda: fn(component, vrs, n, buf, n)
-        return lambda: fn(component, vrs, n, buf)
+            return partial(fn, component, vrs, n, buf, n)
+        return partial(fn, component, vrs, n, buf)
 
     def floats(self) -> list[float]:
         """The buffer as floats (a Boolean as 0.0 or 1.0)."""
@@ -221,9 +222,14 @@ class Instance:
             set_time, set_x = getattr(dll, f"{pre}SetTime"), getattr(dll, f"{pre}SetContinuousStates")
             get_dx = dll.fmi3GetContinuousStateDerivatives if v3 else dll.fmi2GetDerivatives
             x, dx, n = self.x, self.dx, n_states
-            self.set_time = lambda t: set_time(comp, t)
-            self.set_states = lambda: set_x(comp, x, n)
-            self.derivatives = lambda: get_dx(comp, dx, n)
+            self.set_time = partial(set_time, comp)
+            self.set_states = partial(set_x, comp, x, n)
+            self.derivatives = partial(get_dx, comp, dx, n)
+            flag = ctypes.c_bool if v3 else ctypes.c_int
+            self._event, self._stop = flag(), flag()
+            self._completed = partial((dll.fmi3CompletedIntegratorStep if v3 else
+                                       dll.fmi2CompletedIntegratorStep), comp, True,
+                                      ctypes.byref(self._event), ctypes.byref(self._stop))
 
     def set_inputs(self, u) -> str | None:
         """Convert and set the inputs (tuple in port order); the failing C call's name, or None."""
@@ -257,9 +263,11 @@ class Instance:
             fmu.getContinuousStates(x, n)
         return list(x[:n])
 
-    def completed_step(self) -> tuple[bool, bool]:
-        """``completedIntegratorStep``: (enter event mode, terminate)."""
-        return self.fmu.completedIntegratorStep(True)
+    def completed_step(self) -> tuple[bool, bool] | None:
+        """``completedIntegratorStep``: (enter event mode, terminate), or None if it failed."""
+        if self._completed() > 1:
+            return None
+        return bool(self._event.value), bool(self._stop.value)
 
     def event_update(self) -> tuple[bool, bool, float | None]:
         """Event Mode: iterate the discrete states, back to Continuous-Time Mode.

@@ -36,7 +36,7 @@ from blocks.core.loader import load
 from blocks.core.simulate import Simulator
 from fmu import build as fmubuild
 from fmu.block import FmuBlock
-from fmu.fmi import round_half_away, to_integer
+from fmu.fmi import round_half_away, to_boolean, to_integer
 
 TYPES_SRC = Path(__file__).parent / "data" / "fmu_types"
 DT = 1e-3
@@ -239,7 +239,8 @@ def _round_ref(v):
 def test_integer_boolean_string_ports_co_simulation_match_fmpy(types_fmu):
     block = FmuBlock("f", path=str(types_fmu), start_values=TYPE_STARTS)
     assert [p.name for p in block.inputs] == ["u", "n", "b"]  # s (String) has no port
-    assert [p.name for p in block.outputs] == ["y", "ni", "taglen", "ticks", "steps", "bo"]
+    assert [p.name for p in block.outputs] == ["y", "ni", "taglen", "ticks", "steps", "bo",
+                                               "stepev"]
     res = run(types_diagram(block), 1.0)
     sig = np.zeros(len(res.t), dtype=[("time", float), ("u", float), ("n", np.int32),
                                       ("b", np.bool_)])
@@ -251,7 +252,7 @@ def test_integer_boolean_string_ports_co_simulation_match_fmpy(types_fmu):
     # divesim's CS block holds the outputs of the step that ended at t; fmpy's row at t
     # is the same values (both after the doStep to t)
     dev = {o: float(np.max(np.abs(res[f"f.{o}"] - ref[o].astype(float))))
-           for o in ("y", "ni", "taglen", "ticks", "steps", "bo")}
+           for o in ("y", "ni", "taglen", "ticks", "steps", "bo", "stepev")}
     print(f"types FMU CS vs fmpy simulate_fmu: max |dev| by output = {dev}")
     assert max(dev.values()) <= 1e-12
     # and the values are the ones meant: tag "hello" has 5 characters, n rounds to -3
@@ -265,7 +266,7 @@ def test_integer_boolean_string_ports_model_exchange(types_fmu):
                      interface="model-exchange")
     assert block.continuous.names == ("y",)
     # ModelStructure: ni depends on n, bo on b, y (a state) on nothing
-    assert [p.feedthrough for p in block.outputs] == [(), ("n",), (), (), (), ("b",)]
+    assert [p.feedthrough for p in block.outputs] == [(), ("n",), (), (), (), ("b",), ()]
     res = run(types_diagram(block), 1.0)
     k, m = 1.5, 2
 
@@ -291,6 +292,25 @@ def test_integer_boolean_string_ports_model_exchange(types_fmu):
     assert np.array_equal(res["f.ticks"], np.floor(res.t / 0.25 + 1e-9))
     # completedIntegratorStep once per completed step: at t_k, k steps are done
     assert np.array_equal(res["f.steps"], np.arange(len(res.t)))
+    assert set(res["f.stepev"]) == {0.0}
+
+
+def test_model_exchange_step_events_termination_and_state_resets(types_fmu):
+    def run_with(starts, t_end=1.0):
+        block = FmuBlock("f", path=str(types_fmu), interface="model-exchange",
+                         start_values={**TYPE_STARTS, **starts})
+        return run(types_diagram(block), t_end)
+    # a step event (completedIntegratorStep asks for Event Mode) every 100 steps
+    res = run_with({"every": 100})
+    assert np.array_equal(res["f.stepev"], np.floor(np.arange(len(res.t)) / 100))
+    with pytest.raises(SimulationError, match=r"block 'f' .*types.fmu'\): the FMU asked to "
+                                              r"terminate the simulation at t = 0.5 s"):
+        run_with({"stop_at": 0.5})
+    with pytest.raises(SimulationError, match=r"at an event at t = 0.25 s the FMU changed the "
+                                              r"values of its continuous states, which the "
+                                              r"diagram's solver owns.*use interface: "
+                                              r"co-simulation"):
+        run_with({"jump": True})
 
 
 def test_model_exchange_batch_and_c_backend_match_the_single_run(types_fmu):
@@ -373,6 +393,29 @@ def test_fmi3_types_model_exchange(types3_fmu):
     assert dev <= 1e-12
 
 
+def test_an_exported_diagram_fmu_runs_as_a_block(tmp_path):
+    """``divesim fmu export`` of a part of tests/data/small.yaml (FMI 3.0): its dotted
+    variable names (``g.u``) become ports (``g_u``); the block matches fmpy."""
+    from fmu.export import export_fmu
+
+    df = load(Path(__file__).parent / "data" / "small.yaml")
+    path = export_fmu(df, tmp_path, inputs=["g.u"], outputs=["g.y"], fmi_version="3.0",
+                      name="lag")
+    block = FmuBlock("f", path=str(path), step=0.01)
+    assert [p.name for p in block.inputs] == ["g_u"] and [p.name for p in block.outputs] == ["g_y"]
+    d = Diagram("drive")
+    d.add(REGISTRY["sine"]("u", amplitude=2.0, frequency=0.5))
+    d.add(block)
+    d.connect("u.y", "f.g_u")
+    res = Simulator(d, 0.01, 3.0, "rk4").run()
+    sig = np.zeros(len(res.t), dtype=[("time", float), ("g.u", float)])
+    sig["time"], sig["g.u"] = res.t, res["u.y"]
+    ref = fmpy.simulate_fmu(str(path), stop_time=3.0, output_interval=0.01, input=sig)
+    dev = float(np.max(np.abs(res["f.g_y"] - ref["g.y"])))
+    print(f"exported FMI 3.0 FMU as a block vs fmpy: max |dev| = {dev:.3g}")
+    assert dev <= 1e-12 and np.ptp(res["f.g_y"]) > 0.5
+
+
 # ------------------------------------------------------------------ rules and errors
 @given(st.floats(min_value=-1e9, max_value=1e9, allow_nan=False))
 def test_rounding_is_half_away_from_zero(v):
@@ -389,6 +432,10 @@ def test_rounding_examples_and_ranges():
         to_integer(255.5, ctypes.c_uint8)
     with pytest.raises(ValueError, match="not a finite number"):
         to_integer(float("nan"), ctypes.c_int32)
+    assert [to_boolean(v) for v in (0.0, -0.0, 1.0, -1.0, 1e-300, 0.4)] == \
+        [False, False, True, True, True, True]
+    with pytest.raises(ValueError, match="NaN is neither true nor false"):
+        to_boolean(float("nan"))
 
 
 def test_bad_integer_input_names_the_port(types_fmu):

@@ -18,6 +18,10 @@
     <ScalarVariable name="b" valueReference="0" causality="input" variability="discrete"><Boolean start="false"/></ScalarVariable>
     <ScalarVariable name="flip" valueReference="1" causality="parameter" variability="fixed"><Boolean start="false"/></ScalarVariable>
     <ScalarVariable name="bo" valueReference="2" causality="output" variability="discrete"><Boolean/></ScalarVariable>
+    <ScalarVariable name="stop_at" valueReference="5" causality="parameter" variability="fixed"><Real start="1e30"/></ScalarVariable>
+    <ScalarVariable name="every" valueReference="6" causality="parameter" variability="fixed"><Integer start="0"/></ScalarVariable>
+    <ScalarVariable name="stepev" valueReference="7" causality="output" variability="discrete"><Integer/></ScalarVariable>
+    <ScalarVariable name="jump" valueReference="3" causality="parameter" variability="fixed"><Boolean start="false"/></ScalarVariable>
     <ScalarVariable name="s" valueReference="0" causality="input" variability="discrete"><String start=""/></ScalarVariable>
     <ScalarVariable name="tag" valueReference="1" causality="parameter" variability="fixed"><String start="abc"/></ScalarVariable>
     <ScalarVariable name="tag_out" valueReference="2" causality="output" variability="discrete"><String/></ScalarVariable>
@@ -31,6 +35,7 @@
       <Unknown index="11" dependencies=""/>
       <Unknown index="14" dependencies="12"/>
       <Unknown index="17" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="2" dependencies="3 6 12"/>
@@ -43,6 +48,7 @@
       <Unknown index="11"/>
       <Unknown index="14"/>
       <Unknown index="17"/>
+      <Unknown index="21"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

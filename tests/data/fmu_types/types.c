@@ -7,6 +7,9 @@
  * time events passed (one every `period` s), steps = the number of
  * fmi2CompletedIntegratorStep (ME) or fmi2DoStep (CS) calls, and the
  * String output tag_out = tag. The input s (String) is only stored.
+ * Model Exchange: a step event every `every` completed steps (counted in
+ * stepev), terminateSimulation once time >= stop_at, and with `jump` a
+ * state reset x += 1 at each time event (valuesOfContinuousStatesChanged).
  * Co-Simulation integrates x exactly (der(x) is constant over a doStep).
  */
 #include <stdlib.h>
@@ -15,16 +18,16 @@
 #include "fmi2Functions.h"
 
 #define GUID "{8c5e1f35-0c1e-4b5b-9a53-0d6a2b7c1e01}"
-enum { R_X, R_DX, R_U, R_K, R_PERIOD, N_R };          /* Real value references */
-enum { I_N, I_M, I_NI, I_TAGLEN, I_TICKS, I_STEPS, N_I }; /* Integer */
-enum { B_B, B_FLIP, B_BO, N_B };                       /* Boolean */
+enum { R_X, R_DX, R_U, R_K, R_PERIOD, R_STOP, N_R };  /* Real value references */
+enum { I_N, I_M, I_NI, I_TAGLEN, I_TICKS, I_STEPS, I_EVERY, I_STEPEV, N_I }; /* Integer */
+enum { B_B, B_FLIP, B_BO, B_JUMP, N_B };               /* Boolean */
 enum { S_S, S_TAG, S_TAG_OUT, N_S };                   /* String */
 
 typedef struct {
     double r[N_R], time;
     int i[N_I], b[N_B];
     char s[N_S][64];
-    int me;
+    int me, step_event;
     const fmi2CallbackFunctions *cb;
 } Inst;
 
@@ -54,7 +57,7 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     if (!m) return NULL;
     m->cb = cb;
     m->me = type == fmi2ModelExchange;
-    m->r[R_X] = 0.5; m->r[R_K] = 2.0; m->r[R_PERIOD] = 0.25;
+    m->r[R_X] = 0.5; m->r[R_K] = 2.0; m->r[R_PERIOD] = 0.25; m->r[R_STOP] = 1e30;
     m->i[I_M] = 3;
     strcpy(m->s[S_TAG], "abc");
     compute(m);
@@ -106,15 +109,28 @@ fmi2Status fmi2EnterEventMode(fmi2Component c) { (void)c; return fmi2OK; }
 fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *e) {
     Inst *m = c;
     double next = (m->i[I_TICKS] + 1) * m->r[R_PERIOD];
-    if (m->time >= next - 1e-9) { m->i[I_TICKS]++; next += m->r[R_PERIOD]; }
+    int jumped = 0;
+    if (m->time >= next - 1e-9) {
+        m->i[I_TICKS]++;
+        next += m->r[R_PERIOD];
+        if (m->b[B_JUMP]) { m->r[R_X] += 1.0; jumped = 1; }  /* a state reset */
+    }
+    if (m->step_event) { m->i[I_STEPEV]++; m->step_event = 0; }
     e->newDiscreteStatesNeeded = fmi2False; e->terminateSimulation = fmi2False;
-    e->nominalsOfContinuousStatesChanged = fmi2False; e->valuesOfContinuousStatesChanged = fmi2False;
+    e->nominalsOfContinuousStatesChanged = fmi2False;
+    e->valuesOfContinuousStatesChanged = jumped ? fmi2True : fmi2False;
     e->nextEventTimeDefined = fmi2True; e->nextEventTime = next;
     return fmi2OK;
 }
 fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) { (void)c; return fmi2OK; }
 fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean a, fmi2Boolean *ev, fmi2Boolean *stop) {
-    (void)a; ((Inst *)c)->i[I_STEPS]++; *ev = fmi2False; *stop = fmi2False; return fmi2OK;
+    Inst *m = c; (void)a;
+    m->i[I_STEPS]++;
+    /* a step event every `every` steps; terminate once time >= stop_at */
+    m->step_event = m->i[I_EVERY] > 0 && m->i[I_STEPS] % m->i[I_EVERY] == 0;
+    *ev = m->step_event ? fmi2True : fmi2False;
+    *stop = m->time >= m->r[R_STOP] ? fmi2True : fmi2False;
+    return fmi2OK;
 }
 fmi2Status fmi2SetTime(fmi2Component c, fmi2Real t) { ((Inst *)c)->time = t; return fmi2OK; }
 fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t n) {
