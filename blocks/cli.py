@@ -97,8 +97,10 @@ def cmd_run(argv) -> int:
                    help="python (default) or c: compile the loop to C (needs a C compiler; "
                         "same results, see docs/c-backend.md); overrides simulation.backend")
     args = p.parse_args(argv)
+    from .core.phases import phase
     from .core.runner import run_file
-    df = load_diagram(args)
+    with phase("parse"):
+        df = load_diagram(args)
     if args.backend:
         df.simulation["backend"] = args.backend
     out = Path(args.out) if args.out else Path("results") / df.name
@@ -226,11 +228,13 @@ def main(argv=None) -> int:
         print(f"divesim: unknown command '{name}'{did_you_mean(name, COMMANDS)}; "
               "see divesim --help", file=sys.stderr)
         return 2
-    from .core import cleanup
+    from .core import cleanup, phases
     previous = cleanup.install_signal_handlers()
+    phases.add("import", time.perf_counter() - phases.START)
     try:
         try:
             code = COMMANDS[name][0](argv[1:])
+            phases.report()
             sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
             return code
         finally:

@@ -32,3 +32,11 @@ def cli(capsys):
         out, err = capsys.readouterr()
         return code, out, err
     return run
+
+
+# Runs in the suite do not share the user's check and fuzzy caches (a report
+# cached by one test would change another's output); tests of the caches turn
+# them on in a folder of their own.
+import os  # noqa: E402
+
+os.environ["DIVESIM_CACHE"] = "off"

@@ -1,6 +1,7 @@
 """Run or check a loaded diagram file: the work behind ``divesim run`` and ``check``."""
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -8,6 +9,8 @@ import numpy as np
 
 from .errors import DiagramError, UserError
 from .loader import DiagramFile, _where
+from . import phases
+from .phases import phase
 from .plot import default_panels, figure_png, panel_signals
 from .results import expected_size, write_run
 from .resultset import ResultSet
@@ -122,6 +125,22 @@ def run_checks(df: DiagramFile) -> CheckReport:
     return report
 
 
+def run_checks_cached(df: DiagramFile) -> tuple[CheckReport, bool]:
+    """:func:`run_checks`, or the report of an earlier identical check from the user
+    cache (:mod:`~blocks.core.checkcache`); also whether it came from the cache."""
+    from . import checkcache
+    try:
+        key = checkcache.cache_key(df, CHECKS)
+    except Exception:  # a key that cannot be taken only costs the cache
+        return run_checks(df), False
+    hit = checkcache.lookup(key)
+    if hit is not None:
+        return CheckReport(hit["warnings"], hit["notes"]), True
+    report = run_checks(df)
+    checkcache.store(key, report.warnings, report.notes)
+    return report, False
+
+
 def check_file(df: DiagramFile) -> tuple[str, list[str]]:
     """A summary of the compiled diagram and the warnings of every check."""
     sim = simulator_for(df)
@@ -160,16 +179,21 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
     unit (see :class:`~blocks.core.resultset.ResultSet`). ``stream``: the log
     goes to the set's NPZ chunk by chunk while the run goes on (same files).
     """
-    sim = simulator_for(df)
+    with phase("compile"):
+        sim = simulator_for(df)
     stem = df.name or Path(df.path).stem  # the name: key names the results
     samples = sim.n_steps // sim.log_every + 1
     size = expected_size(samples, len(sim.log_signals), plot)
     with ResultSet(out, f"{stem}.json", expected_bytes=size) as rs:
-        warnings = run_checks(df).warnings
+        with phase("checks"):
+            report, cached = run_checks_cached(df)
+        warnings = report.warnings
         if warnings and strict:
             raise UserError("check warnings with --strict:\n  " + "\n  ".join(warnings))
         npz = rs.path(f"{stem}.npz") if stream else None
-        result = sim.run(seed=int(df.simulation["seed"]), progress=progress, stream=npz)
+        with phase("simulate"):
+            result = sim.run(seed=int(df.simulation["seed"]), progress=progress, stream=npz)
+        t_write = time.perf_counter()
         extra = {}
         if plot:
             panels = panels_for(df, result.names)
@@ -180,7 +204,11 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
                 "backend": df.simulation.get("backend", "python"),
                 "overrides": df.overrides, "warnings": warnings, "metrics": metrics}
         paths = write_run(rs, result, stem, meta, extra, npz_written=stream)
+    phases.add("write", time.perf_counter() - t_write)  # the swap into place included
     lines = [f"warning: {w}" for w in warnings]
+    if cached:
+        lines.append("checks: as in an earlier run of this same diagram and code, read from "
+                     "the cache (divesim check runs them again)")
     lines.append(f"ran {stem} ({df.path}): {result.t.size} samples to t = {result.t[-1]:g} s")
     lines += summary_lines(finals_for(df), result.t, result.signals, metrics)
     lines.append("wrote " + ", ".join(str(p) for p in paths.values()))

@@ -1,0 +1,71 @@
+"""``divesim run`` reuses the check report of an identical earlier run, and only then."""
+import shutil
+from pathlib import Path
+
+import pytest
+
+from blocks.core.loader import load
+from blocks.core.runner import check_file, run_checks
+
+REPO = Path(__file__).resolve().parents[1]
+SMALL = REPO / "tests" / "data" / "small.yaml"
+CACHED = "read from the cache"
+UNSTABLE = ("--set", "k.k=-2", "--set", "sat.upper=100", "--set", "sat.lower=-100")
+
+
+@pytest.fixture
+def cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("DIVESIM_CACHE", "on")
+    monkeypatch.setenv("DIVESIM_CACHE_DIR", str(tmp_path / "cache"))
+    return tmp_path / "cache"
+
+
+def _warnings(out: str) -> list[str]:
+    return [line for line in out.splitlines() if line.startswith("warning:")]
+
+
+def test_a_rerun_reads_the_same_verdicts_from_the_cache(cli, cache, tmp_path):
+    args = ("run", SMALL, *UNSTABLE, "--out", tmp_path / "o", "--no-progress")
+    code, first, _ = cli(*args)
+    assert code == 0 and CACHED not in first
+    assert any("UNSTABLE" in w for w in _warnings(first))
+    assert len(list((cache / "checks").iterdir())) == 1
+    code, second, _ = cli(*args)
+    assert code == 0 and CACHED in second
+    assert _warnings(second) == _warnings(first)
+    # the full analysis (divesim check, and run_checks) agrees with the cached verdicts
+    df = load(SMALL, ["k.k=-2", "sat.upper=100", "sat.lower=-100"])
+    assert ["warning: " + w for w in run_checks(df).warnings] == _warnings(second)
+    text, _ = check_file(df)
+    assert _warnings(text) == _warnings(second) and CACHED not in text
+
+
+def test_a_changed_parameter_runs_the_checks_again(cli, cache, tmp_path):
+    out = ("--out", tmp_path / "o", "--no-progress")
+    assert CACHED not in cli("run", SMALL, "--set", "k.k=-2", *out)[1]
+    code, text, _ = cli("run", SMALL, "--set", "k.k=2", *out)
+    assert code == 0 and CACHED not in text and not _warnings(text)
+    assert CACHED in cli("run", SMALL, "--set", "k.k=2", *out)[1]
+
+
+def test_changed_user_block_code_runs_the_checks_again(cli, cache, tmp_path):
+    src = tmp_path / "user"
+    shutil.copytree(REPO / "examples" / "user_blocks", src)
+    out = ("--out", tmp_path / "o", "--no-progress")
+    diagram = src / "lagged_step.yaml"
+    assert CACHED not in cli("run", diagram, *out)[1]
+    assert CACHED in cli("run", diagram, *out)[1]
+    code_file = src / "sensor_lag.py"
+    code_file.write_text(code_file.read_text() + "\n# changed\n")
+    import sys
+    sys.modules.pop("sensor_lag", None)
+    text = cli("run", diagram, *out)[1]
+    assert CACHED not in text
+
+
+def test_no_cache_when_turned_off(cli, cache, tmp_path, monkeypatch):
+    monkeypatch.setenv("DIVESIM_CACHE", "off")
+    out = ("--out", tmp_path / "o", "--no-progress")
+    for _ in range(2):
+        assert CACHED not in cli("run", SMALL, *out)[1]
+    assert not (cache / "checks").exists()
