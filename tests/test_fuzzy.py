@@ -154,6 +154,7 @@ def test_nan_propagates():
 def test_cached_table_is_bit_identical_to_a_fresh_build(tmp_path, monkeypatch):
     """The table read back from the user cache (a new process would) equals a fresh
     build bit for bit; a damaged entry is rebuilt, not trusted."""
+    monkeypatch.setenv("DIVESIM_CACHE", "on")
     monkeypatch.setenv("DIVESIM_CACHE_DIR", str(tmp_path))
     args = ((-1.0, -0.4, 0.1, 0.5, 1.2), fuzzy.deadband_sets(1.0, 0.3), 257, 1e-6)
     fresh = fuzzy._build_table(*args)

@@ -9,12 +9,18 @@ or, with ``--expand``, its blocks inside a dashed frame. The layout is
 from __future__ import annotations
 
 import argparse
+from html import escape as _html_escape
 from pathlib import Path
-from xml.sax.saxutils import escape
 
 from ..cli import _add_diagram_args, command, load_diagram
 from ..core.errors import UserError
 from .layout import Edge, Layout, Node, layout
+
+
+def escape(text: str) -> str:
+    """&, < and > as XML entities (as xml.sax.saxutils.escape, which imports urllib)."""
+    return _html_escape(text, quote=False)
+
 
 FONT = 12
 

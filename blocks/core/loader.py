@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import os
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -158,12 +159,38 @@ def schema() -> dict:
     return json.loads(resources.files("blocks").joinpath("schema/diagram.schema.json").read_text())
 
 
+def _schema_key(data: Any) -> str | None:
+    """The user-cache name of "this data passed this schema under this jsonschema"."""
+    import importlib.util
+    from . import usercache
+    spec = importlib.util.find_spec("jsonschema")
+    try:
+        stamp = os.stat(spec.origin)
+        schema_text = resources.files("blocks").joinpath("schema/diagram.schema.json").read_bytes()
+        text = json.dumps(data, sort_keys=True, allow_nan=True)
+    except (OSError, TypeError, ValueError, AttributeError):
+        return None
+    return usercache.key(text, schema_text, spec.origin, stamp.st_size, stamp.st_mtime_ns)
+
+
 def check_schema(data: Any, locs: dict, file: str) -> None:
+    """Raise a :class:`UserError` at the first place ``data`` breaks the schema.
+
+    Data that passed before (same data, schema and jsonschema) is not validated
+    again: a marker in the user cache (``schema`` folder) records the pass, and
+    importing jsonschema alone costs more than the rest of loading a diagram.
+    """
+    from . import usercache
+    key = _schema_key(data) if usercache.enabled() else None
+    if key is not None and usercache.read("schema", key) is not None:
+        return
     import jsonschema
 
     validator = jsonschema.Draft202012Validator(schema())
     errors = sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.path)))
     if not errors:
+        if key is not None:
+            usercache.write("schema", key, b"")
         return
     err = errors[0]
     path = tuple(err.path)

@@ -1,4 +1,5 @@
-"""``divesim run`` reuses the check report of an identical earlier run, and only then."""
+"""The user cache: ``divesim run`` reuses the check report of an identical earlier run
+(and only then); a diagram that passed the schema is not validated again."""
 import shutil
 from pathlib import Path
 
@@ -69,3 +70,17 @@ def test_no_cache_when_turned_off(cli, cache, tmp_path, monkeypatch):
     for _ in range(2):
         assert CACHED not in cli("run", SMALL, *out)[1]
     assert not (cache / "checks").exists()
+
+
+def test_a_schema_pass_is_remembered_and_a_bad_file_still_fails(cache, tmp_path):
+    from blocks.core.errors import UserError
+    load(SMALL)
+    assert len(list((cache / "schema").iterdir())) == 1
+    load(SMALL)  # the marker is read: nothing new is stored
+    assert len(list((cache / "schema").iterdir())) == 1
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(SMALL.read_text().replace("simulation: {", "simulation: {colour: red, "))
+    for _ in range(2):
+        with pytest.raises(UserError, match="unknown key 'colour'"):
+            load(bad)
+    assert len(list((cache / "schema").iterdir())) == 1
