@@ -84,3 +84,16 @@ def test_a_schema_pass_is_remembered_and_a_bad_file_still_fails(cache, tmp_path)
         with pytest.raises(UserError, match="unknown key 'colour'"):
             load(bad)
     assert len(list((cache / "schema").iterdir())) == 1
+
+
+def test_package_versions_from_the_cache_are_the_installed_ones(cache):
+    from importlib import metadata
+    from blocks.core.results import PACKAGES, package_versions
+    first = package_versions()
+    assert len(list((cache / "versions").iterdir())) == 1
+    assert package_versions() == first
+    for pkg in PACKAGES:
+        try:
+            assert first[pkg] == metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            assert first[pkg] == "not installed"

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.errors import UserError
-from ..core.runner import CHECKS
+from ..core.checkregistry import CHECKS
 from .plant import AUVPlant
 
 

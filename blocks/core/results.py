@@ -12,8 +12,8 @@ import io
 import json
 import os
 import platform
+import sys
 import tempfile
-from importlib import metadata
 from pathlib import Path
 
 import numpy as np
@@ -24,12 +24,33 @@ PACKAGES = ("divesim", "numpy", "scipy", "control", "fmpy", "PyYAML", "matplotli
 
 
 def package_versions() -> dict[str, str]:
-    out = {"python": platform.python_version()}
-    for name in PACKAGES:
+    """Python's and :data:`PACKAGES`' versions. Looking them up costs 30-70 ms, so they
+    are kept in the user cache, keyed by the folders of ``sys.path`` and their
+    modification times (installing or removing a package changes its folder's)."""
+    from . import usercache
+    stamps = []
+    for entry in sys.path:
         try:
-            out[name] = metadata.version(name)
+            stamps.append((entry, os.stat(entry or ".").st_mtime_ns))
+        except OSError:
+            stamps.append((entry, None))
+    name = usercache.key(sys.executable, platform.python_version(), PACKAGES, stamps) + ".json"
+    raw = usercache.read("versions", name)
+    if raw is not None:
+        try:
+            out = json.loads(raw)
+            if isinstance(out, dict) and set(out) == {"python", *PACKAGES}:
+                return out
+        except ValueError:
+            pass
+    from importlib import metadata
+    out = {"python": platform.python_version()}
+    for pkg in PACKAGES:
+        try:
+            out[pkg] = metadata.version(pkg)
         except metadata.PackageNotFoundError:
-            out[name] = "not installed"
+            out[pkg] = "not installed"
+    usercache.write("versions", name, json.dumps(out).encode())
     return out
 
 

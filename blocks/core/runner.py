@@ -7,15 +7,14 @@ from pathlib import Path
 
 import numpy as np
 
+from . import checkregistry as _registry, phases
 from .errors import DiagramError, UserError
 from .loader import DiagramFile, _where
-from . import phases
 from .phases import phase
 from .plot import default_panels, figure_png, panel_signals
 from .results import expected_size, write_run
 from .resultset import ResultSet
 from .simulate import Simulator
-from .stability import check_loops
 from .summary import METRICS, compute_metrics, summary_lines
 
 @dataclass
@@ -26,8 +25,8 @@ class CheckReport:
 
 
 #: Checks: f(diagram_file, report) -> None; the generic loop check, then those
-#: contributed by block libraries.
-CHECKS: list = [check_loops]
+#: contributed by block libraries (see :mod:`~blocks.core.checkregistry`).
+CHECKS = _registry.CHECKS
 
 
 def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
