@@ -19,7 +19,10 @@ the stages of the step before it.
 from __future__ import annotations
 
 import ast
+import re
+from functools import lru_cache
 from numbers import Number
+from types import CodeType
 
 import numpy as np
 
@@ -37,7 +40,32 @@ def _parse(block, expr: str) -> ast.expr:
 
 
 def names_in(block, expr: str) -> set[str]:
-    return {n.id for n in ast.walk(_parse(block, expr)) if isinstance(n, ast.Name)}
+    return set(_names(block, expr)[0])
+
+
+def _names(block, expr: str):
+    try:
+        return _template(expr)
+    except SyntaxError as exc:
+        raise DiagramError(f"block '{block.name}': bad expression '{expr}': {exc.msg}") from None
+
+
+@lru_cache(maxsize=8192)
+def _template(expr: str):
+    """``(names, spans)`` of an expression: the names it uses, and where each
+    ``Name`` stands in its UTF-8 bytes as ``(start, end, name)`` (None if the text
+    cannot be spliced: several lines or a comment). Parsed once per text: a
+    diagram of 10,000 blocks has a few distinct expressions."""
+    tree = ast.parse(expr, mode="eval").body
+    nodes = [n for n in ast.walk(tree) if isinstance(n, ast.Name)]
+    names = tuple(dict.fromkeys(n.id for n in nodes))
+    if "\n" in expr or "\r" in expr or "#" in expr:
+        return names, None
+    spans = tuple(sorted((n.col_offset, n.end_col_offset, n.id) for n in nodes))
+    return names, spans
+
+
+_ATOM = re.compile(r"[A-Za-z_]\w*(\[\d+\])?")
 
 
 def check(block) -> None:
@@ -93,16 +121,29 @@ def inline(block, expr: str, signals: dict[str, str], values: dict) -> str:
     ``signals`` maps input, state and time names to variables of the loop;
     non-literal attribute values are added to ``values`` under fresh names.
     """
+    names, spans = _names(block, expr)
     mapping: dict[str, str] = {}
-    for n in names_in(block, expr):
+    for n in names:
         if n in signals:
             mapping[n] = signals[n]
         elif n in FUNCTIONS:
             mapping[n] = f"F_{n}"
         else:
             mapping[n] = _value_name(block, n, values)
-    tree = _Rename(mapping).visit(_parse(block, expr))
-    return "(" + ast.unparse(tree) + ")"
+    if spans is None:
+        tree = _Rename(mapping).visit(_parse(block, expr))
+        return "(" + ast.unparse(tree) + ")"
+    # splice the replacements into the text (what _Rename + unparse would give,
+    # with a literal or compound replacement in parentheses)
+    text = expr.encode()
+    out, at = [], 0
+    for start, end, name in spans:
+        new = mapping[name]
+        out.append(text[at:start].decode())
+        out.append(new if _ATOM.fullmatch(new) else f"({new})")
+        at = end
+    out.append(text[at:].decode())
+    return "(" + "".join(out).strip() + ")"
 
 
 def method(block, kind: str, major_time: bool = False):
@@ -121,5 +162,22 @@ def method(block, kind: str, major_time: bool = False):
     src = f"def f({args}):\n    return ({body}{',' if len(exprs) == 1 else ''})\n"
     namespace = dict(values)
     namespace.update({f"F_{n}": getattr(block.ops, n) for n in FUNCTIONS})
-    exec(compile(src, f"<{block.type_name} '{block.name}' {kind}>", "exec"), namespace)
+    exec(_compiled(src, f"<{block.type_name} '{block.name}' {kind}>"), namespace)
     return namespace["f"]
+
+
+@lru_cache(maxsize=1024)
+def _code(src: str):
+    return compile(src, "<expression block>", "exec")
+
+
+def _named(code, filename: str):
+    consts = tuple(_named(c, filename) if isinstance(c, CodeType) else c
+                   for c in code.co_consts)
+    return code.replace(co_filename=filename, co_consts=consts)
+
+
+def _compiled(src: str, filename: str):
+    """``compile(src, filename, "exec")``, compiled once per source text (the blocks of
+    one type and parameters share it) and renamed for each block."""
+    return _named(_code(src), filename)
