@@ -303,4 +303,9 @@ def build(generated: tuple[str, dict], schedule, ops, chk, bad):
             fns[f"f{b}"] = block.derivatives
         if block.is_discrete:
             fns[f"u{b}"] = block.update
-    return namespace["make"](**fns, isfinite=ops.isfinite, chk=chk, bad=bad, ops=ops, V=values)
+    fns.update(isfinite=ops.isfinite, chk=chk, bad=bad, ops=ops, V=values)
+    make = namespace["make"]
+    # positionally: CPython matches each keyword against every parameter name, which
+    # is quadratic in the 20,000 arguments of a 10,000-block diagram
+    params = make.__code__.co_varnames[:make.__code__.co_argcount]
+    return make(*[fns[p] for p in params])

@@ -23,6 +23,7 @@ from .block import REGISTRY
 from .diagram import Diagram
 from .errors import DiagramError, Loc, ParamError, UserError, did_you_mean
 from .expr import ExpressionError, evaluate
+from .gcpause import gc_paused
 from .workspace import PREFIX as PARAMS, check_target, resolve
 
 SIMULATION_DEFAULTS = {"t_end": 10.0, "dt": 0.001, "solver": "rk4", "log_every": 1, "seed": 0}
@@ -364,6 +365,7 @@ def build_block(name: str, spec: dict, full_name: str, env: dict, locs: dict, fi
     return block, where("__key__")
 
 
+@gc_paused
 def load(path: str | Path, overrides: list[str] | None = None,
          check_wiring: bool = True) -> DiagramFile:
     """Load, check and build a diagram file (``--set`` style ``overrides`` applied).

@@ -14,6 +14,7 @@ from . import codegen, logbuf, plugins
 from . import ops as _ops
 from .diagram import Diagram, Schedule
 from .errors import DiagramError, SimulationError, did_you_mean
+from .gcpause import gc_paused
 
 CHUNK = 2000  # most steps between progress reports (fewer if the logged rows are large)
 MAX_STEPS = 1e12  # more steps than any run could finish (and than an int64 counter needs)
@@ -140,6 +141,7 @@ def _resolve_log(schedule: Schedule, log: Sequence[str] | None) -> list[int]:
 class Simulator:
     """A diagram compiled for one solver and step, ready to run repeatedly."""
 
+    @gc_paused
     def __init__(self, diagram: Diagram, dt: float, t_end: float, solver: str = "rk4",
                  log: Sequence[str] | None = None, log_every: int = 1,
                  lanes: int | None = None, backend: str = "python"):
