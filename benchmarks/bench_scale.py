@@ -11,7 +11,8 @@ the next), the CPU time of each phase of getting to a runnable simulator:
   and the simulator each compile once);
 * ``codegen``: generate the Python loop's source (``codegen.generate``);
 * ``pycompile``: Python's ``compile()`` of it and binding (``codegen.build``);
-* ``c``: with ``--c``, trace + generate C + cc (an empty cache folder).
+* ``c``: with ``--c``, trace + generate C (``cgen.generate``) + the C compiler's
+  CPU time (an empty cache folder); its wall time is printed beside it.
 
 ``total`` is ``loader.load`` plus the ``Simulator`` (everything above but C),
 read from the wrappers this script puts around those functions.
@@ -72,10 +73,13 @@ df = loader.load(path)
 sim = Simulator(df.diagram, 0.001, 0.01, "rk4", ["lag.y"])
 out["total"] = time.process_time() - t0
 if with_c:
+    from blocks.core import cgen
+    timed(cgen, "generate", "c")       # trace + C source, CPU
     csim = Simulator(df.diagram, 0.001, 0.01, "rk4", ["lag.y"], backend="c")
     csim.run()
     ct = csim.c_timing
-    out["c"] = ct["trace"] + ct["compile_cpu"]   # the compiler's CPU time, not its wall
+    out["c_trace"] = out["c"]
+    out["c"] += ct["compile_cpu"]      # + the compiler's CPU time (cc1, as, ld)
     out["c_wall"] = ct["trace"] + ct["compile"]
 print(json.dumps(out))
 """
@@ -106,7 +110,8 @@ def main() -> None:
             total = res["total"]
             cells = "  ".join(f"{k} {res[k]:6.3f} s ({per[k]:5.0f} us, x{per[k] / base[k]:4.2f})"
                               for k in PHASES if k in res)
-            extra = f"  [C wall {res['c_wall']:.3f} s]" if "c_wall" in res else ""
+            extra = (f"  [C: trace {res['c_trace']:.3f} s + cc {res['c'] - res['c_trace']:.3f} s "
+                     f"cpu, {res['c_wall']:.3f} s wall]" if "c_wall" in res else "")
             print(f"N = {n:6d}: python total {total:6.3f} s  | {cells}{extra}")
     print("target: N = 10000 python total <= 5 s, growth per block ~1 (linear)")
 
