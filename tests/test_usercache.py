@@ -49,19 +49,27 @@ def test_a_changed_parameter_runs_the_checks_again(cli, cache, tmp_path):
     assert CACHED in cli("run", SMALL, "--set", "k.k=2", *out)[1]
 
 
-def test_changed_user_block_code_runs_the_checks_again(cli, cache, tmp_path):
+def test_changed_user_block_code_runs_the_checks_again(cache, tmp_path):
+    """In new processes (a user block type registers once per process)."""
+    import os
+    import subprocess
+    import sys
     src = tmp_path / "user"
     shutil.copytree(REPO / "examples" / "user_blocks", src)
-    out = ("--out", tmp_path / "o", "--no-progress")
-    diagram = src / "lagged_step.yaml"
-    assert CACHED not in cli("run", diagram, *out)[1]
-    assert CACHED in cli("run", diagram, *out)[1]
+    env = dict(os.environ, PYTHONPATH=str(REPO))
+
+    def run():
+        proc = subprocess.run([sys.executable, "-m", "blocks", "run", str(src / "lagged_step.yaml"),
+                               "--out", str(tmp_path / "o"), "--no-progress"],
+                              capture_output=True, text=True, env=env, cwd=REPO)
+        assert proc.returncode == 0, proc.stderr
+        return proc.stdout
+
+    assert CACHED not in run()
+    assert CACHED in run()
     code_file = src / "sensor_lag.py"
     code_file.write_text(code_file.read_text() + "\n# changed\n")
-    import sys
-    sys.modules.pop("sensor_lag", None)
-    text = cli("run", diagram, *out)[1]
-    assert CACHED not in text
+    assert CACHED not in run()
 
 
 def test_no_cache_when_turned_off(cli, cache, tmp_path, monkeypatch):

@@ -6,9 +6,23 @@ in chunks (in-process or on dask.distributed) and writes the results,
 ``metrics`` computes the step-response metrics, ``tuning`` runs the dead-band
 tuning of Sect. 4.1 with batches, and ``cli`` is ``divesim sweep``.
 """
-from .batch import SweepResult, batch_run, metric_signals, run_sweep  # noqa: F401
-from .variants import (Axis, Plan, SweepSpec, make_plan, parse_arg,  # noqa: F401
-                       spec_from_file, variant_seed)
+import importlib
+
+#: exported name -> its module; imported on first use, so that a library importing
+#: one submodule (``blocks.batch.measures``) does not load the batch runner
+_EXPORTS = {"SweepResult": "batch", "batch_run": "batch", "metric_signals": "batch",
+            "run_sweep": "batch", "Axis": "variants", "Plan": "variants",
+            "SweepSpec": "variants", "make_plan": "variants", "parse_arg": "variants",
+            "spec_from_file": "variants", "variant_seed": "variants"}
 
 __all__ = ["Axis", "Plan", "SweepSpec", "SweepResult", "batch_run", "make_plan",
            "metric_signals", "parse_arg", "run_sweep", "spec_from_file", "variant_seed"]
+
+
+def __getattr__(name: str):
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value
