@@ -212,3 +212,11 @@ def fmu_checks(c_host):
     def run(fmu, inputs, outputs, steps, dt):
         return check_exported_fmu(fmu, c_host, inputs, outputs, steps, dt)
     return run
+
+
+# Runs in the suite do not share the user's check and fuzzy caches (a report
+# cached by one test would change another's output); tests of the caches turn
+# them on in a folder of their own.
+import os  # noqa: E402
+
+os.environ["DIVESIM_CACHE"] = "off"
