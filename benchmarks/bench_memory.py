@@ -5,7 +5,9 @@
    step, in memory and streamed to an NPZ (``Simulator.run(stream=...)``).
 2. Batch: the same dive, 20 s, ``--lanes`` variants (default 10,000) as one
    batch logging the three metric signals every 10 ms (as a sweep chunk does;
-   plant.u0 on a grid, plant.k_Mq drawn, one seed each).
+   plant.u0 on a grid, plant.k_Mq drawn, one seed each), in memory and
+   streamed; and the same as one chunk of ``divesim sweep`` (the batch run,
+   then its metrics and depth-band statistics: ``blocks.batch.batch.run_chunk``).
 
 Each case runs in a child process that reports its peak resident set
 (``resource.getrusage(RUSAGE_SELF).ru_maxrss``) and its resident set just
@@ -50,17 +52,29 @@ else:
     from blocks.batch.variants import build_chunk, variant_seeds
     rng = np.random.default_rng(0)
     values = {"plant.u0": np.linspace(1.2, 1.8, lanes), "plant.k_Mq": rng.uniform(0.8, 1.2, lanes)}
+    seeds = [int(v) for v in variant_seeds(0, lanes)]
     sim = Simulator(build_chunk(df.data, df.path, values), s["dt"], s["t_end"], s["solver"],
                     ["plant.z", "ref.y", "stern.y"], 10, lanes=lanes)
-    kw["seeds"] = [int(v) for v in variant_seeds(0, lanes)]
+    kw["seeds"] = seeds
 if stream != "-":
     kw["stream"] = stream
 before = rss()
-res = sim.run(**kw)
-logged = res.t.nbytes + sum(v.nbytes for v in res.signals.values())
+if kind == "sweep":  # one chunk of divesim sweep: the batch run, then metrics and depth band
+    from blocks.batch.batch import ChunkTask, run_chunk
+    data = {k: v for k, v in df.data.items() if k != "sweep"}
+    sim_cfg = dict(df.simulation, log_every=10)
+    task = ChunkTask(0, 0, lanes, data, df.path, sim_cfg, ("plant.z", "ref.y", "stern.y"),
+                     values, np.asarray(seeds), 0)
+    part = run_chunk(task)
+    signals, samples = 3, int(part["t"].size)
+    logged = (signals * lanes + 1) * samples * 8
+else:
+    res = sim.run(**kw)
+    signals, samples = len(res.signals), int(res.t.size)
+    logged = res.t.nbytes + sum(v.nbytes for v in res.signals.values())
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 print(json.dumps({"logged": logged, "peak": peak, "before": before,
-                  "signals": len(res.signals), "samples": int(res.t.size)}))
+                  "signals": signals, "samples": samples}))
 """
 
 
@@ -109,6 +123,10 @@ def main(argv=None) -> int:
             if name == "this tree":
                 show(f"{name}, streamed to NPZ", child(tree, "batch", 20.0, args.lanes, npz),
                      True)
+        print(f"One sweep chunk of {args.lanes} variants (the batch run, then its metrics and "
+              "depth band, as divesim sweep)")
+        for name, tree in trees:
+            show(name, child(tree, "sweep", 20.0, args.lanes, None), True)
     return 0
 
 
