@@ -93,14 +93,15 @@ def run_chunk(task: ChunkTask, progress: Callable[[float], None] | None = None) 
     bad = ~np.isnan(diverged_t)
     table[bad] = np.nan
     good = ~bad
-    ok = y[good]
     count = int(good.sum())
+    every = count == n  # no copies of the signals when no variant diverged
+    ok = y if every else y[good]
     with np.errstate(all="ignore"):
         mean = ok.mean(axis=0) if count else np.full(res.t.size, np.nan)
         m2 = ((ok - mean) ** 2).sum(axis=0) if count else np.full(res.t.size, np.nan)
         lo = ok.min(axis=0) if count else np.full(res.t.size, np.nan)
         hi = ok.max(axis=0) if count else np.full(res.t.size, np.nan)
-        rmean = r[good].mean(axis=0) if count else np.full(res.t.size, np.nan)
+        rmean = (r if every else r[good]).mean(axis=0) if count else np.full(res.t.size, np.nan)
     return {"index": task.index, "start": task.start, "stop": task.stop,
             "fingerprint": task.fingerprint, "seeds": np.asarray(task.seeds, dtype=np.int64),
             "metrics": table, "diverged_t": diverged_t, "t": res.t, "count": count,
