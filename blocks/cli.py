@@ -230,7 +230,7 @@ def main(argv=None) -> int:
         return 2
     from .core import cleanup, phases
     previous = cleanup.install_signal_handlers()
-    phases.add("import", time.perf_counter() - phases.START)
+    phases.begin_command()
     try:
         try:
             code = COMMANDS[name][0](argv[1:])
