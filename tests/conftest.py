@@ -38,4 +38,3 @@ def cli(capsys):
         out, err = capsys.readouterr()
         return code, out, err
     return run
-
