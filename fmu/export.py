@@ -23,7 +23,8 @@ the hand-written FMI wrappers (``cosimulation.c``, ``fmi2Functions.c``,
   ``t_end`` (beyond it, the last draw is held).
 * ``--subsystem NAME``: only that flattened subsystem, its inports and
   outports as the FMU's inputs and outputs.
-* Only Co-Simulation is declared. Python-only blocks (no C form) are refused
+* Model Exchange is declared too when the part has no discrete block and
+  has continuous states (see ``_me_c``). Python-only blocks (no C form) are refused
   with a message naming them.
 """
 from __future__ import annotations
@@ -250,13 +251,13 @@ class Export:
         tun = [p for p in found if p.tunable]
         self.schedule = schedule
 
-        def generate(tun):
+        def generate(tun, **kw):
             wanted: dict[int, dict[str, str]] = {}
             for i, p in enumerate(tun):
                 wanted.setdefault(at[p.block], {})[p.attr] = f"LC[{i}]"
             gen = cgen.generate(schedule, SOLVERS[self.solver], self.dt, ratios, [], 1, 0, None,
                                 inputs=feeder_signals, outputs=out_signals,
-                                refuse_python_only="exporting an FMU", params=wanted)
+                                refuse_python_only="exporting an FMU", params=wanted, **kw)
             return gen, gen.params == wanted
 
         self.gen, complete = generate(tun)
@@ -265,6 +266,14 @@ class Export:
             self.gen, _ = generate(tun)
         self.tunable = tun
         used = {(p.block, p.attr) for p in tun}
+        # Model Exchange where the part is continuous: the same loop, evaluated at the
+        # importer's time (r[VR_T], right after the parameters) with the derivatives of its
+        # first stage written after the outputs (r[VR_DX])
+        self.model_exchange = (not any(blk.is_discrete for blk in schedule.blocks)
+                               and schedule.n_states > 0)
+        self.gen_me = None
+        if self.model_exchange:
+            self.gen_me, _ = generate(tun, time=f"LC[{len(tun)}]", derivatives="(Y + N_OUT)")
         self.constants = [p for p in found if (p.block, p.attr) not in used]
         strip = len(prefix_of(subsystem))
 
@@ -280,6 +289,8 @@ class Export:
             raise UserError(f"FMU variable names must be unique; {dup} name a port and a "
                             "parameter")
         blocks = schedule.blocks
+        self.state_names = [f"state.{blk.name[strip:]}.{n}" for blk in blocks
+                            for n in blk.continuous.names]
         self.x0 = [float(v) for blk in blocks for v in blk.continuous.initial]
         self.d0 = [float(v) for b, n in self.gen.d_layout for v in blocks[b].discrete.initial]
         self.n_held = len(self.gen.held)
@@ -291,11 +302,19 @@ class Export:
                for i, n in enumerate(self.inputs)]
         out += [Var(n, "output", f"Y{i}", 0.0, self.units[n])
                 for i, n in enumerate(self.outputs)]
+        if self.model_exchange:
+            out += [Var(f"der({n})", "der", f"DX{i}", 0.0, "", f"time derivative of {n}")
+                    for i, n in enumerate(self.state_names)]
         out += [Var(self.param_name(p), "tunable", f"P{i}", p.value, p.unit, p.doc)
                 for i, p in enumerate(self.tunable)]
+        out.append(Var("_t", "local", "T"))
         out += [Var(self.param_name(p), "constant", f"C{i}", p.value, p.unit,
                     p.doc + " (compiled in)") for i, p in enumerate(self.constants)]
-        out += [Var(f"_x{i}", "local", f"X{i}") for i in range(len(self.x0))]
+        if self.model_exchange:
+            out += [Var(n, "state", f"X{i}", self.x0[i], "", "continuous state")
+                    for i, n in enumerate(self.state_names)]
+        else:
+            out += [Var(f"_x{i}", "local", f"X{i}") for i in range(len(self.x0))]
         out += [Var(f"_d{i}", "local", f"D{i}") for i in range(len(self.d0))]
         out += [Var(f"_l{i}", "local", f"L{i}") for i in range(self.n_held)]
         out.append(Var("_k", "local", "K"))
@@ -305,7 +324,8 @@ class Export:
         from blocks.core.cemit import literal
         vs = self.variables()
         kinds = {"input": "KIND_INPUT", "output": "KIND_STATE", "tunable": "KIND_TUNABLE",
-                 "constant": "KIND_DERIVATIVE", "local": "KIND_DERIVATIVE"}
+                 "constant": "KIND_DERIVATIVE", "local": "KIND_DERIVATIVE",
+                 "state": "KIND_DERIVATIVE", "der": "KIND_DERIVATIVE"}
         first = {}
         for i, v in enumerate(vs):
             first.setdefault(v.c.rstrip("0123456789"), i)
@@ -317,7 +337,7 @@ class Export:
                  f"#define N_P {len(self.tunable)}",
                  f"#define N_X {len(self.x0)}", f"#define N_D {len(self.d0)}",
                  f"#define N_L {self.n_held}"]
-        for prefix in ("U", "Y", "P", "X", "D", "L", "K"):
+        for prefix in ("U", "Y", "DX", "P", "T", "X", "D", "L", "K"):
             lines.append(f"#define VR_{prefix} {first.get(prefix, 0)}")
         lines.append("#define REAL_START_VALUES { \\")
         lines += [f"    {literal(v.start)}, /* {v.name} */ \\" for v in vs]
@@ -340,22 +360,54 @@ class Export:
             "#define KIND_PARAMETER  4",
             "#define KIND_TUNABLE    5  /* a tunable parameter: settable at any time */",
             '#include "params.h"',
-            "/* Co-Simulation only: no continuous states are exposed for Model Exchange */",
-            "#define NX 0",
-            "#define VR_STATES VR_X",
-            "#define VR_DERIVATIVES VR_X",
+            *(["/* Model Exchange: the loop's continuous states and their derivatives */",
+               "#define NX N_X", "#define VR_STATES VR_X", "#define VR_DERIVATIVES VR_DX",
+               "#define VR_MODEL_TIME VR_T  /* cosimulation.c keeps it at the ME time */"]
+              if self.model_exchange else
+              ["/* Co-Simulation only: no continuous states are exposed for Model Exchange */",
+               "#define NX 0", "#define VR_STATES VR_X", "#define VR_DERIVATIVES VR_X"]),
             "#endif", ""])
+
+    @staticmethod
+    def _tables(g, tag: str) -> list[str]:
+        from blocks.core.cemit import literal
+        lines = []
+        for i, t in enumerate(g.tables):
+            body = ", ".join(literal(float(v)) for v in t) or "0.0"
+            lines.append(f"static const double {tag}{i}[] = {{{body}}};")
+        names = ", ".join(f"{tag}{i}" for i in range(len(g.tables))) or "0"
+        rows = ", ".join(str(r) for r in g.table_rows) or "0"
+        return lines + [f"static const double *const {tag}S[] = {{{names}}};",
+                        f"static const int64_t {tag}ROWS[] = {{{rows}}};"]
+
+    def _me_c(self) -> str:
+        """The Model Exchange evaluation: outputs and derivatives at r[VR_T], r[VR_X]."""
+        from blocks.core.cemit import PRELUDE
+        if not self.model_exchange:
+            return r"""
+/* Co-Simulation only: outputs at the current step from the current inputs */
+void model_update_derivatives(double r[N_REAL]) {
+    dv_outputs(r);
+}
+"""
+        src = self.gen_me.source.replace(PRELUDE, "", 1)
+        src = "\n".join(line for line in src.splitlines() if not line.startswith("typedef"))
+        src = src.replace("int64_t dv_run(", "static int64_t dv_me(", 1)
+        return "\n".join([src, *self._tables(self.gen_me.graph, "METAB"), r"""
+/* outputs and state derivatives at time r[VR_T] and state r[VR_X] from the current inputs:
+ * the first stage of one step of the loop, on a copy of the state */
+void model_update_derivatives(double r[N_REAL]) {
+    double x[N_X];
+    (void)dv_outputs;  /* Co-Simulation reads its outputs here too (r[VR_T] = k dt) */
+    memcpy(x, &r[VR_X], sizeof(x));
+    dv_me(0, 1, 1, x, 0, 0, 0, 0, METABS, METABROWS, &r[VR_P], 0, 0, &r[VR_U], &r[VR_Y], -1);
+}
+"""])
 
     def model_c(self) -> str:
         from blocks.core.cemit import literal
-        g = self.gen.graph
         src = self.gen.source.replace("int64_t dv_run(", "static int64_t dv_run(", 1)
-        tables = []
-        for i, t in enumerate(g.tables):
-            body = ", ".join(literal(float(v)) for v in t) or "0.0"
-            tables.append(f"static const double TAB{i}[] = {{{body}}};")
-        tnames = ", ".join(f"TAB{i}" for i in range(len(g.tables))) or "0"
-        trows = ", ".join(str(r) for r in g.table_rows) or "0"
+        tables = self._tables(self.gen.graph, "TAB")
         x0 = ", ".join(literal(v) for v in self.x0) or "0.0"
         d0 = ", ".join(literal(v) for v in self.d0) or "0.0"
         return "\n".join([
@@ -364,8 +416,6 @@ class Export:
             '#include <stdio.h>', '#include <string.h>', '#include "model.h"',
             src,
             *tables,
-            f"static const double *const TABLES[] = {{{tnames}}};",
-            f"static const int64_t ROWS[] = {{{trows}}};",
             f"static const double X0[] = {{{x0}}};",
             f"static const double D0[] = {{{d0}}};",
             f"static const double DT = {literal(self.dt)};",
@@ -374,7 +424,7 @@ class Export:
 /* outputs at the current step from the current inputs (a step of length 0) */
 static int64_t dv_outputs(double r[N_REAL]) {
     int64_t k = (int64_t)r[VR_K];
-    return dv_run(k, k + 1, 1, &r[VR_X], &r[VR_D], &r[VR_L], 0, 0, TABLES, ROWS, &r[VR_P], 0,
+    return dv_run(k, k + 1, 1, &r[VR_X], &r[VR_D], &r[VR_L], 0, 0, TABS, TABROWS, &r[VR_P], 0,
                   0, &r[VR_U], &r[VR_Y], k);
 }
 
@@ -388,7 +438,8 @@ void model_apply_initial_state(double r[N_REAL]) {
     for (i = 0; i < N_D; i++) r[VR_D + i] = D0[i];
     for (i = 0; i < N_L; i++) r[VR_L + i] = 0.0;
     r[VR_K] = 0.0;
-    dv_outputs(r);
+    r[VR_T] = 0.0;
+    model_update_derivatives(r);
 }
 
 ModelStatus model_validate(const double r[N_REAL], char *msg, size_t size) {
@@ -403,11 +454,7 @@ ModelStatus model_validate(const double r[N_REAL], char *msg, size_t size) {
 }
 
 void model_derivatives(const double r[N_REAL], const double x[NX], double dx[NX]) {
-    (void)r; (void)x; (void)dx;  /* Co-Simulation only */
-}
-
-void model_update_derivatives(double r[N_REAL]) {
-    dv_outputs(r);
+    (void)r; (void)x; (void)dx;  /* not used by the wrappers */
 }
 
 int model_is_unknown(unsigned int vr) { (void)vr; return 0; }
@@ -429,12 +476,13 @@ long model_do_step(double r[N_REAL], double H) {
     const double n = floor(H / DT + 0.5);
     int64_t k = (int64_t)r[VR_K];
     if (fabs(n * DT - H) > 1e-9 * (H > 1.0 ? H : 1.0)) return MODEL_STEP_NOT_MULTIPLE;
-    if (dv_run(k, k + (int64_t)n + 1, 1, &r[VR_X], &r[VR_D], &r[VR_L], 0, 0, TABLES, ROWS,
+    if (dv_run(k, k + (int64_t)n + 1, 1, &r[VR_X], &r[VR_D], &r[VR_L], 0, 0, TABS, TABROWS,
                &r[VR_P], 0, 0, &r[VR_U], &r[VR_Y], k + (int64_t)n) >= 0) return -1;
     r[VR_K] = (double)(k + (int64_t)n);
+    r[VR_T] = r[VR_K] * DT;  /* the time Model Exchange evaluates at, kept in step */
     return (long)n;
 }
-"""])
+""", self._me_c()])
 
     # ------------------------------------------------------------ XML
     def _units(self, vs) -> list[str]:
@@ -467,17 +515,25 @@ long model_do_step(double r[N_REAL], double H) {
             return f" unit={quoteattr(v.unit)}" if v.unit else ""
 
         cs_caps = ('canHandleVariableCommunicationStepSize="true" ')
+        index = {vr: i + 1 for i, (vr, _) in enumerate(shown)}
+        state_vr = {v.name: vr for vr, v in shown if v.kind == "state"}
         if version == "2.0":
+            sources = ['    <SourceFiles>',
+                       *[f'      <File name="{f}"/>' for f in _build.c_sources("2.0")],
+                       '    </SourceFiles>']
             lines = ['<?xml version="1.0" encoding="UTF-8"?>',
                      f'<fmiModelDescription fmiVersion="2.0" modelName="{self.name}" '
                      f'guid="{token}" description={desc} generationTool="divesim fmu export" '
                      'variableNamingConvention="structured" numberOfEventIndicators="0">',
+                     *([f'  <ModelExchange modelIdentifier="{self.name}" '
+                        'completedIntegratorStepNotNeeded="true" '
+                        'canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" '
+                        'canSerializeFMUstate="true">', *sources, '  </ModelExchange>']
+                       if self.model_exchange else []),
                      f'  <CoSimulation modelIdentifier="{self.name}" {cs_caps}'
                      'canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" '
                      'canSerializeFMUstate="true">',
-                     '    <SourceFiles>',
-                     *[f'      <File name="{f}"/>' for f in _build.c_sources("2.0")],
-                     '    </SourceFiles>', '  </CoSimulation>', *self._units(vs), f'  {exp}',
+                     *sources, '  </CoSimulation>', *self._units(vs), f'  {exp}',
                      '  <ModelVariables>']
             for vr, v in shown:
                 head = f'    <ScalarVariable {attrs(v)} valueReference="{vr}" '
@@ -491,17 +547,28 @@ long model_do_step(double r[N_REAL], double H) {
                     lines.append(head + 'causality="parameter" variability="tunable" '
                                  f'initial="exact"><Real start="{num(v.start)}"{unit(v)}/>'
                                  '</ScalarVariable>')
+                elif v.kind == "state":
+                    lines.append(head + 'causality="local" variability="continuous" '
+                                 'initial="calculated"><Real/></ScalarVariable>')
+                elif v.kind == "der":
+                    of = index[state_vr[v.name[4:-1]]]
+                    lines.append(head + 'causality="local" variability="continuous" '
+                                 f'initial="calculated"><Real derivative="{of}"/>'
+                                 '</ScalarVariable>')
                 else:
                     lines.append(head + 'causality="local" variability="constant" '
                                  f'initial="exact"><Real start="{num(v.start)}"{unit(v)}/>'
                                  '</ScalarVariable>')
             lines.append('  </ModelVariables>')
-            index = {vr: i + 1 for i, (vr, _) in enumerate(shown)}
             outs = [index[vr] for vr, v in shown if v.kind == "output"]
+            ders = [index[vr] for vr, v in shown if v.kind == "der"]
+            initial = sorted(outs + ders + [index[vr] for vr, v in shown if v.kind == "state"])
             lines += ['  <ModelStructure>', '    <Outputs>',
                       *[f'      <Unknown index="{i}"/>' for i in outs], '    </Outputs>',
+                      *(['    <Derivatives>', *[f'      <Unknown index="{i}"/>' for i in ders],
+                         '    </Derivatives>'] if ders else []),
                       '    <InitialUnknowns>',
-                      *[f'      <Unknown index="{i}"/>' for i in outs],
+                      *[f'      <Unknown index="{i}"/>' for i in initial],
                       '    </InitialUnknowns>', '  </ModelStructure>', '</fmiModelDescription>',
                       '']
             return "\n".join(lines)
@@ -509,6 +576,9 @@ long model_do_step(double r[N_REAL], double H) {
                  f'<fmiModelDescription fmiVersion="3.0" modelName="{self.name}" '
                  f'instantiationToken="{token}" description={desc} '
                  'generationTool="divesim fmu export" variableNamingConvention="structured">',
+                 *([f'  <ModelExchange modelIdentifier="{self.name}" '
+                    'needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" '
+                    'canSerializeFMUState="true"/>'] if self.model_exchange else []),
                  f'  <CoSimulation modelIdentifier="{self.name}" {cs_caps}hasEventMode="false" '
                  'canGetAndSetFMUState="true" canSerializeFMUState="true"/>',
                  *self._units(vs), f'  {exp}', '  <ModelVariables>',
@@ -525,14 +595,23 @@ long model_do_step(double r[N_REAL], double H) {
             elif v.kind == "tunable":
                 lines.append(head + 'causality="parameter" variability="tunable" '
                              f'start="{num(v.start)}"{unit(v)}/>')
+            elif v.kind == "state":
+                lines.append(head + 'causality="local" variability="continuous" '
+                             'initial="calculated"/>')
+            elif v.kind == "der":
+                lines.append(head + 'causality="local" variability="continuous" '
+                             f'initial="calculated" derivative="{state_vr[v.name[4:-1]]}"/>')
             else:
                 lines.append(head + 'causality="local" variability="constant" '
                              f'start="{num(v.start)}"{unit(v)}/>')
         lines.append('  </ModelVariables>')
         outs = [vr for vr, v in shown if v.kind == "output"]
+        ders = [vr for vr, v in shown if v.kind == "der"]
+        initial = sorted(outs + ders + list(state_vr.values()))
         lines += ['  <ModelStructure>',
                   *[f'    <Output valueReference="{vr}"/>' for vr in outs],
-                  *[f'    <InitialUnknown valueReference="{vr}"/>' for vr in outs],
+                  *[f'    <ContinuousStateDerivative valueReference="{vr}"/>' for vr in ders],
+                  *[f'    <InitialUnknown valueReference="{vr}"/>' for vr in initial],
                   '  </ModelStructure>', '</fmiModelDescription>', '']
         return "\n".join(lines)
 
@@ -592,7 +671,7 @@ def main(argv: list[str]) -> int:
     """``divesim fmu export DIAGRAM [...]``; prints the FMU's path."""
     from blocks.core.loader import load
     p = argparse.ArgumentParser(prog="divesim fmu export",
-                                description="Export a diagram as a Co-Simulation FMU.")
+                                description="Export a diagram (or one subsystem) as an FMU: Co-Simulation, and Model Exchange too when the part is continuous.")
     p.add_argument("diagram")
     p.add_argument("--inputs", default="", metavar="B.P,...",
                    help="input ports that become FMU inputs (their wires are cut); "

@@ -261,3 +261,47 @@ def test_fmpy_compile_rebuilds_an_exported_fmu_from_its_sources(plant_fmus, tmp_
     b = simulate_fmu(str(work), stop_time=5.0, output_interval=0.01, input=u)
     assert np.ptp(a["plant.z"]) > 1.0
     np.testing.assert_allclose(b["plant.z"], a["plant.z"], rtol=1e-13, atol=1e-15)
+
+
+SINE_PLANT = """
+name: sine_plant
+blocks:
+  plant: {type: auv_plant}
+  src: {type: sine, amplitude: 0.1, frequency: 0.2}
+wires:
+  - src.y -> plant.delta
+simulation: {t_end: 20, dt: 0.001, solver: rk4}
+"""
+
+
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_a_continuous_part_also_has_model_exchange(tmp_path, version):
+    """No discrete block: ModelExchange is declared; CVode on it matches solve_ivp of the
+    native block's own equations (the source's time dependence included)."""
+    from scipy.integrate import solve_ivp
+    (tmp_path / "p.yaml").write_text(SINE_PLANT)
+    df = load(tmp_path / "p.yaml", check_wiring=False)
+    fmu = export_fmu(df, tmp_path / f"p{version[0]}.fmu", outputs=["plant.z", "plant.theta"],
+                     fmi_version=version)
+    assert validate_fmu(str(fmu)) == []
+    md = read_model_description(str(fmu))
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert [v.name for v in md.modelVariables if v.name.startswith("der(")] == [
+        "der(state.plant.z)", "der(state.plant.theta)", "der(state.plant.q)"]
+    r = simulate_fmu(str(fmu), fmi_type="ModelExchange", solver="CVode",
+                     relative_tolerance=1e-10, stop_time=20.0, output_interval=0.1,
+                     output=["plant.z", "plant.theta"])
+    plant, src = df.diagram.blocks["plant"], df.diagram.blocks["src"]
+    ref = solve_ivp(lambda t, x: plant.derivatives(t, tuple(x), (src.output(t, (), ())[0], 0.0)),
+                    (0.0, 20.0), list(plant.continuous.initial), method="DOP853", rtol=1e-11,
+                    atol=1e-12, dense_output=True)
+    want = ref.sol(r["time"])
+    assert np.ptp(want[0]) > 1.0
+    np.testing.assert_allclose(r["plant.z"], want[0], rtol=0, atol=1e-6)
+    np.testing.assert_allclose(r["plant.theta"], want[1], rtol=0, atol=1e-6)
+
+
+def test_a_part_with_discrete_blocks_is_co_simulation_only(tmp_path):
+    df = load(REPO / "diagrams" / "anfsmc_dive_5m_sub.yaml", ["simulation.t_end=1"])
+    md = read_model_description(str(export_fmu(df, tmp_path, subsystem="auto")))
+    assert md.modelExchange is None and md.coSimulation is not None

@@ -73,7 +73,8 @@ def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: l
              log_every: int, last_step: int, lanes: int | None = None,
              inputs: dict[int, str] | None = None, outputs: list[int] | None = None,
              refuse_python_only: str | None = None,
-             params: dict[int, dict[str, str]] | None = None) -> Generated:
+             params: dict[int, dict[str, str]] | None = None, time: str | None = None,
+             derivatives: str | None = None) -> Generated:
     """C source of the loop (see the module docstring); blocks must be initialized.
 
     ``inputs`` maps signals to C expressions read instead of their producing
@@ -85,7 +86,11 @@ def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: l
     parameters, ``LC[i]``) instead of being folded as constants. A block
     whose code cannot take a symbol there (Python branching on it) keeps its
     values as constants; ``Generated.params`` says what was used and
-    ``Generated.notes`` why a block's were dropped.
+    ``Generated.notes`` why a block's were dropped. ``time`` is the C
+    expression of the major step's time (default ``(double)k * H``; an FMU's
+    Model Exchange interface reads it from its variables), ``derivatives``
+    a C array the first Runge-Kutta stage's state derivatives are written to
+    (the derivatives at the major step, for Model Exchange).
     """
     inputs = inputs or {}
     params = dict(params or {})
@@ -110,7 +115,8 @@ def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: l
         try:
             with _no_gc():  # a large graph is many small objects: no cycles to collect
                 gen = _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step,
-                                lanes, python_only, inputs, outputs or [], params)
+                                lanes, python_only, inputs, outputs or [], params,
+                                time or "(double)k * H", derivatives)
             gen.notes += notes
             gen.params = params
             return gen
@@ -139,7 +145,7 @@ def _no_gc():
 
 
 def _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step, lanes,
-              python_only, inputs, outputs, params) -> Generated:
+              python_only, inputs, outputs, params, time, derivatives) -> Generated:
     s = schedule
     blocks = s.blocks
     g = Graph(lanes)
@@ -165,7 +171,7 @@ def _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step, l
     try:
         return _emit(s, g, em, tableau, h, ratios, log_signals, log_every, last_step, lanes,
                      python_only, discrete, continuous, held, held_var, d_layout, d_var, nx,
-                     bound, inputs, outputs)
+                     bound, inputs, outputs, time, derivatives)
     finally:
         for bt in bound.values():
             bt.restore()
@@ -173,7 +179,7 @@ def _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step, l
 
 def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, python_only,
           discrete, continuous, held, held_var, d_layout, d_var, nx, bound, inputs,
-          out_signals) -> Generated:
+          out_signals, time, derivatives) -> Generated:
     blocks = s.blocks
     sig: dict[int, object] = {}                 # signal index -> node of its current value
     fed = {s.producer(j)[0]: g.leaf(c) for j, c in inputs.items()}  # block -> input leaf
@@ -246,7 +252,7 @@ def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, py
     width = 1 + len(log_signals)
 
     em.indent = "      "
-    em.line("const double t = (double)k * H;")
+    em.line(f"const double t = {time};")
     t_major = g.leaf("t")
     # -- major step: outputs in sorted order
     for b in s.order:
@@ -355,6 +361,8 @@ def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, py
             off = s.state_offset[b]
             for m, c in enumerate(cs):
                 em.line(f"const double k{i}_{off + m} = {c};")
+                if derivatives and i == 0:
+                    em.line(f"{derivatives}[{off + m}] = k0_{off + m};")
     for n in range(nx):
         terms = " + ".join((f"{literal(w)} * " if w != 1.0 else "") + f"k{i}_{n}"
                            for i, w in enumerate(tab.b_num))

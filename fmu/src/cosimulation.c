@@ -349,6 +349,9 @@ CsStatus cs_set_time(ModelInstance *inst, const char *function, double time) {
     if (cs_invalid_state(inst, function, EventMode | ContinuousTimeMode)
         || cs_wrong_interface(inst, function, CS_MODEL_EXCHANGE)) return CS_ERROR;
     inst->time = time;
+#ifdef VR_MODEL_TIME
+    inst->r[VR_MODEL_TIME] = time;  /* a model whose equations read the time (config.h) */
+#endif
     return CS_OK;
 }
 
