@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd, read_ssv
+from fmpy.validation import validate_fmu
 
 from blocks.core import Simulator
 from blocks.core.loader import load
@@ -61,6 +62,11 @@ def ssps(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
+def hand_plant(tmp_path_factory):
+    return fmubuild.build_fmu(tmp_path_factory.mktemp("hand"))
+
+
+@pytest.fixture(scope="module")
 def delay_native():
     return native(DELAY)
 
@@ -70,7 +76,7 @@ def feed_native():
     return native(FEED)
 
 
-def test_the_archive_is_valid_ssp_with_one_fmu_per_part(ssps):
+def test_the_archive_is_valid_ssp_with_one_fmu_per_part(ssps, tmp_path):
     ssp = ssps["delay"]
     with zipfile.ZipFile(ssp) as zf:
         names = set(zf.namelist())
@@ -84,6 +90,11 @@ def test_the_archive_is_valid_ssp_with_one_fmu_per_part(ssps):
              for c in ssd.system.connections}
     assert links == {("rest", f"plant.{s}", "auto", f"auto.ctrl.{s}") for s in ("z", "theta", "q")
                      } | {("auto", "auto.stern.y", "rest", "plant.delta")}
+    with zipfile.ZipFile(ssp) as zf:
+        for part in ("auto", "rest"):
+            fmu = Path(tmp_path) / f"{part}.fmu"
+            fmu.write_bytes(zf.read(f"resources/{part}.fmu"))
+            assert validate_fmu(str(fmu)) == []
     values = {p.name: float(p.value) for p in read_ssv(str(ssp), "resources/auto.ssv").parameters}
     assert values["ref.final"] == 5.0 and values["auto.stern.upper"] == pytest.approx(25 * np.pi / 180)
 
@@ -151,7 +162,7 @@ def test_whole_loop_as_one_fmu_matches_native(ssps):
 
 
 def test_controller_fmu_alone_with_the_hand_written_plant_fmu(tmp_path, delay_native,
-                                                              fmu_checks):
+                                                              fmu_checks, hand_plant):
     """Acceptance: `fmu export --subsystem auto` + AUVDiving.fmu wired in libcosim."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimSlave import CosimLocalSlave
@@ -159,7 +170,7 @@ def test_controller_fmu_alone_with_the_hand_written_plant_fmu(tmp_path, delay_na
     out = fmu_checks(ctrl, {"z_d": 5.0, "z": 1.0, "theta": 0.05, "q": 0.0},
                      ["delta", "S"], 50, 0.01)
     assert out[0] != 0.0
-    plant = fmubuild.build_fmu(tmp_path / "plant")
+    plant = hand_plant
     ex = CosimExecution.from_step_size(step_size=STEP_NS)
     c = ex.add_local_slave(CosimLocalSlave(fmu_path=str(ctrl), instance_name="ctrl"))
     p = ex.add_local_slave(CosimLocalSlave(fmu_path=str(plant), instance_name="plant"))
@@ -176,8 +187,8 @@ def test_controller_fmu_alone_with_the_hand_written_plant_fmu(tmp_path, delay_na
                                atol=1e-9)
 
 
-def test_bad_input_is_a_user_error(cli, tmp_path):
-    fmu = fmubuild.build_fmu(tmp_path / "hand")
+def test_bad_input_is_a_user_error(cli, tmp_path, hand_plant):
+    fmu = hand_plant
     code, out, err = cli("ssp", REPO / "diagrams" / "anfsmc_dive_5m_fmu.yaml", "--set",
                          f"plant.path={fmu}", "-o", tmp_path / "x.ssp")
     assert code == 2 and "block 'plant' (fmu) has no C form" in err
