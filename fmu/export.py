@@ -261,6 +261,7 @@ class Export:
             return gen, gen.params == wanted
 
         self.gen, complete = generate(tun)
+        self.notes = list(self.gen.notes)  # e.g. parameters a block's code could not take
         if not complete:  # a block's code could not take them: number the rest again
             tun = [p for p in tun if at[p.block] in self.gen.params]
             self.gen, _ = generate(tun)
@@ -689,10 +690,13 @@ def main(argv: list[str]) -> int:
     df = load(args.diagram, args.overrides, check_wiring=False)
     split = lambda s: [x.strip() for x in s.split(",") if x.strip()]  # noqa: E731
     try:
-        path = export_fmu(df, args.out, split(args.inputs) or None, split(args.outputs) or None,
-                          args.fmi_version, args.name, args.subsystem)
+        ex = Export(df, split(args.inputs) or None, split(args.outputs) or None, args.name,
+                    args.subsystem)
+        path = ex.write(args.out, args.fmi_version)
     except _build.FmuBuildError as exc:
         print(f"divesim fmu export: error: {exc}", file=sys.stderr)
         return 1
+    for note in ex.notes:
+        print(f"divesim fmu export: note: {note}", file=sys.stderr)
     print(path)
     return 0

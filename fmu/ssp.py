@@ -215,12 +215,18 @@ def ssv_xml(c: Component) -> str:
     return "\n".join(lines)
 
 
-def write_ssp(df, out: str | Path, parts=None, outputs=None, fmi_version: str = "2.0") -> Path:
-    """Write the SSP of loaded diagram file ``df`` to ``out`` (a file, written atomically)."""
+def write_ssp(df, out: str | Path, parts=None, outputs=None, fmi_version: str = "2.0",
+              notes: list[str] | None = None) -> Path:
+    """Write the SSP of loaded diagram file ``df`` to ``out`` (a file, written atomically).
+
+    ``notes`` (a list) receives the exports' notes (parameters kept constant, and why).
+    """
     out = Path(out)
     if out.suffix.lower() != ".ssp":
         raise UserError(f"-o {out}: an SSP archive's name ends in .ssp")
     comps = plan(df, parts, outputs)
+    if notes is not None:
+        notes += [f"part {c.part.name}: {n}" for c in comps for n in c.export.notes]
     name = df.diagram.name
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="dvssp-") as tmp:

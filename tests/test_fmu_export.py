@@ -305,3 +305,41 @@ def test_a_part_with_discrete_blocks_is_co_simulation_only(tmp_path):
     df = load(REPO / "diagrams" / "anfsmc_dive_5m_sub.yaml", ["simulation.t_end=1"])
     md = read_model_description(str(export_fmu(df, tmp_path, subsystem="auto")))
     assert md.modelExchange is None and md.coSimulation is not None
+
+
+def test_a_parameter_the_code_branches_on_stays_a_constant_with_a_note(tmp_path):
+    """The detection says tunable (setup ignores k), tracing says no (Python `if` on it)."""
+    from types import SimpleNamespace
+
+    from blocks.core.block import Block, Param
+    from blocks.core.diagram import Diagram
+    from blocks.std.sources import Constant
+    from fmu.export import Export
+
+    class Branchy(Block):
+        type_name = "branchy_test"
+        params = {"k": Param(2.0, "gain, or sign flip when <= 0"),
+                  "g": Param(3.0, "a plain gain", "1/s")}
+
+        def setup(self):
+            self.declare_input("u")
+            self.declare_output("y")
+            self.declare_output("z")
+
+        def output(self, t, x, u):
+            return (u[0] * self.k if self.k > 0 else -u[0], self.g * u[0])
+
+    d = Diagram("branchy")
+    d.add(Constant("c", value=1.5))
+    d.add(Branchy("b"))
+    d.connect("c.y", "b.u")
+    df = SimpleNamespace(diagram=d, path=str(tmp_path / "branchy.yaml"),
+                         simulation={"dt": 0.01, "solver": "rk4", "t_end": 1.0, "seed": 0})
+    ex = Export(df, outputs=["b.y", "b.z"])
+    assert [ex.param_name(p) for p in ex.tunable] == ["c.value"]
+    assert {ex.param_name(p) for p in ex.constants} == {"b.k", "b.g"}
+    assert any("block 'b': parameters k, g compiled as constants" in n for n in ex.notes)
+    r = simulate_fmu(str(ex.write(tmp_path)), stop_time=0.1, output_interval=0.01,
+                     start_values={"c.value": -2.0})
+    np.testing.assert_array_equal(r["b.y"], -4.0)  # k = 2 compiled in, c.value tuned
+    np.testing.assert_array_equal(r["b.z"], -6.0)

@@ -196,6 +196,8 @@ def test_bad_input_is_a_user_error(cli, tmp_path, hand_plant):
     assert code == 2 and "'auto.ctrll' matches no block" in err and "auto.ctrl" in err
     code, out, err = cli("ssp", FEED, "--part", "ctrl", "-o", tmp_path / "x.ssp")
     assert code == 2 and "NAME=PATTERN" in err
+    code, out, err = cli("ssp", FEED, "--outputs", "plant.zz", "-o", tmp_path / "x.ssp")
+    assert code == 2 and "no output port 'plant.zz'" in err and "plant.z" in err
     code, out, err = cli("ssp", FEED, "-o", tmp_path / "x.zip")
     assert code == 2 and "ends in .ssp" in err
     assert not list(tmp_path.glob("x.*"))

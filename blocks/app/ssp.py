@@ -34,10 +34,13 @@ def cmd_ssp(argv) -> int:
     parts = [parse_part(t) for t in args.part]
     df = load(args.diagram, args.overrides)
     outputs = [x.strip() for x in args.outputs.split(",") if x.strip()]
+    notes: list[str] = []
     try:
-        path = write_ssp(df, args.out, parts, outputs, args.fmi_version)
+        path = write_ssp(df, args.out, parts, outputs, args.fmi_version, notes)
     except FmuBuildError as exc:
         print(f"divesim ssp: error: {exc}", file=sys.stderr)
         return 1
+    for note in notes:
+        print(f"divesim ssp: note: {note}", file=sys.stderr)
     print(path)
     return 0
