@@ -275,7 +275,7 @@ simulation: {t_end: 20, dt: 0.001, solver: rk4}
 
 
 @pytest.mark.parametrize("version", ["2.0", "3.0"])
-def test_a_continuous_part_also_has_model_exchange(tmp_path, version):
+def test_a_continuous_part_also_has_model_exchange(tmp_path, version, fmu_checks):
     """No discrete block: ModelExchange is declared; CVode on it matches solve_ivp of the
     native block's own equations (the source's time dependence included)."""
     from scipy.integrate import solve_ivp
@@ -299,6 +299,8 @@ def test_a_continuous_part_also_has_model_exchange(tmp_path, version):
     assert np.ptp(want[0]) > 1.0
     np.testing.assert_allclose(r["plant.z"], want[0], rtol=0, atol=1e-6)
     np.testing.assert_allclose(r["plant.theta"], want[1], rtol=0, atol=1e-6)
+    if version == "3.0":  # 2.0 exports go through them in the other tests
+        fmu_checks(fmu, {}, ["plant.z", "plant.theta"], 100, 0.01)
 
 
 def test_a_part_with_discrete_blocks_is_co_simulation_only(tmp_path):
