@@ -228,7 +228,7 @@ def _dispatch(argv: list[str]) -> int:
               "see divesim --help", file=sys.stderr)
         return 2
     from .core import phases
-    phases.add("import", time.perf_counter() - phases.START)
+    phases.begin_command()
     return COMMANDS[name][0](argv[1:])
 
 

@@ -23,3 +23,22 @@ def test_import_blocks_imports_no_heavy_library():
 
 def test_the_cli_and_its_commands_import_no_heavy_library():
     assert _imported_after("import blocks.cli as c; c._extra_commands()") == []
+
+
+def test_divesim_profile_prints_the_phase_split(cli, tmp_path, monkeypatch, repo):
+    monkeypatch.setenv("DIVESIM_PROFILE", "1")
+    for _ in range(2):  # a second in-process command starts its own split
+        code, out, err = cli("run", repo / "tests" / "data" / "small.yaml", "--out",
+                             tmp_path / "o", "--no-progress")
+        assert code == 0 and "ran small" in out
+        line = [x for x in err.splitlines() if x.startswith("divesim-profile: ")]
+        assert len(line) == 1
+        split = json.loads(line[0].split(": ", 1)[1])
+        phases = ("import", "parse", "compile", "checks", "simulate", "write")
+        assert set(split) == set(phases) | {"total"}
+        assert all(v >= 0 for v in split.values())
+        assert sum(split[p] for p in phases) <= split["total"] + 1e-5
+    assert split["import"] == 0.0
+    monkeypatch.delenv("DIVESIM_PROFILE")
+    assert "divesim-profile" not in cli("run", repo / "tests" / "data" / "small.yaml", "--out",
+                                        tmp_path / "o", "--no-progress")[2]

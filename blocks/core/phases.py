@@ -22,6 +22,20 @@ def enabled() -> bool:
     return os.environ.get("DIVESIM_PROFILE", "") not in ("", "0")
 
 
+_imported = False
+_begun = START
+
+
+def begin_command() -> None:
+    """Start a command's split: its ``import`` phase is the time since ``blocks`` began
+    importing for the process's first command, 0 for later ones (in-process calls)."""
+    global _imported, _begun
+    _times.clear()
+    _begun = time.perf_counter()
+    add("import", 0.0 if _imported else _begun - START)
+    _imported = True
+
+
 def add(name: str, seconds: float) -> None:
     _times[name] = _times.get(name, 0.0) + seconds
 
@@ -39,7 +53,6 @@ def phase(name: str):
 def report() -> None:
     """Print the phases to stderr (only with ``DIVESIM_PROFILE`` set)."""
     if enabled():
-        total = time.perf_counter() - START
         out = {k: round(v, 6) for k, v in _times.items()}
-        out["total"] = round(total, 6)
+        out["total"] = round(_times.get("import", 0.0) + time.perf_counter() - _begun, 6)
         sys.stderr.write("divesim-profile: " + json.dumps(out) + "\n")
