@@ -1,6 +1,7 @@
 """Shared helpers for the divesim tests (kept small on purpose)."""
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -10,6 +11,11 @@ REPO = Path(__file__).resolve().parents[1]
 # Test the tree these tests live in, whatever the editable install points at.
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
+
+# Runs in the suite do not share the user's check and fuzzy caches (a report
+# cached by one test would change another's output); tests of the caches turn
+# them on in a folder of their own.
+os.environ["DIVESIM_CACHE"] = "off"
 
 import blocks  # noqa: E402,F401  (registers every block type)
 
@@ -212,11 +218,3 @@ def fmu_checks(c_host):
     def run(fmu, inputs, outputs, steps, dt):
         return check_exported_fmu(fmu, c_host, inputs, outputs, steps, dt)
     return run
-
-
-# Runs in the suite do not share the user's check and fuzzy caches (a report
-# cached by one test would change another's output); tests of the caches turn
-# them on in a folder of their own.
-import os  # noqa: E402
-
-os.environ["DIVESIM_CACHE"] = "off"
