@@ -32,13 +32,12 @@ def _driver_of(df, block_name: str, port: str):
 
 
 def sliding_zeros(plant: AUVPlant, c_z: float, c_theta: float, c_q: float) -> np.ndarray:
-    """Poles of the sliding dynamics on S = c_z (z - z_d) + c_theta theta + c_q q = 0."""
-    import control  # python-control is slow to import: only checks pay for it
-
-    from ..core import linearize as lin
-    ss = lin.linearize_block(plant, x=(0.0, 0.0, 0.0), u=(0.0, 0.0))
-    siso = control.ss(ss.A, ss.B[:, :1], np.array([[c_z, c_theta, c_q]]), 0.0)
-    return np.atleast_1d(control.zeros(siso))
+    """Poles of the sliding dynamics on S = c_z (z - z_d) + c_theta theta + c_q q = 0:
+    the transmission zeros from delta to S of the plant linearised at rest (numpy,
+    sorted by real part; python-control agrees, tested)."""
+    from ..core import linearize as lin, siso
+    A, B, _, _ = lin.block_jacobian(plant, (0.0, 0.0, 0.0), (0.0, 0.0))
+    return siso.zeros(siso.ss(A, B[:, :1], [[c_z, c_theta, c_q]], 0.0))
 
 
 def check_sliding(df, report) -> None:

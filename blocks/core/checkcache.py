@@ -79,7 +79,8 @@ def cache_key(df, checks) -> str:
     """The key of ``df``'s report under the check functions ``checks``."""
     fns = [(getattr(c, "__module__", ""), getattr(c, "__qualname__", repr(c))) for c in checks]
     sim = json.dumps(df.simulation, sort_keys=True, default=str)
-    return usercache.key(df.sha256, sim, fns, _files_stamp(df.diagram), _code_stamp())
+    return usercache.key("run checks", df.sha256, sim, fns, _files_stamp(df.diagram),
+                         _code_stamp())
 
 
 def lookup(key: str) -> dict | None:

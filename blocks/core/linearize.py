@@ -1,4 +1,5 @@
-"""Trim and linearisation of blocks and diagrams with python-control.
+"""Trim and linearisation of blocks and diagrams (python-control systems, imported
+when one is built: the loop check of ``divesim run`` uses the plain matrices).
 
 For analysis a diagram is read as a continuous system: its continuous states
 are the states, and a discrete block is evaluated as its output function with
@@ -9,7 +10,6 @@ from __future__ import annotations
 
 from typing import Sequence
 
-import control
 import numpy as np
 from scipy import optimize
 
@@ -61,6 +61,7 @@ def linearize_block(block: Block, x=None, u=None, t: float = 0.0,
     x = np.asarray(block.continuous.initial if x is None else x, dtype=float)
     u = np.zeros(len(block.inputs)) if u is None else np.asarray(u, dtype=float)
     A, B, C, D = block_jacobian(block, x, u, t, numeric)
+    import control
     return control.ss(A, B, C, D, name=block.name,
                       states=list(block.continuous.names) or None,
                       inputs=[p.name for p in block.inputs],
@@ -285,6 +286,7 @@ def linearize_diagram(diagram: Diagram, inputs: Sequence[str], outputs: Sequence
     f, sched = diagram_function(diagram, inputs)
     measures = [_measure(sched, o) for o in outputs]
     A, B, C, D = _jacobian(f, sched, _x0(sched, x), len(inputs), measures, t)
+    import control
     return control.ss(A, B, C, D, name=diagram.name,
                       states=[label(n) for n in sched.state_names] or None,
                       inputs=[label(n) for n in inputs], outputs=[label(n) for n in outputs])
@@ -297,12 +299,19 @@ def loop_gain(diagram: Diagram, point: str, x=None, t: float = 0.0) -> control.S
     ``L = -dv/dw`` where ``v`` is the signal that would arrive there: with the
     loop closed, the sensitivity at ``point`` is ``1/(1 + L)``.
     """
+    A, B, C, D, sched = loop_gain_matrices(diagram, point, x, t)
+    import control
+    return control.ss(A, B, C, D, name=f"L_{label(point)}",
+                      states=[label(n) for n in sched.state_names] or None,
+                      inputs=[label(point) + "_in"], outputs=[label(point) + "_back"])
+
+
+def loop_gain_matrices(diagram: Diagram, point: str, x=None, t: float = 0.0):
+    """``(A, B, C, D, schedule)`` of :func:`loop_gain` (the signs already negated)."""
     f, sched = diagram_function(diagram, (), open_at=point)
     _, sig = resolve_point(sched, point)
     A, B, C, D = _jacobian(f, sched, _x0(sched, x), 1, [lambda s, _i: s[sig]], t)
-    return control.ss(A, B, -C, -D, name=f"L_{label(point)}",
-                      states=[label(n) for n in sched.state_names] or None,
-                      inputs=[label(point) + "_in"], outputs=[label(point) + "_back"])
+    return A, B, -C, -D, sched
 
 
 def closed_loop_poles(diagram: Diagram, x=None, t: float = 0.0) -> tuple[np.ndarray, object]:
@@ -321,6 +330,7 @@ def label(name: str) -> str:
 
 def describe(sys: control.StateSpace) -> str:
     """A text report: A, B, C, D, poles (damping, natural frequency), zeros, ranks."""
+    import control
     np.set_printoptions(precision=5, suppress=True, linewidth=110)
     lines = [f"states:  {', '.join(sys.state_labels)}",
              f"inputs:  {', '.join(sys.input_labels)}",

@@ -22,6 +22,9 @@ class CheckReport:
     """What the checks found: warnings to act on, and notes (trim, margins...)."""
     warnings: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    #: False for ``divesim run``: the checks give every warning but may leave out
+    #: notes that only ``divesim check`` prints (the loop margins)
+    full: bool = True
 
 
 #: Checks: f(diagram_file, report) -> None; the generic loop check, then those
@@ -105,12 +108,12 @@ def finals_for(df: DiagramFile) -> list[tuple[str, str]]:
     return list(labels.items())[:8]
 
 
-def run_checks(df: DiagramFile) -> CheckReport:
+def run_checks(df: DiagramFile, full: bool = True) -> CheckReport:
     """Every check of :data:`CHECKS`. A check that cannot be done for these values
     (an overflow, a singular matrix, a failed trim...) adds a warning "cannot
     check: ..." and the others go on; user errors (e.g. a bad sweep section) stop."""
     import warnings
-    report = CheckReport()
+    report = CheckReport(full=full)
     for check in CHECKS:
         try:
             with warnings.catch_warnings(), np.errstate(all="ignore"):
@@ -125,17 +128,18 @@ def run_checks(df: DiagramFile) -> CheckReport:
 
 
 def run_checks_cached(df: DiagramFile) -> tuple[CheckReport, bool]:
-    """:func:`run_checks`, or the report of an earlier identical check from the user
-    cache (:mod:`~blocks.core.checkcache`); also whether it came from the cache."""
+    """:func:`run_checks` for ``divesim run`` (every warning; no margins), or the report
+    of an earlier identical run from the user cache (:mod:`~blocks.core.checkcache`);
+    also whether it came from the cache."""
     from . import checkcache
     try:
         key = checkcache.cache_key(df, CHECKS)
     except Exception:  # a key that cannot be taken only costs the cache
-        return run_checks(df), False
+        return run_checks(df, full=False), False
     hit = checkcache.lookup(key)
     if hit is not None:
-        return CheckReport(hit["warnings"], hit["notes"]), True
-    report = run_checks(df)
+        return CheckReport(hit["warnings"], hit["notes"], full=False), True
+    report = run_checks(df, full=False)
     checkcache.store(key, report.warnings, report.notes)
     return report, False
 

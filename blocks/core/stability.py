@@ -88,8 +88,13 @@ def _fmt(poles) -> str:
                      for p in np.asarray(poles, complex))
 
 
-def analyse(diagram, t: float, dt: float) -> dict:
-    """Trim, closed-loop poles and per-loop margins; raises UserError if no trim exists."""
+def analyse(diagram, t: float, dt: float, margins_too: bool = True) -> dict:
+    """Trim, closed-loop poles and per-loop margins; raises UserError if no trim exists.
+
+    ``margins_too=False`` (``divesim run``, which prints only the warnings) leaves
+    the margins out and finds the poles with the sampling delay in numpy
+    (:mod:`~blocks.core.siso`), so python-control is not imported.
+    """
     from . import linearize as lin
     try:  # the operating point that grows out of rest, else where a coarse run ends
         trim = lin.trim_diagram(diagram, t, continuation=CONTINUATION)
@@ -109,15 +114,21 @@ def analyse(diagram, t: float, dt: float) -> dict:
     out = {"trim": trim, "poles": poles, "loops": []}
     for i, loop in enumerate(loops):
         point = opening_point(diagram, loop)
-        L = lin.loop_gain(diagram, point, x, t)
         delay, sampled = sampled_delay(diagram, loop)
         entry = {"blocks": loop, "path": loop_path(diagram, loop, point.split(".")[0]),
-                 "point": point, "L": L, "delay": delay, "sampled": sampled,
+                 "point": point, "delay": delay, "sampled": sampled,
                  "unstable": unstable.get(i, [])}
-        entry.update(margins(with_delay(L, delay)))
+        if margins_too:
+            L = entry["L"] = lin.loop_gain(diagram, point, x, t)
+            entry.update(margins(with_delay(L, delay)))
         if delay and not entry["unstable"]:
-            import control
-            closed = control.feedback(with_delay(L, delay), 1).poles()
+            if margins_too:
+                import control
+                closed = control.feedback(with_delay(L, delay), 1).poles()
+            else:
+                from . import siso
+                L = siso.ss(*lin.loop_gain_matrices(diagram, point, x, t)[:4])
+                closed = siso.feedback_poles(siso.series(L, siso.pade(delay)))
             entry["unstable_with_delay"] = [p for p in closed if p.real > UNSTABLE]
         out["loops"].append(entry)
     out["unstable_outside"] = unstable.get(-1, [])
@@ -125,7 +136,8 @@ def analyse(diagram, t: float, dt: float) -> dict:
 
 
 def check_loops(df, report) -> None:
-    """The generic closed-loop check (see the module docstring)."""
+    """The generic closed-loop check (see the module docstring); without the margins
+    when ``report.full`` is False."""
     from .surrogate import for_analysis
     if not feedback_loops(df.diagram):
         return
@@ -138,8 +150,9 @@ def check_loops(df, report) -> None:
         return
     report.notes.extend(swapped)
     t = float(df.simulation["t_end"])
+    full = getattr(report, "full", True)
     try:
-        result = analyse(diagram, t, float(df.simulation["dt"]))
+        result = analyse(diagram, t, float(df.simulation["dt"]), margins_too=full)
     except UserError as exc:
         report.warnings.append(f"could not linearise the loop at trim ({exc}); the loop may "
                                "be unstable or may not settle within t_end")
@@ -157,6 +170,8 @@ def check_loops(df, report) -> None:
                 f"{name} is UNSTABLE once the sampling delay of {', '.join(loop['sampled'])} "
                 f"(T/2 = {loop['delay']:g} s) is counted: poles "
                 f"{_fmt(loop['unstable_with_delay'])}")
+        if "gain_margin_db" not in loop:
+            continue  # divesim run: no margins (it prints only the warnings)
         gm = loop["gain_margin_db"]
         delay = (f"; sampled {', '.join(loop['sampled'])} counted as a delay of "
                  f"{loop['delay']:g} s (Padé)" if loop["sampled"] else "")
