@@ -200,12 +200,12 @@ def test_a_swallowed_interrupt_is_acted_on_at_the_next_chunk(cli, tmp_path, monk
     from blocks.core import runner
     real_checks = runner.run_checks
 
-    def checks_that_swallow(df):
+    def checks_that_swallow(df, **kw):
         try:
             kill_self(signal.SIGINT)
         except KeyboardInterrupt:
             pass  # what the library did
-        return real_checks(df)
+        return real_checks(df, **kw)
     monkeypatch.setattr(runner, "run_checks", checks_that_swallow)
     steps = []
     real_run = Simulator.run
