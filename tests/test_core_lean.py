@@ -218,3 +218,28 @@ def test_the_rewritten_source_is_valid_and_smaller():
                            sim.log_signals, 1, sim.n_steps, checked=True)[0]
     ast.parse(sim.generated[0])
     assert len(sim.generated[0].splitlines()) < len(ref.splitlines())
+
+
+def test_a_long_chain_is_rewritten_without_deep_nesting():
+    """300 gains in a row: values read once are moved into their reader, but not into one
+    expression 300 deep (too deep to compile)."""
+    d = Diagram()
+    d.add(Sine("src"))
+    prev = "src.y"
+    for i in range(300):
+        d.add(Gain(f"g{i}", k=1.001))
+        d.connect(prev, f"g{i}.u")
+        prev = f"g{i}.y"
+    d.add(Integrator("x"))
+    d.connect(prev, "x.u")
+    make = lambda: Simulator(d, 0.01, 0.2, log=["x.y", "g299.y"])  # noqa: E731
+    sim = make()
+    plain = codegen.generate(sim.schedule, codegen.SOLVERS["rk4"], 0.01, sim.ratios,
+                             sim.log_signals, 1, sim.n_steps, optimize=False)[0]
+    assert len(sim.generated[0].splitlines()) < len(plain.splitlines())  # rewritten
+
+    def depth(node):
+        return 1 + max((depth(c) for c in ast.iter_child_nodes(node)), default=0)
+    assert depth(ast.parse(sim.generated[0])) < 60
+    lean, ref = run_both(make)
+    assert_same_bits(lean, ref)

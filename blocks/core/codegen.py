@@ -290,9 +290,15 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     L.append("    return run_chunk")
     L[values_at:values_at] = [f"    {key} = V['{key}']" for key in values]
     source = "\n".join(L) + "\n"
-    if single and optimize:
+    if single and optimize and len(L) <= MAX_OPTIMIZED_LINES:
         source = _optimize(source)
     return source, values
+
+
+#: Longest generated loop (lines) the passes rewrite: they take about 0.3 ms a line
+#: and grow a little faster than linearly, so a very large diagram keeps the plain
+#: loop rather than waiting seconds for it (same values either way).
+MAX_OPTIMIZED_LINES = 2000
 
 
 def _optimize(source: str) -> str:

@@ -98,14 +98,48 @@ def assigned(stmts) -> set[str]:
     """Every name ``stmts`` assign (loop targets included), however deep."""
     out = set()
     for stmt in stmts:
-        for node in ast.walk(stmt):
-            if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
-                out.add(node.id)
+        if isinstance(stmt, ast.Assign) and all(isinstance(t, ast.Name) for t in stmt.targets):
+            out.update(t.id for t in stmt.targets)  # the common case, without a walk
+        else:
+            out |= _facts(stmt)[2]
     return out
 
 
 def reads(node) -> set[str]:
-    return {n.id for n in ast.walk(node) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)}
+    """The names ``node`` reads."""
+    return _facts(node)[0]
+
+
+_LEAVES = (ast.expr_context, ast.operator, ast.unaryop, ast.cmpop, ast.boolop)
+_PURE_NODES = (ast.Name, ast.Constant, ast.BinOp, ast.UnaryOp, ast.Compare, ast.IfExp,
+               ast.Tuple, ast.BoolOp, ast.Call)
+_FACTS: dict = {}
+
+
+def _facts(node) -> tuple[frozenset, frozenset | None, frozenset]:
+    """(names read, functions called or None if something else is not pure, names
+    assigned), memoised by node (a node is not changed once the passes have built
+    it, except by :func:`_forward`, which forgets what it changes)."""
+    got = _FACTS.get(id(node))
+    if got is not None and got[0] is node:
+        return got[1]
+    names, calls, stores = set(), set(), set()
+    for n in ast.walk(node):
+        if isinstance(n, ast.Name):
+            if isinstance(n.ctx, ast.Load):
+                names.add(n.id)
+            else:
+                stores.add(n.id)
+        elif isinstance(n, ast.Call):
+            if isinstance(n.func, ast.Name) and not n.keywords and calls is not None:
+                calls.add(n.func.id)
+            else:
+                calls = None
+        elif not isinstance(n, _PURE_NODES) and not isinstance(n, _LEAVES):
+            calls = None
+    facts = (frozenset(names), None if calls is None else frozenset(calls), frozenset(stores))
+    _FACTS[id(node)] = (node, facts)
+    return facts
 
 
 class _Numbering:
@@ -126,8 +160,10 @@ class _Numbering:
         self.keys: dict = {}        # structural key -> value number
         self.consts: dict = {}      # value number -> Python number
         self.var: dict = {}         # name -> value number it holds
-        self.homes: dict = {}       # value number -> names holding it, oldest first
+        self.homes: dict = {}       # value number -> names holding it (a dict: oldest first)
         self.seen: dict = {}        # counting walk: value number -> site that computed it
+        self.journal: list = []     # inside a branch: changes to undo after it
+        self.depth = 0              # branches entered
         self.n = 0
         self.temps = 0
         self.out: list = []
@@ -150,12 +186,18 @@ class _Numbering:
         key = _const_key(value)
         return self._number(key + (value,))
 
-    def _bind(self, name: str, vn: int) -> None:
+    def _bind(self, name: str, vn: int | None) -> None:
+        """``name`` holds ``vn`` from here on (None: nothing it is known to hold)."""
         old = self.var.get(name)
+        if self.depth:
+            self.journal.append((name, old))
         if old is not None:
-            self.homes[old] = [h for h in self.homes.get(old, []) if h != name]
+            self.homes[old].pop(name, None)
+        if vn is None:
+            self.var.pop(name, None)
+            return
         self.var[name] = vn
-        self.homes.setdefault(vn, []).append(name)
+        self.homes.setdefault(vn, {})[name] = None
 
     def _forget(self, names) -> None:
         """``names`` hold values unknown from here on (assigned in a branch or a loop)."""
@@ -238,7 +280,7 @@ class _Numbering:
                 return _const(self.consts[vn])
             homes = self.homes.get(vn)
             if homes:
-                return ast.Name(id=homes[0], ctx=ast.Load())
+                return ast.Name(id=next(iter(homes)), ctx=ast.Load())
             if not self.emitting and vn in self.seen:
                 self.reused.add(self.seen[vn])
                 return node
@@ -247,6 +289,8 @@ class _Numbering:
                 site = self.sites
                 if not self.emitting:
                     self.seen[vn] = site
+                    if self.depth:
+                        self.journal.append((None, vn))
         new = self._rebuild(node, vn)
         if (site in self.reused and self.emitting
                 and not isinstance(new, (ast.Name, ast.Constant))):
@@ -263,9 +307,7 @@ class _Numbering:
 
     def _unbind(self, names) -> None:
         for name in names:
-            vn = self.var.pop(name, None)
-            if vn is not None:
-                self.homes[vn] = [h for h in self.homes[vn] if h != name]
+            self._bind(name, None)
 
     def _atom(self, node):
         new = self.expr(node)
@@ -367,9 +409,19 @@ class _Numbering:
 
     def _branch(self, stmts) -> list:
         """A branch's statements; what it computes is not known after it."""
-        state = (dict(self.var), {k: list(v) for k, v in self.homes.items()}, dict(self.seen))
+        mark = len(self.journal)
+        self.depth += 1
         out = self.block(stmts)
-        self.var, self.homes, self.seen = state
+        self.depth -= 1
+        undo = self.journal[mark:]
+        del self.journal[mark:]
+        saved, self.depth = self.depth, 0
+        for name, old in reversed(undo):
+            if name is None:
+                del self.seen[old]
+            else:
+                self._bind(name, old)
+        self.depth = saved
         return out
 
 
@@ -397,15 +449,8 @@ class _Reads(ast.NodeTransformer):
 
 # ------------------------------------------------------------------ dead stores
 def _is_pure(node, pure: set[str]) -> bool:
-    for n in ast.walk(node):
-        if isinstance(n, ast.Call):
-            if not (isinstance(n.func, ast.Name) and n.func.id in pure and not n.keywords):
-                return False
-        elif not isinstance(n, (ast.expr_context, ast.Name, ast.Constant, ast.BinOp,
-                                ast.UnaryOp, ast.Compare, ast.IfExp, ast.Tuple, ast.BoolOp,
-                                ast.operator, ast.unaryop, ast.cmpop, ast.boolop)):
-            return False
-    return True
+    calls = _facts(node)[1]
+    return calls is not None and calls <= pure
 
 
 def _dead(stmts, live: set[str], pure: set[str], after_loop: set[str] | None = None,
@@ -419,7 +464,8 @@ def _dead(stmts, live: set[str], pure: set[str], after_loop: set[str] | None = N
     out, afters = [], []
     live = set(live)
     for stmt in reversed(stmts):
-        after = set(live)
+        # what _forward asks: which names this statement reads are read after it
+        after = live & reads(stmt) if forward else None
         if isinstance(stmt, ast.Assign):
             targets = assigned([stmt])
             if _is_pure(stmt.value, pure):
@@ -441,11 +487,13 @@ def _dead(stmts, live: set[str], pure: set[str], after_loop: set[str] | None = N
             target = assigned([stmt.target])
             inside = set()
             while True:  # what the body reads before writing, round the loop
-                body, lin = _dead(stmt.body, live | inside, pure, live, forward)
+                body, lin = _dead(stmt.body, live | inside, pure, live)
                 lin -= target
                 if lin <= inside:
                     break
                 inside |= lin
+            if forward:
+                body, _ = _dead(stmt.body, live | inside, pure, live, forward)
             stmt = ast.For(target=stmt.target, iter=stmt.iter, body=body or [ast.Pass()],
                            orelse=[])
             live = live | inside | reads(stmt.iter)
@@ -469,24 +517,29 @@ def _forward(stmts, afters, pure: set[str]) -> list:
     nothing after it, moved into that read (one store and load less).
 
     Only pure assignments of other names may stand between them, and none of them
-    may change a name ``e`` reads; ``afters[i]`` is what is live after ``stmts[i]``.
+    may change a name ``e`` reads; ``afters[i]`` is what of the names ``stmts[i]`` reads
+    is live after it.
     """
     stmts = list(stmts)
     gone = set()
     for i, stmt in enumerate(stmts):
         if not (isinstance(stmt, ast.Assign) and len(stmt.targets) == 1
-                and isinstance(stmt.targets[0], ast.Name) and _is_pure(stmt.value, pure)):
+                and isinstance(stmt.targets[0], ast.Name) and _is_pure(stmt.value, pure)
+                and _depth(stmt.value) <= MAX_DEPTH):
             continue
         v, operands = stmt.targets[0].id, reads(stmt.value)
         for j in range(i + 1, len(stmts)):
             if j in gone:
                 continue
             other = stmts[j]
-            uses = sum(1 for n in ast.walk(other) if isinstance(n, ast.Name) and n.id == v
-                       and isinstance(n.ctx, ast.Load))
+            uses = v in reads(other) and sum(
+                1 for n in ast.walk(other)
+                if isinstance(n, ast.Name) and n.id == v and isinstance(n.ctx, ast.Load))
             if uses or v in assigned([other]):
                 if (uses == 1 and isinstance(other, (ast.Assign, ast.Expr, ast.Return))
                         and (v not in afters[j] or v in assigned([other]))):
+                    for n in ast.walk(other):  # changed in place: forget what was known
+                        _FACTS.pop(id(n), None)
                     stmts[j] = _Substitute(v, stmt.value).visit(other)
                     gone.add(i)
                 break
@@ -494,6 +547,16 @@ def _forward(stmts, afters, pure: set[str]) -> list:
                     and not assigned([other]) & operands):
                 break
     return [s for i, s in enumerate(stmts) if i not in gone]
+
+
+#: Deepest expression moved by :func:`_forward` (a chain of gains must not become one
+#: expression nested thousands deep, too deep for the compiler).
+MAX_DEPTH = 8
+
+
+def _depth(node) -> int:
+    children = [c for c in ast.iter_child_nodes(node) if isinstance(c, ast.expr)]
+    return 1 + max((_depth(c) for c in children), default=0)
 
 
 class _Substitute(ast.NodeTransformer):
@@ -527,5 +590,6 @@ def optimize(source: str, function: str, pure: set[str], inline: dict[str, str] 
     counting.block(body)
     body = _Numbering(pure, inline, fold, counting.reused).block(body)
     body, _ = _dead(body, set(), pure, forward=True)
+    _FACTS.clear()
     fn.body = body or [ast.Pass()]
     return ast.unparse(ast.fix_missing_locations(tree)) + "\n"

@@ -178,11 +178,12 @@ class Simulator:
         for block in schedule.blocks:
             block.bind_ops(self.ops)
         tab = codegen.SOLVERS[solver]
-        # a single run checks finiteness once per chunk if a failed chunk can be re-run
+        # a single run is rewritten, and checks finiteness once per chunk, if a failed
+        # chunk can be re-run as written (whose lines name the block that raised)
         chunks = lanes is None and all(getattr(b, "rerunnable", True) for b in schedule.blocks)
         self.generated = codegen.generate(schedule, tab, dt, self.ratios, self.log_signals,
                                           log_every, n, batch=lanes is not None,
-                                          check_chunks=chunks)
+                                          check_chunks=chunks, optimize=chunks)
         self._bad_first: np.ndarray | None = None
         self._fast = codegen.build(self.generated, schedule, self.ops, self._chk, self._bad)
         self._steps = None  # the loop checked at every step (built when a chunk fails)
