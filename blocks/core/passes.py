@@ -110,9 +110,14 @@ def reads(node) -> set[str]:
     return _facts(node)[0]
 
 
-_LEAVES = (ast.expr_context, ast.operator, ast.unaryop, ast.cmpop, ast.boolop)
-_PURE_NODES = (ast.Name, ast.Constant, ast.BinOp, ast.UnaryOp, ast.Compare, ast.IfExp,
-               ast.Tuple, ast.BoolOp, ast.Call)
+#: the expression fields of the nodes the generated loop is made of
+_FIELDS = {ast.BinOp: ("left", "right"), ast.UnaryOp: ("operand",),
+           ast.Compare: ("left", "comparators"), ast.IfExp: ("test", "body", "orelse"),
+           ast.Tuple: ("elts",), ast.Call: ("func", "args"), ast.BoolOp: ("values",),
+           ast.Assign: ("targets", "value"), ast.Expr: ("value",), ast.Return: ("value",),
+           ast.If: ("test", "body", "orelse"), ast.For: ("target", "iter", "body")}
+#: nodes that are pure when their parts are (calls: when the function is)
+_PURE_FIELDS = {ast.BinOp, ast.UnaryOp, ast.Compare, ast.IfExp, ast.Tuple, ast.BoolOp}
 _FACTS: dict = {}
 
 
@@ -124,19 +129,32 @@ def _facts(node) -> tuple[frozenset, frozenset | None, frozenset]:
     if got is not None and got[0] is node:
         return got[1]
     names, calls, stores = set(), set(), set()
-    for n in ast.walk(node):
-        if isinstance(n, ast.Name):
-            if isinstance(n.ctx, ast.Load):
-                names.add(n.id)
-            else:
-                stores.add(n.id)
-        elif isinstance(n, ast.Call):
+    stack = [node]
+    while stack:  # ast.walk, but only through the fields that hold expressions
+        n = stack.pop()
+        kind = type(n)
+        if kind is ast.Name:
+            (names if isinstance(n.ctx, ast.Load) else stores).add(n.id)
+            continue
+        if kind is ast.Constant:
+            continue
+        if kind is ast.Call:
             if isinstance(n.func, ast.Name) and not n.keywords and calls is not None:
                 calls.add(n.func.id)
             else:
                 calls = None
-        elif not isinstance(n, _PURE_NODES) and not isinstance(n, _LEAVES):
+        elif kind not in _PURE_FIELDS:
             calls = None
+        fields = _FIELDS.get(kind)
+        if fields is None:
+            stack.extend(ast.iter_child_nodes(n))
+            continue
+        for f in fields:
+            v = getattr(n, f)
+            if isinstance(v, list):
+                stack.extend(v)
+            elif v is not None:
+                stack.append(v)
     facts = (frozenset(names), None if calls is None else frozenset(calls), frozenset(stores))
     _FACTS[id(node)] = (node, facts)
     return facts
@@ -163,6 +181,7 @@ class _Numbering:
         self.homes: dict = {}       # value number -> names holding it (a dict: oldest first)
         self.seen: dict = {}        # counting walk: value number -> site that computed it
         self.journal: list = []     # inside a branch: changes to undo after it
+        self.memo: dict = {}
         self.depth = 0              # branches entered
         self.n = 0
         self.temps = 0
@@ -213,6 +232,13 @@ class _Numbering:
 
     def vn(self, node):
         """The value number of a pure expression, or None (an impure or unknown one)."""
+        key = id(node)
+        if key in self.memo:
+            return self.memo[key]
+        vn = self.memo[key] = self._vn(node)
+        return vn
+
+    def _vn(self, node):
         lit = _literal(node)
         if lit is not None:
             return self._const_vn(lit[0])
@@ -362,6 +388,7 @@ class _Numbering:
         return out
 
     def statement(self, stmt) -> None:
+        self.memo = {}  # value numbers of this statement's nodes (the bindings change after it)
         if isinstance(stmt, ast.Assign):
             names = [t.id for t in stmt.targets if isinstance(t, ast.Name)]
             if len(names) == len(stmt.targets):
@@ -465,7 +492,7 @@ def _dead(stmts, live: set[str], pure: set[str], after_loop: set[str] | None = N
     live = set(live)
     for stmt in reversed(stmts):
         # what _forward asks: which names this statement reads are read after it
-        after = live & reads(stmt) if forward else None
+        after = (live & reads(stmt) if forward and isinstance(stmt, _SIMPLE) else None)
         if isinstance(stmt, ast.Assign):
             targets = assigned([stmt])
             if _is_pure(stmt.value, pure):
@@ -512,6 +539,9 @@ def _dead(stmts, live: set[str], pure: set[str], after_loop: set[str] | None = N
     return (_forward(out, afters, pure) if forward else out), live
 
 
+_SIMPLE = (ast.Assign, ast.Expr, ast.Return)
+
+
 def _forward(stmts, afters, pure: set[str]) -> list:
     """``stmts`` with each pure ``v = e`` that one later statement reads once, and
     nothing after it, moved into that read (one store and load less).
@@ -536,7 +566,7 @@ def _forward(stmts, afters, pure: set[str]) -> list:
                 1 for n in ast.walk(other)
                 if isinstance(n, ast.Name) and n.id == v and isinstance(n.ctx, ast.Load))
             if uses or v in assigned([other]):
-                if (uses == 1 and isinstance(other, (ast.Assign, ast.Expr, ast.Return))
+                if (uses == 1 and isinstance(other, _SIMPLE)
                         and (v not in afters[j] or v in assigned([other]))):
                     for n in ast.walk(other):  # changed in place: forget what was known
                         _FACTS.pop(id(n), None)
