@@ -184,3 +184,23 @@ def test_cli_stream_writes_the_same_result_set(tmp_path, capsys):
     assert sorted(p.name for p in (tmp_path / "stream").iterdir()) == [
         "pid_dive_5m.csv", "pid_dive_5m.json", "pid_dive_5m.npz"]
     assert cli(["verify", str(tmp_path / "stream")]) == 0
+
+
+def test_simulation_stream_key_streams_the_run(tmp_path, capsys, monkeypatch):
+    used = []
+    finish = logbuf.StreamLog.finish
+
+    def spy(self):
+        used.append(self.path.name)
+        return finish(self)
+    monkeypatch.setattr(logbuf.StreamLog, "finish", spy)
+    path = str(REPO / "diagrams" / "pid_dive_5m.yaml")
+    assert cli(["run", path, "--out", str(tmp_path / "a"), "--no-progress",
+                "--set", "simulation.t_end=1", "--set", "simulation.stream=true"]) == 0
+    assert used == ["pid_dive_5m.npz"]
+    assert cli(["run", path, "--out", str(tmp_path / "b"), "--no-progress",
+                "--set", "simulation.t_end=1"]) == 0
+    assert used == ["pid_dive_5m.npz"]  # not streamed without the key
+    assert cli(["run", path, "--out", str(tmp_path / "c"), "--no-progress",
+                "--set", "simulation.stream=3"]) == 2
+    assert "simulation.stream" in capsys.readouterr().err

@@ -175,9 +175,11 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
 
     The output folder is locked and checked (writable, room for the expected
     size) before anything runs; the results replace the previous ones as a
-    unit (see :class:`~blocks.core.resultset.ResultSet`). ``stream``: the log
-    goes to the set's NPZ chunk by chunk while the run goes on (same files).
+    unit (see :class:`~blocks.core.resultset.ResultSet`). ``stream`` (or
+    ``simulation.stream: true``): the log goes to the set's NPZ chunk by chunk
+    while the run goes on (same files).
     """
+    stream = stream or bool(df.simulation.get("stream", False))
     with phase("compile"):
         sim = simulator_for(df)
     stem = df.name or Path(df.path).stem  # the name: key names the results
