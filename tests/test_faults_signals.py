@@ -219,6 +219,38 @@ def test_a_swallowed_interrupt_is_acted_on_at_the_next_chunk(cli, tmp_path, monk
     assert not out.exists() and beside(out) == []
 
 
+@pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: s.name)
+def test_a_signal_during_an_import_lets_the_import_finish(cli, tmp_path, monkeypatch, sig):
+    """A module is never cut off half-imported (that broke a scipy extension so badly the
+    interpreter crashed at exit); the run stops at its next check instead."""
+    import importlib
+    import sys as _sys
+    (tmp_path / "slow_import_mod.py").write_text(
+        "import os, signal, time\n"
+        f"os.kill(os.getpid(), {int(sig)})\n"
+        "for _ in range(1000):\n    time.sleep(0.0001)  # bytecode runs: the handler could fire\n"
+        "COMPLETE = True\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    from blocks.core import runner
+    real_checks = runner.run_checks
+    seen = {}
+
+    def checks_that_import(df):
+        mod = importlib.import_module("slow_import_mod")
+        seen["complete"] = getattr(mod, "COMPLETE", False)
+        return real_checks(df)
+    monkeypatch.setattr(runner, "run_checks", checks_that_import)
+    out = tmp_path / "out"
+    try:
+        code, _, err = cli("run", DIVE, "--set", "simulation.t_end=10", "--out", out,
+                           "--no-progress")
+    finally:
+        _sys.modules.pop("slow_import_mod", None)
+    assert seen == {"complete": True}
+    assert code == 128 + sig and f"interrupted ({sig.name})" in err, err
+    assert err.strip().count("\n") == 0 and not out.exists() and beside(out) == []
+
+
 # ---------------------------------------------------------------- real signals
 def _start_run(tmp_path: Path):
     """``python -m blocks run`` of a long dive, with TMPDIR private; returns once it

@@ -13,13 +13,15 @@ whenever a plain ``KeyboardInterrupt`` leaves code run by ``exec()`` of a
 string (scipy's import runs ``exec("from numpy import *")``), even if it is
 caught later, and ``python -m`` then kills itself with SIGINT at exit: status
 -2 after our message instead of 130. The flag is set for that exact type
-only, not for :class:`Interrupted`. (2) The handler also records the signal,
-and long loops call :func:`check_interrupted` (the simulator between chunks,
-a result set before its swap, the command line after the command): an
-interrupt raised where a library swallows it is not lost but acted on at the
-next such point. (Seen: a Ctrl-C landing while scipy.optimize imports its
-pybind11 extension ``_highspy._core``, during the checks' import of
-python-control, vanished and the run went on to exit 0.)
+only, not for :class:`Interrupted`. (2) The handler records the signal and
+does not raise it while an import is running; long loops call :func:`check_interrupted` (the simulator
+between chunks, a result set before its swap, a single file before its
+rename, the command line after the command), which raises it there. A
+KeyboardInterrupt raised inside a third-party import was seen to vanish (in
+the module init of scipy's pybind11 extension ``scipy.optimize._highspy._core``,
+which the checks import through python-control: the run went on to exit 0)
+and to leave that module broken so that the interpreter crashed at exit
+("Fatal Python error: PyThreadState_Get", status -6).
 """
 from __future__ import annotations
 
@@ -55,8 +57,22 @@ def signal_name(exc: KeyboardInterrupt) -> str:
     return signal.Signals(getattr(exc, "signum", signal.SIGINT)).name
 
 
+def _importing(frame) -> bool:
+    """Whether ``frame`` runs inside an import (the import system's frames are on the stack)."""
+    while frame is not None:
+        if frame.f_code.co_filename.startswith("<frozen importlib"):
+            return True
+        frame = frame.f_back
+    return False
+
+
 def _raise(signum, frame):
     _RECEIVED.append(signum)
+    if _importing(frame):
+        # A module cut off in the middle of its import can be left broken (a
+        # pybind11 extension of scipy then crashed the interpreter at exit, status
+        # -6): let the import finish; check_interrupted() raises at the next check.
+        return
     raise Interrupted(signum)
 
 

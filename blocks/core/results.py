@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .cleanup import check_interrupted
 from .resultset import ResultSet
 
 PACKAGES = ("divesim", "numpy", "scipy", "control", "fmpy", "PyYAML", "matplotlib")
@@ -84,6 +85,7 @@ def atomic_path(path: str | Path, mode: int = 0o666):
             os.fsync(fd)  # the data is on disk before the name points at it
         finally:
             os.close(fd)
+        check_interrupted()  # an interrupt not yet raised: the old file stays
         os.replace(tmp, path)
     except BaseException as exc:
         with contextlib.suppress(FileNotFoundError):
