@@ -14,9 +14,11 @@ string (scipy's import runs ``exec("from numpy import *")``), even if it is
 caught later, and ``python -m`` then kills itself with SIGINT at exit: status
 -2 after our message instead of 130. The flag is set for that exact type
 only, not for :class:`Interrupted`. (2) The handler records the signal and
-does not raise it while an import is running; long loops call :func:`check_interrupted` (the simulator
-between chunks, a result set before its swap, a single file before its
-rename, the command line after the command), which raises it there. A
+does not raise it while an import is running. It is raised when the next
+top-level import starts (an audit hook, added then), or at the next
+:func:`check_interrupted` (the simulator between chunks, a result set before
+its swap, a single file before its rename, a run's checks, the command line
+after the command), whichever comes first. A
 KeyboardInterrupt raised inside a third-party import was seen to vanish (in
 the module init of scipy's pybind11 extension ``scipy.optimize._highspy._core``,
 which the checks import through python-control: the run went on to exit 0)
@@ -29,6 +31,7 @@ import contextlib
 import os
 import shutil
 import signal
+import sys
 import threading
 
 _PATHS: set[str] = set()
@@ -66,12 +69,26 @@ def _importing(frame) -> bool:
     return False
 
 
+def _at_the_next_import(event: str, args) -> None:
+    """Audit hook: a held signal is raised as the next top-level import starts
+    (before anything of it runs), so it need not wait for the next check."""
+    if event == "import" and _RECEIVED and not _importing(sys._getframe(1)):
+        raise Interrupted(_RECEIVED[0])
+
+
+_HOOKED: list[bool] = []
+
+
 def _raise(signum, frame):
     _RECEIVED.append(signum)
     if _importing(frame):
         # A module cut off in the middle of its import can be left broken (a
         # pybind11 extension of scipy then crashed the interpreter at exit, status
-        # -6): let the import finish; check_interrupted() raises at the next check.
+        # -6): let the import finish; the signal is raised when the next import
+        # starts or at the next check_interrupted(), whichever comes first.
+        if not _HOOKED:  # audit hooks stay for the process: added once, when needed
+            sys.addaudithook(_at_the_next_import)
+            _HOOKED.append(True)
         return
     raise Interrupted(signum)
 

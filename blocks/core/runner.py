@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from . import checkregistry as _registry, phases
+from .cleanup import check_interrupted
 from .errors import DiagramError, UserError
 from .loader import DiagramFile, _where
 from .phases import phase
@@ -112,6 +113,7 @@ def run_checks(df: DiagramFile) -> CheckReport:
     import warnings
     report = CheckReport()
     for check in CHECKS:
+        check_interrupted()  # a signal held while a check imported its libraries
         try:
             with warnings.catch_warnings(), np.errstate(all="ignore"):
                 warnings.simplefilter("ignore")
