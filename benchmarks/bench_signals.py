@@ -1,7 +1,8 @@
 """How long a Ctrl-C takes to end a run, by where in the start-up it lands.
 
 Starts ``python -m blocks run diagrams/anfsmc_dive_5m.yaml --set
-simulation.t_end=2000`` (a long run), waits until it holds its output lock,
+simulation.t_end=2000`` (a long run; the check cache off, so that the checks
+import python-control and scipy after the lock), waits until it holds its output lock,
 sleeps ``delay`` seconds, sends SIGINT and times the exit. A signal that lands
 while the run's checks import python-control and scipy is held until that
 import is done (see blocks/core/cleanup.py), so it takes longer than one that
@@ -34,7 +35,7 @@ DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"
 def trial(delay: float) -> tuple[int, float]:
     folder = Path(tempfile.mkdtemp(prefix="bench-signals-"))
     try:
-        env = dict(os.environ, PYTHONPATH=str(REPO), TMPDIR=str(folder))
+        env = dict(os.environ, PYTHONPATH=str(REPO), TMPDIR=str(folder), DIVESIM_CACHE="off")
         proc = subprocess.Popen(
             [sys.executable, "-m", "blocks", "run", str(DIVE), "--set", "simulation.t_end=2000",
              "--out", str(folder / "out"), "--no-progress"],

@@ -207,6 +207,7 @@ def test_a_swallowed_interrupt_is_acted_on_at_the_next_chunk(cli, tmp_path, monk
             pass  # what the library did
         return real_checks(df)
     monkeypatch.setattr(runner, "run_checks", checks_that_swallow)
+    monkeypatch.setenv("DIVESIM_CACHE", "off")  # the checks run (not read from the cache)
     steps = []
     real_run = Simulator.run
     monkeypatch.setattr(Simulator, "run", lambda self, *a, **k: real_run(
@@ -240,6 +241,7 @@ def test_a_signal_during_an_import_lets_the_import_finish(cli, tmp_path, monkeyp
         seen["complete"] = getattr(mod, "COMPLETE", False)
         return real_checks(df)
     monkeypatch.setattr(runner, "run_checks", checks_that_import)
+    monkeypatch.setenv("DIVESIM_CACHE", "off")  # the checks run (not read from the cache)
     out = tmp_path / "out"
     try:
         code, _, err = cli("run", DIVE, "--set", "simulation.t_end=10", "--out", out,
@@ -258,7 +260,9 @@ def _start_run(tmp_path: Path):
     out = tmp_path / "out"
     tmp = tmp_path / "tmp"
     tmp.mkdir()
-    env = dict(os.environ, PYTHONPATH=str(REPO), TMPDIR=str(tmp))
+    # the check cache off: the checks import python-control and scipy after the lock,
+    # the window where a Ctrl-C used to be lost
+    env = dict(os.environ, PYTHONPATH=str(REPO), TMPDIR=str(tmp), DIVESIM_CACHE="off")
     proc = subprocess.Popen([sys.executable, "-m", "blocks", "run", str(DIVE), "--set",
                              "simulation.t_end=2000", "--out", str(out), "--no-progress"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
