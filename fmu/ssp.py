@@ -148,6 +148,33 @@ def plan(df, parts=None, outputs=None) -> list[Component]:
     return comps
 
 
+def feedthrough(diagram, comp: Component) -> list[tuple[str, str]]:
+    """(input, output) pairs of a part where the output read by another part depends on
+    an input fed by another part at the same instant (through direct feedthrough)."""
+    blocks = set(comp.part.blocks)
+    reads: dict[tuple[str, str], list[tuple[str, str]]] = {}   # output port -> inputs fed
+    for w in diagram.wires:
+        if w.src[0] in blocks and w.dst[0] in blocks:
+            reads.setdefault(w.src, []).append(w.dst)
+    outputs = set(comp.export.outputs)
+    found = []
+    for dst in comp.inputs:
+        b, p = dst.rsplit(".", 1)
+        stack, seen = [(b, p)], set()
+        while stack:
+            blk, port = stack.pop()
+            if (blk, port) in seen:
+                continue
+            seen.add((blk, port))
+            for o in diagram.blocks[blk].outputs:
+                if port in o.feedthrough:
+                    ref = f"{blk}.{o.name}"
+                    if ref in outputs and (dst, ref) not in found:
+                        found.append((dst, ref))
+                    stack.extend(reads.get((blk, o.name), []))
+    return found
+
+
 def _connector(name: str, kind: str, unit: str) -> str:
     u = f" unit={quoteattr(unit)}" if unit and base_unit(unit) is not None else ""
     return f'        <ssd:Connector name={quoteattr(name)} kind="{kind}"><ssc:Real{u}/></ssd:Connector>'
@@ -227,6 +254,15 @@ def write_ssp(df, out: str | Path, parts=None, outputs=None, fmi_version: str = 
     comps = plan(df, parts, outputs)
     if notes is not None:
         notes += [f"part {c.part.name}: {n}" for c in comps for n in c.export.notes]
+        for c in comps:
+            pairs = feedthrough(df.diagram, c)
+            if pairs:
+                shown = ", ".join(f"{i} -> {o}" for i, o in pairs[:3])
+                notes.append(f"part {c.part.name}: direct feedthrough from an input another "
+                             f"part feeds to an output another part reads ({shown}"
+                             f"{', ...' if len(pairs) > 3 else ''}): a master that steps "
+                             "every FMU before passing values on (Jacobi: libcosim, fmpy) "
+                             "delivers it one step late; see docs/ssp.md")
     name = df.diagram.name
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="dvssp-") as tmp:

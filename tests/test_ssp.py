@@ -201,3 +201,14 @@ def test_bad_input_is_a_user_error(cli, tmp_path, hand_plant):
     code, out, err = cli("ssp", FEED, "-o", tmp_path / "x.zip")
     assert code == 2 and "ends in .ssp" in err
     assert not list(tmp_path.glob("x.*"))
+
+
+def test_direct_feedthrough_between_parts_is_found():
+    """divesim ssp notes it (the one-step lag above); the delayed autopilot has none."""
+    from fmu.ssp import feedthrough, plan
+    df = load(FEED)
+    found = {c.part.name: feedthrough(df.diagram, c) for c in plan(df)}
+    assert set(found["auto"]) == {(f"auto.ctrl.{s}", "auto.stern.y") for s in ("z", "theta", "q")}
+    assert found["rest"] == []  # the plant's outputs are its states
+    df = load(DELAY)
+    assert all(feedthrough(df.diagram, c) == [] for c in plan(df))
