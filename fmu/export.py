@@ -26,6 +26,10 @@ the hand-written FMI wrappers (``cosimulation.c``, ``fmi2Functions.c``,
 * Model Exchange is declared too when the part has no discrete block and
   has continuous states (see ``_me_c``). Python-only blocks (no C form) are refused
   with a message naming them.
+
+Which blocks and ports: :mod:`fmu.interface`; which parameters are tunable:
+:mod:`fmu.params`; the XML: :mod:`fmu.export_xml`; this module: the
+variables, the generated C and the archive.
 """
 from __future__ import annotations
 
@@ -37,39 +41,15 @@ import uuid
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
-from xml.sax.saxutils import quoteattr
 
-from blocks.core.errors import DiagramError, UserError, did_you_mean
+from blocks.core.errors import DiagramError, UserError
 from blocks.core.results import atomic_path
 
 from . import build as _build
+from .export_xml import build_description, model_description
+from .interface import interface
 
 SHARED = ("model.h", "cosimulation.h", "cosimulation.c")
-
-
-_BASE = {"kg": {"kg": 1}, "m": {"m": 1}, "s": {"s": 1}, "A": {"A": 1}, "K": {"K": 1},
-         "mol": {"mol": 1}, "cd": {"cd": 1}, "rad": {"rad": 1},
-         "N": {"kg": 1, "m": 1, "s": -2}}
-
-
-def base_unit(unit: str) -> dict[str, int] | None:
-    """SI base-unit exponents of a unit written like ``kg.m2``, ``1/m``, ``N.m``, ``m/s2``.
-
-    None for a unit this cannot read (it is then declared without a BaseUnit).
-    """
-    num, _, den = unit.partition("/")
-    out: dict[str, int] = {}
-    for sign, text in ((1, num), (-1, den)):
-        for factor in filter(None, text.split(".")):
-            if factor == "1":
-                continue
-            sym = factor.rstrip("0123456789-")
-            power = int(factor[len(sym):] or 1)
-            if sym not in _BASE:
-                return None
-            for k, e in _BASE[sym].items():
-                out[k] = out.get(k, 0) + sign * power * e
-    return {k: e for k, e in out.items() if e}
 
 
 def prefix_of(subsystem: str | None) -> str:
@@ -90,97 +70,6 @@ class Var:
     start: float = 0.0
     unit: str = ""
     doc: str = ""
-
-
-@dataclass
-class Interface:
-    """What part of a diagram an FMU holds and what its ports are."""
-    keep: list[str]                            # the blocks exported
-    inputs: list[tuple[str, list[tuple[str, str]]]]  # FMU input -> the leaf inputs it feeds
-    outputs: list[tuple[str, str]]             # FMU output -> the signal "block.port"
-
-
-def _input_port(src, ref: str, option: str, keep=None) -> tuple[str, str]:
-    from blocks.core.diagram import split_port
-    b, p = split_port(ref)
-    names = [n for n in src.blocks if keep is None or n in keep]
-    if b not in names:
-        raise UserError(f"{option}: no block '{b}'{did_you_mean(b, names)}")
-    ports = [q.name for q in src.blocks[b].inputs]
-    if p not in ports:
-        raise UserError(f"{option}: block '{b}' has no input port '{p}'{did_you_mean(p, ports)}")
-    return b, p
-
-
-def interface(src, inputs=None, outputs=None, subsystem: str | None = None,
-              keep: list[str] | None = None) -> Interface:
-    """The FMU's blocks and ports (see the module docstring).
-
-    ``subsystem`` exports one flattened subsystem (its inports and outports
-    by their own names); ``keep`` (a list of block names, :mod:`fmu.ssp`)
-    exports those blocks, every wire into them cut into an FMU input named
-    by the input port it fed.
-    """
-    prefix = ""
-    if subsystem is not None:
-        ports = src.subsystems.get(subsystem)
-        if ports is None:
-            raise UserError(f"--subsystem: no subsystem '{subsystem}'"
-                            f"{did_you_mean(subsystem, src.subsystems)}"
-                            + ("" if src.subsystems else " (the diagram has none)"))
-        prefix = subsystem + "."
-        keep = [n for n in src.blocks if n.startswith(prefix)]
-    keep = list(src.blocks) if keep is None else keep
-    kept = set(keep)
-    chosen: list[tuple[str, list[tuple[str, str]]]] = []
-    taken: set[tuple[str, str]] = set()
-
-    def add(name, targets):
-        chosen.append((name, targets))
-        taken.update(targets)
-
-    if subsystem is not None:
-        for port, targets in ports.inputs.items():
-            leaves = [(t.rsplit(".", 1)[0], t.rsplit(".", 1)[1]) for t, _ in targets]
-            if leaves:
-                add(port, leaves)
-    for ref in inputs or []:
-        b, p = _input_port(src, ref, "--inputs", kept)
-        if (b, p) not in taken:
-            add(ref[len(prefix):] if ref.startswith(prefix) else ref, [(b, p)])
-    wired = {}
-    for w in src.wires:
-        wired.setdefault(w.dst, w.src)
-    for b in keep:
-        for q in src.blocks[b].inputs:
-            if (b, q.name) in taken:
-                continue
-            origin = wired.get((b, q.name))
-            if origin is None or origin[0] not in kept:  # unconnected, or fed from outside
-                add(f"{b[len(prefix):]}.{q.name}", [(b, q.name)])
-    signals = [f"{b}.{q.name}" for b in keep for q in src.blocks[b].outputs]
-    outs: list[tuple[str, str]] = []
-    for ref in outputs or []:
-        if subsystem is not None and ref in ports.outputs:
-            outs.append((ref, ports.outputs[ref]))
-            continue
-        full = ref if ref in signals else prefix + ref
-        if full not in signals:
-            shown = signals if subsystem is None else list(ports.outputs) + [
-                n[len(prefix):] for n in signals]
-            raise UserError(f"--outputs: no output port '{ref}'{did_you_mean(ref, shown)}")
-        outs.append((full[len(prefix):], full))
-    if not outputs:
-        if subsystem is not None:
-            outs = list(ports.outputs.items())
-        else:
-            outs = [(n, n) for n in signals]
-    names = [n for n, _ in chosen] + [n for n, _ in outs]
-    dup = sorted({n for n in names if names.count(n) > 1})
-    if dup:
-        raise UserError(f"FMU variable names must be unique; {dup} is both an input and an "
-                        "output (or named twice)")
-    return Interface(keep, chosen, outs)
 
 
 class Export:
@@ -412,7 +301,7 @@ void model_update_derivatives(double r[N_REAL]) {
         x0 = ", ".join(literal(v) for v in self.x0) or "0.0"
         d0 = ", ".join(literal(v) for v in self.d0) or "0.0"
         return "\n".join([
-            f"/* model.c -- GENERATED by divesim fmu export: the C backend's loop of the",
+            "/* model.c -- GENERATED by divesim fmu export: the C backend's loop of the",
             f" * diagram, {self.solver} at dt = {self.dt!r} s, behind the interface of model.h. */",
             '#include <stdio.h>', '#include <string.h>', '#include "model.h"',
             src,
@@ -485,146 +374,6 @@ long model_do_step(double r[N_REAL], double H) {
 }
 """, self._me_c()])
 
-    # ------------------------------------------------------------ XML
-    def _units(self, vs) -> list[str]:
-        units = sorted({v.unit for v in vs if v.unit and v.kind != "local"})
-        if not units:
-            return []
-        lines = ["  <UnitDefinitions>"]
-        for u in units:
-            exps = base_unit(u)
-            base = "" if exps is None else \
-                "<BaseUnit" + "".join(f' {k}="{e}"' for k, e in exps.items()) + "/>"
-            lines.append(f"    <Unit name={quoteattr(u)}>{base}</Unit>")
-        return lines + ["  </UnitDefinitions>"]
-
-    def model_description(self, token: str, version: str) -> str:
-        num = _build._number
-        vs = self.variables()
-        desc = quoteattr(f"divesim diagram {self.schedule.diagram.name}: {self.solver}, "
-                         f"dt = {self.dt:g} s; a doStep takes H/dt steps")
-        exp = f'<DefaultExperiment startTime="0" stopTime="{self.t_end!r}" stepSize="{self.dt!r}"/>'
-        shown = [(vr, v) for vr, v in enumerate(vs) if v.kind != "local"]
-
-        def attrs(v):
-            text = f"name={quoteattr(v.name)}"
-            if v.doc:
-                text += f" description={quoteattr(v.doc)}"
-            return text
-
-        def unit(v):
-            return f" unit={quoteattr(v.unit)}" if v.unit else ""
-
-        cs_caps = ('canHandleVariableCommunicationStepSize="true" ')
-        index = {vr: i + 1 for i, (vr, _) in enumerate(shown)}
-        state_vr = {v.name: vr for vr, v in shown if v.kind == "state"}
-        if version == "2.0":
-            sources = ['    <SourceFiles>',
-                       *[f'      <File name="{f}"/>' for f in _build.c_sources("2.0")],
-                       '    </SourceFiles>']
-            lines = ['<?xml version="1.0" encoding="UTF-8"?>',
-                     f'<fmiModelDescription fmiVersion="2.0" modelName="{self.name}" '
-                     f'guid="{token}" description={desc} generationTool="divesim fmu export" '
-                     'variableNamingConvention="structured" numberOfEventIndicators="0">',
-                     *([f'  <ModelExchange modelIdentifier="{self.name}" '
-                        'completedIntegratorStepNotNeeded="true" '
-                        'canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" '
-                        'canSerializeFMUstate="true">', *sources, '  </ModelExchange>']
-                       if self.model_exchange else []),
-                     f'  <CoSimulation modelIdentifier="{self.name}" {cs_caps}'
-                     'canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" '
-                     'canSerializeFMUstate="true">',
-                     *sources, '  </CoSimulation>', *self._units(vs), f'  {exp}',
-                     '  <ModelVariables>']
-            for vr, v in shown:
-                head = f'    <ScalarVariable {attrs(v)} valueReference="{vr}" '
-                if v.kind == "input":
-                    lines.append(head + 'causality="input" variability="continuous">'
-                                 f'<Real start="{num(v.start)}"{unit(v)}/></ScalarVariable>')
-                elif v.kind == "output":
-                    lines.append(head + 'causality="output" variability="continuous" '
-                                 f'initial="calculated"><Real{unit(v)}/></ScalarVariable>')
-                elif v.kind == "tunable":
-                    lines.append(head + 'causality="parameter" variability="tunable" '
-                                 f'initial="exact"><Real start="{num(v.start)}"{unit(v)}/>'
-                                 '</ScalarVariable>')
-                elif v.kind == "state":
-                    lines.append(head + 'causality="local" variability="continuous" '
-                                 'initial="calculated"><Real/></ScalarVariable>')
-                elif v.kind == "der":
-                    of = index[state_vr[v.name[4:-1]]]
-                    lines.append(head + 'causality="local" variability="continuous" '
-                                 f'initial="calculated"><Real derivative="{of}"/>'
-                                 '</ScalarVariable>')
-                else:
-                    lines.append(head + 'causality="local" variability="constant" '
-                                 f'initial="exact"><Real start="{num(v.start)}"{unit(v)}/>'
-                                 '</ScalarVariable>')
-            lines.append('  </ModelVariables>')
-            outs = [index[vr] for vr, v in shown if v.kind == "output"]
-            ders = [index[vr] for vr, v in shown if v.kind == "der"]
-            initial = sorted(outs + ders + [index[vr] for vr, v in shown if v.kind == "state"])
-            lines += ['  <ModelStructure>', '    <Outputs>',
-                      *[f'      <Unknown index="{i}"/>' for i in outs], '    </Outputs>',
-                      *(['    <Derivatives>', *[f'      <Unknown index="{i}"/>' for i in ders],
-                         '    </Derivatives>'] if ders else []),
-                      '    <InitialUnknowns>',
-                      *[f'      <Unknown index="{i}"/>' for i in initial],
-                      '    </InitialUnknowns>', '  </ModelStructure>', '</fmiModelDescription>',
-                      '']
-            return "\n".join(lines)
-        lines = ['<?xml version="1.0" encoding="UTF-8"?>',
-                 f'<fmiModelDescription fmiVersion="3.0" modelName="{self.name}" '
-                 f'instantiationToken="{token}" description={desc} '
-                 'generationTool="divesim fmu export" variableNamingConvention="structured">',
-                 *([f'  <ModelExchange modelIdentifier="{self.name}" '
-                    'needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" '
-                    'canSerializeFMUState="true"/>'] if self.model_exchange else []),
-                 f'  <CoSimulation modelIdentifier="{self.name}" {cs_caps}hasEventMode="false" '
-                 'canGetAndSetFMUState="true" canSerializeFMUState="true"/>',
-                 *self._units(vs), f'  {exp}', '  <ModelVariables>',
-                 f'    <Float64 name="time" valueReference="{len(vs)}" causality="independent" '
-                 'variability="continuous"/>']
-        for vr, v in shown:
-            head = f'    <Float64 {attrs(v)} valueReference="{vr}" '
-            if v.kind == "input":
-                lines.append(head + 'causality="input" variability="continuous" '
-                             f'start="{num(v.start)}"{unit(v)}/>')
-            elif v.kind == "output":
-                lines.append(head + 'causality="output" variability="continuous" '
-                             f'initial="calculated"{unit(v)}/>')
-            elif v.kind == "tunable":
-                lines.append(head + 'causality="parameter" variability="tunable" '
-                             f'start="{num(v.start)}"{unit(v)}/>')
-            elif v.kind == "state":
-                lines.append(head + 'causality="local" variability="continuous" '
-                             'initial="calculated"/>')
-            elif v.kind == "der":
-                lines.append(head + 'causality="local" variability="continuous" '
-                             f'initial="calculated" derivative="{state_vr[v.name[4:-1]]}"/>')
-            else:
-                lines.append(head + 'causality="local" variability="constant" '
-                             f'start="{num(v.start)}"{unit(v)}/>')
-        lines.append('  </ModelVariables>')
-        outs = [vr for vr, v in shown if v.kind == "output"]
-        ders = [vr for vr, v in shown if v.kind == "der"]
-        initial = sorted(outs + ders + list(state_vr.values()))
-        lines += ['  <ModelStructure>',
-                  *[f'    <Output valueReference="{vr}"/>' for vr in outs],
-                  *[f'    <ContinuousStateDerivative valueReference="{vr}"/>' for vr in ders],
-                  *[f'    <InitialUnknown valueReference="{vr}"/>' for vr in initial],
-                  '  </ModelStructure>', '</fmiModelDescription>', '']
-        return "\n".join(lines)
-
-    def build_description(self, version: str) -> str:
-        files = "\n".join(f'      <SourceFile name="{f}"/>' for f in _build.c_sources(version))
-        return ('<?xml version="1.0" encoding="UTF-8"?>\n'
-                '<fmiBuildDescription fmiVersion="3.0">\n'
-                f'  <BuildConfiguration modelIdentifier="{self.name}">\n'
-                '    <SourceFileSet language="C99">\n'
-                f'{files}\n    </SourceFileSet>\n  </BuildConfiguration>\n'
-                '</fmiBuildDescription>\n')
-
     # ------------------------------------------------------------ FMU
     def write(self, out: str | Path, version: str = "2.0") -> Path:
         if version not in _build.FMI_VERSIONS:
@@ -636,13 +385,13 @@ long model_do_step(double r[N_REAL], double H) {
         files["config.h"] = self.config_h()
         files["model.c"] = self.model_c()
         body = hashlib.sha256()
-        body.update(self.model_description("@GUID@", version).encode())
+        body.update(model_description(self, "@GUID@", version).encode())
         for n in sorted(files):
             body.update(n.encode() + b"\0" + files[n].encode())
         token = "{" + str(uuid.UUID(bytes=body.digest()[:16], version=4)) + "}"
         files["params.h"] = self.params_h(token)
-        files["buildDescription.xml"] = self.build_description(version)
-        xml = self.model_description(token, version)
+        files["buildDescription.xml"] = build_description(self.name, version)
+        xml = model_description(self, token, version)
         binary_dir = _build._platform_dir(version)
         with tempfile.TemporaryDirectory(prefix="dvfmu-") as tmp:
             sources = Path(tmp) / "sources"

@@ -37,7 +37,8 @@ from xml.sax.saxutils import quoteattr
 from blocks.core.errors import UserError, did_you_mean
 
 from . import build as _build
-from .export import Export, _identifier, base_unit
+from .export import Export, _identifier
+from .export_xml import base_unit
 
 NS = ('xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
       'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
