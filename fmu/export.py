@@ -17,9 +17,10 @@ the hand-written FMI wrappers (``cosimulation.c``, ``fmi2Functions.c``,
 * **Stepping**: a ``doStep`` of ``H`` takes ``H / dt`` steps of the diagram's
   solver (``H`` must be a whole number of steps, else the step fails with a
   message); outputs are those of the diagram at the new communication point.
-* **Parameters**: the tunable ones (:mod:`fmu.params`) are FMU parameters
-  read at run time from the variable array; the others are compiled in and
-  shown as constants. Pre-drawn noise is drawn with the diagram's seed for
+* **Parameters** (:mod:`fmu.params`): the tunable ones are read at run
+  time from the variable array; the fixed ones (an initial state) set that
+  state at initialisation; the others are compiled in and shown as
+  constants. Pre-drawn noise is drawn with the diagram's seed for
   ``t_end`` (beyond it, the last draw is held).
 * ``--subsystem NAME``: only that flattened subsystem, its inports and
   outports as the FMU's inputs and outputs.
@@ -164,7 +165,16 @@ class Export:
         self.gen_me = None
         if self.model_exchange:
             self.gen_me, _ = generate(tun, time=f"LC[{len(tun)}]", derivatives="(Y + N_OUT)")
-        self.constants = [p for p in found if (p.block, p.attr) not in used]
+        # fixed: an initial state, set from the parameter at initialisation
+        self.fixed = [p for p in found if p.initial and (p.block, p.attr) not in used]
+        self.parameters = self.tunable + self.fixed  # what an SSP's .ssv binds
+        self.constants = [p for p in found if (p.block, p.attr) not in used and not p.initial]
+        d_at, pos = {}, 0
+        for b, n in self.gen.d_layout:
+            d_at[b], pos = pos, pos + n
+        self.fixed_target = [("X", schedule.state_offset[at[p.block]] + p.initial[1])
+                             if p.initial[0] == "continuous"
+                             else ("D", d_at[at[p.block]] + p.initial[1]) for p in self.fixed]
         strip = len(prefix_of(subsystem))
 
         def param_name(p):
@@ -198,6 +208,8 @@ class Export:
         out += [Var(self.param_name(p), "tunable", f"P{i}", p.value, p.unit, p.doc)
                 for i, p in enumerate(self.tunable)]
         out.append(Var("_t", "local", "T"))
+        out += [Var(self.param_name(p), "fixed", f"F{i}", p.value, p.unit,
+                    p.doc + " (sets an initial state)") for i, p in enumerate(self.fixed)]
         out += [Var(self.param_name(p), "constant", f"C{i}", p.value, p.unit,
                     p.doc + " (compiled in)") for i, p in enumerate(self.constants)]
         if self.model_exchange:
@@ -215,7 +227,8 @@ class Export:
         vs = self.variables()
         kinds = {"input": "KIND_INPUT", "output": "KIND_STATE", "tunable": "KIND_TUNABLE",
                  "constant": "KIND_DERIVATIVE", "local": "KIND_DERIVATIVE",
-                 "state": "KIND_DERIVATIVE", "der": "KIND_DERIVATIVE"}
+                 "state": "KIND_DERIVATIVE", "der": "KIND_DERIVATIVE",
+                 "fixed": "KIND_PARAMETER"}
         first = {}
         for i, v in enumerate(vs):
             first.setdefault(v.c.rstrip("0123456789"), i)
@@ -227,7 +240,7 @@ class Export:
                  f"#define N_P {len(self.tunable)}",
                  f"#define N_X {len(self.x0)}", f"#define N_D {len(self.d0)}",
                  f"#define N_L {self.n_held}"]
-        for prefix in ("U", "Y", "DX", "P", "T", "X", "D", "L", "K"):
+        for prefix in ("U", "Y", "DX", "P", "T", "F", "X", "D", "L", "K"):
             lines.append(f"#define VR_{prefix} {first.get(prefix, 0)}")
         lines.append("#define REAL_START_VALUES { \\")
         lines += [f"    {literal(v.start)}, /* {v.name} */ \\" for v in vs]
@@ -328,6 +341,8 @@ void model_apply_initial_state(double r[N_REAL]) {
     for (i = 0; i < N_D; i++) r[VR_D + i] = D0[i];
     for (i = 0; i < N_L; i++) r[VR_L + i] = 0.0;
     r[VR_K] = 0.0;
+""" + "".join(f"    r[VR_{kind} + {i}] = r[VR_F + {j}];  /* {self.param_name(p)} */\n"
+              for j, ((kind, i), p) in enumerate(zip(self.fixed_target, self.fixed))) + r"""
     r[VR_T] = 0.0;
     model_update_derivatives(r);
 }

@@ -91,8 +91,8 @@ def model_description(ex, token: str, version: str) -> str:
             elif v.kind == "output":
                 lines.append(head + 'causality="output" variability="continuous" '
                              f'initial="calculated"><Real{unit(v)}/></ScalarVariable>')
-            elif v.kind == "tunable":
-                lines.append(head + 'causality="parameter" variability="tunable" '
+            elif v.kind in ("tunable", "fixed"):
+                lines.append(head + f'causality="parameter" variability="{v.kind}" '
                              f'initial="exact"><Real start="{num(v.start)}"{unit(v)}/>'
                              '</ScalarVariable>')
             elif v.kind == "state":
@@ -140,8 +140,8 @@ def model_description(ex, token: str, version: str) -> str:
         elif v.kind == "output":
             lines.append(head + 'causality="output" variability="continuous" '
                          f'initial="calculated"{unit(v)}/>')
-        elif v.kind == "tunable":
-            lines.append(head + 'causality="parameter" variability="tunable" '
+        elif v.kind in ("tunable", "fixed"):
+            lines.append(head + f'causality="parameter" variability="{v.kind}" '
                          f'start="{num(v.start)}"{unit(v)}/>')
         elif v.kind == "state":
             lines.append(head + 'causality="local" variability="continuous" '

@@ -5,10 +5,13 @@ are all it enters: the block built and initialised again with that one value
 changed has every other attribute (ports, state declarations, tables,
 values derived in ``setup``/``initialize``) unchanged. Its value is then read
 by the generated C from the FMU's variable array (the traced methods get a
-symbol for it, see :func:`blocks.core.cgen.generate`). Every other numeric
-parameter (integers, lists, strings, and floats that ``setup`` turns into
-state, tables or port shapes, e.g. an initial state or a table size) is
-folded into the C as a constant and shown in the FMU as a constant.
+symbol for it, see :func:`blocks.core.cgen.generate`). A scalar float that
+changes nothing but one entry of the block's initial state, by the same
+value (an initial depth ``z0``, the ANFSMC's initial gains ``Kp``), is a
+*fixed* parameter: the FMU sets that state from it at initialisation.
+Every other numeric parameter (integers, lists, strings, and floats that
+``setup`` turns into coefficients, tables or port shapes) is folded into
+the C as a constant and shown in the FMU as a constant.
 
 Changing a tunable parameter in the FMU changes that attribute only: a
 parameter whose default the block derives from it in ``setup`` (say the
@@ -33,6 +36,7 @@ class BlockParam:
     unit: str
     doc: str
     tunable: bool
+    initial: tuple[str, int] | None = None  # fixed: ("continuous"|"discrete", state index)
 
 
 def _same(a, b, depth: int = 0) -> bool:
@@ -103,9 +107,27 @@ def block_params(block, context: RunContext) -> list[BlockParam]:
                 state = _state(other, context)
             except Exception:  # noqa: BLE001 - a value the block refuses: keep it fixed
                 state = None
+            initial = None
             if state is not None and getattr(other, attr) == probe:
                 state[attr] = base[attr]
-                tunable = state.keys() == base.keys() and all(
-                    _same(base[k], state[k]) for k in base)
-        out.append(BlockParam(block.name, attr, float(value), spec.unit, spec.doc, tunable))
+                diff = [k for k in base if not _same(base[k], state.get(k))] \
+                    if state.keys() == base.keys() else [None]
+                tunable = not diff
+                if diff in (["continuous"], ["discrete"]):
+                    initial = _initial_entry(base[diff[0]], state[diff[0]], value, probe)
+                    initial = initial and (diff[0], initial[0])
+        out.append(BlockParam(block.name, attr, float(value), spec.unit, spec.doc, tunable,
+                              initial if not tunable else None))
     return out
+
+
+def _initial_entry(a, b, value, probe):
+    """(i,) if state declarations a and b differ only in initial[i], value vs probe."""
+    if a is None or b is None or a.names != b.names or a.period != b.period:
+        return None
+    changed = [i for i, (x, y) in enumerate(zip(a.initial, b.initial)) if not _same(x, y)]
+    if len(changed) == 1 and len(a.initial) == len(b.initial):
+        i = changed[0]
+        if _same(float(a.initial[i]), float(value)) and _same(float(b.initial[i]), probe):
+            return (i,)
+    return None

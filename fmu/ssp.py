@@ -9,7 +9,7 @@
   every wire between parts, and the diagram's ``t_end`` as its
   ``DefaultExperiment``;
 * ``resources/NAME.fmu``;
-* ``resources/NAME.ssv``: the part's tunable parameters with their values,
+* ``resources/NAME.ssv``: the part's tunable and fixed parameters and values,
   bound to the component by a ``ParameterBinding``.
 
 **Parts.** ``--part NAME=PATTERN[,PATTERN]`` takes the blocks whose
@@ -201,12 +201,12 @@ def ssd_xml(name: str, comps: list[Component], t_end: float) -> str:
         for n in ex.outputs:
             body.append(_connector(n, "output", ex.units[n]))
             units.add(ex.units[n])
-        for p in ex.tunable:
+        for p in ex.parameters:
             body.append(_connector(ex.param_name(p), "parameter", p.unit))
             units.add(p.unit)
         lines += [b.replace("        <ssd:Connector", "          <ssd:Connector") for b in body]
         lines.append('        </ssd:Connectors>')
-        if ex.tunable:
+        if ex.parameters:
             lines += ['        <ssd:ParameterBindings>',
                       f'          <ssd:ParameterBinding source="resources/{c.part.name}.ssv"/>',
                       '        </ssd:ParameterBindings>']
@@ -236,7 +236,7 @@ def ssv_xml(c: Component) -> str:
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f'<ssv:ParameterSet {NS} version="1.0" name={quoteattr(c.part.name)}>',
              '  <ssv:Parameters>']
-    for p in ex.tunable:
+    for p in ex.parameters:
         lines.append(f'    <ssv:Parameter name={quoteattr(ex.param_name(p))}>'
                      f'<ssv:Real value="{_build._number(p.value)}"/></ssv:Parameter>')
     lines += ['  </ssv:Parameters>', '</ssv:ParameterSet>', '']
@@ -272,7 +272,7 @@ def write_ssp(df, out: str | Path, parts=None, outputs=None, fmi_version: str = 
         for c in comps:
             fmu = c.export.write(Path(tmp) / f"{c.part.name}.fmu", fmi_version)
             files[f"resources/{c.part.name}.fmu"] = fmu.read_bytes()
-            if c.export.tunable:
+            if c.export.parameters:
                 files[f"resources/{c.part.name}.ssv"] = ssv_xml(c).encode()
         partial = out.with_name(out.name + ".tmp")
         with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:

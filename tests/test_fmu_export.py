@@ -205,10 +205,14 @@ def test_tunable_parameters_change_the_run_as_set_does(tmp_path):
     kind = {v.name: (v.causality, v.variability) for v in md.modelVariables}
     assert kind["stern.upper"] == ("parameter", "tunable")
     assert kind["ctrl.eta1"] == ("parameter", "tunable")
-    # setup() derives state or tables from these: compiled in, shown as constants
-    for name in ("plant.u0", "plant.z0", "ctrl.Kp", "ctrl.period"):
+    # setup() derives coefficients or tables from these: compiled in, shown as constants
+    for name in ("plant.u0", "plant.C_Mq", "ctrl.period", "ref.t_step"):
         assert kind[name] == ("local", "constant")
-    values = {"stern.upper": 0.2, "ctrl.eta1": 0.3, "ref.final": 3.0}
+    # these are an initial state: fixed parameters
+    for name in ("plant.z0", "plant.theta0", "ctrl.Kp", "ctrl.Kd"):
+        assert kind[name] == ("parameter", "fixed")
+    values = {"stern.upper": 0.2, "ctrl.eta1": 0.3, "ref.final": 3.0, "plant.z0": 1.0,
+              "plant.theta0": -0.05}
     d2 = load(REPO / "diagrams" / "anfsmc_dive_5m.yaml",
               ["simulation.t_end=4"] + [f"{k}={v}" for k, v in values.items()])
     s = d2.simulation
@@ -345,3 +349,30 @@ def test_a_parameter_the_code_branches_on_stays_a_constant_with_a_note(tmp_path)
                      start_values={"c.value": -2.0})
     np.testing.assert_array_equal(r["b.y"], -4.0)  # k = 2 compiled in, c.value tuned
     np.testing.assert_array_equal(r["b.z"], -6.0)
+
+
+def test_fixed_parameters_are_refused_after_initialization(plant_fmus):
+    """plant.z0 is fixed (it sets an initial state): settable before, an error after."""
+    import shutil
+    import tempfile
+    import zipfile
+
+    from fmpy.fmi1 import FMICallException
+    gen, _ = plant_fmus
+    md = read_model_description(str(gen))
+    var = {v.name: v for v in md.modelVariables}
+    assert (var["plant.z0"].causality, var["plant.z0"].variability) == ("parameter", "fixed")
+    unzip = tempfile.mkdtemp()
+    zipfile.ZipFile(gen).extractall(unzip)
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="f")
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.setReal([var["plant.z0"].valueReference], [2.5])
+    slave.exitInitializationMode()
+    assert slave.getReal([var["plant.z"].valueReference]) == [2.5]
+    with pytest.raises(FMICallException):
+        slave.setReal([var["plant.z0"].valueReference], [1.0])
+    slave.freeInstance()
+    shutil.rmtree(unzip, ignore_errors=True)
