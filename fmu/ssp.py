@@ -27,7 +27,6 @@ example an input port with a default) keep their start value.
 from __future__ import annotations
 
 import fnmatch
-import os
 import tempfile
 import zipfile
 from dataclasses import dataclass
@@ -35,6 +34,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from blocks.core.errors import UserError, did_you_mean
+from blocks.core.results import atomic_path
 
 from . import build as _build
 from .export import Export, _identifier
@@ -265,7 +265,6 @@ def write_ssp(df, out: str | Path, parts=None, outputs=None, fmi_version: str = 
                              "every FMU before passing values on (Jacobi: libcosim, fmpy) "
                              "delivers it one step late; see docs/ssp.md")
     name = df.diagram.name
-    out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="dvssp-") as tmp:
         files = {"SystemStructure.ssd": ssd_xml(name, comps, float(df.simulation["t_end"]))
                  .encode()}
@@ -274,11 +273,9 @@ def write_ssp(df, out: str | Path, parts=None, outputs=None, fmi_version: str = 
             files[f"resources/{c.part.name}.fmu"] = fmu.read_bytes()
             if c.export.parameters:
                 files[f"resources/{c.part.name}.ssv"] = ssv_xml(c).encode()
-        partial = out.with_name(out.name + ".tmp")
-        with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
+        with atomic_path(out, 0o644) as partial, zipfile.ZipFile(partial, "w") as zf:
             for n, data in files.items():
                 _build._zip_write(zf, n, data)
-        os.replace(partial, out)
     return out
 
 
