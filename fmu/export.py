@@ -240,8 +240,14 @@ class Export:
                  f"#define N_P {len(self.tunable)}",
                  f"#define N_X {len(self.x0)}", f"#define N_D {len(self.d0)}",
                  f"#define N_L {self.n_held}"]
-        for prefix in ("U", "Y", "DX", "P", "T", "F", "X", "D", "L", "K"):
-            lines.append(f"#define VR_{prefix} {first.get(prefix, 0)}")
+        # an empty group starts where the next one does (LC = &r[VR_P] with no tunable
+        # parameters must still find the time at LC[0] = r[VR_T])
+        order, at, nxt = ("U", "Y", "DX", "P", "T", "F", "C", "X", "D", "L", "K"), {}, len(vs)
+        for prefix in reversed(order):
+            at[prefix] = nxt = first.get(prefix, nxt)
+        for prefix in order:
+            if prefix != "C":
+                lines.append(f"#define VR_{prefix} {at[prefix]}")
         lines.append("#define REAL_START_VALUES { \\")
         lines += [f"    {literal(v.start)}, /* {v.name} */ \\" for v in vs]
         lines += ["}", "#define REAL_NAMES { \\"]

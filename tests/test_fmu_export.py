@@ -376,3 +376,16 @@ def test_fixed_parameters_are_refused_after_initialization(plant_fmus):
         slave.setReal([var["plant.z0"].valueReference], [1.0])
     slave.freeInstance()
     shutil.rmtree(unzip, ignore_errors=True)
+
+
+def test_model_exchange_reads_the_time_without_any_tunable_parameter(tmp_path):
+    """tunable=False (every parameter compiled in): ME still evaluates at the set time."""
+    (tmp_path / "c.yaml").write_text(SINE_PLANT.replace("type: sine, amplitude: 0.1, "
+                                                        "frequency: 0.2", "type: clock"))
+    df = load(tmp_path / "c.yaml", check_wiring=False)
+    fmu = export_fmu(df, tmp_path, outputs=["src.y", "plant.z"], tunable=False)
+    md = read_model_description(str(fmu))
+    assert not [v for v in md.modelVariables if v.causality == "parameter"]
+    r = simulate_fmu(str(fmu), fmi_type="ModelExchange", solver="CVode", stop_time=2.0,
+                     output_interval=0.25, output=["src.y"])
+    np.testing.assert_array_equal(r["src.y"], r["time"])
