@@ -9,7 +9,7 @@
   every wire between parts, and the diagram's ``t_end`` as its
   ``DefaultExperiment``;
 * ``resources/NAME.fmu``;
-* ``resources/NAME.ssv``: the part's tunable parameters with their values,
+* ``resources/NAME.ssv``: the part's tunable and fixed parameters and values,
   bound to the component by a ``ParameterBinding``.
 
 **Parts.** ``--part NAME=PATTERN[,PATTERN]`` takes the blocks whose
@@ -27,7 +27,6 @@ example an input port with a default) keep their start value.
 from __future__ import annotations
 
 import fnmatch
-import os
 import tempfile
 import zipfile
 from dataclasses import dataclass
@@ -35,6 +34,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from blocks.core.errors import UserError, did_you_mean
+from blocks.core.results import atomic_path
 
 from . import build as _build
 from .export import Export, _identifier
@@ -201,12 +201,12 @@ def ssd_xml(name: str, comps: list[Component], t_end: float) -> str:
         for n in ex.outputs:
             body.append(_connector(n, "output", ex.units[n]))
             units.add(ex.units[n])
-        for p in ex.tunable:
+        for p in ex.parameters:
             body.append(_connector(ex.param_name(p), "parameter", p.unit))
             units.add(p.unit)
         lines += [b.replace("        <ssd:Connector", "          <ssd:Connector") for b in body]
         lines.append('        </ssd:Connectors>')
-        if ex.tunable:
+        if ex.parameters:
             lines += ['        <ssd:ParameterBindings>',
                       f'          <ssd:ParameterBinding source="resources/{c.part.name}.ssv"/>',
                       '        </ssd:ParameterBindings>']
@@ -236,7 +236,7 @@ def ssv_xml(c: Component) -> str:
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f'<ssv:ParameterSet {NS} version="1.0" name={quoteattr(c.part.name)}>',
              '  <ssv:Parameters>']
-    for p in ex.tunable:
+    for p in ex.parameters:
         lines.append(f'    <ssv:Parameter name={quoteattr(ex.param_name(p))}>'
                      f'<ssv:Real value="{_build._number(p.value)}"/></ssv:Parameter>')
     lines += ['  </ssv:Parameters>', '</ssv:ParameterSet>', '']
@@ -265,20 +265,17 @@ def write_ssp(df, out: str | Path, parts=None, outputs=None, fmi_version: str = 
                              "every FMU before passing values on (Jacobi: libcosim, fmpy) "
                              "delivers it one step late; see docs/ssp.md")
     name = df.diagram.name
-    out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="dvssp-") as tmp:
         files = {"SystemStructure.ssd": ssd_xml(name, comps, float(df.simulation["t_end"]))
                  .encode()}
         for c in comps:
             fmu = c.export.write(Path(tmp) / f"{c.part.name}.fmu", fmi_version)
             files[f"resources/{c.part.name}.fmu"] = fmu.read_bytes()
-            if c.export.tunable:
+            if c.export.parameters:
                 files[f"resources/{c.part.name}.ssv"] = ssv_xml(c).encode()
-        partial = out.with_name(out.name + ".tmp")
-        with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
+        with atomic_path(out, 0o644) as partial, zipfile.ZipFile(partial, "w") as zf:
             for n, data in files.items():
                 _build._zip_write(zf, n, data)
-        os.replace(partial, out)
     return out
 
 
