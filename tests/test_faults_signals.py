@@ -236,10 +236,10 @@ def test_a_signal_during_an_import_lets_the_import_finish(cli, tmp_path, monkeyp
     real_checks = runner.run_checks
     seen = {}
 
-    def checks_that_import(df):
+    def checks_that_import(df, **options):
         mod = importlib.import_module("slow_import_mod")
         seen["complete"] = getattr(mod, "COMPLETE", False)
-        return real_checks(df)
+        return real_checks(df, **options)
     monkeypatch.setattr(runner, "run_checks", checks_that_import)
     monkeypatch.setenv("DIVESIM_CACHE", "off")  # the checks run (not read from the cache)
     out = tmp_path / "out"
