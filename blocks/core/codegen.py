@@ -295,11 +295,39 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     return source, values
 
 
+#: the passes are left out for a loop longer than this many lines (about 190 blocks
+#: of a chain): their cost grows with the square of the length (1,000 blocks: 6 s)
+MAX_LINES = 1000
+#: deepest bracket nesting of a rewritten loop that is kept: Python's parser stops at
+#: 200, and the passes nest a chain of time-only blocks into one expression
+MAX_NESTING = 100
+
+
 def _optimize(source: str) -> str:
-    """The single-run loop rewritten by :mod:`blocks.core.passes` (floats: inline forms)."""
+    """The single-run loop rewritten by :mod:`blocks.core.passes` (floats: inline forms);
+    the plain loop (the same values) for a long loop, or when the rewrite nests too
+    deep to compile."""
+    if source.count("\n") > MAX_LINES:
+        return source
     local = {f"F_{n}": n for n in expressions.FUNCTIONS}
     fold = {name: getattr(ops.SCALAR, n) for name, n in local.items()}
-    return passes.optimize(source, "run_chunk", set(local) | {"isfinite"}, local, fold)
+    try:
+        out = passes.optimize(source, "run_chunk", set(local) | {"isfinite"}, local, fold)
+    except RecursionError:
+        return source
+    return out if _nesting(out) <= MAX_NESTING else source
+
+
+def _nesting(text: str) -> int:
+    """The deepest nesting of brackets in ``text`` (generated code: no brackets in strings)."""
+    depth = deepest = 0
+    for m in _BRACKET.finditer(text):
+        depth += 1 if m.group() in "([{" else -1
+        deepest = max(deepest, depth)
+    return deepest
+
+
+_BRACKET = re.compile(r"[()\[\]{}]")
 
 
 _SHARED = re.compile(r"F_(sin|cos|tan|tanh|exp|sqrt|abs|sign|floor|bipolar_sigmoid)"
