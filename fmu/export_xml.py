@@ -44,6 +44,32 @@ def _units(vs) -> list[str]:
     return lines + ["  </UnitDefinitions>"]
 
 
+#: kind of an exported variable -> (causality, variability, initial, has a start)
+_ROLES = {"input": ("input", "continuous", None, True),
+          "output": ("output", "continuous", "calculated", False),
+          "state": ("local", "continuous", "calculated", False),
+          "der": ("local", "continuous", "calculated", False),
+          "tunable": ("parameter", "tunable", "exact", True),
+          "fixed": ("parameter", "fixed", "exact", True)}
+_CONSTANT = ("local", "constant", "exact", True)
+
+
+def _variable(v, vr: int, v3: bool, derivative_of, attrs: str, unit: str, num) -> str:
+    """One variable's element: FMI 2.0 ``<ScalarVariable><Real/>``, 3.0 ``<Float64/>``."""
+    causality, variability, initial, has_start = _ROLES.get(v.kind, _CONSTANT)
+    if v3 and initial == "exact":
+        initial = None  # FMI 3.0's default for parameters and constants
+    role = f'causality="{causality}" variability="{variability}"' + \
+        (f' initial="{initial}"' if initial else "")
+    typed = (f' start="{num(v.start)}"' if has_start else "") + \
+        ("" if v.kind in ("state", "der") else unit) + \
+        (f' derivative="{derivative_of}"' if derivative_of is not None else "")
+    head = f"{attrs} valueReference=\"{vr}\" {role}"
+    if v3:
+        return f"    <Float64 {head}{typed}/>"
+    return f"    <ScalarVariable {head}><Real{typed}/></ScalarVariable>"
+
+
 def model_description(ex, token: str, version: str) -> str:
     """The text of ``modelDescription.xml`` of Export ``ex`` (FMI 2.0 or 3.0)."""
     num = _build._number
@@ -84,29 +110,8 @@ def model_description(ex, token: str, version: str) -> str:
                  *sources, '  </CoSimulation>', *_units(vs), f'  {exp}',
                  '  <ModelVariables>']
         for vr, v in shown:
-            head = f'    <ScalarVariable {attrs(v)} valueReference="{vr}" '
-            if v.kind == "input":
-                lines.append(head + 'causality="input" variability="continuous">'
-                             f'<Real start="{num(v.start)}"{unit(v)}/></ScalarVariable>')
-            elif v.kind == "output":
-                lines.append(head + 'causality="output" variability="continuous" '
-                             f'initial="calculated"><Real{unit(v)}/></ScalarVariable>')
-            elif v.kind in ("tunable", "fixed"):
-                lines.append(head + f'causality="parameter" variability="{v.kind}" '
-                             f'initial="exact"><Real start="{num(v.start)}"{unit(v)}/>'
-                             '</ScalarVariable>')
-            elif v.kind == "state":
-                lines.append(head + 'causality="local" variability="continuous" '
-                             'initial="calculated"><Real/></ScalarVariable>')
-            elif v.kind == "der":
-                of = index[state_vr[v.name[4:-1]]]
-                lines.append(head + 'causality="local" variability="continuous" '
-                             f'initial="calculated"><Real derivative="{of}"/>'
-                             '</ScalarVariable>')
-            else:
-                lines.append(head + 'causality="local" variability="constant" '
-                             f'initial="exact"><Real start="{num(v.start)}"{unit(v)}/>'
-                             '</ScalarVariable>')
+            of = index[state_vr[v.name[4:-1]]] if v.kind == "der" else None
+            lines.append(_variable(v, vr, False, of, attrs(v), unit(v), num))
         lines.append('  </ModelVariables>')
         outs = [index[vr] for vr, v in shown if v.kind == "output"]
         ders = [index[vr] for vr, v in shown if v.kind == "der"]
@@ -133,25 +138,8 @@ def model_description(ex, token: str, version: str) -> str:
              f'    <Float64 name="time" valueReference="{len(vs)}" causality="independent" '
              'variability="continuous"/>']
     for vr, v in shown:
-        head = f'    <Float64 {attrs(v)} valueReference="{vr}" '
-        if v.kind == "input":
-            lines.append(head + 'causality="input" variability="continuous" '
-                         f'start="{num(v.start)}"{unit(v)}/>')
-        elif v.kind == "output":
-            lines.append(head + 'causality="output" variability="continuous" '
-                         f'initial="calculated"{unit(v)}/>')
-        elif v.kind in ("tunable", "fixed"):
-            lines.append(head + f'causality="parameter" variability="{v.kind}" '
-                         f'start="{num(v.start)}"{unit(v)}/>')
-        elif v.kind == "state":
-            lines.append(head + 'causality="local" variability="continuous" '
-                         'initial="calculated"/>')
-        elif v.kind == "der":
-            lines.append(head + 'causality="local" variability="continuous" '
-                         f'initial="calculated" derivative="{state_vr[v.name[4:-1]]}"/>')
-        else:
-            lines.append(head + 'causality="local" variability="constant" '
-                         f'start="{num(v.start)}"{unit(v)}/>')
+        of = state_vr[v.name[4:-1]] if v.kind == "der" else None
+        lines.append(_variable(v, vr, True, of, attrs(v), unit(v), num))
     lines.append('  </ModelVariables>')
     outs = [vr for vr, v in shown if v.kind == "output"]
     ders = [vr for vr, v in shown if v.kind == "der"]
