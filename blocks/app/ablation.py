@@ -1,10 +1,12 @@
 """``divesim ablation``: each adaptive part of the ANFSMC on and off, on every scenario.
 
 The variants are ``--set`` overrides of the shipped ANFSMC diagrams (the
-FSMC rows are the shipped FSMC diagrams): the surface adaptation off is
-``eta1 = eta2 = eta3 = 0``, the network off is ``k_eq = 0`` (its output is
-then exactly 0). Every other parameter is the diagram's, so a row differs
-from the full ANFSMC by one part only. The measures are the ones of
+FSMC rows are the shipped FSMC diagrams). The tuned preset ships with the
+surface adaptation off (``eta1 = eta2 = eta3 = 0``: it did not earn its
+place, docs/reproduction.md); the rows switch it on with the tracking law at
+the rates ``eta = 0.1`` and ``1``. The network off is ``k_eq = 0`` (its
+output is then exactly 0). Every other parameter is the diagram's, so a row
+differs from the shipped ANFSMC by one part only. The measures are the ones of
 ``divesim compare`` plus the RMS error over the last 20 s of a run.
 """
 from __future__ import annotations
@@ -18,14 +20,20 @@ from ..cli import command
 from ..core.errors import UserError, did_you_mean
 from . import compare as C
 
-SURFACE_OFF = ["ctrl.eta1=0", "ctrl.eta2=0", "ctrl.eta3=0"]
+
+
+def surface_on(eta: float) -> list[str]:
+    """Overrides that switch the tracking-law surface adaptation on at rate ``eta``."""
+    return ["ctrl.adapt_law=tracking"] + [f"ctrl.eta{i}={eta:g}" for i in (1, 2, 3)]
+
+
 NETWORK_OFF = ["ctrl.k_eq=0"]
 #: (label, controller prefix, overrides) in table order.
 VARIANTS = (
-    ("ANFSMC (both parts)", "anfsmc", []),
-    ("surface adaptation off", "anfsmc", SURFACE_OFF),
+    ("ANFSMC as shipped (network on, surface fixed)", "anfsmc", []),
+    ("surface adaptation on, eta 0.1", "anfsmc", surface_on(0.1)),
+    ("surface adaptation on, eta 1", "anfsmc", surface_on(1.0)),
     ("network off", "anfsmc", NETWORK_OFF),
-    ("both off", "anfsmc", SURFACE_OFF + NETWORK_OFF),
     ("FSMC (nominal-model u_eq)", "fsmc", []),
 )
 COLUMNS = ("ISE", "IAE", "overshoot_pct", "tv_delta_rad", "rms_last20")

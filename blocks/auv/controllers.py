@@ -40,9 +40,10 @@ Presets: ``preset: paper`` is the paper's form as reproduced in
 docs/reproduction.md (no reference feed-forward, the S^2 descent of eqs
 (9)-(11), a fixed k_f in the FSMC); ``preset: tuned`` (the default) is the
 design of docs/controllers.md: reference feed-forward, one surface and
-reaching-gain policy shared by both blocks, surface adaptation frozen
-outside a boundary layer and never below its initial gains, and a network
-that learns outside a dead zone. A parameter given explicitly overrides the
+reaching-gain policy shared by both blocks, the surface adaptation off
+(eta = 0; the tracking law, frozen outside a boundary layer and never below
+its initial gains, is switched on by its rates), and a network that learns
+outside a dead zone. A parameter given explicitly overrides the
 preset's value.
 
 Reference feed-forward (``feedforward: true``): with the optional inputs
@@ -74,8 +75,8 @@ FF_SAT = 0.9
 #: ``divesim optimize`` command of docs/controllers.md.
 _PAPER_SHARED = {"Kp": 1.0, "Ki": 7.5, "Kd": 9.375, "a": 1.0, "d": 0.5,
                  "feedforward": False, "k1": 0.5, "p": 5.0}
-_TUNED_SHARED = {"Kp": 9.9040, "Ki": 24.951, "Kd": 10.479, "a": 1.0, "d": 0.63632,
-                 "feedforward": True, "k1": 0.30327, "p": 16.549, "reaching": "eq17",
+_TUNED_SHARED = {"Kp": 14.061, "Ki": 33.451, "Kd": 20.278, "a": 1.0, "d": 0.63632,
+                 "feedforward": True, "k1": 0.78809, "p": 0.55546, "reaching": "eq17",
                  "k_f": 0.5}
 PRESETS: dict[str, dict[str, dict]] = {
     "anfsmc": {
@@ -84,7 +85,7 @@ PRESETS: dict[str, dict[str, dict]] = {
                   "phi": float("inf"), "nn_inputs": "e_edot", "k_eq": 0.3, "mu": 0.002,
                   "dead_zone": 0.0},
         "tuned": {**_TUNED_SHARED, "adapt_law": "tracking",
-                  "eta1": 0.1, "eta2": 0.1, "eta3": 0.1, "sigma": 0.1, "phi": 0.1,
+                  "eta1": 0.0, "eta2": 0.0, "eta3": 0.0, "sigma": 0.1, "phi": 0.1,
                   "nn_inputs": "reference", "k_eq": 0.3, "mu": 0.002, "dead_zone": 0.05},
     },
     "fsmc": {
