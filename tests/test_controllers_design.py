@@ -233,3 +233,21 @@ def test_ablation_command_switches_one_part_off_per_row(cli):
     assert rms["network off"] > 1.5 * rms["ANFSMC as shipped (network on, surface fixed)"]
     code, _, err = cli("ablation", "--scenarios", "dive_9m")
     assert code == 2 and "dive_9m" in err
+
+
+def test_shaped_staircase_keeps_the_stern_plane_under_2_rad(repo):
+    """The documented decision (docs/reproduction.md, "Clean runs: total variation"): the
+    shipped staircase needs about 1.4 rad per step, its prefiltered variant under 2 rad."""
+    from blocks.auv import metrics as M
+    from blocks.core.loader import load
+    tv = {}
+    for name in ("examples/anfsmc_staircase_shaped.yaml", "diagrams/anfsmc_staircase.yaml"):
+        df = load(str(repo / name), ["simulation.dt=0.01", "simulation.log_every=1"])
+        s = df.simulation
+        r = Simulator(df.diagram, s["dt"], s["t_end"], s["solver"],
+                      ["stern.y", "plant.z", "ref.y"], s["log_every"]).run()
+        tv[name] = M.total_variation(r.t, r["stern.y"])
+        late = r.t >= 75.0                      # the last set point, 6 m, is reached
+        assert np.max(np.abs(r["plant.z"][late] - 6.0)) < 0.05, name
+    assert tv["examples/anfsmc_staircase_shaped.yaml"] <= 2.0
+    assert tv["diagrams/anfsmc_staircase.yaml"] > 4.0
