@@ -268,3 +268,12 @@ def test_compare_prints_the_bound_with_each_controllers_ratio_and_caches_it(cli,
     assert code == 0, err
     assert json.loads((tmp_path / "compare.json").read_text())["bounds"]["dive_2m"]["cached"]
     assert (tmp_path / "table2.csv").read_bytes() == first
+
+
+def test_a_tie_prefers_the_converged_run():
+    from types import SimpleNamespace as R
+    from blocks.auv.bound import _better
+    converged, abnormal = R(value=7.0, status=0), R(value=7.0 * (1 - 1e-12), status=2)
+    assert _better(converged, abnormal) and not _better(abnormal, converged)
+    assert _better(R(value=6.9, status=2), converged)          # a lower optimum still wins
+    assert not _better(R(value=7.1, status=0), abnormal)

@@ -258,6 +258,20 @@ def per_cell(p: Problem, t, delta) -> np.ndarray:
 
 
 # ---------------------------------------------------------------- optimising
+#: Runs whose costs agree to this relative tolerance found the same optimum.
+TIE_RTOL = 1e-9
+
+
+def _better(run, best) -> bool:
+    """Whether ``run`` beats ``best``: a lower cost, or the same optimum (to ``TIE_RTOL``)
+    reached by a converged run where ``best`` stopped abnormally (e.g. a line search that
+    fails at a point already optimal to the last digits)."""
+    tol = TIE_RTOL * max(abs(best.value), 1e-300)
+    if abs(run.value - best.value) <= tol:
+        return run.status == 0 and best.status != 0
+    return run.value < best.value
+
+
 @dataclass
 class Run:
     """One L-BFGS-B run (or IAE continuation) from one start."""
@@ -496,7 +510,7 @@ def bound(p: Problem, costs=COSTS, starts=STARTS, extra_starts: dict | None = No
                 progress(f"{cost.upper()} from {name}")
             run = optimise(p, hz, cost, name, d0, maxiter, gtol, schedule)
             runs.append(run)
-            if cost not in best or run.value < best[cost].value:
+            if cost not in best or _better(run, best[cost]):
                 best[cost] = run
         if cost == "iae" and len(eps_schedule) > 1:
             first = best[cost]
