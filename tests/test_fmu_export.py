@@ -1,6 +1,10 @@
 """divesim fmu export: a diagram as a Co-Simulation FMU from the C backend's generator."""
 from __future__ import annotations
 
+import contextlib
+import shutil
+import tempfile
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -74,27 +78,9 @@ def test_controller_alone_follows_the_native_loop_step_by_step(tmp_path):
     md = read_model_description(str(fmu))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     assert {"ctrl.z", "ctrl.theta", "ctrl.q", "ctrl.u"} <= set(vr)
-    import shutil
-    import tempfile
-    import zipfile
-    unzip = tempfile.mkdtemp(dir=tmp_path)
-    zipfile.ZipFile(fmu).extractall(unzip)
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="c")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
-    dt = s["dt"]
-    got = []
-    for k in range(native.t.size):
-        slave.setReal([vr["ctrl.z"], vr["ctrl.theta"], vr["ctrl.q"]],
-                      [native["plant.z"][k], native["plant.theta"][k], native["plant.q"][k]])
-        got.append(slave.getReal([vr["ctrl.u"]])[0])
-        slave.doStep(k * dt, dt)
-    slave.terminate()
-    slave.freeInstance()
-    shutil.rmtree(unzip, ignore_errors=True)
+    plant = {"ctrl.z": "plant.z", "ctrl.theta": "plant.theta", "ctrl.q": "plant.q"}
+    got = _drive(fmu, lambda k: {i: native[o][k] for i, o in plant.items()}, ["ctrl.u"],
+                 native.t.size, s["dt"])[:, 0]
     np.testing.assert_allclose(got, native["ctrl.u"], rtol=1e-12, atol=1e-300)
 
 
@@ -144,30 +130,39 @@ def test_libcosim_runs_the_exported_closed_loop(tmp_path):
                                    rtol=1e-9, atol=1e-12)
 
 
-def _drive(fmu, inputs, outputs, n, dt):
-    """Step ``fmu`` n times by dt with ``inputs(k) -> {name: value}``; the outputs at each k."""
-    import shutil
-    import tempfile
-    import zipfile
+@contextlib.contextmanager
+def _instance(fmu, before_init=lambda slave, var: None):
+    """An initialized FMI 2.0 co-simulation instance of ``fmu`` and its variables by name
+    (``before_init(slave, var)`` runs in initialization mode); freed afterwards."""
     md = read_model_description(str(fmu))
-    vr = {v.name: v.valueReference for v in md.modelVariables}
+    var = {v.name: v for v in md.modelVariables}
     unzip = tempfile.mkdtemp()
     zipfile.ZipFile(fmu).extractall(unzip)
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName="c")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
+    try:
+        slave.instantiate()
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        before_init(slave, var)
+        slave.exitInitializationMode()
+        yield slave, var
+    finally:
+        slave.freeInstance()
+        shutil.rmtree(unzip, ignore_errors=True)
+
+
+def _drive(fmu, inputs, outputs, n, dt):
+    """Step ``fmu`` n times by dt with ``inputs(k) -> {name: value}``; the outputs at each k."""
     got = []
-    for k in range(n):
-        values = inputs(k)
-        slave.setReal([vr[name] for name in values], list(values.values()))
-        got.append(slave.getReal([vr[name] for name in outputs]))
-        slave.doStep(k * dt, dt)
-    slave.terminate()
-    slave.freeInstance()
-    shutil.rmtree(unzip, ignore_errors=True)
+    with _instance(fmu) as (slave, var):
+        vr = {name: v.valueReference for name, v in var.items()}
+        for k in range(n):
+            values = inputs(k)
+            slave.setReal([vr[name] for name in values], list(values.values()))
+            got.append(slave.getReal([vr[name] for name in outputs]))
+            slave.doStep(k * dt, dt)
+        slave.terminate()
     return np.array(got)
 
 
@@ -244,8 +239,6 @@ def test_exported_fmus_pass_every_checker_and_host(plant_fmus, fmu_checks):
 
 def test_fmpy_compile_rebuilds_an_exported_fmu_from_its_sources(plant_fmus, tmp_path):
     """sources/ and buildDescription.xml are enough: fmpy's cmake build gives the same run."""
-    import shutil
-    import zipfile
     if shutil.which("cmake") is None:
         pytest.skip("fmpy compile needs cmake")
     from fmpy.build import build_platform_binary
@@ -353,29 +346,16 @@ def test_a_parameter_the_code_branches_on_stays_a_constant_with_a_note(tmp_path)
 
 def test_fixed_parameters_are_refused_after_initialization(plant_fmus):
     """plant.z0 is fixed (it sets an initial state): settable before, an error after."""
-    import shutil
-    import tempfile
-    import zipfile
-
     from fmpy.fmi1 import FMICallException
     gen, _ = plant_fmus
     md = read_model_description(str(gen))
     var = {v.name: v for v in md.modelVariables}
     assert (var["plant.z0"].causality, var["plant.z0"].variability) == ("parameter", "fixed")
-    unzip = tempfile.mkdtemp()
-    zipfile.ZipFile(gen).extractall(unzip)
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="f")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.setReal([var["plant.z0"].valueReference], [2.5])
-    slave.exitInitializationMode()
-    assert slave.getReal([var["plant.z"].valueReference]) == [2.5]
-    with pytest.raises(FMICallException):
-        slave.setReal([var["plant.z0"].valueReference], [1.0])
-    slave.freeInstance()
-    shutil.rmtree(unzip, ignore_errors=True)
+    z0 = var["plant.z0"].valueReference
+    with _instance(gen, lambda slave, _: slave.setReal([z0], [2.5])) as (slave, _):
+        assert slave.getReal([var["plant.z"].valueReference]) == [2.5]
+        with pytest.raises(FMICallException):
+            slave.setReal([z0], [1.0])
 
 
 def test_model_exchange_reads_the_time_without_any_tunable_parameter(tmp_path):
