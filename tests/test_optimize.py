@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -71,6 +72,15 @@ def _settling_reference(t, y, target, band=0.02):
         return 0.0
     d0, d1 = abs(y[last] - target) - tol, abs(y[last + 1] - target) - tol
     return t[last] + d0 / (d0 - d1) * (t[last + 1] - t[last]) - t[0]
+
+
+def _rerun_cost(cli, diagram, fragment, out):
+    """The LQR cost of one ``divesim run`` of ``diagram`` with the ``fragment`` applied."""
+    code, _, err = cli("run", diagram, "--set-file", fragment, "--out", out, "--no-progress")
+    assert code == 0, err
+    one = np.load(out / f"{Path(diagram).stem}.npz")
+    return (auv_metrics.ise(one["t"], one["plant.y"])
+            + R * auv_metrics.ise(one["t"], one["neg.y"]))
 
 
 @settings(max_examples=60, deadline=None)
@@ -151,12 +161,7 @@ def test_recovers_the_lqr_gain(lqr, tmp_path, cli):
     import yaml
     assert yaml.safe_load(fragment) == {"blocks": {"ctrl": {"k": k}}}
     # the fragment, applied to the diagram, reproduces the best cost in a single run
-    code, _, err = cli("run", lqr, "--set-file", tmp_path / "out" / "optimize_best.yaml",
-                       "--out", tmp_path / "run", "--no-progress")
-    assert code == 0, err
-    one = np.load(tmp_path / "run" / "lqr.npz")
-    single = (auv_metrics.ise(one["t"], one["plant.y"])
-              + R * auv_metrics.ise(one["t"], one["neg.y"]))
+    single = _rerun_cost(cli, lqr, tmp_path / "out" / "optimize_best.yaml", tmp_path / "run")
     assert single == pytest.approx(res.best["values"][0], rel=1e-12)
 
 
@@ -175,12 +180,7 @@ def test_a_named_parameter_is_tuned_and_its_fragment_applies(tmp_path, cli):
     k = meta["best"]["params"]["params.K"]
     fragment = yaml.safe_load((tmp_path / "o" / "optimize_best.yaml").read_text())
     assert fragment == {"parameters": {"K": k}}
-    code, _, err = cli("run", path, "--set-file", tmp_path / "o" / "optimize_best.yaml",
-                       "--out", tmp_path / "run", "--no-progress")
-    assert code == 0, err
-    one = np.load(tmp_path / "run" / "named.npz")
-    single = (auv_metrics.ise(one["t"], one["plant.y"])
-              + R * auv_metrics.ise(one["t"], one["neg.y"]))
+    single = _rerun_cost(cli, path, tmp_path / "o" / "optimize_best.yaml", tmp_path / "run")
     assert single == pytest.approx(meta["best"]["cost"], rel=1e-12)
 
 

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..core.block import Block
 from ..core.diagram import Diagram
-from ..core.errors import DiagramError, SimulationError, UserError
+from ..core.errors import DiagramError, SimulationError, UserError, did_you_mean
 from ..core.simulate import Simulator
 from . import adjoint
 from . import metrics as M
@@ -469,12 +469,10 @@ def bound(p: Problem, costs=COSTS, starts=STARTS, extra_starts: dict | None = No
     eps_schedule : decreasing eps (m) of the IAE continuation.
     """
     t0 = time.perf_counter()
-    for c in costs:
-        if c not in COSTS:
-            raise UserError(f"unknown cost '{c}'; the costs are {', '.join(COSTS)}")
-    for s in starts:
-        if s not in STARTS:
-            raise UserError(f"unknown start '{s}'; the starts are {', '.join(STARTS)}")
+    for what, names, valid in (("cost", costs, COSTS), ("start", starts, STARTS)):
+        for name in names:
+            if name not in valid:
+                raise UserError(f"unknown {what} '{name}'{did_you_mean(name, valid)}")
     hz = horizon(p)
     notes, inits = [], {}
     ctrl, ctrl_res = None, None
