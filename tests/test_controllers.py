@@ -325,3 +325,45 @@ def test_integral_costs():
     t = np.linspace(0, 2, 2001)
     iaf, itaf = integral_costs(t, -np.ones_like(t))
     assert iaf == pytest.approx(2.0) and itaf == pytest.approx(2.0)
+
+
+def _limited_surface(blk, x):
+    """S = Kp sat(z, e_max) - Ki theta - Kd q, written out here (z_d = 0)."""
+    z, th, q = x
+    return blk.Kp * max(-blk.e_max, min(blk.e_max, z)) - blk.Ki * th - blk.Kd * q
+
+
+@settings(max_examples=60, deadline=None)
+@given(z=st.floats(-6, 6), th=st.floats(-1.0, 1.0), q=st.floats(-0.5, 0.5),
+       e_max=st.floats(0.3, 4.0))
+def test_depth_error_limit_caps_S_and_u_eq_still_zeroes_its_rate(z, th, q, e_max):
+    """With e_max the FSMC's S saturates in z - z_d, and its u_eq makes S' = 0 along the
+    nominal plant (the rate of S by central differences along the plant's vector field)."""
+    if abs(abs(z) - e_max) < 1e-3:          # the kink itself: S' is one-sided there
+        return
+    for cls in (FSMC, ANFSMC):
+        blk = cls("c", e_max=e_max)
+        x0 = blk.discrete.initial if cls is ANFSMC else ()
+        out = blk.output(0.0, x0, (0.0, z, th, q, 0.0, 0.0))
+        assert out[1] == pytest.approx(_limited_surface(blk, (z, th, q)), abs=1e-12)
+    blk = FSMC("c", e_max=e_max)
+    u_eq = blk.output(0.0, (), (0.0, z, th, q, 0.0, 0.0))[2]
+    f = plant_rhs((z, th, q), u_eq)
+    h = 1e-6
+    rate = (_limited_surface(blk, np.array((z, th, q)) + h * f)
+            - _limited_surface(blk, np.array((z, th, q)) - h * f)) / (2 * h)
+    assert rate == pytest.approx(0.0, abs=1e-6)
+
+
+def test_depth_error_limit_bounds_the_glide_pitch_of_a_deep_dive():
+    """Far from the set point S = 0 means Ki theta + Kd q = -Kp e_max: the dive glides at
+    theta = -Kp e_max / Ki (q = 0), so the largest |theta| of a 20 m dive is about that."""
+    blk = FSMC("c", e_max=1.0)
+    glide = blk.Kp * blk.e_max / blk.Ki
+    from tests.test_controllers_design import step_loop
+    r = simulate(step_loop(blk, 20.0), t_end=15.0, dt=0.01)
+    mid = (r.t > 5.0) & (r.t < 8.0)                      # on the surface, still far away
+    assert np.all(np.abs(r["c.S"][mid]) < 0.05)
+    assert np.allclose(-r["plant.theta"][mid], glide, rtol=0.02)
+    linear = simulate(step_loop(FSMC("c"), 20.0), t_end=15.0, dt=0.01)
+    assert np.abs(linear["plant.theta"]).max() > 1.5 * glide

@@ -237,20 +237,34 @@ def test_worst_and_mean_over_corners_match_single_runs(lqr, tmp_path):
     # the plant's input gain b varies through the feedback gain 'neg' (u = neg.k * K x)
     corners = [parse_corner("neg.k=-0.8,-1.2")]
     X = np.array([[0.4], [1.1]])
-    for over in ("worst", "mean"):
+
+    def single(k, g):
+        df = load(lqr, [f"ctrl.k={k!r}", f"neg.k={g!r}"])
+        one = simulate(df.diagram, df.simulation["t_end"], df.simulation["dt"], "rk4")
+        return auv_metrics.ise(one.t, one["plant.y"])
+
+    for over, nominal in (("worst", False), ("mean", False), ("mean", True), ("worst", True)):
         prob = problem([load(lqr)], [parse_param("ctrl.k=0:3")], "ISE", corners, over=over,
-                       track="plant.y:zero.y")
-        ev = Evaluator(prob, Cache(tmp_path / f"{over}.jsonl", prob.fingerprint(),
+                       track="plant.y:zero.y", nominal=nominal)
+        ev = Evaluator(prob, Cache(tmp_path / f"{over}{nominal}.jsonl", prob.fingerprint(),
                                    prob.columns()))
         got = ev(X)
         for i, k in enumerate(X[:, 0].tolist()):
-            costs = []
-            for g in (-0.8, -1.2):
-                df = load(lqr, [f"ctrl.k={k!r}", f"neg.k={g!r}"])
-                one = simulate(df.diagram, df.simulation["t_end"], df.simulation["dt"], "rk4")
-                costs.append(auv_metrics.ise(one.t, one["plant.y"]))
+            costs = [single(k, g) for g in (-0.8, -1.2)]
             want = max(costs) if over == "worst" else float(np.mean(costs))
+            if nominal:                     # plus the diagram's own neg.k = -1
+                want += single(k, -1.0)
+                row = ev.history[-len(X) + i]["values"]
+                assert row[prob.columns().index("lqr:nominal:ISE") + 1] == \
+                    pytest.approx(single(k, -1.0), rel=1e-12)
             assert got[i] == pytest.approx(want, rel=1e-12)
+    # NOMINAL (1 in the nominal run, 0 at the corners) weighs the runs apart
+    prob = problem([load(lqr)], [parse_param("ctrl.k=0:3")], "NOMINAL*ISE + 2*(1 - NOMINAL)",
+                   corners, over="mean", track="plant.y:zero.y", nominal=True)
+    ev = Evaluator(prob, Cache(tmp_path / "flag.jsonl", prob.fingerprint(), prob.columns()))
+    got = ev(X)
+    for i, k in enumerate(X[:, 0].tolist()):
+        assert got[i] == pytest.approx(single(k, -1.0) + 2.0, rel=1e-12)
 
 
 def test_scenarios_with_their_own_costs_sum_or_max(lqr, tmp_path):
@@ -350,6 +364,7 @@ def test_auv_scenarios_with_corners_and_per_scenario_constants(repo, tmp_path, c
     (["--param", "ctrl.k=0:3", "--cost", "overshoot(zero.y, zero.y)"],
      ["NaN for every candidate"]),
     (["--param", "ctrl.k=0:3", "--corners", "ctrl.k=1,2"], ["either tuned or a corner"]),
+    (["--param", "ctrl.k=0:3", "--nominal"], ["--nominal", "give --corners"]),
     (["--param", "ctrl.k=0:3", "--define", "N=1,2"], ["one value or one per diagram"]),
     (["--param", "ctrl.k=0:3", "--cost", "ISE", "--cost", "IAE"], ["one cost for every"]),
     (["--param", "ctrl.k=0:3", "--track", "plant.y"], ["OUTPUT:REFERENCE"]),

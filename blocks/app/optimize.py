@@ -59,6 +59,10 @@ def cmd_optimize(argv) -> int:
     p.add_argument("--over", choices=("worst", "mean"), default="worst",
                    help="combine a scenario's corners: the worst (largest) cost or the mean "
                    "(default worst)")
+    p.add_argument("--nominal", action="store_true",
+                   help="also run every scenario at the diagram's own values of the corner "
+                   "parameters; its cost is that nominal cost plus the corners' (worst or "
+                   "mean), and the cost's name NOMINAL is 1 there and 0 at the corners")
     p.add_argument("--aggregate", choices=("sum", "max"), default="sum",
                    help="combine the scenarios' costs: sum or max (default sum)")
     p.add_argument("--define", dest="defines", action="append", default=[],
@@ -103,7 +107,7 @@ def cmd_optimize(argv) -> int:
     sets = overrides(args)
     dfs = [load(path, sets) for path in args.diagrams]
     prob = problem(dfs, params, args.costs, corners, args.over, args.aggregate, defines,
-                   args.track, args.actuator, args.chunk)
+                   args.track, args.actuator, args.chunk, args.nominal)
     out = (Path(args.out) if args.out else
            Path("results") / f"{Path(args.diagrams[0]).stem}_optimize")
     progress = Progress(not args.no_progress, label="optimize")

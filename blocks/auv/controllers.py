@@ -73,9 +73,10 @@ FF_SAT = 0.9
 #: Parameter values of each preset, by block type. A parameter whose value
 #: is not given takes its preset's value; ``tuned`` values come from the
 #: ``divesim optimize`` command of docs/controllers.md.
-_PAPER_SHARED = {"Kp": 1.0, "Ki": 7.5, "Kd": 9.375, "a": 1.0, "d": 0.5,
+_PAPER_SHARED = {"Kp": 1.0, "Ki": 7.5, "Kd": 9.375, "e_max": float("inf"), "a": 1.0, "d": 0.5,
                  "feedforward": False, "k1": 0.5, "p": 5.0}
-_TUNED_SHARED = {"Kp": 14.061, "Ki": 33.451, "Kd": 20.278, "a": 1.0, "d": 0.63632,
+_TUNED_SHARED = {"Kp": 14.061, "Ki": 33.451, "Kd": 20.278, "e_max": float("inf"),
+                 "a": 1.0, "d": 0.63632,
                  "feedforward": True, "k1": 0.78809, "p": 0.55546, "reaching": "eq17",
                  "k_f": 0.5}
 PRESETS: dict[str, dict[str, dict]] = {
@@ -129,6 +130,9 @@ def _surface_params() -> dict[str, Param]:
                          "- Kd q) or paper (eq (8) as printed, + Ki theta + Kd q: unstable, "
                          "kept so that `divesim check` can show it)", kind="str",
                          choices=("stable", "paper")),
+        "e_max": Param(None, "depth-error limit of S: Kp sat(z - z_d, e_max), so that a far "
+                       "set point is approached at a bounded pitch (inf: linear, the "
+                       "paper's; preset)", "m", min=0.0, open_min=True, allow_inf=True),
         "feedforward": Param(None, "use the inputs z_d_dot, z_d_ddot: reference pitch "
                              "theta_d = -asin(sat(z_d_dot/u0)) and its rate in S and in "
                              "u_eq (preset: tuned true, paper false)", kind="bool"),
@@ -201,9 +205,25 @@ class _SlidingBase(Block):
         z_d, z, theta, q = u[0], u[1], u[2], u[3]
         v, _, theta_d, q_d = self._reference(u)
         e = z - z_d
-        s = kp * e + self._sigma * (ki * (theta - theta_d) + kd * (q - q_d))
+        s = kp * self._limited(e) + self._sigma * (ki * (theta - theta_d) + kd * (q - q_d))
         e_dot = -self.u0 * self.ops.sin(theta) - v
         return s, e, e_dot, theta_d, q_d
+
+    @property
+    def _linear(self) -> bool:
+        """True when ``e_max`` is a plain infinite value (no limit: the expressions
+        stay as they were; a lane constant of a batch is always limited)."""
+        return isinstance(self.e_max, float) and np.isinf(self.e_max)
+
+    def _limited(self, e):
+        """``sat(e, e_max)``, the depth-error term of S."""
+        return e if self._linear else self.ops.clip(e, -self.e_max, self.e_max)
+
+    def _limited_rate(self, e, e_dot):
+        """Time derivative of ``sat(e, e_max)``: ``e_dot`` inside the limit, 0 outside."""
+        if self._linear:
+            return e_dot
+        return self.ops.where(self.ops.abs(e) < self.e_max, e_dot, 0.0 * e_dot)
 
     def _reaching_gain(self, s):
         if self.reaching == "eq17":
@@ -469,15 +489,17 @@ class FSMC(_SlidingBase):
         ops = self.ops
         theta, q = u[2], u[3]
         sg = self._sigma
-        s, _, e_dot, _, q_d = self._surface(self.Kp, self.Ki, self.Kd, u)
+        s, e, e_dot, _, q_d = self._surface(self.Kp, self.Ki, self.Kd, u)
         sn = ops.sin(theta)
         # S' = 0 solved for delta with the nominal model (sg = -1 gives the docstring's form)
         if self.feedforward:
-            u_eq = -(self._m * (self.Kp * e_dot + sg * self.Ki * (q - q_d))
+            u_eq = -(self._m * (self.Kp * self._limited_rate(e, e_dot) + sg * self.Ki * (q - q_d))
                      + sg * self.Kd * (self.B_zCB * sn + self.C_Mq * self.u0 * q)) \
                 / (sg * self.Kd * self.u0 ** 2 * self.C_Mds)
-        else:   # the paper preset's expression, unchanged
-            u_eq = (self._m * (self.Kp * self.u0 * sn - sg * self.Ki * q)
+        else:   # the paper preset's expression, unchanged while e_max is inf
+            kp_rate = self.Kp * self.u0 * sn if self._linear else \
+                -self.Kp * self._limited_rate(e, -self.u0 * sn)
+            u_eq = (self._m * (kp_rate - sg * self.Ki * q)
                     - sg * self.Kd * (self.B_zCB * sn + self.C_Mq * self.u0 * q)) \
                 / (sg * self.Kd * self.u0 ** 2 * self.C_Mds)
         u_fe = self._reaching_gain(s) * self.switch(s, ops)

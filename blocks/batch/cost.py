@@ -309,8 +309,9 @@ class _Env:
         if isinstance(node, ast.Attribute):
             return self.signal(_signal_name(node))
         if isinstance(node, ast.Name):
-            if node.id in self.defines:
-                return float(self.constants[node.id])
+            if node.id in self.defines:   # a number, or one per lane (NOMINAL)
+                value = self.constants[node.id]
+                return value if isinstance(value, np.ndarray) else float(value)
             if node.id in CONSTANTS:
                 return CONSTANTS[node.id]
             fn, keys = BARE[node.id.lower()]

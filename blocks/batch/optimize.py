@@ -7,6 +7,11 @@ scenario), a :class:`~blocks.batch.cost.Cost` (one for all scenarios, or one
 per scenario) and how its values combine:
 over the corners of a scenario by ``over`` (``worst``: the largest, or
 ``mean``), then over the scenarios by ``aggregate`` (``sum`` or ``max``).
+With ``nominal`` each scenario also runs at the diagram's own values of the
+corner parameters, and its cost is that nominal cost plus the corners'
+combination. The cost then knows the name ``NOMINAL``: 1 in the nominal
+run, 0 at the corners, so that a design can be judged at the nominal plant
+and only penalised at the corners (``NOMINAL*ISE + 10*max(0, overshoot - 8)``).
 A candidate whose run diverges in any scenario or corner costs ``inf``.
 
 :func:`optimize` searches with scipy's differential evolution
@@ -47,6 +52,9 @@ from .batch import (batch_run, diagram_digest, dask_client, execute, metric_sign
                     resolve_scheduler)
 from .cost import Cost, default_hint
 from .variants import Axis, check_axes, check_buildable, parse_value
+
+#: Name of the cost's per-lane flag of the nominal run (``--nominal``).
+NOMINAL = "NOMINAL"
 
 OVER = ("worst", "mean")
 AGGREGATE = ("sum", "max")
@@ -165,6 +173,7 @@ class Scenario:
     log: list                 # signals to log
     constants: dict           # defines -> this scenario's value
     cost: Cost = None
+    nominal: dict = field(default_factory=dict)   # corner target -> the diagram's own value
 
 
 @dataclass
@@ -177,18 +186,27 @@ class Problem:
     aggregate: str = "sum"
     chunk: int = 1024
     corner_values: dict = field(default_factory=dict)   # target -> (n_corners,)
+    nominal: bool = False
 
     @property
     def n_corners(self) -> int:
         return len(next(iter(self.corner_values.values()))) if self.corner_values else 1
 
+    @property
+    def lanes_per_candidate(self) -> int:
+        """Corners, plus the nominal run with ``nominal``."""
+        return self.n_corners + int(self.nominal)
+
     def columns(self) -> list[str]:
         """Names of the per-evaluation values after the total cost: for every scenario its
-        cost and the cost's terms (at the worst corner, or their mean over the corners)."""
+        cost and the cost's terms (at the worst corner, or their mean over the corners),
+        then with ``nominal`` the terms at the nominal values (``LABEL:nominal:TERM``)."""
         out = []
         for s in self.scenarios:
             out.append(f"{s.label}:cost")
             out.extend(f"{s.label}:{t}" for t in s.cost.terms())
+            if self.nominal:
+                out.extend(f"{s.label}:nominal:{t}" for t in s.cost.terms())
         return out
 
     def fingerprint(self) -> str:
@@ -202,6 +220,7 @@ class Problem:
             "params": [p.target for p in self.params],
             "corners": {k: v.tolist() for k, v in self.corner_values.items()},
             "over": self.over, "aggregate": self.aggregate,
+            "nominal": [s.nominal for s in self.scenarios] if self.nominal else False,
             "chunk": self.chunk}, sort_keys=True, default=str).encode())
         return h.hexdigest()
 
@@ -213,7 +232,7 @@ def _labels(dfs) -> list[str]:
 
 def problem(dfs, params: list[Tuned], cost, corners: list[Axis] = (), over: str = "worst",
             aggregate: str = "sum", defines: dict | None = None, track: str | None = None,
-            actuator: str | None = None, chunk: int = 1024) -> Problem:
+            actuator: str | None = None, chunk: int = 1024, nominal: bool = False) -> Problem:
     """The checked :class:`Problem` (every mistake is a :class:`UserError`; nothing runs).
 
     ``cost`` is one expression for every diagram, or a list of one or one per diagram.
@@ -233,12 +252,18 @@ def problem(dfs, params: list[Tuned], cost, corners: list[Axis] = (), over: str 
         raise UserError(f"--aggregate must be sum or max, got '{aggregate}'")
     if chunk < 1:
         raise UserError(f"--chunk must be >= 1, got {chunk}")
+    if nominal and not corners:
+        raise UserError("--nominal adds the nominal run to the corners' cost; give --corners "
+                        "too (without corners every run is nominal already)")
     defines = dict(defines or {})
     for name, values in defines.items():
         if len(values) not in (1, len(dfs)):
             raise UserError(f"--define {name}: give one value or one per diagram ({len(dfs)}), "
                             f"got {len(values)}")
-    parsed = [Cost(text, tuple(defines)) for text in costs]
+    if nominal and NOMINAL in defines:
+        raise UserError(f"--define {NOMINAL}: the name is taken by --nominal (1 in the "
+                        "nominal run, 0 at the corners); choose another")
+    parsed = [Cost(text, tuple(defines) + ((NOMINAL,) if nominal else ())) for text in costs]
     axes = [Axis(p.block, p.param, "list", (p.low, p.high)) for p in params]
     tuned = {p.target for p in params}
     for a in corners:
@@ -284,14 +309,35 @@ def problem(dfs, params: list[Tuned], cost, corners: list[Axis] = (), over: str 
         defaults = {k: v for k, v in (("Y", y), ("R", r), ("U", u)) if v and k in need}
         log = list(dict.fromkeys(c.signals() + list(defaults.values())))
         constants = {k: float(v[0] if len(v) == 1 else v[i]) for k, v in defines.items()}
+        if nominal:
+            constants[NOMINAL] = 1.0          # a lane array at run time (Evaluator.tasks)
         plan = _PlanValues({**{p.target: np.array([p.low, p.high]) for p in params},
                             **{k: v for k, v in corner_values.items()}})
         check_buildable(df, plan, log, label="--param")
         t_end = float(df.simulation["t_end"])
         _check_cost(c, defaults, t_end, df.path)
-        scenarios.append(Scenario(df, label, defaults, log, constants, c))
+        own = {a.target: _own_value(df, a) for a in corners} if nominal else {}
+        scenarios.append(Scenario(df, label, defaults, log, constants, c, own))
     return Problem(scenarios, list(params), list(corners), over, aggregate, int(chunk),
-                   corner_values)
+                   corner_values, bool(nominal))
+
+
+def _current_value(df, block: str, param: str):
+    """A parameter's value in the diagram: a named parameter's only if it is a plain number
+    (else None), a block parameter's as the block holds it."""
+    if block == PARAMS:
+        return (df.data.get("parameters") or {}).get(param)
+    return df.diagram.blocks[block].param_values.get(param)
+
+
+def _own_value(df, axis: Axis) -> float:
+    """The diagram's own value of a corner parameter (the nominal run's)."""
+    value = _current_value(df, axis.block, axis.param)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or \
+            not math.isfinite(value):
+        raise UserError(f"--nominal: '{axis.target}' is {value!r} in {df.path}; the nominal "
+                        "run needs one finite number (set it with --set)")
+    return float(value)
 
 
 @dataclass
@@ -421,26 +467,32 @@ class Evaluator:
 
     def tasks(self, X: np.ndarray) -> list[OptTask]:
         prob = self.prob
-        nc = prob.n_corners
-        values = {p.target: np.repeat(X[:, j], nc) for j, p in enumerate(prob.params)}
-        for k, v in prob.corner_values.items():
-            values[k] = np.tile(v, X.shape[0])
+        nc = prob.lanes_per_candidate
+        tuned = {p.target: np.repeat(X[:, j], nc) for j, p in enumerate(prob.params)}
         lanes = X.shape[0] * nc
         # chunks of at most prob.chunk lanes, of (nearly) equal size
         cuts = np.linspace(0, lanes, -(-lanes // prob.chunk) + 1).round().astype(int)
         out = []
         for s, sc in enumerate(prob.scenarios):
+            values = dict(tuned)
+            for k, v in prob.corner_values.items():   # the nominal run is a candidate's last lane
+                values[k] = np.tile(np.append(v, sc.nominal[k]) if prob.nominal else v,
+                                    X.shape[0])
             data = {k: v for k, v in sc.df.data.items() if k != "sweep"}
+            flag = np.tile(np.arange(nc) == nc - 1, X.shape[0]).astype(float)
             for a, b in zip(cuts[:-1].tolist(), cuts[1:].tolist()):
+                constants = dict(sc.constants)
+                if prob.nominal:
+                    constants[NOMINAL] = flag[a:b]
                 out.append(OptTask(len(out), a, b, s, data, sc.df.path, dict(sc.df.simulation),
                                    {k: v[a:b] for k, v in values.items()}, sc.log, sc.cost,
-                                   sc.defaults, sc.constants, self.fingerprint))
+                                   sc.defaults, constants, self.fingerprint))
         return out
 
     def compute(self, X: np.ndarray) -> np.ndarray:
         """(n, 1 + columns) values of new candidates ``X`` (real parameter values)."""
         prob = self.prob
-        n, nc = X.shape[0], prob.n_corners
+        n, nc = X.shape[0], prob.lanes_per_candidate
         cost = [np.empty(n * nc) for _ in prob.scenarios]
         terms = [np.empty((n * nc, len(s.cost.terms()))) for s in prob.scenarios]
 
@@ -453,6 +505,9 @@ class Evaluator:
         per, cols = [], []
         for c, t in zip(cost, terms):
             c, t = c.reshape(n, nc), t.reshape(n, nc, -1)
+            if prob.nominal:
+                c, c_nom = c[:, :-1], c[:, -1]
+                t, t_nom = t[:, :-1], t[:, -1]
             if prob.over == "worst":
                 # NaN (not computable) counts as the worst
                 pick = np.argmax(np.where(np.isnan(c), np.inf, c), axis=1)
@@ -462,9 +517,13 @@ class Evaluator:
                 pc = c.mean(axis=1)
                 with np.errstate(all="ignore"):
                     pt = t.mean(axis=1)
+            if prob.nominal:
+                pc = pc + c_nom
             per.append(pc)
             cols.append(pc)
             cols.extend(pt.T)
+            if prob.nominal:
+                cols.extend(t_nom.T)
         per = np.array(per)
         total = per.sum(axis=0) if prob.aggregate == "sum" else per.max(axis=0)
         return np.column_stack([total] + cols)
@@ -532,10 +591,7 @@ def _x0(prob: Problem) -> np.ndarray | None:
     df = prob.scenarios[0].df
     u = []
     for p in prob.params:
-        if p.block == PARAMS:  # a named parameter: its value if it is a plain number
-            v = (df.data.get("parameters") or {}).get(p.param)
-        else:
-            v = df.diagram.blocks[p.block].param_values.get(p.param)
+        v = _current_value(df, p.block, p.param)
         if isinstance(v, bool) or not isinstance(v, (int, float)) or \
                 not p.low <= float(v) <= p.high:
             return None
@@ -573,7 +629,7 @@ def optimize(prob: Problem, out: str | Path, seed: int = 0, popsize: int = 15,
     started = time.monotonic()
     n = len(prob.params)
     pop = max(5, popsize * n)  # scipy's population size
-    lanes = pop * prob.n_corners
+    lanes = pop * prob.lanes_per_candidate
     chunks = sum(math.ceil(lanes / prob.chunk) for _ in prob.scenarios)
     steps = sum(round(s.df.simulation["t_end"] / s.df.simulation["dt"]) + 1
                 for s in prob.scenarios)

@@ -123,7 +123,7 @@ def summary(result) -> dict:
                        "constants": s.constants} for s in prob.scenarios],
         "params": [p.describe() for p in prob.params],
         "corners": {k: v.tolist() for k, v in prob.corner_values.items()},
-        "n_corners": prob.n_corners,
+        "n_corners": prob.n_corners, "nominal": prob.nominal,
         "over": prob.over, "aggregate": prob.aggregate, "chunk": prob.chunk,
         "settings": result.settings, "scheduler": result.scheduler,
         "elapsed_s": round(result.elapsed, 3), "fingerprint": prob.fingerprint(),
@@ -150,7 +150,8 @@ def describe(result) -> str:
     """A short report for the command line."""
     prob = result.problem
     lines = [f"optimized {len(prob.params)} parameter(s) over {len(prob.scenarios)} scenario(s)"
-             f" x {prob.n_corners} corner(s): {len(result.history)} evaluations in "
+             f" x {prob.n_corners} corner(s){' + nominal' if prob.nominal else ''}: "
+             f"{len(result.history)} evaluations in "
              f"{result.batches} batches ({result.computed} run, {result.cached} from the cache) "
              f"on '{result.scheduler}', {result.elapsed:.1f} s; {result.status}"]
     if result.de:
