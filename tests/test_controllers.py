@@ -96,7 +96,7 @@ def test_switching_term_drives_S_to_zero(z, th, q):
 @settings(max_examples=50, deadline=None)
 @given(z=st.floats(-6, 6), th=st.floats(-1.0, 1.0), q=st.floats(-0.5, 0.5))
 def test_fsmc_equivalent_control_zeroes_S_rate_on_nominal_plant(z, th, q):
-    blk = FSMC("c")
+    blk = FSMC("c", e_max=math.inf)     # the linear surface (limited: see e_max below)
     u_eq = blk.output(0.0, (), (0.0, z, th, q, 0.0, 0.0))[2]
     assert _surface_rate(blk, 0.0, (z, th, q), u_eq) == pytest.approx(0.0, abs=1e-9)
 

@@ -202,8 +202,10 @@ def test_shipped_dives_are_fast_smooth_and_within_5_percent_overshoot(shipped, c
         df, res = shipped[(key, ctrl)]
         row = R.scenario_metrics(R.BY_KEY[key], df, res)
         assert row["overshoot_pct"] <= 5.0 and row["tv_delta_rad"] <= 2.0, key
-        # well below the paper preset (ISE 12.8-13.2 and 85.7-90.1)
-        assert row["ISE"] < {"dive_2m": 7.8, "dive_5m": 69.5}[key]
+        # issue 9's lines against the open-loop optima of docs/bound.md (ISE 7.158 and 67.47,
+        # IAE 4.520 and 17.23; the paper preset's ISE is 12.8-13.2 and 85.7-90.1)
+        assert row["ISE"] <= 1.05 * {"dive_2m": 7.158, "dive_5m": 67.47}[key]
+        assert row["IAE"] <= 1.10 * {"dive_2m": 4.520, "dive_5m": 17.23}[key]
 
 
 def test_shipped_anfsmc_tracks_the_slow_sinusoid_within_2_cm(shipped):
@@ -221,6 +223,18 @@ def test_noise_costs_under_2_percent_ise_and_under_5_rad_of_stern_plane(shipped,
     assert abs(noisy["ISE"] / clean["ISE"] - 1.0) <= 0.02
     assert noisy["tv_delta_rad"] <= 5.0
 
+def test_noise_on_S_stays_inside_the_dead_zone(shipped):
+    """docs/controllers.md, "Dead zone": after the reaching phase the closed loop holds the
+    noisy S below dead_zone, so the network never learns from the depth noise."""
+    df, res = shipped[("dive_5m_noise", "anfsmc")]
+    late = res.t >= 15.0
+    s = res["ctrl.S"][late]
+    zone = df.diagram.blocks["ctrl"].dead_zone
+    clean = shipped[("dive_5m", "anfsmc")][1]["ctrl.S"][late]
+    assert np.std(s) > 100 * np.std(clean)          # the noise does reach S
+    assert np.max(np.abs(s)) < zone
+
+
 def test_ablation_command_switches_one_part_off_per_row(cli):
     code, out, err = cli("ablation", "--quick", "--scenarios", "sine_slow")
     assert code == 0, err
@@ -236,12 +250,12 @@ def test_ablation_command_switches_one_part_off_per_row(cli):
 
 
 def test_shaped_staircase_keeps_the_stern_plane_under_2_rad(repo):
-    """The documented decision (docs/reproduction.md, "Clean runs: total variation"): the
-    shipped staircase needs about 1.4 rad per step, its prefiltered variant under 2 rad."""
+    """docs/reproduction.md, "Clean runs: total variation": the staircase fed as steps needs
+    about 1.4 rad per step; the shipped staircase, shaped by its reference model, < 2 rad."""
     from blocks.auv import metrics as M
     from blocks.core.loader import load
     tv = {}
-    for name in ("examples/anfsmc_staircase_shaped.yaml", "diagrams/anfsmc_staircase.yaml"):
+    for name in ("diagrams/anfsmc_staircase.yaml", "examples/anfsmc_staircase_steps.yaml"):
         df = load(str(repo / name), ["simulation.dt=0.01", "simulation.log_every=1"])
         s = df.simulation
         r = Simulator(df.diagram, s["dt"], s["t_end"], s["solver"],
@@ -249,5 +263,5 @@ def test_shaped_staircase_keeps_the_stern_plane_under_2_rad(repo):
         tv[name] = M.total_variation(r.t, r["stern.y"])
         late = r.t >= 75.0                      # the last set point, 6 m, is reached
         assert np.max(np.abs(r["plant.z"][late] - 6.0)) < 0.05, name
-    assert tv["examples/anfsmc_staircase_shaped.yaml"] <= 2.0
-    assert tv["diagrams/anfsmc_staircase.yaml"] > 4.0
+    assert tv["diagrams/anfsmc_staircase.yaml"] <= 2.0
+    assert tv["examples/anfsmc_staircase_steps.yaml"] > 4.0

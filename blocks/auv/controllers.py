@@ -75,9 +75,9 @@ FF_SAT = 0.9
 #: ``divesim optimize`` command of docs/controllers.md.
 _PAPER_SHARED = {"Kp": 1.0, "Ki": 7.5, "Kd": 9.375, "e_max": float("inf"), "a": 1.0, "d": 0.5,
                  "feedforward": False, "k1": 0.5, "p": 5.0}
-_TUNED_SHARED = {"Kp": 14.061, "Ki": 33.451, "Kd": 20.278, "e_max": float("inf"),
+_TUNED_SHARED = {"Kp": 12.923, "Ki": 27.184, "Kd": 14.263, "e_max": 1.8309,
                  "a": 1.0, "d": 0.63632,
-                 "feedforward": True, "k1": 0.78809, "p": 0.55546, "reaching": "eq17",
+                 "feedforward": True, "k1": 1.0512, "p": 1.3760, "reaching": "eq17",
                  "k_f": 0.5}
 PRESETS: dict[str, dict[str, dict]] = {
     "anfsmc": {
