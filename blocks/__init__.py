@@ -11,6 +11,7 @@ from .core import *  # noqa: F401,F403,E402
 from .core import __all__ as _core_all  # noqa: E402
 from . import std  # noqa: F401,E402
 from . import auv  # noqa: F401,E402
+from . import batch  # noqa: F401,E402  (registers the sweep: section check)
 import fmu.block  # noqa: F401,E402  (registers the 'fmu' block type)
 
 from .core import phases as _phases  # noqa: E402

@@ -198,6 +198,7 @@ def cmd_fmu(argv) -> int:
 
 #: Modules of the application layer that register commands with :func:`command`.
 #: Add a module here to add its commands; the libraries below never import this file.
+#: They are imported only for a command not defined in this file, or for the help.
 COMMAND_MODULES = ("blocks.app.compare", "blocks.app.tune", "blocks.app.sweep",
                    "blocks.app.optimize", "blocks.app.linearize", "blocks.app.draw",
                    "blocks.app.robustness", "blocks.app.ablation", "blocks.app.bound",
@@ -211,7 +212,8 @@ def _extra_commands() -> None:
 
 
 def _dispatch(argv: list[str]) -> int:
-    _extra_commands()
+    if not argv or argv[0] not in COMMANDS:
+        _extra_commands()  # the commands defined above (run, check...) start without them
     if not argv or argv[0] in ("-h", "--help"):
         print("usage: divesim COMMAND [options]\n\ncommands:")
         for name, (_, help) in COMMANDS.items():

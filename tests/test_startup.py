@@ -42,3 +42,30 @@ def test_divesim_profile_prints_the_phase_split(cli, tmp_path, monkeypatch, repo
     monkeypatch.delenv("DIVESIM_PROFILE")
     assert "divesim-profile" not in cli("run", repo / "tests" / "data" / "small.yaml", "--out",
                                         tmp_path / "o", "--no-progress")[2]
+
+
+def _fresh(*argv, cwd=REPO) -> subprocess.CompletedProcess:
+    """``python -m blocks ARGV`` in a new process (the commands as a user starts them)."""
+    return subprocess.run([sys.executable, "-m", "blocks", *map(str, argv)], capture_output=True,
+                          text=True, cwd=cwd, env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin",
+                                                   "DIVESIM_CACHE": "0"})
+
+
+def test_run_and_check_start_without_the_command_modules(tmp_path):
+    probe = ("import sys, blocks.cli as c\n"
+             "c.main(['check', 'tests/data/small.yaml'])\n"
+             "print(sorted(m for m in sys.modules if m.startswith('blocks.app')))")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
+                         env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
+    assert out.stdout.splitlines()[-1] == "[]"
+    # ... and still validate a sweep: section (a library check, not divesim sweep's)
+    noisy = (REPO / "tests" / "data" / "noisy_dive.yaml").read_text()
+    bad = tmp_path / "sw.yaml"
+    bad.write_text(noisy + "sweep:\n  params:\n    k.kk: '0.2:0.6:3'\n")
+    for cmd in ("check", "run"):
+        proc = _fresh(cmd, bad, *(["--out", tmp_path / "o"] if cmd == "run" else []))
+        assert proc.returncode == 2, proc.stderr
+        assert f"{bad}:" in proc.stderr and "did you mean 'k'" in proc.stderr
+        assert "Traceback" not in proc.stderr
+    # the help still lists every command
+    assert all(f"  {name} " in _fresh("--help").stdout for name in ("run", "sweep", "tune", "draw"))

@@ -96,23 +96,3 @@ def cmd_sweep(argv) -> int:
     progress.close()
     print(describe(result, df))
     return 0
-
-
-def check_sweep(df, report) -> None:
-    """`divesim check` validates a diagram's sweep: section too (mistakes exit 2)."""
-    if df.sweep is None:
-        return
-    from ..batch.variants import check_axes, spec_from_file
-    spec = spec_from_file(df)
-    check_axes(df, spec.axes, spec.locs)
-    report.notes.append("sweep: " + ", ".join(a.target for a in spec.axes)
-                        + f" ({spec.combine})" if spec.axes else "sweep: no parameters")
-
-
-def _register_check() -> None:
-    from ..core.runner import CHECKS
-    if check_sweep not in CHECKS:
-        CHECKS.append(check_sweep)
-
-
-_register_check()

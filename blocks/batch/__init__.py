@@ -4,9 +4,12 @@
 value per swept float parameter, one seed per variant), ``batch`` runs them
 in chunks (in-process or on dask.distributed) and writes the results,
 ``metrics`` computes the step-response metrics, ``tuning`` runs the dead-band
-tuning of Sect. 4.1 with batches, and ``cli`` is ``divesim sweep``.
+tuning of Sect. 4.1 with batches, and ``checks`` registers the check of a
+diagram's ``sweep:`` section (``divesim sweep`` itself is ``blocks/app/sweep.py``).
 """
 import importlib
+
+from . import checks  # noqa: F401  (registers the sweep: section check)
 
 #: exported name -> its module; imported on first use, so that a library importing
 #: one submodule (``blocks.batch.measures``) does not load the batch runner
