@@ -1,7 +1,8 @@
 """divesim: a block-diagram co-simulation framework (first job: an AUV diving autopilot).
 
 ``blocks.core`` is the framework, ``blocks.std`` the standard library and
-``blocks.auv`` the AUV library. Importing ``blocks`` registers all block types.
+``blocks.auv`` the AUV library. Importing ``blocks`` registers all block types
+(the ``fmu`` type by name: its module is imported when it is first looked up).
 """
 import time as _time
 
@@ -12,8 +13,9 @@ from .core import __all__ as _core_all  # noqa: E402
 from . import std  # noqa: F401,E402
 from . import auv  # noqa: F401,E402
 from . import batch  # noqa: F401,E402  (registers the sweep: section check)
-import fmu.block  # noqa: F401,E402  (registers the 'fmu' block type)
+from .core.block import REGISTRY as _REGISTRY  # noqa: E402
 
+_REGISTRY.lazy("fmu", "fmu.block")  # its module is imported when a diagram uses it
 from .core import phases as _phases  # noqa: E402
 
 _phases.START = _IMPORT_START

@@ -69,3 +69,15 @@ def test_run_and_check_start_without_the_command_modules(tmp_path):
         assert "Traceback" not in proc.stderr
     # the help still lists every command
     assert all(f"  {name} " in _fresh("--help").stdout for name in ("run", "sweep", "tune", "draw"))
+
+
+def test_the_fmu_block_type_is_registered_by_name_and_imported_on_first_use():
+    probe = ("import sys, blocks\nfrom blocks.core.loader import REGISTRY\n"
+             "seen = ['fmu.block' in sys.modules, 'fmu' in REGISTRY, 'fmu.block' in sys.modules]\n"
+             "seen.append(REGISTRY.get('fmu').__module__)\n"
+             "print(seen, 'fmu' in sorted(REGISTRY), REGISTRY.get('nope'))")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
+                         env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
+    assert out.stdout.split("\n")[-2] == "[False, True, False, 'fmu.block'] True None"
+    proc = _fresh("blocks", "fmu")
+    assert proc.returncode == 0 and proc.stdout.startswith("fmu: "), proc.stderr
