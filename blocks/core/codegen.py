@@ -23,7 +23,7 @@ import linecache
 import re
 from dataclasses import dataclass
 
-from . import expressions, ops, passes
+from . import expressions, ops
 
 
 @dataclass(frozen=True)
@@ -309,6 +309,7 @@ def _optimize(source: str) -> str:
     or the plain loop (the same values) when the rewrite nests too deep to compile."""
     local = {f"F_{n}": n for n in expressions.FUNCTIONS}
     fold = {name: getattr(ops.SCALAR, n) for name, n in local.items()}
+    from . import passes  # only single runs are rewritten: ``import blocks`` skips it
     try:
         out = passes.optimize(source, "run_chunk", set(local) | {"isfinite"}, local, fold)
     except RecursionError:

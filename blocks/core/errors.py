@@ -1,7 +1,6 @@
 """Errors a user can fix, each able to say where the mistake is."""
 from __future__ import annotations
 
-import difflib
 from dataclasses import dataclass
 
 
@@ -61,6 +60,7 @@ class SimulationError(Exception):
 def did_you_mean(name: str, valid) -> str:
     """`` (did you mean 'x'?)`` for the nearest valid name, or a list of them."""
     valid = sorted(valid)
+    import difflib  # only when a name is wrong
     close = difflib.get_close_matches(name, valid, n=1, cutoff=0.5)
     if close:
         return f" (did you mean '{close[0]}'?)"

@@ -7,7 +7,6 @@ the command; the Python interpreter's own start-up comes before it.
 """
 from __future__ import annotations
 
-import json
 import os
 import sys
 import time
@@ -53,6 +52,7 @@ def phase(name: str):
 def report() -> None:
     """Print the phases to stderr (only with ``DIVESIM_PROFILE`` set)."""
     if enabled():
+        import json
         out = {k: round(v, 6) for k, v in _times.items()}
         out["total"] = round(_times.get("import", 0.0) + time.perf_counter() - _begun, 6)
         sys.stderr.write("divesim-profile: " + json.dumps(out) + "\n")

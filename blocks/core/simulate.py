@@ -10,7 +10,6 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from . import codegen, logbuf, plugins
 from .cleanup import check_interrupted
 from . import ops as _ops
 from .diagram import Diagram, Schedule
@@ -146,6 +145,7 @@ class Simulator:
     def __init__(self, diagram: Diagram, dt: float, t_end: float, solver: str = "rk4",
                  log: Sequence[str] | None = None, log_every: int = 1,
                  lanes: int | None = None, backend: str = "python"):
+        from . import codegen  # here, not at the top: ``import blocks`` need not load it
         if backend not in BACKENDS:
             raise DiagramError(f"unknown backend '{backend}'{did_you_mean(backend, BACKENDS)}")
         if solver not in codegen.SOLVERS:
@@ -233,6 +233,7 @@ class Simulator:
 
     def _stepwise(self):
         if self._steps is None:
+            from . import codegen
             tab = codegen.SOLVERS[self.solver]
             # not rewritten by the passes: an exception's line then names its block
             src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
@@ -278,6 +279,7 @@ class Simulator:
         except (SimulationError, KeyboardInterrupt):
             raise
         except Exception as exc:
+            from . import plugins
             failure = plugins.run_failure(exc, self.schedule)
             if failure is None:
                 raise
@@ -289,12 +291,14 @@ class Simulator:
         return [self.schedule.signal_names[j] for j in self.log_signals]
 
     def _log(self, stream):
+        from . import logbuf
         samples = self.n_steps // self.log_every + 1
         if stream is None:
             return logbuf.MemoryLog(self.log_names, samples, self.lanes)
         return logbuf.StreamLog(self.log_names, samples, self.lanes, stream)
 
     def _run(self, seed, seeds, progress, stream=None) -> Result:
+        from . import logbuf
         X, D, L = self._initial(seed, seeds)
         if self.backend == "c":
             return self._run_c(X, D, L, seed, seeds, progress, stream)
@@ -336,7 +340,7 @@ class Simulator:
 
     def _run_c(self, X, D, L, seed, seeds, progress, stream=None) -> Result:
         """The run on the C backend (see blocks.core.cbackend); same results, same errors."""
-        from . import cbackend
+        from . import cbackend, logbuf
         crun = cbackend.CRun(self, X, D, L, self._c_prepared)
         self._c_prepared = crun.prepared
         self.c_timing = crun.timing
@@ -413,6 +417,7 @@ class Simulator:
         X, D, L, _ = start
         if any(not getattr(b, "rerunnable", True) for b in self.schedule.blocks):
             self._raise_from_state(k_bad, X, L)
+        from . import codegen
         tab = codegen.SOLVERS[self.solver]
         src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
                                self.log_every, self.n_steps, batch=False, checked=True)
