@@ -21,6 +21,15 @@ def test_import_blocks_imports_no_heavy_library():
     assert _imported_after("import blocks") == []
 
 
+def test_import_blocks_leaves_what_only_a_run_needs():
+    probe = ("import sys, blocks\nprint(sorted(m for m in ('blocks.core.codegen', "
+             "'blocks.core.passes', 'blocks.core.logbuf', 'blocks.core.plugins', 'fmu.block', "
+             "'blocks.app', 'difflib') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
+                         env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
+    assert out.stdout.splitlines()[-1] == "[]"
+
+
 def test_the_cli_and_its_commands_import_no_heavy_library():
     assert _imported_after("import blocks.cli as c; c._extra_commands()") == []
 
