@@ -105,3 +105,22 @@ def test_package_versions_from_the_cache_are_the_installed_ones(cache):
             assert first[pkg] == metadata.version(pkg)
         except metadata.PackageNotFoundError:
             assert first[pkg] == "not installed"
+
+
+def test_a_rerun_reads_the_rewritten_loop_from_the_cache(cache, monkeypatch):
+    """The loop the passes rewrote is stored once and read back as the same text (so the
+    same bits); a damaged entry is rewritten, not trusted; another loop has its own."""
+    from blocks.core import passes
+    from blocks.core.simulate import Simulator
+    df = load(SMALL)
+    fresh = Simulator(df.diagram, 0.01, 1.0).generated[0]
+    entries = list((cache / "loops").iterdir())
+    assert len(entries) == 1
+    calls = []
+    real = passes.optimize
+    monkeypatch.setattr(passes, "optimize", lambda *a, **k: calls.append(1) or real(*a, **k))
+    assert Simulator(df.diagram, 0.01, 1.0).generated[0] == fresh and calls == []
+    entries[0].write_bytes(entries[0].read_bytes().replace(b"run_chunk", b"run_chonk"))
+    assert Simulator(df.diagram, 0.01, 1.0).generated[0] == fresh and calls == [1]
+    assert Simulator(df.diagram, 0.02, 1.0).generated[0] != fresh and calls == [1, 1]
+    assert len(list((cache / "loops").iterdir())) == 2

@@ -18,10 +18,13 @@ Semantics (as Simulink's fixed-step ode1/ode2/ode4):
 """
 from __future__ import annotations
 
+import hashlib
 import itertools
 import linecache
 import re
+import sys
 from dataclasses import dataclass
+from pathlib import Path
 
 from . import expressions, ops
 
@@ -304,7 +307,29 @@ MAX_OPTIMIZED_LINES = 2000
 MAX_NESTING = 100
 
 
+#: the code a rewritten loop depends on besides its source (a change there rewrites again)
+_REWRITE_SOURCES = (__file__, str(Path(__file__).with_name("passes.py")), expressions.__file__,
+                    ops.__file__)
+
+
 def _optimize(source: str) -> str:
+    """:func:`_rewrite`, kept in the user cache (``loops`` folder) keyed by the loop's
+    source, the Python version and the rewriting code: a rerun of the same diagram
+    reads the same text instead of running the passes again (10-20 ms)."""
+    from . import usercache
+    name = usercache.key(sys.version, source, usercache.source_stamp(*_REWRITE_SOURCES))
+    raw = usercache.read("loops", name + ".py")
+    if raw is not None:
+        digest, _, text = raw.partition(b"\n")
+        if digest.decode("ascii", "replace") == hashlib.sha256(text).hexdigest():
+            return text.decode()
+    out = _rewrite(source)
+    data = out.encode()
+    usercache.write("loops", name + ".py", hashlib.sha256(data).hexdigest().encode() + b"\n" + data)
+    return out
+
+
+def _rewrite(source: str) -> str:
     """The single-run loop rewritten by :mod:`blocks.core.passes` (floats: inline forms),
     or the plain loop (the same values) when the rewrite nests too deep to compile."""
     local = {f"F_{n}": n for n in expressions.FUNCTIONS}

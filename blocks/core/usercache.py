@@ -1,5 +1,6 @@
 """divesim's folder in the user's cache: results that are costly to compute and
-depend only on their inputs (compiled C, fuzzy tables, check reports).
+depend only on their inputs (compiled C, fuzzy tables, check reports, the
+rewritten Python loops).
 
 The root is ``$DIVESIM_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/divesim``
 (default ``~/.cache/divesim``); each kind of entry has a subfolder. Entries
