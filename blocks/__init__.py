@@ -1,8 +1,8 @@
 """divesim: a block-diagram co-simulation framework (first job: an AUV diving autopilot).
 
 ``blocks.core`` is the framework, ``blocks.std`` the standard library and
-``blocks.auv`` the AUV library. Importing ``blocks`` registers all block types
-(the ``fmu`` type by name: its module is imported when it is first looked up).
+``blocks.auv`` the AUV library. Importing ``blocks`` registers all block types,
+by name: a type's module is imported when the type is first looked up.
 """
 import time as _time
 

@@ -90,3 +90,32 @@ def test_the_fmu_block_type_is_registered_by_name_and_imported_on_first_use():
     assert out.stdout.split("\n")[-2] == "[False, True, False, 'fmu.block'] True None"
     proc = _fresh("blocks", "fmu")
     assert proc.returncode == 0 and proc.stdout.startswith("fmu: "), proc.stderr
+
+
+def test_the_library_type_tables_name_exactly_what_their_modules_register():
+    """blocks.std and blocks.auv register their block types by name (TYPES): importing
+    every module of the two packages registers those types, from those modules, and
+    no other; a plain ``import blocks`` imports none of the block modules."""
+    probe = ("import sys, json, pkgutil, importlib, blocks\n"
+             "from blocks import std, auv\n"
+             "from blocks.core.block import REGISTRY\n"
+             "before = sorted(m for m in sys.modules if m.startswith('blocks.') and m.split('.')[-1] in "
+             "('dynamic', 'math', 'reference', 'sources', 'controllers', 'observer'))\n"
+             "out = {}\n"
+             "for pkg in (std, auv):\n"
+             "    for info in pkgutil.iter_modules(pkg.__path__):\n"
+             "        importlib.import_module(f'{pkg.__name__}.{info.name}')\n"
+             "    table = {f'{pkg.__name__}.{m}': sorted(v) for m, v in pkg.TYPES.items()}\n"
+             "    found = {}\n"
+             "    for name, cls in dict.items(REGISTRY):\n"
+             "        if cls.__module__.startswith(pkg.__name__ + '.'):\n"
+             "            found.setdefault(cls.__module__, []).append(name)\n"
+             "    out[pkg.__name__] = [table, {m: sorted(v) for m, v in found.items()}]\n"
+             "print(json.dumps([before, out, REGISTRY._lazy]))")
+    proc = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
+                          env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
+    before, out, lazy = json.loads(proc.stdout.splitlines()[-1])
+    assert before == []
+    for table, found in out.values():
+        assert table == found
+    assert set(lazy) <= {"fmu"}  # every std and auv name was resolved by importing its module

@@ -1,6 +1,18 @@
-"""The AUV library: the diving plant and its controllers."""
-from . import plant  # noqa: F401  (registers auv_plant)
-from . import controllers  # noqa: F401  (registers anfsmc, fsmc)
-from . import observer  # noqa: F401  (registers depth_observer)
-from . import checks  # noqa: F401  (registers the gain sanity checks)
-from . import metrics  # noqa: F401  (registers the metrics for outputs.metrics)
+"""The AUV library: the diving plant and its controllers.
+
+The block types are registered by name, as in :mod:`blocks.std` (their modules
+are imported when a diagram first uses them); the checks and the metrics are
+registered when ``blocks`` is imported (``divesim run`` needs them for any diagram).
+"""
+from ..core.block import REGISTRY as _REGISTRY
+
+#: module -> the block types it registers
+TYPES = {"plant": ("auv_plant",), "controllers": ("anfsmc", "fsmc"),
+         "observer": ("depth_observer",)}
+
+for _module, _names in TYPES.items():
+    for _name in _names:
+        _REGISTRY.lazy(_name, f"{__name__}.{_module}")
+
+from . import checks  # noqa: F401,E402  (registers the gain sanity checks)
+from . import metrics  # noqa: F401,E402  (registers the metrics for outputs.metrics)
