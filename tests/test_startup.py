@@ -21,6 +21,15 @@ def test_import_blocks_imports_no_heavy_library():
     assert _imported_after("import blocks") == []
 
 
+def test_import_blocks_leaves_what_only_a_run_needs():
+    probe = ("import sys, blocks\nprint(sorted(m for m in ('blocks.core.codegen', "
+             "'blocks.core.passes', 'blocks.core.logbuf', 'blocks.core.plugins', 'fmu.block', "
+             "'blocks.app', 'difflib') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
+                         env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
+    assert out.stdout.splitlines()[-1] == "[]"
+
+
 def test_the_cli_and_its_commands_import_no_heavy_library():
     assert _imported_after("import blocks.cli as c; c._extra_commands()") == []
 
@@ -42,3 +51,71 @@ def test_divesim_profile_prints_the_phase_split(cli, tmp_path, monkeypatch, repo
     monkeypatch.delenv("DIVESIM_PROFILE")
     assert "divesim-profile" not in cli("run", repo / "tests" / "data" / "small.yaml", "--out",
                                         tmp_path / "o", "--no-progress")[2]
+
+
+def _fresh(*argv, cwd=REPO) -> subprocess.CompletedProcess:
+    """``python -m blocks ARGV`` in a new process (the commands as a user starts them)."""
+    return subprocess.run([sys.executable, "-m", "blocks", *map(str, argv)], capture_output=True,
+                          text=True, cwd=cwd, env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin",
+                                                   "DIVESIM_CACHE": "0"})
+
+
+def test_run_and_check_start_without_the_command_modules(tmp_path):
+    probe = ("import sys, blocks.cli as c\n"
+             "c.main(['check', 'tests/data/small.yaml'])\n"
+             "print(sorted(m for m in sys.modules if m.startswith('blocks.app')))")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
+                         env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
+    assert out.stdout.splitlines()[-1] == "[]"
+    # ... and still validate a sweep: section (a library check, not divesim sweep's)
+    noisy = (REPO / "tests" / "data" / "noisy_dive.yaml").read_text()
+    bad = tmp_path / "sw.yaml"
+    bad.write_text(noisy + "sweep:\n  params:\n    k.kk: '0.2:0.6:3'\n")
+    for cmd in ("check", "run"):
+        proc = _fresh(cmd, bad, *(["--out", tmp_path / "o"] if cmd == "run" else []))
+        assert proc.returncode == 2, proc.stderr
+        assert f"{bad}:" in proc.stderr and "did you mean 'k'" in proc.stderr
+        assert "Traceback" not in proc.stderr
+    # the help still lists every command
+    assert all(f"  {name} " in _fresh("--help").stdout for name in ("run", "sweep", "tune", "draw"))
+
+
+def test_the_fmu_block_type_is_registered_by_name_and_imported_on_first_use():
+    probe = ("import sys, blocks\nfrom blocks.core.loader import REGISTRY\n"
+             "seen = ['fmu.block' in sys.modules, 'fmu' in REGISTRY, 'fmu.block' in sys.modules]\n"
+             "seen.append(REGISTRY.get('fmu').__module__)\n"
+             "print(seen, 'fmu' in sorted(REGISTRY), REGISTRY.get('nope'))")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
+                         env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
+    assert out.stdout.split("\n")[-2] == "[False, True, False, 'fmu.block'] True None"
+    proc = _fresh("blocks", "fmu")
+    assert proc.returncode == 0 and proc.stdout.startswith("fmu: "), proc.stderr
+
+
+def test_the_library_type_tables_name_exactly_what_their_modules_register():
+    """blocks.std and blocks.auv register their block types by name (TYPES): importing
+    every module of the two packages registers those types, from those modules, and
+    no other; a plain ``import blocks`` imports none of the block modules."""
+    probe = ("import sys, json, pkgutil, importlib, blocks\n"
+             "from blocks import std, auv\n"
+             "from blocks.core.block import REGISTRY\n"
+             "before = sorted(m for m in sys.modules if m.startswith('blocks.') and m.split('.')[-1] in "
+             "('dynamic', 'math', 'reference', 'sources', 'controllers', 'observer'))\n"
+             "out = {}\n"
+             "for pkg in (std, auv):\n"
+             "    for info in pkgutil.iter_modules(pkg.__path__):\n"
+             "        importlib.import_module(f'{pkg.__name__}.{info.name}')\n"
+             "    table = {f'{pkg.__name__}.{m}': sorted(v) for m, v in pkg.TYPES.items()}\n"
+             "    found = {}\n"
+             "    for name, cls in dict.items(REGISTRY):\n"
+             "        if cls.__module__.startswith(pkg.__name__ + '.'):\n"
+             "            found.setdefault(cls.__module__, []).append(name)\n"
+             "    out[pkg.__name__] = [table, {m: sorted(v) for m, v in found.items()}]\n"
+             "print(json.dumps([before, out, REGISTRY._lazy]))")
+    proc = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
+                          env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
+    before, out, lazy = json.loads(proc.stdout.splitlines()[-1])
+    assert before == []
+    for table, found in out.values():
+        assert table == found
+    assert set(lazy) <= {"fmu"}  # every std and auv name was resolved by importing its module
