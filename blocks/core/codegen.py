@@ -23,7 +23,9 @@ import linecache
 import re
 from dataclasses import dataclass
 
-from . import expressions, ops, passes
+import numpy as np
+
+from . import expressions, lanepasses, ops, passes
 
 
 @dataclass(frozen=True)
@@ -292,6 +294,8 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     source = "\n".join(L) + "\n"
     if single and optimize and len(L) <= MAX_OPTIMIZED_LINES:
         source = _optimize(source)
+    elif lean and optimize and len(L) <= MAX_OPTIMIZED_LINES:
+        source, values = _optimize_lanes(source, values)
     return source, values
 
 
@@ -314,6 +318,16 @@ def _optimize(source: str) -> str:
     except RecursionError:
         return source
     return out if _nesting(out) <= MAX_NESTING else source
+
+
+def _optimize_lanes(source: str, values: dict) -> tuple[str, dict]:
+    """The batch loop rewritten by :mod:`blocks.core.lanepasses`, or as it is (the same
+    values) when the rewrite nests too deep to compile."""
+    try:
+        out = lanepasses.optimize(source, values)
+    except RecursionError:
+        return source, values
+    return out if _nesting(out[0]) <= MAX_NESTING else (source, values)
 
 
 def _nesting(text: str) -> int:
@@ -374,4 +388,5 @@ def build(generated: tuple[str, dict], schedule, ops, chk, bad):
     # positionally: CPython matches each keyword against every parameter name, which
     # is quadratic in the 20,000 arguments of a 10,000-block diagram
     params = make.__code__.co_varnames[:make.__code__.co_argcount]
-    return make(*[fns[p] for p in params])
+    with np.errstate(all="ignore"):  # a batch's hoisted parameter expressions, as in the run
+        return make(*[fns[p] for p in params])

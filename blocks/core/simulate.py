@@ -183,7 +183,8 @@ class Simulator:
         chunks = lanes is None and all(getattr(b, "rerunnable", True) for b in schedule.blocks)
         self.generated = codegen.generate(schedule, tab, dt, self.ratios, self.log_signals,
                                           log_every, n, batch=lanes is not None,
-                                          check_chunks=chunks, optimize=chunks)
+                                          check_chunks=chunks,
+                                          optimize=chunks or lanes is not None)
         self._bad_first: np.ndarray | None = None
         self._fast = codegen.build(self.generated, schedule, self.ops, self._chk, self._bad)
         self._steps = None  # the loop checked at every step (built when a chunk fails)
