@@ -81,7 +81,7 @@ def test_diverged_times_are_the_same():
 
 def test_the_dive_loop_is_rewritten():
     """Shared parameters, ``-u0`` computed once, no numpy where for the step source,
-    no stage value nothing reads (the depth's stage values)."""
+    no stage value nothing reads (the depth's stage values), numbers as 0-d arrays."""
     make = batch(REPO / "diagrams" / "anfsmc_dive_5m.yaml",
                  {"plant.u0": np.array([1.2, 1.5, 1.8])})
     src, values = make().generated
@@ -89,10 +89,15 @@ def test_the_dive_loop_is_rewritten():
                if isinstance(n, ast.FunctionDef) and n.name == "run_chunk")
     body = ast.unparse(run)
     assert "F_where" not in body
-    assert "-P_" not in body and "Q_0 = -P_" in src
-    assert sum(isinstance(v, np.ndarray) for v in values.values()) == 3  # u0, b, c
+    u0 = np.array([1.2, 1.5, 1.8])
+    assert "-P_" not in body and any(np.array_equal(v, -u0) for v in values.values())
+    lanes = [v for v in values.values() if isinstance(v, np.ndarray) and v.ndim == 1]
+    assert len(lanes) == 4  # u0, b, c and -u0, one name each
     assert body.count("F_sin(") == 4  # one per stage
     assert "xs0" not in body  # nothing reads the depth at the stages
+    # the Runge-Kutta coefficients as 0-d arrays (numpy converts a Python float every call)
+    assert "0.0005 *" not in body and any(np.shape(v) == () and float(v) == 0.0005
+                                          for v in values.values() if isinstance(v, np.ndarray))
 
 
 def test_share_values():

@@ -23,8 +23,6 @@ import linecache
 import re
 from dataclasses import dataclass
 
-import numpy as np
-
 from . import expressions, lanepasses, ops, passes
 
 
@@ -388,5 +386,4 @@ def build(generated: tuple[str, dict], schedule, ops, chk, bad):
     # positionally: CPython matches each keyword against every parameter name, which
     # is quadratic in the 20,000 arguments of a 10,000-block diagram
     params = make.__code__.co_varnames[:make.__code__.co_argcount]
-    with np.errstate(all="ignore"):  # a batch's hoisted parameter expressions, as in the run
-        return make(*[fns[p] for p in params])
+    return make(*[fns[p] for p in params])

@@ -20,6 +20,11 @@ prepared:
 * a ``where`` whose condition and branches do not depend on the variants
   (a step source switching on the time) becomes a conditional expression:
   it picks the same value without a numpy call.
+
+After the general passes, the numbers in arithmetic with an array of
+variants, and in numpy calls, become 0-d arrays (:func:`_array_numbers`):
+numpy converts a Python float on every call, which costs about a third of
+an operation on 1,000 lanes.
 """
 from __future__ import annotations
 
@@ -145,29 +150,133 @@ def _uses(node, names: set[str]) -> bool:
 
 def optimize(source: str, values: dict) -> tuple[str, dict]:
     """The batch loop ``source`` (of :func:`blocks.core.codegen.generate`) rewritten, and
-    the values it binds: parameters shared and hoisted, then :func:`passes.optimize`.
-
-    Hoisted expressions are assigned in ``make`` after the parameters (``Q_i = ...``).
-    """
+    the values it binds: parameters shared and hoisted, :func:`passes.optimize`, then
+    the numbers of array arithmetic as 0-d arrays (:func:`_array_numbers`)."""
     values, rename = share_values(values)
     scalars = {k for k, v in values.items() if isinstance(v, np.float64)}
     tree = ast.parse(source)
-    make = tree.body[0]
-    run = next(n for n in make.body if isinstance(n, ast.FunctionDef) and n.name == "run_chunk")
+    run = _run_chunk(tree)
     prep = _Prepare(rename, set(values), _SCALAR_NAMES | scalars)
     run.body = [prep.visit(stmt) for stmt in run.body]
-    # drop the bindings of renamed parameters, bind the hoisted expressions after the rest
-    make.body = [s for s in make.body
-                 if not (isinstance(s, ast.Assign) and isinstance(s.targets[0], ast.Name)
-                         and s.targets[0].id in rename)]
+    functions = {f"F_{n}": getattr(ops.ARRAY, n) for n in expressions.FUNCTIONS}
+    with np.errstate(all="ignore"):  # as in the run
+        for name, src in prep.hoisted.items():
+            values[name] = eval(src, dict(functions), values)  # our own generated source
     values.update(prep.numbers)
-    at = make.body.index(run)
-    make.body[at:at] = [ast.parse(f"{name} = V[{name!r}]").body[0] for name in prep.numbers] + [
-        ast.parse(f"{name} = {src}").body[0] for name, src in prep.hoisted.items()]
-    source = ast.unparse(ast.fix_missing_locations(tree)) + "\n"
+    source = _bind(tree, values, rename)
     fold = {f"F_{n}": _as_float(getattr(ops.ARRAY, n)) for n in expressions.FUNCTIONS}
     source = passes.optimize(source, "run_chunk", _PURE | {"isfinite"}, {}, fold)
-    return source, values
+    tree = ast.parse(source)
+    _array_numbers(_run_chunk(tree), values)
+    return _bind(tree, values, {}), values
+
+
+def _run_chunk(tree) -> ast.FunctionDef:
+    return next(n for n in tree.body[0].body
+                if isinstance(n, ast.FunctionDef) and n.name == "run_chunk")
+
+
+def _bind(tree, values: dict, dropped) -> str:
+    """The source of ``tree`` with ``make`` binding every name of ``values`` from ``V``
+    (once, before ``run_chunk``) and none of ``dropped``."""
+    make = tree.body[0]
+    bound = set()
+    body = []
+    for stmt in make.body:
+        target = (stmt.targets[0].id if isinstance(stmt, ast.Assign)
+                  and isinstance(stmt.targets[0], ast.Name) else None)
+        if target in dropped:
+            continue
+        bound.add(target)
+        if isinstance(stmt, ast.FunctionDef) and stmt.name == "run_chunk":
+            body.extend(ast.parse(f"{k} = V[{k!r}]").body[0] for k in values if k not in bound)
+        body.append(stmt)
+    make.body = body
+    return ast.unparse(ast.fix_missing_locations(tree)) + "\n"
+
+
+#: numpy calls whose result is an array if one argument is (the ufuncs and where)
+_ARRAY_CALLS = _PURE | {"isfinite"}
+_ARITH = (ast.Add, ast.Sub, ast.Mult, ast.Div)
+
+
+def _array_names(run: ast.FunctionDef, values: dict) -> set[str]:
+    """Names of ``run`` that always hold an array of variants: the states, the
+    per-variant parameters, and what every assignment computes from one of them."""
+    arrays = {k for k, v in values.items() if isinstance(v, np.ndarray) and v.ndim == 1}
+    states, assigns = set(), []
+    for node in ast.walk(run):
+        if isinstance(node, ast.Assign):
+            targets = node.targets
+            if (len(targets) == 1 and isinstance(targets[0], ast.Tuple)
+                    and isinstance(node.value, ast.Name) and node.value.id == "X"):
+                states.update(e.id for e in targets[0].elts)  # x0, x1, ... = X
+                continue
+            for t in targets:
+                for n in ast.walk(t):
+                    if isinstance(n, ast.Name):
+                        assigns.append((n.id, node.value if t is n else None))
+        elif isinstance(node, ast.For):
+            assigns.append((node.target.id, None))
+    lane = arrays | states | {name for name, _ in assigns}
+    changed = True
+    while changed:  # drop a name as soon as one of its assignments may not give an array
+        changed = False
+        for name, value in assigns:
+            if name in lane and (value is None or not _is_array(value, lane)):
+                lane.discard(name)
+                changed = True
+    return lane
+
+
+def _is_array(node, lane: set[str]) -> bool:
+    if isinstance(node, ast.Name):
+        return node.id in lane
+    if isinstance(node, ast.BinOp) and isinstance(node.op, _ARITH):
+        return _is_array(node.left, lane) or _is_array(node.right, lane)
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+        return _is_array(node.operand, lane)
+    if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+            and node.func.id in _ARRAY_CALLS and not node.keywords):
+        return any(_is_array(a, lane) for a in node.args)
+    if isinstance(node, ast.IfExp):
+        return _is_array(node.body, lane) and _is_array(node.orelse, lane)
+    return False
+
+
+def _array_numbers(run: ast.FunctionDef, values: dict) -> None:
+    """Numbers (literals and numpy scalars) in arithmetic with an array of variants, and
+    in the numpy calls, replaced by 0-d arrays (in ``values``): numpy converts a Python
+    number on every call, which costs about a third of an operation on 1,000 values.
+    The arithmetic is the same, so are the bits (``**`` is left alone: numpy squares
+    for a number 2, calls pow for an array)."""
+    lane = _array_names(run, values)
+    made: dict[str, str] = {}
+
+    def number(node):
+        lit = passes._literal(node)
+        if lit is not None and not isinstance(lit[0], bool):
+            value = np.array(float(lit[0]))
+        elif isinstance(node, ast.Name) and isinstance(values.get(node.id), np.float64):
+            value = np.array(values[node.id])
+        else:
+            return node
+        key = value.tobytes()
+        name = made.get(key)
+        if name is None:
+            name = made[key] = f"Z_{len(made)}"
+            values[name] = value
+        return ast.Name(id=name, ctx=ast.Load())
+
+    for node in ast.walk(run):
+        if isinstance(node, ast.BinOp) and isinstance(node.op, _ARITH):
+            if _is_array(node.right, lane):
+                node.left = number(node.left)
+            if _is_array(node.left, lane):
+                node.right = number(node.right)
+        elif (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+              and node.func.id in _ARRAY_CALLS and not node.keywords):
+            node.args = [number(a) for a in node.args]  # numpy converts them anyway
 
 
 def _as_float(fn):
