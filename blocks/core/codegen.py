@@ -295,6 +295,8 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     source = "\n".join(L) + "\n"
     if single and optimize and len(L) <= MAX_OPTIMIZED_LINES:
         source = _optimize(source)
+    elif lean and optimize and len(L) <= MAX_OPTIMIZED_LINES:
+        source, values = _optimize_lanes(source, values)
     return source, values
 
 
@@ -340,6 +342,17 @@ def _rewrite(source: str) -> str:
     except RecursionError:
         return source
     return out if _nesting(out) <= MAX_NESTING else source
+
+
+def _optimize_lanes(source: str, values: dict) -> tuple[str, dict]:
+    """The batch loop rewritten by :mod:`blocks.core.lanepasses`, or as it is (the same
+    values) when the rewrite nests too deep to compile."""
+    from . import lanepasses  # only batch runs: ``import blocks`` skips it
+    try:
+        out = lanepasses.optimize(source, values)
+    except RecursionError:
+        return source, values
+    return out if _nesting(out[0]) <= MAX_NESTING else (source, values)
 
 
 def _nesting(text: str) -> int:
