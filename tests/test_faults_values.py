@@ -114,8 +114,10 @@ def test_sample_periods_in_steps_are_guarded(cli, text, tmp_path):
 
 
 def test_an_initial_depth_of_1e308_names_the_block_and_port_at_t0(cli, tmp_path):
-    code, _, err = cli("run", DIVE, "--set", "plant.z0=1e308", "--out", tmp_path / "o",
-                       "--no-progress")
+    # the linear surface: Kp (z - z_d) overflows (the tuned e_max limits the depth error,
+    # so that a vehicle at 1e308 m just glides up at a finite pitch)
+    code, _, err = cli("run", DIVE, "--set", "plant.z0=1e308", "--set", "ctrl.e_max=inf",
+                       "--out", tmp_path / "o", "--no-progress")
     assert code == 1 and "Traceback" not in err
     # the first bad value is named: the plant's depth itself, or what it makes of ctrl.u
     assert "at t = 0 s" in err and re.search(r"'(plant\.z|ctrl\.\w+)'", err), err
