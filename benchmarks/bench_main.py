@@ -81,8 +81,10 @@ def main() -> None:
         env.pop("DIVESIM_CACHE", None)
         cmd = [py, "-m", "blocks", "run", args.diagram, "--out", str(Path(tmp) / "out"),
                "--no-progress"] + (["--backend", args.backend] if args.backend else [])
+        pyc = "off (PYTHONDONTWRITEBYTECODE: every start compiles divesim's source)" \
+            if env.get("PYTHONDONTWRITEBYTECODE") else "on"
         print(f"divesim run {args.diagram}{' --backend ' + args.backend if args.backend else ''}"
-              f"  ({py}, {os.cpu_count()} cores, load {os.getloadavg()[0]:.2f})")
+              f"  ({py}, {os.cpu_count()} cores, load {os.getloadavg()[0]:.2f}, bytecode cache {pyc})")
         w, c, err = timed(cmd, env)
         print(row("first (empty cache)", w, c, profile_of(err)))
         runs = []
@@ -105,6 +107,9 @@ def main() -> None:
               f"(numpy alone {base['import numpy'][0] - base['python -c pass'][0]:.3f} s); "
               f"with start-up {base['import blocks'][0]:.3f} s: target <= 0.2 s "
               f"{'met' if base['import blocks'][0] <= 0.2 else 'NOT met'}")
+        own = [b - n for b, n in zip(*(base[k] for k in ("import blocks", "import numpy")))]
+        print(f"  divesim's own share (import blocks - import numpy): {own[0]:.3f} s wall, "
+              f"{own[1]:.3f} s cpu")
 
 
 if __name__ == "__main__":
