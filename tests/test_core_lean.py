@@ -145,7 +145,7 @@ def diagrams(draw):
     return d, solver, log, log_every
 
 
-@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(diagrams(), st.integers(0, 3))
 def test_random_diagrams_give_the_same_bits(case, seed):
     d, solver, log, log_every = case
@@ -154,6 +154,46 @@ def test_random_diagrams_give_the_same_bits(case, seed):
         assert lean == ref
     else:
         assert_same_bits(lean, ref)
+
+
+def test_a_stage_time_held_under_two_names_is_read_where_it_is_set():
+    """Found by the test above: in RK4's second stage ``ts = t + 0.005`` is assigned
+    again, so the clock's copy ``s1 = ts`` of the first stage became where the stage
+    time was read, in a block call; the call was rewritten in place and dead-store
+    elimination, still seeing it read ``ts``, dropped ``s1 = ts`` (NameError)."""
+    d = Diagram()
+    d.add(Integrator("x"))
+    d.add(Clock("clock"))
+    d.add(ReferenceModel("ref", wn=0.65, zeta=0.39))
+    d.connect("clock.y", "ref.u")
+    d.connect("ref.y_ddot", "x.u")
+    for log_every in (1, 3):
+        lean, ref = run_both(lambda: Simulator(d, 0.01, 0.6, "rk4", ["clock.y", "x.y"],
+                                               log_every))
+        assert_same_bits(lean, ref)
+
+
+def test_a_rewritten_call_keeps_what_it_reads_alive():
+    """A kept (impure) call reads names the numbering rewrites: the liveness after the
+    rewrite is the rewritten call's, not the call's as written."""
+    from blocks.core import passes
+
+    source = ("def f(a, g):\n"
+              "    u = a + 1.0\n"
+              "    v = u\n"
+              "    w = v * 2.0\n"
+              "    u = a + 1.0\n"       # the value u already holds
+              "    y, = g(u, w)\n"
+              "    t = 0.5\n"
+              "    z, = g(t, y)\n"      # becomes g(0.5, y): t = 0.5 is dead then
+              "    return z\n")
+    out = passes.optimize(source, "f", set())
+    plain, lean = {}, {}
+    exec(source, plain)
+    exec(out, lean)
+    g = lambda p, q: (p - 3.0 * q,)  # noqa: E731
+    assert lean["f"](1.25, g) == plain["f"](1.25, g)
+    assert "t =" not in out
 
 
 # ------------------------------------------------------------------ divergence

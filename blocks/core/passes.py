@@ -32,6 +32,7 @@ is emitted, which gives it the same sharing, folding and dead-code removal.
 from __future__ import annotations
 
 import ast
+import copy
 import math
 import operator
 
@@ -398,7 +399,7 @@ class _Numbering:
                 if vn is None:
                     vn = self._new()
                 keep = [n for n in names if self.var.get(n) != vn]
-                for n in names:
+                for n in keep:  # (a name that holds vn keeps its place among its homes)
                     self._bind(n, vn)
                 if keep:
                     self.out.append(ast.Assign(
@@ -463,10 +464,22 @@ def _first_name(target) -> str:
 
 class _Reads(ast.NodeTransformer):
     """Variables read in an expression the numbering does not model, rewritten to the
-    variable or literal that holds their value."""
+    variable or literal that holds their value.
+
+    The result is a copy: the statement given is left as it is, since the counting walk
+    and the emitting walk must both read the same code, and the facts of its nodes
+    (:func:`_facts`, memoised by node) must stay true.
+    """
 
     def __init__(self, numbering: _Numbering):
         self.numbering = numbering
+
+    def generic_visit(self, node):
+        new = copy.copy(node)
+        for field, value in ast.iter_fields(node):
+            if isinstance(value, list):  # rewritten in place by generic_visit
+                setattr(new, field, list(value))
+        return super().generic_visit(new)
 
     def visit_Name(self, node):
         if isinstance(node.ctx, ast.Load):
