@@ -1,8 +1,8 @@
 """The rewritten batch loop (blocks.core.lanepasses) gives the bits of the loop as written.
 
-The reference is the batch loop generated without the rewrite (``optimize=False``),
-run on the same arrays: the rewrite may only remove work, never change a value,
-a logged sample or a diverged time.
+The reference is the batch loop generated without the rewrite (``optimize=False``:
+no rewrite, no traced blocks), run on the same arrays: the rewrite may only remove
+work, never change a value, a logged sample or a diverged time.
 """
 from __future__ import annotations
 
@@ -15,9 +15,11 @@ import pytest
 from blocks.batch.variants import build_chunk, variant_seeds
 from blocks.core import Diagram, Simulator, codegen
 from blocks.core.lanepasses import share_values
+from blocks.core.block import Block
 from blocks.core.loader import load
-from blocks.std.math import Gain
-from blocks.std.sources import Step
+from blocks.std.dynamic import UnitDelay
+from blocks.std.math import Gain, Sum
+from blocks.std.sources import Sine, Step
 
 REPO = Path(__file__).resolve().parents[1]
 DIAGRAMS = sorted(p for p in [*(REPO / "diagrams").glob("*.yaml"),
@@ -88,10 +90,10 @@ def test_the_dive_loop_is_rewritten():
     run = next(n for n in ast.walk(ast.parse(src))
                if isinstance(n, ast.FunctionDef) and n.name == "run_chunk")
     body = ast.unparse(run)
-    assert "F_where" not in body
+    assert "s0 = W_" in body  # the step source picks a number, no np.where
     u0 = np.array([1.2, 1.5, 1.8])
     assert "-P_" not in body and any(np.array_equal(v, -u0) for v in values.values())
-    lanes = [v for v in values.values() if isinstance(v, np.ndarray) and v.ndim == 1]
+    lanes = [v for v in values.values() if isinstance(v, np.ndarray) and v.shape == (LANES,)]
     assert len(lanes) == 4  # u0, b, c and -u0, one name each
     assert body.count("F_sin(") == 4  # one per stage
     assert "xs0" not in body  # nothing reads the depth at the stages
@@ -122,3 +124,72 @@ def test_uniform_parameter_is_a_numpy_scalar_with_the_same_bits():
     for name in res.names:
         assert same_bits(np.broadcast_to(res[name], (LANES, res.t.size)),
                          np.broadcast_to(ref[name], (LANES, ref.t.size))), name
+
+
+class _Scaled(Block):
+    """A discrete gain whose gain ``initialize`` sets (the loop is traced before it)."""
+    type_name = "test_scaled_gain"
+
+    def setup(self):
+        self.declare_input("u")
+        self.declare_output("y")
+        self.declare_discrete_state((0.0,), 0.1, names=("n",))
+        self.gain = 1.0
+
+    def initialize(self, context):
+        self.gain = 3.0 + context.dt
+
+    def output(self, t, x, u):
+        return (self.gain * u[0] + x[0],)
+
+    def update(self, t, x, u):
+        return (x[0] + self.ops.sin(u[0]),)
+
+
+def loop(sim) -> str:
+    run = next(n for n in ast.walk(ast.parse(sim.generated[0]))
+               if isinstance(n, ast.FunctionDef) and n.name == "run_chunk")
+    return ast.unparse(run)
+
+
+def test_the_controller_is_traced_into_the_loop():
+    """The ANFSMC's output and update are numpy lines, not method calls (same bits: above)."""
+    sim = batch(REPO / "diagrams" / "anfsmc_dive_5m.yaml",
+                {"plant.u0": np.array([1.2, 1.5, 1.8])})()
+    body = loop(sim)
+    assert "o1(" not in body and "u1(" not in body and "F_tanh(" in body
+    assert sim._traced
+
+
+def diagram_with(block) -> Diagram:
+    d = Diagram()
+    d.add(Sine("src", amplitude=0.5, frequency=0.7))
+    d.add(block)
+    d.add(UnitDelay("z", period=0.1))  # in feedback: its input comes after its output
+    d.add(Sum("sum", signs="++"))
+    d.connect("src.y", "sum.u1")
+    d.connect("z.y", "sum.u2")
+    d.connect("sum.y", f"{block.name}.u")
+    d.connect(f"{block.name}.y", "z.u")
+    return d
+
+
+def test_a_block_changed_by_initialize_is_run_untraced():
+    d = diagram_with(_Scaled("g", ))
+    sim = Simulator(d, 0.1, 2.0, lanes=LANES)
+    assert "o1(" not in loop(sim)  # traced with the gain of setup ...
+    a = sim.run(seeds=[0, 1, 2])
+    assert "o1(" in loop(sim) and not sim._traced  # ... so run with its method calls
+    b = as_written(Simulator(d, 0.1, 2.0, lanes=LANES)).run(seeds=[0, 1, 2])
+    for name in a.names:
+        assert same_bits(np.broadcast_to(a[name], (LANES, a.t.size)),
+                         np.broadcast_to(b[name], (LANES, b.t.size))), name
+    one = Simulator(d, 0.1, 2.0).run()  # and a single run agrees (gain 3.1)
+    assert np.allclose(np.broadcast_to(a["g.y"], (LANES, a.t.size))[0], one["g.y"],
+                       rtol=1e-12, atol=0)
+
+
+def test_a_delay_whose_input_comes_later_is_not_traced():
+    sim = Simulator(diagram_with(Gain("g", k=0.5)), 0.1, 1.0, lanes=LANES)
+    z = [b for b, blk in enumerate(sim.schedule.blocks) if blk.name == "z"][0]
+    assert z not in sim._traced and f"o{z}(" in loop(sim)

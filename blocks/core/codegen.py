@@ -23,7 +23,7 @@ import linecache
 import re
 from dataclasses import dataclass
 
-from . import expressions, lanepasses, ops, passes
+from . import expressions, lanepasses, lanetrace, ops, passes
 
 
 @dataclass(frozen=True)
@@ -76,7 +76,8 @@ def _targets(names: list[str]) -> str:
 
 def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_signals: list[int],
              log_every: int, last_step: int, batch: bool = False, checked: bool = False,
-             check_chunks: bool = False, optimize: bool = True) -> str:
+             check_chunks: bool = False, optimize: bool = True,
+             traced: dict | None = None, lanes: int | None = None) -> str:
     """Source of ``make(**functions) -> run_chunk``, and the values it binds.
 
     ``run_chunk(k0, k1, X, D, L, append)`` advances steps ``k0 <= k < k1``
@@ -93,6 +94,10 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     chunk: the caller re-runs the chunk checked at every step to find it.
     ``optimize=False`` leaves out the rewriting: each block's values keep a
     statement of their own, so an exception's line names its block.
+
+    A batch run's discrete blocks without expressions are traced into numpy lines
+    (:mod:`blocks.core.lanetrace`) when ``traced`` is a dict (and ``lanes`` the number
+    of variants); it receives the :func:`lanetrace.fingerprint` of each block traced.
     """
     s = schedule
     blocks = s.blocks
@@ -132,10 +137,32 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
         m.update(zip(blocks[b].continuous.names, states(b, prefix)))
         return m
 
+    minor, constant = stage_blocks(s, blocks, continuous)
+    hits: dict[int, lanetrace.Traced] = {}  # traced discrete blocks
+    if lean and optimize and traced is not None and lanes:
+        at = {b: i for i, b in enumerate(s.order)}
+        for b in discrete:
+            blk = blocks[b]
+            # its update is computed with its outputs: its inputs must be known there
+            ready = all(p in constant or at[p] < at[b]
+                        for p in (s.producer(j)[0] for j in s.input_signals[b]))
+            if blk.outputs and not blk.output_expr and ready:
+                got = lanetrace.trace_discrete(
+                    blk, b, lanes, [sig[j] for j in s.input_signals[b]],
+                    [f"d{b}_{i}" for i in range(len(blk.discrete.initial))], values)
+                if got is not None:
+                    hits[b] = got
+                    traced[b] = lanetrace.fingerprint(blk)
+
     def call(b: int, kind: str, targets: list[str], prefix: str, tvar: str,
              ind: str) -> list[str]:
         """Lines computing a block's outputs or derivatives into ``targets``."""
         blk = blocks[b]
+        if kind == "output" and b in hits:  # its update is computed here too
+            n = len(blk.discrete.initial)
+            lines = [f"{ind}{_targets([f'd{b}_{i}' for i in range(n)])} = d{b}"] if n else []
+            lines += [ind + line for line in hits[b].lines]
+            return lines + [f"{ind}{v} = {e}" for v, e in zip(targets, hits[b].outputs)]
         exprs, fn = ((blk.output_expr, f"o{b}") if kind == "output"
                      else (blk.derivative_expr, f"f{b}"))
         if exprs:
@@ -157,7 +184,6 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
         ks = [f"k{stage}_{name[1:]}" for name in states(b, "x")]
         return call(b, "derivative", ks, prefix, tvar, "        ")
 
-    minor, constant = stage_blocks(s, blocks, continuous)
     if lean:
         invariant = set(held)  # signals that keep their major-step value over the stages
         for b in s.order:
@@ -177,6 +203,8 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
         + [f"u{b}" for b in discrete] + ["isfinite", "chk", "bad", "ops", "V"]) + "):")
     L.append("    E = ()")
     L.extend(f"    F_{n} = ops.{n}" for n in expressions.FUNCTIONS)
+    if hits:
+        L.extend(["    F_asin = ops.asin", "    F_interp = ops.interp"])
     values_at = len(L)
     L.append(f"    H = {h!r}")
     L.append("    def run_chunk(k0, k1, X, D, L, append):")
@@ -242,7 +270,10 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
         if ratios[b] > 1:
             L.append(f"{ind}if k % {ratios[b]} == 0:")
             ind += "    "
-        L.append(f"{ind}d{b} = u{b}(t, d{b}, {block_u(b)})")
+        if b in hits:
+            L.append(f"{ind}d{b} = {_tuple(hits[b].update)}")
+        else:
+            L.append(f"{ind}d{b} = u{b}(t, d{b}, {block_u(b)})")
         if checked:
             L.append(f"{ind}chk(k, t, {b}, 'state', d{b})")
     # Runge-Kutta stages, unrolled. Body lines below are indented 8 spaces and

@@ -141,7 +141,7 @@ class _Prepare(ast.NodeTransformer):
         return ast.Name(id=name, ctx=ast.Load())
 
 
-_PURE = {f"F_{n}" for n in expressions.FUNCTIONS}
+_PURE = {f"F_{n}" for n in expressions.FUNCTIONS} | {"F_asin", "F_interp"}
 
 
 def _uses(node, names: set[str]) -> bool:

@@ -10,7 +10,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from . import codegen, logbuf, plugins
+from . import codegen, lanetrace, logbuf, plugins
 from .cleanup import check_interrupted
 from . import ops as _ops
 from .diagram import Diagram, Schedule
@@ -181,10 +181,13 @@ class Simulator:
         # a single run is rewritten, and checks finiteness once per chunk, if a failed
         # chunk can be re-run as written (whose lines name the block that raised)
         chunks = lanes is None and all(getattr(b, "rerunnable", True) for b in schedule.blocks)
+        self._traced: dict = {}  # batch: fingerprints of the blocks traced into the loop
         self.generated = codegen.generate(schedule, tab, dt, self.ratios, self.log_signals,
                                           log_every, n, batch=lanes is not None,
                                           check_chunks=chunks,
-                                          optimize=chunks or lanes is not None)
+                                          optimize=chunks or (lanes is not None
+                                                              and backend == "python"),
+                                          traced=self._traced, lanes=lanes)
         self._bad_first: np.ndarray | None = None
         self._fast = codegen.build(self.generated, schedule, self.ops, self._chk, self._bad)
         self._steps = None  # the loop checked at every step (built when a chunk fails)
@@ -253,7 +256,21 @@ class Simulator:
             if block.is_discrete:
                 D.append(tuple(self._lane(v) for v in block.discrete.initial))
                 L.extend(self._lane(0.0) for _ in block.outputs)
+        if self._traced:
+            self._untraced_if_changed()
         return tuple(X), tuple(D), tuple(L)
+
+    def _untraced_if_changed(self) -> None:
+        """The batch loop without traced blocks if ``initialize`` changed one of them."""
+        blocks = self.schedule.blocks
+        if all(lanetrace.fingerprint(blocks[b]) == fp for b, fp in self._traced.items()):
+            return
+        self._traced = {}
+        tab = codegen.SOLVERS[self.solver]
+        self.generated = codegen.generate(self.schedule, tab, self.dt, self.ratios,
+                                          self.log_signals, self.log_every, self.n_steps,
+                                          batch=True)
+        self._fast = codegen.build(self.generated, self.schedule, self.ops, self._chk, self._bad)
 
     def _lane(self, value):
         if self.lanes is None:
