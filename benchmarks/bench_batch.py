@@ -9,11 +9,25 @@
    it (a short run timed alone catches the quiet moments of a shared machine
    and a long one cannot). Printed: the ratio single-run time / (batch time /
    lanes) (target >= 50), run only and with building and compiling included,
-   and what bounds it: on Python the cost of ``np.sin`` on the lanes (libm,
-   one value at a time: the RK4 stages need 4 per step) against the whole
-   single step; on C a single run's fixed cost (a run of t_end = 0: block
-   initialisation, the C set-up, the result) against its stepping, since a
-   batch can save only the fixed part.
+   and what bounds it, from numbers measured in the same run:
+
+   * the step's work: the operations of the C backend's traced batch step
+     (hash-consed and constant-folded, so shared and folded work is counted
+     once) whose value depends on a variant, a sample's operations divided
+     by its period: arithmetic, and the transcendental calls by function;
+   * Python: bound 1 is the transcendental calls alone (numpy runs glibc's
+     sin one value at a time: 4 a step, one per RK4 stage), bound 2 adds
+     one array call per arithmetic operation at the cost of the cheapest
+     call there is (``np.add(a, b, out=c)`` on the lanes: no Python, no
+     temporary). Against the single run's cost per step this gives the
+     highest ratio a numpy batch could reach; the generated loop's own
+     array calls (counted) are printed too;
+   * C: a batch shares only a run's fixed cost (a run of t_end = 0: block
+     initialisation, the C set-up, the result); each variant's stepping
+     could at best be vectorised 4 doubles wide except libm's scalar calls.
+     The ratio is in CPU time, which more threads do not reduce.
+
+   Each bound says plainly whether 50x is reachable on that backend.
 2. The same single-run loop in divesim, bdsim and pydrake (when installed:
    ``pip install bdsim drake``). The controller is the same Python code in all
    three (divesim's ANFSMC block's ``output``/``update``, called by each
@@ -38,6 +52,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import re
 import statistics
 import sys
 import time
@@ -130,30 +145,164 @@ def bench_batch(lanes: int, repeat: int, backend: str = "python") -> None:
     stepping = max(ts - te, 1e-12)
     print(f"  single run split: fixed {te * 1e3:.3f} ms (a run of t_end = 0), stepping "
           f"{stepping * 1e3:.3f} ms = {stepping / steps * 1e9:.0f} ns per step")
-    if backend == "c":
-        print(f"  a batch can save at most the fixed part: single / stepping = "
-              f"{ts / stepping:.2f}x; the batch steps at {tb / lanes / steps * 1e9:.0f} ns "
-              "per variant and step")
-        return
-    calls = ufunc_calls(lanes, values, seeds)
-    per_step = sum(calls.values())
+    step_single, step_batch = stepping / steps, tb / lanes / steps  # s per step, per variant
+    ops = traced_ops(df, lanes, values)
+    arith = ops.pop("arith", 0.0)
     a, b, o = np.linspace(-0.5, 0.5, lanes), np.linspace(1.0, 2.0, lanes), np.empty(lanes)
     t_add = _fastest(lambda: np.add(a, b, out=o))
-    t_sin = _fastest(lambda: np.sin(a, out=o))
+    t_libm = {f: _fastest(lambda f=f: getattr(np, f)(a, out=o)) for f in ops if f != "interp"}
     table = batch.schedule.blocks[1].switch.table
-    t_interp = _fastest(lambda: np.interp(a, table.xp_array, table.fp_array))
-    n_sin = calls.get("sin", 0)
-    floor = per_step * t_add + n_sin * (t_sin - t_add)
-    print(f"  array calls per step (ufuncs on the variants, counted over 200 steps): "
-          f"{per_step:.1f} ({', '.join(f'{k} {v:.1f}' for k, v in calls.items() if v >= 0.5)})")
-    print(f"  cheapest array call, np.add(a, b, out=c) of {lanes} values: {t_add * 1e6:.2f} us; "
-          f"np.sin {t_sin * 1e6:.2f} us; np.interp on the fuzzy table {t_interp * 1e6:.1f} us "
-          f"(once a sample)")
-    print(f"  even at that cost for every call (no Python, no temporaries) a batch step takes "
-          f">= {floor * 1e6:.1f} us = {floor / lanes * 1e9:.0f} ns per variant, against "
-          f"{stepping / steps * 1e9:.0f} ns for a single step: ratio <= "
-          f"{stepping / steps / (floor / lanes):.0f}x; measured "
-          f"{tb / lanes / steps * 1e9:.0f} ns per variant and step")
+    t_libm["interp"] = _fastest(lambda: np.interp(a, table.xp_array, table.fp_array))
+    libm = sum(n * t_libm[f] for f, n in ops.items())  # s per step for all lanes
+    print(f"  the step's work (the C backend's traced step: shared and constant-folded, only "
+          f"what depends on a variant): {arith:.1f} arithmetic operations and "
+          f"{', '.join(f'{n:g} {f}' for f, n in ops.items())} per step (a sample's work "
+          "divided by its period)")
+    print(f"  measured on {lanes} values: np.add(a, b, out=c) {t_add * 1e6:.2f} us (the cheapest "
+          f"array call); " + "; ".join(f"np.{f} {t * 1e6:.2f} us" for f, t in t_libm.items()))
+    if backend == "c":
+        ceiling_c(ts, te, step_batch, lanes, ops, steps)
+    else:
+        ceiling_python(lanes, values, seeds, step_single, step_batch, arith, t_add, libm)
+
+
+def ceiling_python(lanes, values, seeds, step_single, step_batch, arith, t_add, libm):
+    """What bounds the per-run ratio of a numpy batch (printed)."""
+    calls = ufunc_calls(lanes, values, seeds)
+    print(f"  array calls of the generated batch loop per step (ufuncs on the variants, counted "
+          f"over 200 steps): {sum(calls.values()):.1f} "
+          f"({', '.join(f'{k} {v:.1f}' for k, v in calls.items() if v >= 0.5)})")
+    floor_libm = libm / lanes
+    floor = (libm + arith * t_add) / lanes
+    best = step_single / floor
+    print(f"  bound 1, the transcendental calls alone (libm, one value at a time; every variant "
+          f"has its own pitch at every stage): >= {floor_libm * 1e9:.1f} ns per variant and "
+          f"step: ratio <= {step_single / floor_libm:.0f}x")
+    print(f"  bound 2, plus one array call per arithmetic operation at the cheapest cost (no "
+          f"Python, no temporaries): >= {floor * 1e9:.1f} ns per variant and step against "
+          f"{step_single * 1e9:.0f} ns for a single step: ratio <= {best:.0f}x; measured "
+          f"{step_batch * 1e9:.0f} ns per variant and step "
+          f"({step_single / step_batch:.1f}x, stepping only)")
+    if best < 50:
+        need = (step_single / 50 * lanes - libm) / t_add
+        print(f"  => 50x is NOT reachable on the python backend at {lanes} lanes: it needs "
+              f"<= {step_single / 50 * 1e9:.0f} ns per variant and step, i.e. at most "
+              f"{max(need, 0):.0f} array calls per step besides the transcendental ones, "
+              f"against the {arith:.0f} operations the step is made of (numpy does one "
+              "operation per call; fusing them would change the arithmetic)")
+    else:
+        print("  => 50x is not excluded by these bounds; the gap to the measured ratio is "
+              "the loop's Python overhead and temporaries")
+
+
+def ceiling_c(ts, te, step_batch, lanes, ops, steps):
+    """What bounds the per-run ratio of a C batch (printed)."""
+    per_value = {}
+    for n in (lanes, 4096, 100_000):  # the cheapest of a few sizes
+        big, out = np.linspace(-0.5, 0.5, n), np.empty(n)
+        for f in ops:
+            if f != "interp":
+                t = _fastest(lambda f=f: getattr(np, f)(big, out=out), number=5) / n
+                per_value[f] = min(t, per_value.get(f, t))
+    libm = sum(n * per_value[f] for f, n in ops.items() if f in per_value)
+    rest = max(step_batch - libm, 0.0)
+    floor = libm + rest / 4
+    print(f"  per value (numpy's float64 sin is glibc's, one value at a time; the cheapest "
+          f"of {lanes}, 4,096 and 100,000 values): "
+          + "; ".join(f"{f} {t * 1e9:.1f} ns" for f, t in per_value.items())
+          + f": {libm * 1e9:.1f} ns of the step's transcendental calls per variant")
+    print(f"  a batch shares a run's fixed part only: {te * 1e3:.3f} ms of {ts * 1e3:.3f} ms "
+          f"(all of it shared: {ts / (ts - te):.2f}x); the rest is each variant's own "
+          f"stepping, measured {step_batch * 1e9:.0f} ns per variant and step in the batch")
+    print(f"  bound, the batch's stepping vectorised 4 wide (AVX2 doubles) except libm's "
+          f"scalar calls: >= {floor * 1e9:.1f} ns per variant and step: ratio <= "
+          f"{ts / (steps * floor):.1f}x; more threads do not change the CPU time per run")
+    print("  => 50x is NOT reachable on the c backend: a variant's arithmetic costs what it "
+          "costs in a single run, which has almost no fixed cost to share")
+
+
+def traced_ops(df, lanes: int, values: dict) -> dict[str, float]:
+    """Operations per step of the dive's batch step as the C backend traces it.
+
+    The C generator's graph is hash-consed and constant-folded, and only what a
+    statement needs is emitted; counted here are its operations whose value depends
+    on a variant (a state, a held output, a per-variant parameter), a sample's
+    operations divided by its period, an operation computed again in a later block
+    of the same rate once. ``arith`` counts arithmetic, comparisons and selections;
+    the transcendental calls are counted by function.
+    """
+    from blocks.core import cgen
+    from blocks.core.codegen import SOLVERS
+    sim = simulator(df, lanes, values, "c")
+    sim._initial(0, [0] * lanes)
+    gen = cgen.generate(sim.schedule, SOLVERS[sim.solver], sim.dt, sim.ratios,
+                        sim.log_signals, sim.log_every, sim.n_steps, lanes)
+    return count_ops(gen.source)
+
+
+_LANE = re.compile(r"\b(?:x\d+|xs\d+_\d+|d\d+|L\d+|c\d+|k\d+_\d+)\b")
+_VREF = re.compile(r"\b(?:v\d+|k\d+_\d+)\b")
+_DEF = re.compile(r"(?:const (?:double|int) )?(\w+) = (.*);$")
+_CALL = {"sin": "sin", "cos": "cos", "tan": "tan", "tanh": "tanh", "exp": "exp",
+         "asin": "arcsin", "sqrt": "sqrt", "dv_interp_np": "interp"}
+_INFIX = re.compile(r"(?<=[\w)]) [-+*/] ")
+_IDENT = re.compile(r"\b[A-Za-z_]\w*\b")
+
+
+def _n_ops(expr: str) -> tuple[str, int]:
+    """(kind, numpy calls) of one C expression of the generator."""
+    call = re.match(r"(\w+)\(", expr)
+    if call:
+        return _CALL.get(call.group(1), "arith"), 1
+    if "?" in expr or re.search(r" (?:<|<=|>|>=|==|!=) ", expr):
+        return "arith", 1  # a selection (where, clip, minimum) or a comparison
+    if re.fullmatch(r"-\w+", expr):
+        return "arith", 1
+    return "arith", len(_INFIX.findall(expr))  # 0 for a copy
+
+
+def count_ops(source: str) -> dict[str, float]:
+    """See :func:`traced_ops`: the count over the step loop of a generated C batch."""
+    body = source[source.index("for (k = k0; k < k1; k++) {"):].splitlines()[1:]
+    body = [ln.strip() for ln in body[:body.index("    }")]]
+    read = set()
+    for s in body:  # names read anywhere in the step (what is never read is dead)
+        m = _DEF.match(s)
+        read.update(_IDENT.findall(m.group(2) if m else s))
+    key: dict[str, str] = {}   # variable -> its value as an expression of the step's inputs
+    lane: set[str] = set()     # variables whose value depends on a variant
+    seen: dict[str, tuple] = {}
+    rates = []
+    for s in body:
+        if s.endswith("{"):
+            m = re.match(r"if \((LOG && )?k % (\d+) == 0\) \{", s)
+            skip = s.startswith("if (LOG") or "isfinite" in s  # logging and the check
+            rates.append(0.0 if skip else 1.0 / int(m.group(2)) if m else 1.0)
+            continue
+        if s == "}":
+            rates.pop()
+            continue
+        m = _DEF.match(s)
+        rate = math.prod(rates)
+        if not m or rate == 0.0:
+            continue
+        name, expr = m.groups()
+        canon = _VREF.sub(lambda r: key.get(r.group(), r.group()), expr)
+        if re.fullmatch(r"x\d+", name):  # a state's update
+            seen[f"{name} = {canon}"] = (rate, "arith", _n_ops(expr)[1])
+            continue
+        key[name] = f"({canon})"
+        if name not in read:
+            continue
+        if _LANE.search(expr) or any(v in lane for v in _VREF.findall(expr)):
+            lane.add(name)
+            kind, n = _n_ops(expr)
+            if n:
+                seen[canon] = (max(rate, seen.get(canon, (0.0,))[0]), kind, n)
+    out: dict[str, float] = {}
+    for rate, kind, n in seen.values():
+        out[kind] = out.get(kind, 0.0) + rate * n
+    return out
 
 
 def _fastest(fn, number=200):
