@@ -17,6 +17,13 @@ def _imported_after(code: str) -> list[str]:
     return [m for m in json.loads(out.splitlines()[-1]) if m in HEAVY]
 
 
+def _last_line(probe: str) -> str:
+    """The last line ``python -c PROBE`` prints in a new process."""
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
+                         env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
+    return out.stdout.splitlines()[-1]
+
+
 def test_import_blocks_imports_no_heavy_library():
     assert _imported_after("import blocks") == []
 
@@ -25,9 +32,7 @@ def test_import_blocks_leaves_what_only_a_run_needs():
     probe = ("import sys, blocks\nprint(sorted(m for m in ('blocks.core.codegen', "
              "'blocks.core.passes', 'blocks.core.logbuf', 'blocks.core.plugins', 'fmu.block', "
              "'blocks.app', 'difflib') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
-                         env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
-    assert out.stdout.splitlines()[-1] == "[]"
+    assert _last_line(probe) == "[]"
 
 
 def test_the_cli_and_its_commands_import_no_heavy_library():
@@ -64,9 +69,7 @@ def test_run_and_check_start_without_the_command_modules(tmp_path):
     probe = ("import sys, blocks.cli as c\n"
              "c.main(['check', 'tests/data/small.yaml'])\n"
              "print(sorted(m for m in sys.modules if m.startswith('blocks.app')))")
-    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=REPO,
-                         env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}, check=True)
-    assert out.stdout.splitlines()[-1] == "[]"
+    assert _last_line(probe) == "[]"
     # ... and still validate a sweep: section (a library check, not divesim sweep's)
     noisy = (REPO / "tests" / "data" / "noisy_dive.yaml").read_text()
     bad = tmp_path / "sw.yaml"
