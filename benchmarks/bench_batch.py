@@ -9,7 +9,10 @@
    it (a short run timed alone catches the quiet moments of a shared machine
    and a long one cannot). Printed: the ratio single-run time / (batch time /
    lanes) (target >= 50), run only and with building and compiling included,
-   and what bounds it, from numbers measured in the same run:
+   on Python also the batch loop as written (without the rewrite of
+   blocks/core/lanepasses.py and the traced blocks, timed interleaved: what
+   the rewrite gains), and what bounds the ratio, from numbers measured in
+   the same run:
 
    * the step's work: the operations of the C backend's traced batch step
      (hash-consed and constant-folded, so shared and folded work is counted
@@ -101,6 +104,17 @@ def simulator(df, lanes=None, values=None, backend="python", t_end=None):
 
 
 # ---------------------------------------------------------------- 1. batch
+def as_written(sim):
+    """``sim`` (a Python batch) running its loop as generated, without the rewrite of
+    blocks.core.lanepasses and without traced blocks (the same bits)."""
+    from blocks.core import codegen
+    src = codegen.generate(sim.schedule, codegen.SOLVERS[sim.solver], sim.dt, sim.ratios,
+                           sim.log_signals, sim.log_every, sim.n_steps, batch=True,
+                           optimize=False)
+    sim._fast = codegen.build(src, sim.schedule, sim.ops, sim._chk, sim._bad)
+    return sim
+
+
 def _block(run, n):
     """Seconds per call of ``n`` consecutive calls of ``run``."""
     t0 = CLOCK()
@@ -121,13 +135,18 @@ def bench_batch(lanes: int, repeat: int, backend: str = "python") -> None:
     t0 = CLOCK()
     batch.run(seeds=seeds)
     n = max(3, min(lanes, round((CLOCK() - t0) / max(_block(single.run, 3), 1e-6))))
-    t_single, t_batch, t_empty = [], [], []
+    plain = as_written(simulator(df, lanes, values, backend)) if backend == "python" else None
+    t_single, t_batch, t_empty, t_plain = [], [], [], []
     for _ in range(repeat):  # interleaved
         t_single.append(_block(single.run, n))
         t_empty.append(_block(empty.run, n))
         t0 = CLOCK()
         res = batch.run(seeds=seeds)
         t_batch.append(CLOCK() - t0)
+        if plain is not None:
+            t0 = CLOCK()
+            plain.run(seeds=seeds)
+            t_plain.append(CLOCK() - t0)
     ts, tb, te = (statistics.median(v) for v in (t_single, t_batch, t_empty))
     t_single_e2e = _median(lambda: simulator(dive(), backend=backend).run(), repeat)[0]
     t_batch_e2e = _median(lambda: simulator(dive(), lanes, values, backend).run(seeds=seeds),
@@ -140,6 +159,10 @@ def bench_batch(lanes: int, repeat: int, backend: str = "python") -> None:
     print(f"  batch of {lanes:5d} variants     : {tb * 1e3:8.1f} ms = {tb / lanes * 1e3:.3f} ms "
           f"per variant ({diverged} diverged)")
     print(f"  per-run ratio single / (batch / {lanes}) = {ts / (tb / lanes):.1f}x  (target >= 50)")
+    if plain is not None:
+        tp = statistics.median(t_plain)
+        print(f"  the batch loop as written (no lanepasses, no traced blocks): {tp * 1e3:.1f} ms, "
+              f"{ts / (tp / lanes):.1f}x; the rewrite makes the batch {tp / tb:.2f}x faster")
     print(f"  with load + build + compile: single {t_single_e2e * 1e3:.1f} ms, batch "
           f"{t_batch_e2e * 1e3:.1f} ms: {t_single_e2e / (t_batch_e2e / lanes):.1f}x")
     stepping = max(ts - te, 1e-12)
