@@ -81,6 +81,23 @@ def test_diverged_times_are_the_same():
     assert same_bits(a.diverged, b.diverged)
 
 
+def test_a_variant_diverging_in_a_later_chunk_after_another_did():
+    """States are checked once a chunk (2 s here): a variant that blows up in the second
+    chunk, after another blew up in the first, is found at its step."""
+    df = load(REPO / "diagrams" / "anfsmc_dive_5m.yaml", ["simulation.t_end=5"])
+    s = df.simulation
+    values = {"plant.k_Mq": np.array([1.0, -100.0, -3000.0])}
+
+    def make():
+        return Simulator(build_chunk(df.data, df.path, values), s["dt"], s["t_end"],
+                         s["solver"], None, s["log_every"], lanes=LANES)
+    a, b = make().run(seeds=[0, 1, 2]), as_written(make()).run(seeds=[0, 1, 2])
+    assert np.isnan(a.diverged[0]) and 2 < a.diverged[1] < 4 and a.diverged[2] < 1
+    assert same_bits(a.diverged, b.diverged)
+    for name in a.names:
+        assert same_bits(a[name], b[name]), name
+
+
 def test_the_dive_loop_is_rewritten():
     """Shared parameters, ``-u0`` computed once, no numpy where for the step source,
     no stage value nothing reads (the depth's stage values), numbers as 0-d arrays."""

@@ -88,7 +88,10 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     blocks. ``ratios`` maps each discrete block to its period in steps.
 
     A single run that is not ``checked`` is rewritten by :mod:`blocks.core.passes`
-    (same values, less work). With ``check_chunks`` it checks the states only
+    (same values, less work). A batch run (``optimize``, ``check_chunks``) checks its
+    states only at the end of the chunk and returns ``k1 - 1`` if one is not finite
+    (the caller re-runs the chunk checked at every step). With ``check_chunks`` a
+    single run checks the states only
     at the end of the chunk (a NaN or inf in a state stays one) and the held
     outputs at their sample hits, and ``k_bad`` is then only some step of the
     chunk: the caller re-runs the chunk checked at every step to find it.
@@ -112,6 +115,9 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     # function on one state variable. The values are the same bits.
     lean = batch and not checked
     single = not batch and not checked  # rewritten by the passes at the end
+    # a batch checks its states at the chunk's end (a NaN or inf in a state stays one)
+    # and returns k1 - 1 when one is not finite: the caller re-runs the chunk checked
+    lane_chunks = lean and check_chunks and optimize
     check_chunks = single and check_chunks
     used = {sig[j] for j in log_signals} | {sig[j] for b in range(len(blocks))
                                             for j in s.input_signals[b]}
@@ -252,7 +258,7 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
         L.append(f"            if k % {log_every} == 0:")
         L.append(f"                append({_tuple(logged)})")
     watch = xs + ([] if lean else [sig[j] for j in held])
-    if watch and not checked and not check_chunks:
+    if watch and not checked and not check_chunks and not lane_chunks:
         expr = " + ".join(watch)
         if batch:
             L.append(f"            fin = isfinite({expr})")
@@ -316,6 +322,9 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     if check_chunks and (xs or held):
         tests = (["bad"] if held else []) + ([f"not isfinite({' + '.join(xs)})"] if xs else [])
         L.append(f"        if {' or '.join(tests)}:")
+        L.append(f"            return k1 - 1, {ret}")
+    if lane_chunks and xs:
+        L.append(f"        if not isfinite({' + '.join(xs)}).all():")
         L.append(f"            return k1 - 1, {ret}")
     L.append(f"        return -1, {ret}")
     L.append("    return run_chunk")

@@ -180,19 +180,22 @@ class Simulator:
         tab = codegen.SOLVERS[solver]
         # a single run is rewritten, and checks finiteness once per chunk, if a failed
         # chunk can be re-run as written (whose lines name the block that raised)
-        chunks = lanes is None and all(getattr(b, "rerunnable", True) for b in schedule.blocks)
+        rerun = all(getattr(b, "rerunnable", True) for b in schedule.blocks)
+        chunks = lanes is None and rerun
+        lean = lanes is not None and backend == "python"
         self._traced: dict = {}  # batch: fingerprints of the blocks traced into the loop
         self.generated = codegen.generate(schedule, tab, dt, self.ratios, self.log_signals,
                                           log_every, n, batch=lanes is not None,
-                                          check_chunks=chunks,
-                                          optimize=chunks or (lanes is not None
-                                                              and backend == "python"),
+                                          check_chunks=chunks or (lean and rerun),
+                                          optimize=chunks or lean,
                                           traced=self._traced, lanes=lanes)
         self._bad_first: np.ndarray | None = None
         self._fast = codegen.build(self.generated, schedule, self.ops, self._chk, self._bad)
         self._steps = None  # the loop checked at every step (built when a chunk fails)
         if chunks:
             self._fast = self._chunk_checked(self._fast)
+        elif lean and rerun:
+            self._fast = self._lanes_checked(self._fast)
 
     # -- failure handling --------------------------------------------------
     def _chk(self, k, t, b, what, values):
@@ -234,6 +237,36 @@ class Simulator:
             # k_bad < 0 now: the states turned at the chunk's end, the next chunk's first step
             return (k_bad, *end)
         return run_chunk
+
+    def _lanes_checked(self, fast):
+        """``fast`` (a batch checking its states at the chunk's end), re-run checked at
+        every step when a variant not yet known to have diverged did in the chunk:
+        ``Result.diverged`` is that of a loop checking every step."""
+        def run_chunk(k0, k1, X, D, L, append):
+            rows: list = []
+            if self._bad_first is None:
+                self._bad_first = np.full(self.lanes, np.nan)
+            known = self._bad_first.copy()  # the held outputs' checks may mark variants
+            k_bad, *end = fast(k0, k1, X, D, L, rows.append)
+            if k_bad >= 0:
+                total = end[0][0]
+                for x in end[0][1:]:  # the sum the loop tested
+                    total = total + x
+                if np.any(~np.isfinite(total) & np.isnan(known)):
+                    self._bad_first[:] = known
+                    return self._lanes_stepwise()(k0, k1, X, D, L, append)
+            for row in rows:
+                append(row)
+            return (-1, *end)
+        return run_chunk
+
+    def _lanes_stepwise(self):
+        if self._steps is None:
+            tab = codegen.SOLVERS[self.solver]
+            src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
+                                   self.log_every, self.n_steps, batch=True)
+            self._steps = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
+        return self._steps
 
     def _stepwise(self):
         if self._steps is None:
