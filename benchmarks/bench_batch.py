@@ -14,6 +14,8 @@
    the rewrite gains), and what bounds the ratio, from numbers measured in
    the same run:
 
+   * the cost of each kind of numpy call, the fastest of each repeat
+     (interleaved with the runs: the quietest moment of the run);
    * the step's work: the operations of the C backend's traced batch step
      (hash-consed and constant-folded, so shared and folded work is counted
      once) whose value depends on a variant, a sample's operations divided
@@ -136,8 +138,11 @@ def bench_batch(lanes: int, repeat: int, backend: str = "python") -> None:
     batch.run(seeds=seeds)
     n = max(3, min(lanes, round((CLOCK() - t0) / max(_block(single.run, 3), 1e-6))))
     plain = as_written(simulator(df, lanes, values, backend)) if backend == "python" else None
-    t_single, t_batch, t_empty, t_plain = [], [], [], []
+    ops = traced_ops(df, lanes, values)
+    table = batch.schedule.blocks[1].switch.table
+    t_single, t_batch, t_empty, t_plain, costs = [], [], [], [], []
     for _ in range(repeat):  # interleaved
+        costs.append(call_costs(lanes, ops, table, backend == "c"))
         t_single.append(_block(single.run, n))
         t_empty.append(_block(empty.run, n))
         t0 = CLOCK()
@@ -169,22 +174,21 @@ def bench_batch(lanes: int, repeat: int, backend: str = "python") -> None:
     print(f"  single run split: fixed {te * 1e3:.3f} ms (a run of t_end = 0), stepping "
           f"{stepping * 1e3:.3f} ms = {stepping / steps * 1e9:.0f} ns per step")
     step_single, step_batch = stepping / steps, tb / lanes / steps  # s per step, per variant
-    ops = traced_ops(df, lanes, values)
+    cost = {k: min(c[k] for c in costs) for k in costs[0]}  # the quietest moment of the run
     arith = ops.pop("arith", 0.0)
-    a, b, o = np.linspace(-0.5, 0.5, lanes), np.linspace(1.0, 2.0, lanes), np.empty(lanes)
-    t_add = _fastest(lambda: np.add(a, b, out=o))
-    t_libm = {f: _fastest(lambda f=f: getattr(np, f)(a, out=o)) for f in ops if f != "interp"}
-    table = batch.schedule.blocks[1].switch.table
-    t_libm["interp"] = _fastest(lambda: np.interp(a, table.xp_array, table.fp_array))
+    t_add = cost["add"]
+    t_libm = {f: cost[f] for f in ops}
     libm = sum(n * t_libm[f] for f, n in ops.items())  # s per step for all lanes
     print(f"  the step's work (the C backend's traced step: shared and constant-folded, only "
           f"what depends on a variant): {arith:.1f} arithmetic operations and "
           f"{', '.join(f'{n:g} {f}' for f, n in ops.items())} per step (a sample's work "
           "divided by its period)")
-    print(f"  measured on {lanes} values: np.add(a, b, out=c) {t_add * 1e6:.2f} us (the cheapest "
-          f"array call); " + "; ".join(f"np.{f} {t * 1e6:.2f} us" for f, t in t_libm.items()))
+    print(f"  measured on {lanes} values (fastest call, interleaved with the runs): "
+          f"np.add(a, b, out=c) {t_add * 1e6:.2f} us (the cheapest array call); "
+          + "; ".join(f"np.{f} {t * 1e6:.2f} us" for f, t in t_libm.items()))
     if backend == "c":
-        ceiling_c(ts, te, step_batch, lanes, ops, steps)
+        per_value = {f[:-6]: t for f, t in cost.items() if f.endswith("/value")}
+        ceiling_c(ts, te, step_batch, lanes, ops, steps, per_value)
     else:
         ceiling_python(lanes, values, seeds, step_single, step_batch, arith, t_add, libm)
 
@@ -218,15 +222,29 @@ def ceiling_python(lanes, values, seeds, step_single, step_batch, arith, t_add, 
               "the loop's Python overhead and temporaries")
 
 
-def ceiling_c(ts, te, step_batch, lanes, ops, steps):
+def call_costs(lanes: int, ops: dict, table, per_value: bool = False) -> dict[str, float]:
+    """The fastest numpy call of each kind the step makes, on ``lanes`` values, now (s);
+    with ``per_value`` also the transcendental functions' fastest time per value (s,
+    keys ``"sin/value"``...; the cheapest of a few array sizes)."""
+    a, b, o = np.linspace(-0.5, 0.5, lanes), np.linspace(1.0, 2.0, lanes), np.empty(lanes)
+    out = {"add": _fastest(lambda: np.add(a, b, out=o))}
+    for f in ops:
+        if f == "interp":
+            out[f] = _fastest(lambda: np.interp(a, table.xp_array, table.fp_array))
+        elif f != "arith":
+            out[f] = _fastest(lambda f=f: getattr(np, f)(a, out=o))
+    if per_value:
+        for n in (lanes, 4096, 100_000):
+            big, res = np.linspace(-0.5, 0.5, n), np.empty(n)
+            for f in ops:
+                if f not in ("interp", "arith"):
+                    t = _fastest(lambda f=f: getattr(np, f)(big, out=res), number=5) / n
+                    out[f + "/value"] = min(t, out.get(f + "/value", t))
+    return out
+
+
+def ceiling_c(ts, te, step_batch, lanes, ops, steps, per_value):
     """What bounds the per-run ratio of a C batch (printed)."""
-    per_value = {}
-    for n in (lanes, 4096, 100_000):  # the cheapest of a few sizes
-        big, out = np.linspace(-0.5, 0.5, n), np.empty(n)
-        for f in ops:
-            if f != "interp":
-                t = _fastest(lambda f=f: getattr(np, f)(big, out=out), number=5) / n
-                per_value[f] = min(t, per_value.get(f, t))
     libm = sum(n * per_value[f] for f, n in ops.items() if f in per_value)
     rest = max(step_batch - libm, 0.0)
     floor = libm + rest / 4
