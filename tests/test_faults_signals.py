@@ -310,3 +310,39 @@ def test_ctrl_c_from_outside_in_the_first_moments_of_a_run(tmp_path, delay):
         time.sleep(delay)  # where in the start-up the signal lands (not a timing assertion)
         proc.send_signal(signal.SIGINT)
         _interrupted_cleanly(proc, out, tmp, signal.SIGINT)
+
+
+#: ``divesim``'s launcher with a signal sent to itself while it imports blocks.cli
+#: (an __import__ hook: where the signal lands is exact, not a matter of timing).
+EARLY = """\
+import builtins, os, signal, sys
+real = builtins.__import__
+def hook(name, *args, **kw):
+    if name == "blocks.cli":
+        os.kill(os.getpid(), signal.{sig})
+    return real(name, *args, **kw)
+builtins.__import__ = hook
+import divesim
+sys.exit(divesim.main(["blocks"]))
+"""
+
+
+@pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: s.name)
+def test_a_signal_while_the_divesim_command_starts(repo, sig):
+    """Before blocks.cli.main installs its handlers: one line and 128 + N, no traceback."""
+    proc = subprocess.run([sys.executable, "-c", EARLY.format(sig=sig.name)], cwd=repo,
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 128 + sig, proc.stderr
+    assert proc.stderr.strip() == (f"interrupted ({sig.name}) while starting: nothing was "
+                                   "run or written")
+    assert proc.stdout == ""
+
+
+def test_the_divesim_command_is_the_launcher(repo):
+    """The console script and ``python -m divesim`` run blocks.cli through the launcher."""
+    tomllib = pytest.importorskip("tomllib")   # Python 3.11+
+    scripts = tomllib.loads((repo / "pyproject.toml").read_text())["project"]["scripts"]
+    assert scripts["divesim"] == "divesim:main"
+    proc = subprocess.run([sys.executable, "-m", "divesim", "blocks"], cwd=repo,
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0 and "anfsmc" in proc.stdout, proc.stderr
