@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd, read_ssv
-from fmpy.validation import validate_fmu
 
 from blocks.core import Simulator
 from blocks.core.loader import load
@@ -76,7 +75,7 @@ def feed_native():
     return native(FEED)
 
 
-def test_the_archive_is_valid_ssp_with_one_fmu_per_part(ssps, tmp_path):
+def test_the_archive_is_valid_ssp_with_one_fmu_per_part(ssps, tmp_path, fmu_checks):
     ssp = ssps["delay"]
     with zipfile.ZipFile(ssp) as zf:
         names = set(zf.namelist())
@@ -90,11 +89,18 @@ def test_the_archive_is_valid_ssp_with_one_fmu_per_part(ssps, tmp_path):
              for c in ssd.system.connections}
     assert links == {("rest", f"plant.{s}", "auto", f"auto.ctrl.{s}") for s in ("z", "theta", "q")
                      } | {("auto", "auto.stern.y", "rest", "plant.delta")}
+    # every part passes the checks of an exported FMU (fmpy validate, fmutool -check,
+    # libcosim and the bare C host agreeing with fmpy), driven with held inputs
+    held = {"auto": ({"auto.ctrl.z": 1.0, "auto.ctrl.theta": 0.05, "auto.ctrl.q": 0.0},
+                     ["auto.stern.y"]),
+            "rest": ({"plant.delta": 0.1}, ["plant.z", "plant.theta"])}
     with zipfile.ZipFile(ssp) as zf:
         for part in ("auto", "rest"):
             fmu = Path(tmp_path) / f"{part}.fmu"
             fmu.write_bytes(zf.read(f"resources/{part}.fmu"))
-            assert validate_fmu(str(fmu)) == []
+            inputs, outputs = held[part]
+            out = fmu_checks(fmu, inputs, outputs, 50, 0.01)
+            assert np.all(np.isfinite(out)) and np.any(out != 0.0), part
     values = {p.name: float(p.value) for p in read_ssv(str(ssp), "resources/auto.ssv").parameters}
     assert values["ref.final"] == 5.0 and values["auto.stern.upper"] == pytest.approx(25 * np.pi / 180)
 
