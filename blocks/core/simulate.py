@@ -254,28 +254,22 @@ class Simulator:
                     total = total + x
                 if np.any(~np.isfinite(total) & np.isnan(known)):
                     self._bad_first[:] = known
-                    return self._lanes_stepwise()(k0, k1, X, D, L, append)
+                    return self._stepwise()(k0, k1, X, D, L, append)
             for row in rows:
                 append(row)
             return (-1, *end)
         return run_chunk
 
-    def _lanes_stepwise(self):
-        if self._steps is None:
-            from . import codegen
-            tab = codegen.SOLVERS[self.solver]
-            src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
-                                   self.log_every, self.n_steps, batch=True)
-            self._steps = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
-        return self._steps
-
     def _stepwise(self):
+        """The loop checked at every step, built on first use: a batch's plain lane loop,
+        or a single run's loop not rewritten by the passes (an exception's line then
+        names its block)."""
         if self._steps is None:
             from . import codegen
             tab = codegen.SOLVERS[self.solver]
-            # not rewritten by the passes: an exception's line then names its block
+            kind = {"batch": True} if self.lanes is not None else {"optimize": False}
             src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
-                                   self.log_every, self.n_steps, optimize=False)
+                                   self.log_every, self.n_steps, **kind)
             self._steps = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
         return self._steps
 
