@@ -73,8 +73,8 @@ import blocks  # noqa: E402,F401
 from blocks.auv.controllers import ANFSMC  # noqa: E402
 from blocks.auv.plant import AUVPlant  # noqa: E402
 from blocks.batch.variants import build_chunk, variant_seeds  # noqa: E402
-from blocks.core.loader import load  # noqa: E402
-from blocks.core.simulate import Simulator  # noqa: E402
+from blocks.core.load.loader import load  # noqa: E402
+from blocks.core.run.simulator import Simulator  # noqa: E402
 
 DIAGRAM = ROOT / "diagrams" / "anfsmc_dive_5m.yaml"
 #: CPU time of this process: on a shared machine wall time also counts the other jobs
@@ -108,8 +108,8 @@ def simulator(df, lanes=None, values=None, backend="python", t_end=None):
 # ---------------------------------------------------------------- 1. batch
 def as_written(sim):
     """``sim`` (a Python batch) running its loop as generated, without the rewrite of
-    blocks.core.lanepasses and without traced blocks (the same bits)."""
-    from blocks.core import codegen
+    blocks.core.compile.batch_passes and without traced blocks (the same bits)."""
+    from blocks.core.compile import python_loop as codegen
     src = codegen.generate(sim.schedule, codegen.SOLVERS[sim.solver], sim.dt, sim.ratios,
                            sim.log_signals, sim.log_every, sim.n_steps, batch=True,
                            optimize=False)
@@ -272,8 +272,8 @@ def traced_ops(df, lanes: int, values: dict) -> dict[str, float]:
     of the same rate once. ``arith`` counts arithmetic, comparisons and selections;
     the transcendental calls are counted by function.
     """
-    from blocks.core import cgen
-    from blocks.core.codegen import SOLVERS
+    from blocks.core.compile import c_loop as cgen
+    from blocks.core.compile.python_loop import SOLVERS
     sim = simulator(df, lanes, values, "c")
     sim._initial(0, [0] * lanes)
     gen = cgen.generate(sim.schedule, SOLVERS[sim.solver], sim.dt, sim.ratios,

@@ -18,8 +18,8 @@ from pathlib import Path
 
 import blocks  # noqa: F401
 from blocks.auv.bound import bound, problem_from_file
-from blocks.core.loader import load
-from blocks.core.runner import simulator_for
+from blocks.core.load.loader import load
+from blocks.app.runner import simulator_for
 
 DIAGRAM = Path(__file__).resolve().parents[1] / "diagrams" / "anfsmc_dive_5m.yaml"
 

@@ -24,8 +24,9 @@ from pathlib import Path
 import numpy as np
 
 import blocks  # noqa: F401
-from blocks.core import Simulator, ccompile
-from blocks.core.loader import load
+from blocks.core import Simulator
+from blocks.core.compile import c_compiler as ccompile
+from blocks.core.load.loader import load
 
 ROOT = Path(__file__).resolve().parents[1]
 

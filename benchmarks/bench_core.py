@@ -119,7 +119,7 @@ def hand_written_c():
 
     import numpy as np
 
-    from blocks.core.ccompile import load
+    from blocks.core.compile.c_compiler import load
     lib, _ = load(HAND_C)
     fn = lib.hand
     fn.argtypes = [ctypes.c_int64] + [ctypes.c_double] * 5 + [ctypes.c_void_p]

@@ -30,7 +30,7 @@ import numpy as np
 
 import blocks  # noqa: F401  (registers every block type)
 from blocks.core import Diagram, Simulator
-from blocks.core.loader import load
+from blocks.core.load.loader import load
 from blocks.std.sources import Constant
 
 DIAGRAM = Path(__file__).resolve().parents[1] / "diagrams" / "anfsmc_dive_5m.yaml"

@@ -35,8 +35,8 @@ MB = 1e6
 CHILD = r"""
 import json, resource, sys
 import numpy as np
-from blocks.core.loader import load
-from blocks.core.simulate import Simulator
+from blocks.core.load.loader import load
+from blocks.core.run.simulator import Simulator
 kind, t_end, lanes, stream = sys.argv[1], float(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
 
 def rss():

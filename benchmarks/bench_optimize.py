@@ -37,8 +37,8 @@ sys.path.insert(0, str(ROOT))
 import blocks  # noqa: E402,F401
 from blocks.batch.optimize import (Cache, Evaluator, parse_corner, parse_param,  # noqa: E402
                                    problem)
-from blocks.core.loader import load  # noqa: E402
-from blocks.core.simulate import simulate  # noqa: E402
+from blocks.core.load.loader import load  # noqa: E402
+from blocks.core.run.simulator import simulate  # noqa: E402
 
 DIAGRAM = ROOT / "diagrams" / "anfsmc_dive_5m.yaml"
 COST = "ISE + 10*max(0, overshoot - 2) + 0.01*TV"

@@ -53,7 +53,7 @@ CHILD = r"""
 import json, sys, time
 import blocks
 from blocks.core import codegen, diagram, loader
-from blocks.core.simulate import Simulator
+from blocks.core.run.simulator import Simulator
 path, with_c = sys.argv[1], sys.argv[2] == "1"
 out = {}
 def timed(owner, attr, phase):

@@ -13,10 +13,10 @@ from .core import __all__ as _core_all  # noqa: E402
 from . import std  # noqa: F401,E402
 from . import auv  # noqa: F401,E402
 from . import batch  # noqa: F401,E402  (registers the sweep: section check)
-from .core.block import REGISTRY as _REGISTRY  # noqa: E402
+from .core.model.block import REGISTRY as _REGISTRY  # noqa: E402
 
 _REGISTRY.lazy("fmu", "fmu.block")  # its module is imported when a diagram uses it
-from .core import phases as _phases  # noqa: E402
+from .core.util import phases as _phases  # noqa: E402
 
 _phases.START = _IMPORT_START
 __version__ = "0.1.0"

@@ -50,7 +50,7 @@ class Progress:
 
 def positive_float(text: str, unit: str = "") -> float:
     """An argparse ``type``: a positive number, arithmetic allowed (``1/50``)."""
-    from .core.expr import ExpressionError, evaluate
+    from .core.model.arithmetic import ExpressionError, evaluate
     try:
         v = evaluate(text)
     except ExpressionError as exc:
@@ -71,14 +71,14 @@ def _add_diagram_args(p: argparse.ArgumentParser, required: bool = True) -> None
 
 def overrides(args) -> list[str]:
     """The ``--set-file`` fragments' overrides, then the ``--set`` options."""
-    from .core.loader import fragment_overrides
+    from .core.load.loader import fragment_overrides
     files = getattr(args, "set_files", None) or []
     return [o for f in files for o in fragment_overrides(f)] + list(args.overrides)
 
 
 def load_diagram(args):
     import blocks  # noqa: F401  (registers the block libraries)
-    from .core.loader import load
+    from .core.load.loader import load
     return load(args.diagram, overrides(args))
 
 
@@ -97,8 +97,8 @@ def cmd_run(argv) -> int:
                    help="python (default) or c: compile the loop to C (needs a C compiler; "
                         "same results, see docs/c-backend.md); overrides simulation.backend")
     args = p.parse_args(argv)
-    from .core.phases import phase
-    from .core.runner import run_file
+    from .core.util.phases import phase
+    from .app.runner import run_file
     with phase("parse"):
         df = load_diagram(args)
     if args.backend:
@@ -120,7 +120,7 @@ def cmd_check(argv) -> int:
     _add_diagram_args(p)
     p.add_argument("--strict", action="store_true", help="exit 2 if there are warnings")
     args = p.parse_args(argv)
-    from .core.runner import check_file
+    from .app.runner import check_file
     df = load_diagram(args)
     text, warnings = check_file(df)
     print(text)
@@ -135,12 +135,12 @@ def cmd_blocks(argv) -> int:
                    help="also the block types of this diagram's imports: (user blocks)")
     args = p.parse_args(argv)
     import blocks  # noqa: F401
-    from .core import plugins
-    from .core.block import REGISTRY
+    from .core.load import user_blocks as plugins
+    from .core.model.block import REGISTRY
     from .core.errors import did_you_mean
     plugins.load_entry_points()   # user blocks of installed packages
     if args.diagram:
-        from .core.loader import read
+        from .core.load.loader import read
         data, locs = read(args.diagram)
         imports = data.get("imports") or []
         if not isinstance(imports, list):
@@ -157,7 +157,7 @@ def cmd_blocks(argv) -> int:
 
 
 def describe_block(cls) -> str:
-    from .core import plugins
+    from .core.load import user_blocks as plugins
     doc = (cls.__doc__ or "").strip().splitlines()
     lines = [f"{cls.type_name}: {doc[0] if doc else '(no description)'}"]
     source = plugins.source(cls)
@@ -229,14 +229,14 @@ def _dispatch(argv: list[str]) -> int:
         print(f"divesim: unknown command '{name}'{did_you_mean(name, COMMANDS)}; "
               "see divesim --help", file=sys.stderr)
         return 2
-    from .core import phases
+    from .core.util import phases
     phases.begin_command()
     return COMMANDS[name][0](argv[1:])
 
 
 def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    from .core import cleanup, phases
+    from .core.util import interrupts as cleanup, phases
     previous = cleanup.install_signal_handlers()  # before the command modules are imported
     try:
         try:

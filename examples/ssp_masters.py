@@ -36,7 +36,7 @@ from libcosimpy.CosimObserver import CosimObserver
 
 import blocks  # noqa: F401  (registers the block types)
 from blocks.core import Simulator
-from blocks.core.loader import load
+from blocks.core.load.loader import load
 from fmu.ssp import simulate_sequential, write_ssp
 
 REPO = Path(__file__).resolve().parents[1]

@@ -52,10 +52,10 @@ import tempfile
 import weakref
 from pathlib import Path
 
-from blocks.core import cleanup
-from blocks.core.block import Block, Param, StateDeclaration, register
+from blocks.core.util import interrupts as cleanup
+from blocks.core.model.block import Block, Param, StateDeclaration, register
 from blocks.core.errors import DiagramError, SimulationError, did_you_mean
-from blocks.core.expr import ExpressionError, evaluate
+from blocks.core.model.arithmetic import ExpressionError, evaluate
 
 from . import fmi
 
@@ -221,7 +221,7 @@ class FmuBlock(Block):
         super().__init__(name, **values)
 
     def setup(self):
-        from blocks.core.extras import require
+        from blocks.core.util.extras import require
         require("fmpy", None, f"fmu block '{self.name}'")
         from .archive import open_fmu
 
@@ -432,7 +432,7 @@ class FmuBlock(Block):
         return self._surrogate
 
     def _surrogate(self):
-        from blocks.core.surrogate import LinearSurrogate
+        from blocks.core.analysis.surrogate import LinearSurrogate
 
         from .linearize import linearization
         lin = linearization(self._fmu_path, start_values=self.start_values)
@@ -498,7 +498,7 @@ class FmuBlock(Block):
         n_stages = None
         solver = getattr(context, "solver", None)
         if me and solver is not None:
-            from blocks.core.codegen import SOLVERS
+            from blocks.core.compile.python_loop import SOLVERS
             n_stages = len(SOLVERS[solver].c)
         self._n_stages, self._stage_calls = n_stages, 0
         self._dt = float(context.dt)

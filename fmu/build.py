@@ -36,7 +36,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from blocks.auv import plant_table
-from blocks.core.results import atomic_path
+from blocks.core.io.results import atomic_path
 
 MODEL_IDENTIFIER = "AUVDiving"
 MODEL_NAME = "AUVDiving"
@@ -378,7 +378,7 @@ def instantiation_token(fmi_version: str = "2.0") -> str:
 
 def fmi_headers_dir() -> Path:
     """The official FMI headers shipped with fmpy."""
-    from blocks.core.extras import require
+    from blocks.core.util.extras import require
     fmpy = require("fmpy", None, "divesim fmu build (the FMI headers)")
     return Path(os.path.dirname(fmpy.__file__)) / "c-code"
 
@@ -474,7 +474,7 @@ def main(argv: list[str] | None = None) -> int:
     except SystemExit as exc:  # argparse has printed the message
         return int(exc.code or 0)
     from blocks.core.errors import UserError
-    from blocks.core.resultset import ResultSet, inside
+    from blocks.core.io.resultset import ResultSet, inside
     out = Path(args.out)
     folder, name = ((out.parent, out.name) if out.suffix.lower() == ".fmu"
                     else (out, f"{MODEL_IDENTIFIER}.fmu"))

@@ -3,7 +3,7 @@
 ``divesim fmu export DIAGRAM [--subsystem NAME] [--inputs B.P,...]
 [--outputs B.P,...] [--fmi-version 2.0|3.0] [--out DIR] [--name ID]``
 
-The FMU's ``model.c`` is the C backend's loop (:mod:`blocks.core.cgen`) for
+The FMU's ``model.c`` is the C backend's loop (:mod:`blocks.core.compile.c_loop`) for
 the diagram: the same schedule, solver and step, with every block's C traced
 from its own Python. It implements the interface of ``fmu/src/model.h``, so
 the hand-written FMI wrappers (``cosimulation.c``, ``fmi2Functions.c``,
@@ -44,7 +44,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from blocks.core.errors import DiagramError, UserError
-from blocks.core.results import atomic_path
+from blocks.core.io.results import atomic_path
 
 from . import build as _build
 from .export_xml import build_description, model_description
@@ -79,10 +79,10 @@ class Export:
     def __init__(self, df, inputs: list[str] | None = None, outputs: list[str] | None = None,
                  name: str | None = None, subsystem: str | None = None,
                  keep: list[str] | None = None, tunable: bool = True):
-        from blocks.core import cgen
-        from blocks.core.codegen import SOLVERS
-        from blocks.core.diagram import Diagram
-        from blocks.core.simulate import RunContext, steps_per_period
+        from blocks.core.compile import c_loop as cgen
+        from blocks.core.compile.python_loop import SOLVERS
+        from blocks.core.model.diagram import Diagram
+        from blocks.core.run.simulator import RunContext, steps_per_period
         from blocks.std.sources import Constant
 
         from .params import block_params
@@ -223,7 +223,7 @@ class Export:
         return out
 
     def params_h(self, token: str) -> str:
-        from blocks.core.cemit import literal
+        from blocks.core.compile.c_emit import literal
         vs = self.variables()
         kinds = {"input": "KIND_INPUT", "output": "KIND_STATE", "tunable": "KIND_TUNABLE",
                  "constant": "KIND_DERIVATIVE", "local": "KIND_DERIVATIVE",
@@ -279,7 +279,7 @@ class Export:
 
     @staticmethod
     def _tables(g, tag: str) -> list[str]:
-        from blocks.core.cemit import literal
+        from blocks.core.compile.c_emit import literal
         lines = []
         for i, t in enumerate(g.tables):
             body = ", ".join(literal(float(v)) for v in t) or "0.0"
@@ -291,7 +291,7 @@ class Export:
 
     def _me_c(self) -> str:
         """The Model Exchange evaluation: outputs and derivatives at r[VR_T], r[VR_X]."""
-        from blocks.core.cemit import PRELUDE
+        from blocks.core.compile.c_emit import PRELUDE
         if not self.model_exchange:
             return r"""
 /* Co-Simulation only: outputs at the current step from the current inputs */
@@ -314,7 +314,7 @@ void model_update_derivatives(double r[N_REAL]) {
 """])
 
     def model_c(self) -> str:
-        from blocks.core.cemit import literal
+        from blocks.core.compile.c_emit import literal
         src = self.gen.source.replace("int64_t dv_run(", "static int64_t dv_run(", 1)
         tables = self._tables(self.gen.graph, "TAB")
         x0 = ", ".join(literal(v) for v in self.x0) or "0.0"
@@ -438,7 +438,7 @@ def export_fmu(df, out, inputs=None, outputs=None, fmi_version="2.0", name=None,
 
 def main(argv: list[str]) -> int:
     """``divesim fmu export DIAGRAM [...]``; prints the FMU's path."""
-    from blocks.core.loader import load
+    from blocks.core.load.loader import load
     p = argparse.ArgumentParser(prog="divesim fmu export",
                                 description="Export a diagram (or one subsystem) as an FMU: Co-Simulation, and Model Exchange too when the part is continuous.")
     p.add_argument("diagram")

@@ -15,7 +15,7 @@ class Interface:
 
 
 def _input_port(src, ref: str, option: str, keep=None) -> tuple[str, str]:
-    from blocks.core.diagram import split_port
+    from blocks.core.model.diagram import split_port
     b, p = split_port(ref)
     names = [n for n in src.blocks if keep is None or n in keep]
     if b not in names:

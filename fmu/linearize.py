@@ -32,7 +32,7 @@ from typing import Mapping
 
 import numpy as np
 
-from blocks.core import cleanup
+from blocks.core.util import interrupts as cleanup
 from blocks.core.errors import UserError, did_you_mean
 
 from .block import start_variable
@@ -59,7 +59,7 @@ class FmuLinearization:
     def statespace(self):
         """As a named ``control.StateSpace``."""
         import control
-        from blocks.core.linearize import label
+        from blocks.core.analysis.linearize import label
         return control.ss(self.A, self.B, self.C, self.D, name=label(self.name),
                           states=[label(n) for n in self.states] or None,
                           inputs=[label(n) for n in self.inputs],
@@ -67,7 +67,7 @@ class FmuLinearization:
 
 
 def _read(path):
-    from blocks.core.extras import require
+    from blocks.core.util.extras import require
     require("fmpy", None, "linearising an FMU")
     from .archive import open_fmu
     path = Path(path)

@@ -5,7 +5,7 @@ are all it enters: the block built and initialised again with that one value
 changed has every other attribute (ports, state declarations, tables,
 values derived in ``setup``/``initialize``) unchanged. Its value is then read
 by the generated C from the FMU's variable array (the traced methods get a
-symbol for it, see :func:`blocks.core.cgen.generate`). A scalar float that
+symbol for it, see :func:`blocks.core.compile.c_loop.generate`). A scalar float that
 changes nothing but one entry of the block's initial state, by the same
 value (an initial depth ``z0``, the ANFSMC's initial gains ``Kp``), is a
 *fixed* parameter: the FMU sets that state from it at initialisation.
@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from blocks.core.simulate import RunContext
+from blocks.core.run.simulator import RunContext
 
 
 @dataclass

@@ -34,7 +34,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from blocks.core.errors import UserError, did_you_mean
-from blocks.core.results import atomic_path
+from blocks.core.io.results import atomic_path
 
 from . import build as _build
 from .export import Export, _identifier

@@ -41,8 +41,8 @@ def _copy_with_fmu(path: Path, folder: Path) -> Path:
 
 
 def fingerprint(path: Path, backend: str, folder: Path) -> dict:
-    from blocks.core.loader import load
-    from blocks.core.runner import simulator_for
+    from blocks.core.load.loader import load
+    from blocks.app.runner import simulator_for
     overrides = [f"simulation.backend={backend}"]
     file = _copy_with_fmu(path, folder) if "fmu" in path.stem else path
     df = load(file, overrides)

@@ -14,7 +14,7 @@ from blocks.auv import metrics as M
 from blocks.auv.plant_table import PARAMETERS
 from blocks.cli import main
 from blocks.core import Simulator
-from blocks.core.loader import load
+from blocks.core.load.loader import load
 
 REPO = Path(__file__).resolve().parents[1]
 DIVE = REPO / "diagrams" / "anfsmc_dive_2m.yaml"

@@ -11,7 +11,7 @@ import numpy as np
 
 from blocks.batch.batch import PartStore, run_sweep
 from blocks.batch.variants import SweepSpec, parse_arg
-from blocks.core.loader import load
+from blocks.core.load.loader import load
 
 
 NOISY = (Path(__file__).parent / "data" / "noisy_dive.yaml").read_text()

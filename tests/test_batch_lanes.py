@@ -9,8 +9,8 @@ import pytest
 from blocks.batch.batch import batch_run
 from blocks.batch.variants import variant_seeds
 from blocks.core import Diagram, Simulator
-from blocks.core.block import REGISTRY
-from blocks.core.loader import load
+from blocks.core.model.block import REGISTRY
+from blocks.core.load.loader import load
 from blocks.std.sources import Sine
 
 REPO = Path(__file__).resolve().parents[1]

@@ -1,4 +1,4 @@
-"""The rewritten batch loop (blocks.core.lanepasses) gives the bits of the loop as written.
+"""The rewritten batch loop (blocks.core.compile.batch_passes) gives the bits of the loop as written.
 
 The reference is the batch loop generated without the rewrite (``optimize=False``:
 no rewrite, no traced blocks), run on the same arrays: the rewrite may only remove
@@ -13,10 +13,11 @@ import numpy as np
 import pytest
 
 from blocks.batch.variants import build_chunk, variant_seeds
-from blocks.core import Diagram, Simulator, codegen
-from blocks.core.lanepasses import share_values
-from blocks.core.block import Block
-from blocks.core.loader import load
+from blocks.core import Diagram, Simulator
+from blocks.core.compile import python_loop as codegen
+from blocks.core.compile.batch_passes import share_values
+from blocks.core.model.block import Block
+from blocks.core.load.loader import load
 from blocks.std.dynamic import UnitDelay
 from blocks.std.math import Gain, Sum
 from blocks.std.sources import Sine, Step

@@ -14,7 +14,7 @@ from blocks.auv import metrics as auv_metrics
 from blocks.batch import metrics
 from blocks.batch.variants import SweepSpec, make_plan, parse_arg, spec_from_file, variant_seed
 from blocks.core.errors import UserError
-from blocks.core.loader import load
+from blocks.core.load.loader import load
 
 REPO = Path(__file__).resolve().parents[1]
 ANFSMC = REPO / "diagrams" / "anfsmc_dive_5m.yaml"

@@ -9,8 +9,8 @@ import pytest
 
 from blocks.auv.tuning import integral_costs, tune
 from blocks.batch.tuning import dead_band_costs, speculative, tune_batched
-from blocks.core.loader import load
-from blocks.core.simulate import Simulator
+from blocks.core.load.loader import load
+from blocks.core.run.simulator import Simulator
 
 REPO = Path(__file__).resolve().parents[1]
 ANFSMC = REPO / "diagrams" / "anfsmc_dive_5m.yaml"

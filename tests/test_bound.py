@@ -20,7 +20,7 @@ from blocks.auv import adjoint as A
 from blocks.auv import bound as B
 from blocks.auv.plant import AUVPlant
 from blocks.core import Diagram
-from blocks.core.loader import load
+from blocks.core.load.loader import load
 from blocks.std.math import Saturation
 from blocks.std.sources import Constant, Sine, Step
 

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from blocks.core import Diagram, Simulator
-from blocks.core import ccompile
-from blocks.core.block import Block
+from blocks.core.compile import c_compiler as ccompile
+from blocks.core.model.block import Block
 from blocks.core.errors import DiagramError
-from blocks.core.loader import load
-from blocks.core.simulate import Divergence
+from blocks.core.load.loader import load
+from blocks.core.run.simulator import Divergence
 from blocks.std.sources import Clock, GaussianNoise
 
 REPO = Path(__file__).resolve().parents[1]
@@ -233,7 +233,7 @@ wires:
     df = load(path)
     types = {b.type_name for b in df.diagram.blocks.values()}
     import blocks.std as std
-    from blocks.core.block import REGISTRY
+    from blocks.core.model.block import REGISTRY
     shipped = {n for n, c in REGISTRY.items() if c.__module__.startswith(std.__name__)}
     assert shipped - types == {"clock", "noise", "step"}  # tested above
     for solver in ("rk4", "heun"):

@@ -10,9 +10,9 @@ import control
 import numpy as np
 import pytest
 
-from blocks.core import siso
-from blocks.core.loader import load
-from blocks.core.runner import run_checks
+from blocks.core.analysis import siso
+from blocks.core.load.loader import load
+from blocks.app.runner import run_checks
 
 REPO = Path(__file__).resolve().parents[1]
 SAMPLED_LOOP = """
@@ -53,8 +53,8 @@ def test_the_sampled_loop_case_warns_about_the_delay(tmp_path):
 
 
 def test_run_mode_does_not_import_python_control():
-    code = ("import sys, json, blocks\nfrom blocks.core.loader import load\n"
-            "from blocks.core.runner import run_checks\n"
+    code = ("import sys, json, blocks\nfrom blocks.core.load.loader import load\n"
+            "from blocks.app.runner import run_checks\n"
             "run_checks(load('diagrams/anfsmc_dive_5m.yaml'), full=False)\n"
             "print(json.dumps('control' in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,

@@ -14,9 +14,10 @@ import pytest
 import blocks.std  # noqa: F401  (registers the std blocks)
 from blocks.app import compare as R
 from blocks.auv.controllers import ANFSMC, FSMC, PRESETS
-from blocks.core import Diagram, simulate
-from blocks.core.block import REGISTRY
-from blocks.core.simulate import Simulator
+from blocks.core import Diagram
+from blocks.core import simulate
+from blocks.core.model.block import REGISTRY
+from blocks.core.run.simulator import Simulator
 
 LIMIT = math.radians(25.0)
 U0 = 1.5
@@ -253,7 +254,7 @@ def test_shaped_staircase_keeps_the_stern_plane_under_2_rad(repo):
     """docs/reproduction.md, "Clean runs: total variation": the staircase fed as steps needs
     about 1.4 rad per step; the shipped staircase, shaped by its reference model, < 2 rad."""
     from blocks.auv import metrics as M
-    from blocks.core.loader import load
+    from blocks.core.load.loader import load
     tv = {}
     for name in ("diagrams/anfsmc_staircase.yaml", "examples/anfsmc_staircase_steps.yaml"):
         df = load(str(repo / name), ["simulation.dt=0.01", "simulation.log_every=1"])

@@ -6,8 +6,9 @@ import textwrap
 
 import pytest
 
-from blocks.core import Block, Diagram, simulate
-from blocks.core.simulate import Divergence
+from blocks.core import Block, Diagram
+from blocks.core import simulate
+from blocks.core.run.simulator import Divergence
 from blocks.std.dynamic import Integrator, UnitDelay
 from blocks.std.math import Gain
 from blocks.std.sources import Constant, Ramp

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from blocks.core.expr import MAX_LENGTH, ExpressionError, evaluate
+from blocks.core.model.arithmetic import MAX_LENGTH, ExpressionError, evaluate
 
 numbers = st.one_of(st.integers(0, 1000),
                     st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False))

@@ -1,4 +1,4 @@
-"""The optimised single-run loop (blocks.core.passes) gives the checked loop's bits.
+"""The optimised single-run loop (blocks.core.compile.python_passes) gives the checked loop's bits.
 
 The reference is the loop as generated before the passes, with a finiteness
 check after every block call (the one a failed run is re-run with): the
@@ -17,10 +17,11 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from blocks.core import Diagram, Simulator, codegen
-from blocks.core.loader import load
-from blocks.core.runner import simulator_for
-from blocks.core.simulate import Divergence
+from blocks.core import Diagram, Simulator
+from blocks.core.compile import python_loop as codegen
+from blocks.core.load.loader import load
+from blocks.app.runner import simulator_for
+from blocks.core.run.simulator import Divergence
 from blocks.std.dynamic import Integrator, TransferFcn, UnitDelay, ZeroOrderHold
 from blocks.std.math import DeadZone, Gain, Product, RateLimiter, Saturation, Sum
 from blocks.std.reference import ReferenceModel
@@ -176,7 +177,7 @@ def test_a_stage_time_held_under_two_names_is_read_where_it_is_set():
 def test_a_rewritten_call_keeps_what_it_reads_alive():
     """A kept (impure) call reads names the numbering rewrites: the liveness after the
     rewrite is the rewritten call's, not the call's as written."""
-    from blocks.core import passes
+    from blocks.core.compile import python_passes as passes
 
     source = ("def f(a, g):\n"
               "    u = a + 1.0\n"
@@ -245,7 +246,7 @@ def test_an_error_in_a_shared_subexpression_names_its_block():
     d.connect("r.y", "root.u")
     sim = Simulator(d, 0.01, 1.0)
     assert re.search(r"s\d+__\d+ = F_sqrt\(", sim.generated[0])
-    from blocks.core import plugins
+    from blocks.core.load import user_blocks as plugins
     with pytest.raises(ValueError) as info:
         sim._fast(0, 101, *sim._initial(0, None), [].append)
     b, t = plugins._failing_block(info.value.__traceback__, sim.schedule)

@@ -17,10 +17,10 @@ import pytest
 from blocks.batch.variants import build_chunk
 from blocks.cli import main as cli
 from blocks.core import Diagram, Simulator
-from blocks.core import logbuf
-from blocks.core.loader import load
-from blocks.core.results import csv_text
-from blocks.core.simulate import Divergence
+from blocks.core.run import log_buffers as logbuf
+from blocks.core.load.loader import load
+from blocks.core.io.results import csv_text
+from blocks.core.run.simulator import Divergence
 from blocks.std.dynamic import Integrator
 from blocks.std.sources import Ramp
 from test_core_divergence import Sqrt
@@ -158,7 +158,7 @@ def test_c_backend_stream_equals_its_in_memory_log(tmp_path, monkeypatch):
 @pytest.mark.parametrize("n", [0, 1, 5, 12])
 def test_csv_written_in_blocks_is_one_savetxt(n, monkeypatch):
     import io
-    from blocks.core import results
+    from blocks.core.io import results
     rng = np.random.default_rng(n)
     t = np.arange(n) * 0.1
     signals = {"a.y": rng.normal(size=n), "b.y": rng.normal(size=n) * 1e300}

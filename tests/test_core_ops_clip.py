@@ -5,7 +5,7 @@ import numpy as np
 from hypothesis import given, strategies as st
 from hypothesis.extra.numpy import arrays
 
-from blocks.core import ops
+from blocks.core.model import ops
 
 floats = st.floats(allow_nan=True, allow_infinity=True) | st.sampled_from([0.0, -0.0])
 bounds = st.floats(allow_nan=False, allow_infinity=True) | st.sampled_from([0.0, -0.0])

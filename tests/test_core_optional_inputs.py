@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 
 from blocks.cli import describe_block, main
-from blocks.core import Block, Diagram, DiagramError, Simulator, simulate
-from blocks.core import linearize as lin
-from blocks.core.block import REGISTRY, Param
-from blocks.core.loader import load
-from blocks.core.runner import check_file
+from blocks.core import Block, Diagram, DiagramError, Simulator
+from blocks.core import simulate
+from blocks.core.analysis import linearize as lin
+from blocks.core.model.block import REGISTRY, Param
+from blocks.core.load.loader import load
+from blocks.app.runner import check_file
 from blocks.std.sources import Constant
 
 W0 = 0.5  # the default of input w

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from blocks.core import results
-from blocks.core.simulate import Result
+from blocks.core.io import results
+from blocks.core.run.simulator import Result
 
 
 def make_result() -> Result:
@@ -107,7 +107,7 @@ def test_a_write_error_names_the_folder_and_keeps_the_old_set(tmp_path, monkeypa
 
 def test_a_failed_swap_keeps_the_previous_set(tmp_path, monkeypatch):
     """Deliberate change: a failed rewrite used to delete the old JSON; now the old set stays."""
-    from blocks.core import resultset
+    from blocks.core.io import resultset
     from blocks.core.errors import OutputError
     out = tmp_path / "out"
     results.write_result(make_result(), out, "run", {"tag": "old"})
@@ -138,7 +138,7 @@ def test_other_files_in_the_folder_survive_and_stale_files_of_the_set_go(tmp_pat
 
 
 def test_the_fallback_swap_without_rename_exchange(tmp_path, monkeypatch):
-    from blocks.core import resultset
+    from blocks.core.io import resultset
     monkeypatch.setattr(resultset, "_exchange", lambda a, b: False)
     out = tmp_path / "out"
     results.write_result(make_result(), out, "run", {"tag": "old"})
@@ -161,7 +161,7 @@ def test_a_crash_between_the_fallback_renames_is_recovered(tmp_path):
 
 
 def resultset_for(out):
-    from blocks.core.resultset import ResultSet
+    from blocks.core.io.resultset import ResultSet
     return ResultSet(out, "run.json")
 
 

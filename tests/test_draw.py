@@ -9,7 +9,7 @@ import pytest
 
 from blocks.app.draw import draw
 from blocks.app.layout import overlaps
-from blocks.core.loader import load
+from blocks.core.load.loader import load
 
 REPO = Path(__file__).resolve().parents[1]
 SHIPPED = sorted((REPO / "diagrams").glob("*.yaml"))

@@ -4,8 +4,8 @@ import ast
 
 from hypothesis import given, settings, strategies as st
 
-from blocks.core import expressions
-from blocks.core.block import REGISTRY
+from blocks.core.model import expressions
+from blocks.core.model.block import REGISTRY
 
 NAMES = ("u", "x", "k", "lower", "upper", "t", "sin", "clip", "a_b")
 REPLACEMENTS = ("u[0]", "x[12]", "t", "tk", "F_sin", "P_3", "-1.5", "1e-05", "2.0", "True",

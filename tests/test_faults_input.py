@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from blocks.core.diagram import Diagram
-from blocks.core.loader import MAX_BLOCKS, MAX_DEPTH
+from blocks.core.model.diagram import Diagram
+from blocks.core.load.loader import MAX_BLOCKS, MAX_DEPTH
 from blocks.std.math import Gain
 from blocks.std.sources import Constant
 

@@ -18,10 +18,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from blocks.core import results
+from blocks.core.io import results
 from blocks.core.errors import OutputError
-from blocks.core.resultset import ResultSet
-from blocks.core.simulate import Result, Simulator
+from blocks.core.io.resultset import ResultSet
+from blocks.core.run.simulator import Result, Simulator
 
 REPO = Path(__file__).resolve().parents[1]
 SMALL = REPO / "tests" / "data" / "small.yaml"

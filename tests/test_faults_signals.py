@@ -18,8 +18,8 @@ from pathlib import Path
 import pytest
 
 import blocks.batch.batch as bb
-from blocks.core import resultset
-from blocks.core.simulate import Simulator
+from blocks.core.io import resultset
+from blocks.core.run.simulator import Simulator
 
 REPO = Path(__file__).resolve().parents[1]
 DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"
@@ -197,7 +197,7 @@ def test_an_interrupt_the_command_handled_is_reported_once(cli, tmp_path, monkey
 def test_a_swallowed_interrupt_is_acted_on_at_the_next_chunk(cli, tmp_path, monkeypatch):
     """A library that eats the KeyboardInterrupt (as a pybind11 module init did):
     the run still stops, at the simulator's next chunk, and writes nothing."""
-    from blocks.core import runner
+    from blocks.app import runner
     real_checks = runner.run_checks
 
     def checks_that_swallow(df, **kw):
@@ -232,7 +232,7 @@ def test_a_signal_during_an_import_lets_the_import_finish(cli, tmp_path, monkeyp
         "for _ in range(1000):\n    time.sleep(0.0001)  # bytecode runs: the handler could fire\n"
         "COMPLETE = True\n")
     monkeypatch.syspath_prepend(str(tmp_path))
-    from blocks.core import runner
+    from blocks.app import runner
     real_checks = runner.run_checks
     seen = {}
 

@@ -1,7 +1,7 @@
 """Fault suite, single-file outputs: written aside and renamed, never half-written.
 
 ``draw -o``, ``linearize --json``, ``fmu build`` and ``fmu export`` write one
-file each through :func:`blocks.core.results.atomic_path`. A failure in the
+file each through :func:`blocks.core.io.results.atomic_path`. A failure in the
 middle of the write (here a full disk, simulated after half the bytes, or an
 interrupt) must leave the previous file byte for byte and no temporary file.
 """
@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from blocks.core.results import atomic_path, write_bytes
+from blocks.core.io.results import atomic_path, write_bytes
 
 REPO = Path(__file__).resolve().parents[1]
 DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"

@@ -8,10 +8,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from blocks.core.block import REGISTRY
+from blocks.core.model.block import REGISTRY
 from blocks.core.errors import ParamError, UserError
-from blocks.core.runner import CHECKS, run_checks
-from blocks.core.loader import load
+from blocks.app.runner import CHECKS, run_checks
+from blocks.core.load.loader import load
 
 REPO = Path(__file__).resolve().parents[1]
 DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"
@@ -143,7 +143,7 @@ def test_a_check_that_crashes_reports_cannot_check_and_the_others_go_on(monkeypa
     def exploding(df, report):
         """the exploding check."""
         raise OverflowError("math range error")
-    monkeypatch.setattr("blocks.core.runner.CHECKS", [exploding] + list(CHECKS))
+    monkeypatch.setattr("blocks.app.runner.CHECKS", [exploding] + list(CHECKS))
     report = run_checks(load(DIVE))
     assert "cannot check: the exploding check: OverflowError: math range error" in \
         report.warnings

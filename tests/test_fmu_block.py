@@ -12,10 +12,11 @@ import pytest
 
 import blocks  # noqa: F401  (registers the standard block types)
 from blocks.auv import plant_table
-from blocks.core import Diagram, simulate
+from blocks.core import Diagram
+from blocks.core import simulate
 from blocks.core.errors import DiagramError, SimulationError, UserError
-from blocks.core.loader import load
-from blocks.core.simulate import Simulator
+from blocks.core.load.loader import load
+from blocks.core.run.simulator import Simulator
 from fmu import build as fmubuild
 from fmu.block import FmuBlock, parse_start_values
 

@@ -14,7 +14,7 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
 from blocks.core import Simulator
-from blocks.core.loader import load
+from blocks.core.load.loader import load
 from fmu import build as fmubuild
 from fmu.export import export_fmu
 
@@ -310,8 +310,8 @@ def test_a_parameter_the_code_branches_on_stays_a_constant_with_a_note(tmp_path)
     """The detection says tunable (setup ignores k), tracing says no (Python `if` on it)."""
     from types import SimpleNamespace
 
-    from blocks.core.block import Block, Param
-    from blocks.core.diagram import Diagram
+    from blocks.core.model.block import Block, Param
+    from blocks.core.model.diagram import Diagram
     from blocks.std.sources import Constant
     from fmu.export import Export
 

@@ -30,10 +30,10 @@ from scipy.integrate import solve_ivp
 import blocks  # noqa: F401  (registers the block types)
 from blocks.auv import plant_table
 from blocks.core import Diagram
-from blocks.core.block import REGISTRY
+from blocks.core.model.block import REGISTRY
 from blocks.core.errors import DiagramError, SimulationError, UserError
-from blocks.core.loader import load
-from blocks.core.simulate import Simulator
+from blocks.core.load.loader import load
+from blocks.core.run.simulator import Simulator
 from fmu import build as fmubuild
 from fmu.block import FmuBlock
 from fmu.fmi import round_half_away, to_boolean, to_integer
@@ -208,8 +208,8 @@ def test_model_exchange_plant_in_the_shipped_closed_loop_matches_native(me_only,
 def test_model_exchange_block_reruns_and_linearises(me_only):
     """A second run resets the FMU (same bits); the block linearised by finite
     differences matches the FMU's analytic directional derivatives."""
-    from blocks.core.linearize import linearize_block
-    from blocks.core.simulate import RunContext
+    from blocks.core.analysis.linearize import linearize_block
+    from blocks.core.run.simulator import RunContext
     from fmu.linearize import linearization
 
     block = FmuBlock("plant", path=str(me_only), start_values="u0=1.8")

@@ -24,8 +24,8 @@ import yaml
 import blocks  # noqa: F401
 from blocks.cli import main as cli_main
 from blocks.core.errors import DiagramError, UserError
-from blocks.core.loader import load
-from blocks.core.simulate import Simulator
+from blocks.core.load.loader import load
+from blocks.core.run.simulator import Simulator
 from fmu import build as fmubuild
 from fmu.block import FmuBlock
 

@@ -6,7 +6,7 @@ import pytest
 import skfuzzy as fz
 from hypothesis import given, settings, strategies as st
 
-from blocks.core import ops
+from blocks.core.model import ops
 from blocks.auv import fuzzy
 
 

@@ -14,9 +14,9 @@ from blocks.auv import checks
 from blocks.auv.plant import AUVPlant
 from blocks.cli import main
 from blocks.core import Diagram
-from blocks.core import linearize as lin
-from blocks.core.loader import load
-from blocks.core.runner import CheckReport
+from blocks.core.analysis import linearize as lin
+from blocks.core.load.loader import load
+from blocks.app.runner import CheckReport
 from blocks.std.dynamic import StateSpace
 from blocks.std.sources import Constant
 

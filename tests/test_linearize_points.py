@@ -9,10 +9,10 @@ import control
 import numpy as np
 import pytest
 
-from blocks.core import linearize as lin
-from blocks.core import stability
-from blocks.core.loader import load
-from blocks.core.loops import feedback_loops, loop_path
+from blocks.core.analysis import linearize as lin
+from blocks.core.analysis import stability
+from blocks.core.load.loader import load
+from blocks.core.analysis.loops import feedback_loops, loop_path
 
 REPO = Path(__file__).resolve().parents[1]
 W = np.logspace(-2, 2, 60)
@@ -171,7 +171,7 @@ def test_the_loop_check_reads_an_fmu_plant_through_its_directional_derivatives(t
     text = text.replace("path: ../build/AUVDiving.fmu", f"path: {fmu}")
     fmu_df = load(write(tmp_path, text, "fmu_loop.yaml"))
     native = load(REPO / "diagrams" / "anfsmc_dive_5m.yaml")
-    from blocks.core.runner import CheckReport
+    from blocks.app.runner import CheckReport
     reports = []
     for df in (fmu_df, native):
         report = CheckReport()

@@ -9,7 +9,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from blocks.core.errors import UserError
-from blocks.core.loader import load, parse_override
+from blocks.core.load.loader import load, parse_override
 
 BASE = (Path(__file__).parent / "data" / "small.yaml").read_text()
 LINE = {key: i + 1 for i, text in enumerate(BASE.splitlines())

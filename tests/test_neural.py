@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from blocks.core import ops
+from blocks.core.model import ops
 from blocks.auv import neural as nn
 
 

@@ -15,8 +15,8 @@ from blocks.batch.cost import Cost
 from blocks.batch.optimize import (Cache, Evaluator, optimize, parse_corner, parse_param,
                                    problem)
 from blocks.core.errors import UserError
-from blocks.core.loader import load
-from blocks.core.simulate import simulate
+from blocks.core.load.loader import load
+from blocks.core.run.simulator import simulate
 
 # x' = -a x + b u, u = -K x (K = ctrl.k), x(0) = 1; "zero" is the reference 0
 A, B, R = 1.0, 2.0, 0.5

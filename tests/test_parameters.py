@@ -15,8 +15,8 @@ from hypothesis import strategies as st
 from blocks.batch.batch import batch_run
 from blocks.batch.variants import SweepSpec, check_buildable, make_plan, parse_arg
 from blocks.core.errors import UserError
-from blocks.core.loader import load
-from blocks.core.runner import simulator_for
+from blocks.core.load.loader import load
+from blocks.app.runner import simulator_for
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -187,7 +187,7 @@ def sections(draw):
 @settings(max_examples=60, deadline=None)
 @given(sections())
 def test_parameter_values_match_python(section_values):
-    from blocks.core.workspace import evaluate_section
+    from blocks.core.model.parameters import evaluate_section
     section, values = section_values
     env = evaluate_section(dict(reversed(list(section.items()))), lambda p: None)
     for name, v in values.items():
@@ -197,7 +197,7 @@ def test_parameter_values_match_python(section_values):
 @settings(max_examples=60, deadline=None)
 @given(st.integers(1, 5), st.data())
 def test_any_cycle_is_found_and_named(n, data):
-    from blocks.core.workspace import evaluate_section
+    from blocks.core.model.parameters import evaluate_section
     cycle = data.draw(st.permutations(NAMES[:n]))
     section = {cycle[i]: f"1 + {cycle[(i + 1) % n]}" for i in range(n)}
     section["free"] = "3"

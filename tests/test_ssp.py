@@ -10,7 +10,7 @@ from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd, read_ssv
 
 from blocks.core import Simulator
-from blocks.core.loader import load
+from blocks.core.load.loader import load
 from fmu import build as fmubuild
 from fmu.export import export_fmu
 from fmu.ssp import simulate_sequential, write_ssp

@@ -29,8 +29,8 @@ def test_import_blocks_imports_no_heavy_library():
 
 
 def test_import_blocks_leaves_what_only_a_run_needs():
-    probe = ("import sys, blocks\nprint(sorted(m for m in ('blocks.core.codegen', "
-             "'blocks.core.passes', 'blocks.core.logbuf', 'blocks.core.plugins', 'fmu.block', "
+    probe = ("import sys, blocks\nprint(sorted(m for m in ('blocks.core.compile.python_loop', "
+             "'blocks.core.compile.python_passes', 'blocks.core.run.log_buffers', 'blocks.core.load.user_blocks', 'fmu.block', "
              "'blocks.app', 'difflib') if m in sys.modules))")
     assert _last_line(probe) == "[]"
 
@@ -68,7 +68,7 @@ def _fresh(*argv, cwd=REPO) -> subprocess.CompletedProcess:
 def test_run_and_check_start_without_the_command_modules(tmp_path):
     probe = ("import sys, blocks.cli as c\n"
              "c.main(['check', 'tests/data/small.yaml'])\n"
-             "print(sorted(m for m in sys.modules if m.startswith('blocks.app')))")
+             "print(sorted(m for m in c.COMMAND_MODULES if m in sys.modules))")
     assert _last_line(probe) == "[]"
     # ... and still validate a sweep: section (a library check, not divesim sweep's)
     noisy = (REPO / "tests" / "data" / "noisy_dive.yaml").read_text()
@@ -84,7 +84,7 @@ def test_run_and_check_start_without_the_command_modules(tmp_path):
 
 
 def test_the_fmu_block_type_is_registered_by_name_and_imported_on_first_use():
-    probe = ("import sys, blocks\nfrom blocks.core.loader import REGISTRY\n"
+    probe = ("import sys, blocks\nfrom blocks.core.load.loader import REGISTRY\n"
              "seen = ['fmu.block' in sys.modules, 'fmu' in REGISTRY, 'fmu.block' in sys.modules]\n"
              "seen.append(REGISTRY.get('fmu').__module__)\n"
              "print(seen, 'fmu' in sorted(REGISTRY), REGISTRY.get('nope'))")
@@ -101,7 +101,7 @@ def test_the_library_type_tables_name_exactly_what_their_modules_register():
     no other; a plain ``import blocks`` imports none of the block modules."""
     probe = ("import sys, json, pkgutil, importlib, blocks\n"
              "from blocks import std, auv\n"
-             "from blocks.core.block import REGISTRY\n"
+             "from blocks.core.model.block import REGISTRY\n"
              "before = sorted(m for m in sys.modules if m.startswith('blocks.') and m.split('.')[-1] in "
              "('dynamic', 'math', 'reference', 'sources', 'controllers', 'observer'))\n"
              "out = {}\n"

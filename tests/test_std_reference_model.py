@@ -10,10 +10,11 @@ from scipy.integrate import cumulative_trapezoid
 
 import blocks  # noqa: F401
 from blocks.auv import checks
-from blocks.core import Diagram, Simulator, simulate
-from blocks.core import linearize as lin
-from blocks.core.loader import load
-from blocks.core.runner import CheckReport
+from blocks.core import Diagram, Simulator
+from blocks.core import simulate
+from blocks.core.analysis import linearize as lin
+from blocks.core.load.loader import load
+from blocks.app.runner import CheckReport
 from blocks.std.reference import ReferenceModel
 from blocks.std.sources import Sine, Step
 

@@ -14,8 +14,8 @@ from hypothesis import strategies as st
 from blocks.batch.batch import batch_run
 from blocks.batch.variants import SweepSpec, check_buildable, make_plan, parse_arg
 from blocks.core.errors import UserError
-from blocks.core.loader import load
-from blocks.core.runner import simulator_for
+from blocks.core.load.loader import load
+from blocks.app.runner import simulator_for
 
 ROOT = Path(__file__).resolve().parents[1]
 SHORT = ["simulation.t_end=8"]

@@ -11,11 +11,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from blocks.core import plugins
-from blocks.core.block import REGISTRY
+from blocks.core.load import user_blocks as plugins
+from blocks.core.model.block import REGISTRY
 from blocks.core.errors import SimulationError, UserError
-from blocks.core.loader import load
-from blocks.core.runner import simulator_for
+from blocks.core.load.loader import load
+from blocks.app.runner import simulator_for
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLE = ROOT / "examples" / "user_blocks"
@@ -153,7 +153,7 @@ wires:
   - src.y -> b.u
 simulation: {{t_end: 1.0, dt: 0.01}}
 """
-HEADER = "from blocks.core.block import Block, Param, register\n\n\n@register\n"
+HEADER = "from blocks.core.model.block import Block, Param, register\n\n\n@register\n"
 
 
 def user_block(body: str, type_name: str) -> str:

@@ -5,8 +5,8 @@ from pathlib import Path
 
 import pytest
 
-from blocks.core.loader import load
-from blocks.core.runner import check_file, run_checks
+from blocks.core.load.loader import load
+from blocks.app.runner import check_file, run_checks
 
 REPO = Path(__file__).resolve().parents[1]
 SMALL = REPO / "tests" / "data" / "small.yaml"
@@ -96,7 +96,7 @@ def test_a_schema_pass_is_remembered_and_a_bad_file_still_fails(cache, tmp_path)
 
 def test_package_versions_from_the_cache_are_the_installed_ones(cache):
     from importlib import metadata
-    from blocks.core.results import PACKAGES, package_versions
+    from blocks.core.io.results import PACKAGES, package_versions
     first = package_versions()
     assert len(list((cache / "versions").iterdir())) == 1
     assert package_versions() == first
@@ -110,8 +110,8 @@ def test_package_versions_from_the_cache_are_the_installed_ones(cache):
 def test_a_rerun_reads_the_rewritten_loop_from_the_cache(cache, monkeypatch):
     """The loop the passes rewrote is stored once and read back as the same text (so the
     same bits); a damaged entry is rewritten, not trusted; another loop has its own."""
-    from blocks.core import passes
-    from blocks.core.simulate import Simulator
+    from blocks.core.compile import python_passes as passes
+    from blocks.core.run.simulator import Simulator
     df = load(SMALL)
     fresh = Simulator(df.diagram, 0.01, 1.0).generated[0]
     entries = list((cache / "loops").iterdir())

@@ -82,6 +82,6 @@ def cmd_ablation(argv) -> int:
                                   Path(args.diagrams)))
     print(text, end="")
     if args.out:
-        from ..core.results import write_bytes
+        from ..core.io.results import write_bytes
         write_bytes(args.out, text.encode())  # atomic: the old file or the new one
     return 0

@@ -1,6 +1,6 @@
 """``divesim bound``: the open-loop optimum of a dive diagram (see blocks/auv/bound.py).
 
-Writes into ``--out``, as one result set (:class:`~blocks.core.resultset.ResultSet`):
+Writes into ``--out``, as one result set (:class:`~blocks.core.io.resultset.ResultSet`):
 ``NAME_bound_history.csv`` (the stern plane per cell),
 ``NAME_bound.csv`` and ``NAME_bound.npz`` (the trajectories at the diagram's
 dt), ``NAME_bound.png`` (depth against reference, and the stern plane, for the
@@ -137,7 +137,7 @@ def figure(b) -> bytes:
 
 def write_outputs(b, rs, stem: str, meta: dict) -> list[Path]:
     """History, trajectories, figure and the JSON summary, as the result set ``rs``."""
-    from ..core.results import csv_text, package_versions
+    from ..core.io.results import csv_text, package_versions
     p = b.problem
     edges = np.arange(p.n_cells + 1) * p.cell
     hist = {"t_start": edges[:-1], "t_stop": edges[1:]}
@@ -194,7 +194,7 @@ def cmd_bound(argv) -> int:
     stem = f"{Path(args.diagram).stem}_bound"
     out = Path(args.out) if args.out else Path("results") / stem
     prob = problem_from_file(df, cell=args.cell, substeps=args.substeps, reference=args.ref)
-    from ..core.resultset import ResultSet
+    from ..core.io.resultset import ResultSet
     with ResultSet(out, f"{stem}.json", expected_bytes=2_000_000) as rs:  # checked first
         res = bound(prob, costs_of(args.cost), starts, maxiter=args.maxiter,
                     progress=lambda s: print(f"  optimising: {s}", file=sys.stderr, flush=True))
@@ -250,7 +250,7 @@ def cached_bound(df, histories: dict, cache_dir: Path, mode: str = "full",
     result has ``shared_with`` (the diagram it was computed for).
     """
     from ..auv.bound import IAE_EPS, bound, horizon, per_cell, problem_from_file
-    from ..core.results import write_bytes
+    from ..core.io.results import write_bytes
     s = COMPARE_SETTINGS[mode]
     prob = problem_from_file(df, cell=s["cell"], substeps=s["substeps"], reference=reference)
     hz = horizon(prob)

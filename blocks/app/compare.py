@@ -26,14 +26,14 @@ def compare(out: Path, keys: list[str], dt: float | None = None, diagrams: Path 
 
     Returns ``{"rows", "adaptive", "files", "seconds"}``. The files and
     ``compare.json`` (settings, versions, timings, every file's SHA-256) are
-    written as one set (:class:`~blocks.core.resultset.ResultSet`): the
+    written as one set (:class:`~blocks.core.io.resultset.ResultSet`): the
     folder is checked before the runs and replaced as a unit after them.
 
     ``bound`` ("full", "quick" or None) adds the open-loop optimum of every step
     scenario (:func:`blocks.app.bound.cached_bound`, cached in
     ``out/bound_cache``) and each controller's ratio to it.
     """
-    from ..core.resultset import ResultSet
+    from ..core.io.resultset import ResultSet
     start = time.perf_counter()
     # the bound cache lives in the live folder: probe it too
     with ResultSet(out, "compare.json", expected_bytes=(3_000_000 if with_figures else 100_000),
@@ -46,7 +46,7 @@ def compare(out: Path, keys: list[str], dt: float | None = None, diagrams: Path 
 
 def _compare(rs, out, keys, dt, diagrams, with_figures, command_line, seed, bound,
              start) -> dict:
-    from ..core.results import package_versions
+    from ..core.io.results import package_versions
     overrides = [] if seed is None else [f"simulation.seed={int(seed)}"]
     rows, adaptive, runs, runinfo, dfs = [], [], {}, [], {}
     solver, steps = set(), set()

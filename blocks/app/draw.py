@@ -183,7 +183,7 @@ def cmd_draw(argv) -> int:
     if out.suffix.lower() not in (".svg", ".png"):
         raise UserError(f"-o {out}: write a .svg or a .png file")
     lay, boxes = draw(df.diagram, args.expand)
-    from ..core.results import write_bytes
+    from ..core.io.results import write_bytes
     title = f"{name} ({Path(df.path).name})"
     data = svg(lay, title, boxes).encode() if out.suffix.lower() == ".svg" else \
         png(lay, title, boxes)

@@ -18,7 +18,7 @@ from ..core.errors import UserError, did_you_mean
 
 
 def _parse_at(text: str) -> dict[str, float]:
-    from ..core.expr import ExpressionError, evaluate
+    from ..core.model.arithmetic import ExpressionError, evaluate
     at = {}
     for item in filter(None, (s.strip() for s in text.split(","))):
         key, eq, value = item.partition("=")
@@ -94,7 +94,7 @@ def _linearize(args, at) -> int:
         sys_, trim_text = _block(load_diagram(args), args, at)
     else:
         return _diagram(load_diagram(args), args, at)
-    from ..core.linearize import describe
+    from ..core.analysis.linearize import describe
     print(f"{'operating point (not trimmed)' if args.fmu else 'trim'}: {trim_text}")
     print(describe(sys_))
     i, o = _channel(sys_, args.input, args.output)
@@ -130,7 +130,7 @@ def _fmu(args, at):
 
 
 def _block(df, args, at):
-    from ..core.linearize import linearize_block, trim_block
+    from ..core.analysis.linearize import linearize_block, trim_block
     if args.block not in df.diagram.blocks:
         raise UserError(f"no block '{args.block}'{did_you_mean(args.block, df.diagram.blocks)}")
     blk = df.diagram.blocks[args.block]
@@ -152,10 +152,10 @@ def _block(df, args, at):
 
 
 def _diagram(df, args, at) -> int:
-    from ..core import linearize as lin
-    from ..core import stability
-    from ..core.loops import feedback_loops, loop_of
-    from ..core.surrogate import for_analysis
+    from ..core.analysis import linearize as lin
+    from ..core.analysis import stability
+    from ..core.analysis.loops import feedback_loops, loop_of
+    from ..core.analysis.surrogate import for_analysis
     diagram, swapped = for_analysis(df.diagram)
     for note in swapped:
         print(note)
@@ -242,7 +242,7 @@ def _matrices(sys_) -> dict:
 
 def _write(args, data, channel, bode_title, bode_channel, margins, step_title, ylabel,
            bode_sys=None) -> None:
-    from ..core.results import write_bytes
+    from ..core.io.results import write_bytes
     from .linplots import bode_png, step_png
     if args.json:
         write_bytes(args.json, (json.dumps(data, indent=2, default=float) + "\n").encode())

@@ -23,7 +23,7 @@ def _frequencies(sys_) -> np.ndarray:
 
 
 def bode_png(sys_, title: str, channel: str, margins: dict | None = None) -> bytes:
-    """A Bode plot of a SISO system; with ``margins`` (as :func:`blocks.core.stability.margins`)
+    """A Bode plot of a SISO system; with ``margins`` (as :func:`blocks.core.analysis.stability.margins`)
     the gain and phase margins are drawn at their crossover frequencies."""
     import matplotlib
     matplotlib.use("Agg")

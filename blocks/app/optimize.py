@@ -98,7 +98,7 @@ def cmd_optimize(argv) -> int:
     import blocks  # noqa: F401  (registers the block libraries)
     from ..batch.optimize import optimize, parse_corner, parse_define, parse_param, problem
     from ..batch.optimize_report import describe
-    from ..core.loader import load
+    from ..core.load.loader import load
     if args.workers is not None and args.workers < 1:
         raise UserError(f"--workers must be >= 1, got {args.workers}")
     params = [parse_param(t) for t in args.params]
@@ -119,7 +119,7 @@ def cmd_optimize(argv) -> int:
                           max_evals=args.max_evals, progress=progress,
                           plot=not args.no_plot)
     except KeyboardInterrupt as exc:
-        from ..core.cleanup import exit_code, signal_name
+        from ..core.util.interrupts import exit_code, signal_name
         progress.close()
         print(f"interrupted ({signal_name(exc)}): every finished evaluation is kept in {out}; "
               "run the same command again to resume", file=sys.stderr)

@@ -198,8 +198,8 @@ def cmd_robustness(argv) -> int:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = p.parse_args(argv)
     import blocks  # noqa: F401  (registers the block types)
-    from ..core.loader import load
-    from ..core.resultset import ResultSet
+    from ..core.load.loader import load
+    from ..core.io.resultset import ResultSet
     factors = tuple(f.strip() for f in args.factors.split(",") if f.strip())
     if not factors:
         raise UserError("--factors: name at least one parameter, e.g. plant.k_B")

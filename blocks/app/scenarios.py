@@ -84,7 +84,7 @@ def load_scenario(key: str, ctrl: str, diagrams: Path = DIAGRAMS, dt: float | No
     only at those samples) whatever the step.
     """
     import blocks  # noqa: F401  (registers the block types)
-    from ..core.loader import load
+    from ..core.load.loader import load
     path = diagram_path(key, ctrl, diagrams)
     if not path.is_file():
         raise UserError(f"scenario '{key}': no diagram {path}")
@@ -104,7 +104,7 @@ def load_scenario(key: str, ctrl: str, diagrams: Path = DIAGRAMS, dt: float | No
 def run_scenario(key: str, ctrl: str, diagrams: Path = DIAGRAMS, dt: float | None = None,
                  overrides: list[str] | None = None):
     """``(DiagramFile, Result)`` of one scenario diagram."""
-    from ..core.runner import simulator_for
+    from .runner import simulator_for
     df = load_scenario(key, ctrl, diagrams, dt, overrides)
     result = simulator_for(df).run(seed=int(df.simulation["seed"]))
     return df, result

@@ -30,7 +30,7 @@ def cmd_ssp(argv) -> int:
     from fmu.build import FmuBuildError
     from fmu.ssp import parse_part, write_ssp
 
-    from ..core.loader import load
+    from ..core.load.loader import load
     parts = [parse_part(t) for t in args.part]
     df = load(args.diagram, args.overrides)
     outputs = [x.strip() for x in args.outputs.split(",") if x.strip()]

@@ -88,7 +88,7 @@ def cmd_sweep(argv) -> int:
                            progress=progress, restart=args.restart, plot=not args.no_plot,
                            workers=args.workers)
     except KeyboardInterrupt as exc:
-        from ..core.cleanup import exit_code, signal_name
+        from ..core.util.interrupts import exit_code, signal_name
         progress.close()
         print(f"interrupted ({signal_name(exc)}): every finished chunk is kept in {out}; "
               "run the same command again to resume", file=sys.stderr)

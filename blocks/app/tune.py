@@ -59,9 +59,9 @@ def cmd_tune(argv) -> int:
     p.add_argument("--out", default=None, help="output folder (default results/tune)")
     args = p.parse_args(argv)
     import blocks  # noqa: F401
-    from ..core.loader import load
-    from ..core.resultset import ResultSet
-    from ..core.runner import simulator_for
+    from ..core.load.loader import load
+    from ..core.io.resultset import ResultSet
+    from .runner import simulator_for
     from ..auv.tuning import tune
 
     if len(args.epochs) > 2 or any(n < 1 for n in args.epochs):

@@ -16,7 +16,7 @@ def cmd_verify(argv) -> int:
                     "(named); 2: DIR is not a result folder.")
     p.add_argument("folder", metavar="DIR", help="a result folder (e.g. results/NAME)")
     args = p.parse_args(argv)
-    from ..core.resultset import verify
+    from ..core.io.resultset import verify
     code, lines = verify(args.folder)
     for line in lines:
         print(line, file=sys.stdout if line.startswith("ok") else sys.stderr)

@@ -4,7 +4,7 @@ The block types are registered by name, as in :mod:`blocks.std` (their modules
 are imported when a diagram first uses them); the checks and the metrics are
 registered when ``blocks`` is imported (``divesim run`` needs them for any diagram).
 """
-from ..core.block import REGISTRY as _REGISTRY
+from ..core.model.block import REGISTRY as _REGISTRY
 
 #: module -> the block types it registers
 TYPES = {"plant": ("auv_plant",), "controllers": ("anfsmc", "fsmc"),

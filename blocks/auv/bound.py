@@ -30,10 +30,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..core.block import Block
-from ..core.diagram import Diagram
+from ..core.model.block import Block
+from ..core.model.diagram import Diagram
 from ..core.errors import DiagramError, SimulationError, UserError, did_you_mean
-from ..core.simulate import Simulator
+from ..core.run.simulator import Simulator
 from . import adjoint
 from . import metrics as M
 from .plant import AUVPlant

@@ -8,14 +8,14 @@
 * actuator authority: the steady pitch rate reachable at the stern-plane limit.
 
 The closed-loop stability of every loop is the framework's generic check
-(:mod:`blocks.core.stability`), not an AUV one.
+(:mod:`blocks.core.analysis.stability`), not an AUV one.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from ..core.errors import UserError
-from ..core.checkregistry import CHECKS
+from ..core.analysis.check_table import CHECKS
 from .plant import AUVPlant
 
 
@@ -35,7 +35,7 @@ def sliding_zeros(plant: AUVPlant, c_z: float, c_theta: float, c_q: float) -> np
     """Poles of the sliding dynamics on S = c_z (z - z_d) + c_theta theta + c_q q = 0:
     the transmission zeros from delta to S of the plant linearised at rest (numpy,
     sorted by real part; python-control agrees, tested)."""
-    from ..core import linearize as lin, siso
+    from ..core.analysis import linearize as lin, siso
     A, B, _, _ = lin.block_jacobian(plant, (0.0, 0.0, 0.0), (0.0, 0.0))
     return siso.zeros(siso.ss(A, B[:, :1], [[c_z, c_theta, c_q]], 0.0))
 
@@ -134,7 +134,7 @@ def check_surface(df, report) -> None:
     below the surface (z >= 0): a vehicle above it is out of its model. A depth
     reference that itself goes above the surface is named as the cause."""
     from ..core.errors import DiagramError
-    from ..core.simulate import Simulator
+    from ..core.run.simulator import Simulator
     plants = _plants(df)
     if not plants:
         return

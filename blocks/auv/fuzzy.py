@@ -52,7 +52,7 @@ from typing import Sequence
 
 import numpy as np
 
-from blocks.core import ops as _ops
+from blocks.core.model import ops as _ops
 
 DEFAULT_PEAKS: tuple[float, ...] = (-1.0, -0.5, 0.0, 0.5, 1.0)
 #: Table 1: the output set fired by each input set, in the order NL..PL.
@@ -239,7 +239,7 @@ def _table(peaks: tuple[float, ...], sets: tuple[Triangle, ...],
     """:func:`_build_table`, kept in the user cache (``fuzzy`` folder) keyed by its
     arguments and this module's source: the same bits, without the 0.3 s of
     building it again in each new process."""
-    from blocks.core import usercache
+    from blocks.core.util import usercache
     name = usercache.key(peaks, sets, points, tol, usercache.source_stamp(__file__)) + ".f64"
     raw = usercache.read("fuzzy", name)
     if raw is not None and len(raw) % 16 == 0 and raw:

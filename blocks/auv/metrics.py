@@ -284,7 +284,7 @@ def segments(t, ref) -> list[tuple[int, int]]:
 
 def _register() -> None:
     """Offer these measures to ``outputs.metrics`` of any diagram."""
-    from ..core.summary import register_metric
+    from ..core.analysis.metric_table import register_metric
 
     def err(y, r):
         return np.asarray(y, float) if r is None else tracking_error(r, y)

@@ -42,7 +42,7 @@ from typing import Sequence
 
 import numpy as np
 
-from blocks.core import ops as _ops
+from blocks.core.model import ops as _ops
 
 N_INPUTS = 2
 N_HIDDEN = 4

@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from ..core.errors import Loc, UserError
-from ..core.expr import ExpressionError, evaluate
+from ..core.model.arithmetic import ExpressionError, evaluate
 
 KINDS = ("grid", "list", "uniform", "normal")
 COMBINE = ("grid", "zip")

@@ -1,7 +1,7 @@
 """Run the variants of a sweep in chunks, in-process or on dask, and write the results.
 
 One chunk is one compiled diagram whose swept parameters are numpy arrays
-(one value per variant, see :mod:`blocks.core.ops`): the signals are arrays
+(one value per variant, see :mod:`blocks.core.model.ops`): the signals are arrays
 of the chunk's variants and the loop runs once for all of them. Chunks are
 independent tasks (:func:`run_chunk`, a plain function of plain data) that
 run in this process (``scheduler="none"``), on a dask LocalCluster
@@ -32,9 +32,9 @@ from typing import Callable
 import numpy as np
 
 from ..core.errors import UserError
-from ..core.resultset import ResultSet
-from ..core.results import atomic_path, write_bytes
-from ..core.simulate import Result, Simulator
+from ..core.io.resultset import ResultSet
+from ..core.io.results import atomic_path, write_bytes
+from ..core.run.simulator import Result, Simulator
 from . import metrics as _metrics
 from .variants import Plan, SweepSpec, build_chunk, check_buildable, make_plan
 
@@ -182,7 +182,7 @@ def resolve_scheduler(name: str, pending: int, work: float = float("inf")) -> st
 @contextlib.contextmanager
 def dask_client(scheduler: str, workers: int | None = None, pending: int = 1):
     """A dask.distributed Client: a LocalCluster of processes, or a running cluster."""
-    from ..core.extras import require
+    from ..core.util.extras import require
     distributed = require("dask.distributed", "cluster",
                           f"--scheduler {scheduler} (or use --scheduler none)")
     Client, LocalCluster = distributed.Client, distributed.LocalCluster

@@ -3,7 +3,7 @@
 ``divesim sweep`` is ever started."""
 from __future__ import annotations
 
-from ..core.checkregistry import CHECKS
+from ..core.analysis.check_table import CHECKS
 
 
 def check_sweep(df, report) -> None:

@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..core.errors import UserError, did_you_mean
-from ..core.expr import CONSTANTS
+from ..core.model.arithmetic import CONSTANTS
 from . import measures as _m
 
 MAX_LENGTH = 2000

@@ -46,8 +46,8 @@ from typing import Callable
 import numpy as np
 
 from ..core.errors import UserError, did_you_mean
-from ..core.results import write_bytes
-from ..core.workspace import PREFIX as PARAMS
+from ..core.io.results import write_bytes
+from ..core.model.parameters import PREFIX as PARAMS
 from .batch import (batch_run, diagram_digest, dask_client, execute, metric_signals,
                     resolve_scheduler)
 from .cost import Cost, default_hint
@@ -106,7 +106,7 @@ def _split_target(key: str, what: str) -> tuple[str, str]:
 
 def parse_param(text: str) -> Tuned:
     """A :class:`Tuned` from ``--param BLOCK.PARAM=LOW:HIGH[:log]``."""
-    from ..core.expr import ExpressionError, evaluate
+    from ..core.model.arithmetic import ExpressionError, evaluate
     what = f"--param '{text}'"
     key, eq, value = text.partition("=")
     if not eq or not value.strip():
@@ -149,7 +149,7 @@ def parse_corner(text: str) -> Axis:
 
 def parse_define(text: str) -> tuple[str, list[float]]:
     """``NAME=V`` or ``NAME=V1,V2,...`` (one value per scenario)."""
-    from ..core.expr import ExpressionError, evaluate
+    from ..core.model.arithmetic import ExpressionError, evaluate
     what = f"--define '{text}'"
     name, eq, value = text.partition("=")
     name = name.strip()
@@ -634,7 +634,7 @@ def optimize(prob: Problem, out: str | Path, seed: int = 0, popsize: int = 15,
     steps = sum(round(s.df.simulation["t_end"] / s.df.simulation["dt"]) + 1
                 for s in prob.scenarios)
     sched = resolve_scheduler(scheduler, chunks, lanes * steps)  # work of one generation
-    from ..core.resultset import ResultSet
+    from ..core.io.resultset import ResultSet
     from .optimize_report import FILES
     # the folder is locked and checked before any evaluation; the cache lives in it
     with ResultSet(out, FILES["json"], expected_bytes=2_000_000, probe_target=True) as rs:

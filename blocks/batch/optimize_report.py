@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.results import package_versions
+from ..core.io.results import package_versions
 
 FILES = {"history": "optimize_history.csv", "convergence_png": "optimize_convergence.png",
          "best": "optimize_best.yaml", "json": "optimize.json"}
@@ -48,7 +48,7 @@ def best_yaml(result) -> str:
     """The best parameters as a diagram fragment (full precision)."""
     if result.best is None:
         return "# divesim optimize: no candidate had a finite cost\nblocks: {}\n"
-    from ..core.workspace import PREFIX
+    from ..core.model.parameters import PREFIX
     named: dict[str, float] = {}
     by_block: dict[str, dict] = {}
     for target, v in result.best_params.items():

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..core.results import package_versions
+from ..core.io.results import package_versions
 from . import metrics as _metrics
 
 if TYPE_CHECKING:

@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from ..core.errors import UserError, did_you_mean
-from ..core.workspace import PREFIX as PARAMS, check_target
+from ..core.model.parameters import PREFIX as PARAMS, check_target
 from .axes import COMBINE, MAX_VARIANTS, Axis, _target, parse_value
 
 # ---------------------------------------------------------------- the plan
@@ -34,7 +34,7 @@ def spec_from_file(df) -> SweepSpec:
     spec = SweepSpec()
     if raw is None:
         return spec
-    from ..core.loader import _where
+    from ..core.load.loader import _where
     file = df.path
 
     def loc(*path):

@@ -34,7 +34,7 @@ import copy
 import numpy as np
 
 from ..core.errors import DiagramError, UserError
-from ..core.workspace import PREFIX as PARAMS
+from ..core.model.parameters import PREFIX as PARAMS
 # the axes and the plan, re-exported: callers import every sweep name from here
 from .axes import (COMBINE, KINDS, MAX_VARIANTS, SYNTAX, Axis,  # noqa: F401
                    parse_arg, parse_value)
@@ -56,7 +56,7 @@ def chunk_data(data: dict, values: dict[str, np.ndarray]) -> dict:
 
 def build_chunk(data: dict, file: str, values: dict[str, np.ndarray]):
     """The :class:`Diagram` whose blocks hold one value per variant of a chunk."""
-    from ..core.loader import build
+    from ..core.load.loader import build
     try:
         return build(chunk_data(data, values), {}, file)
     except UserError as exc:
@@ -74,7 +74,7 @@ def check_buildable(df, plan: Plan, log: list[str], label: str = "sweep") -> Non
     that must be one number (e.g. a sample period) gives a clear error here,
     before anything runs.
     """
-    from ..core.simulate import Simulator
+    from ..core.run.simulator import Simulator
     blocks = df.diagram.blocks
     if any(t.split(".")[0] == PARAMS for t in plan.values):
         # a named parameter flows into expressions: build every variant to check their ranges

@@ -2,10 +2,10 @@
 
 It knows nothing about AUVs; block libraries live in sibling packages.
 """
-from .block import REGISTRY, Block, Param, register
-from .diagram import Diagram, Schedule
+from .model.block import REGISTRY, Block, Param, register
+from .model.diagram import Diagram, Schedule
 from .errors import DiagramError, Loc, SimulationError, UserError
-from .simulate import Divergence, Result, Simulator, simulate
+from .run.simulator import Divergence, Result, Simulator, simulate
 
 __all__ = ["Block", "Param", "register", "REGISTRY", "Diagram", "Schedule", "simulate",
            "Simulator", "Result", "Divergence", "DiagramError", "SimulationError",

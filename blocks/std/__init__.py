@@ -1,11 +1,11 @@
 """The standard block library: sources, math, dynamics and sinks.
 
-Its block types are registered by name (:meth:`~blocks.core.block.Registry.lazy`):
+Its block types are registered by name (:meth:`~blocks.core.model.block.Registry.lazy`):
 a module is imported when a diagram first uses one of its types, or when the
 registry is listed (``divesim blocks``). ``tests/test_startup.py`` checks that
 :data:`TYPES` names exactly the types each module registers.
 """
-from ..core.block import REGISTRY as _REGISTRY
+from ..core.model.block import REGISTRY as _REGISTRY
 
 #: module -> the block types it registers
 TYPES = {

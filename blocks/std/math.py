@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core.block import Block, Param, register
+from ..core.model.block import Block, Param, register
 from ..core.errors import DiagramError
 
 

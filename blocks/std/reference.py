@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from ..core.block import Block, Param, register
+from ..core.model.block import Block, Param, register
 
 #: Share of ``accel_max`` the braking curve plans with. The inner velocity
 #: loop lags its command; planning with 80 % leaves it the rest, so that the

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core.block import Block, Param, register
+from ..core.model.block import Block, Param, register
 
 
 def switch_time(t_switch):
@@ -52,7 +52,7 @@ class Step(_Reference):
     params = {"t_step": Param(0.0, "time of the step", "s", min=0.0),
               "initial": Param(0.0, "value before the step"),
               "final": Param(1.0, "value from the step on")}
-    # the mode is decided at the major step (tk), see blocks.core.expressions
+    # the mode is decided at the major step (tk), see blocks.core.model.expressions
     output_expr = {"y": "where(tk >= t_on, final, initial)", "y_dot": "0.0", "y_ddot": "0.0"}
 
     def setup(self):

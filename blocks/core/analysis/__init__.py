@@ -1,0 +1,1 @@
+"""Linear analysis: trim, linearisation, loops, stability, the check and metric tables."""

@@ -1,0 +1,1 @@
+"""Code generation: the Python and C loops, their passes and the tracer."""

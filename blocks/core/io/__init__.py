@@ -1,0 +1,1 @@
+"""Result I/O: result files, the atomic result folder, plots."""

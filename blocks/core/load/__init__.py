@@ -1,0 +1,1 @@
+"""YAML loading: the diagram file, subsystems, user blocks."""

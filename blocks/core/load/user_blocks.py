@@ -1,0 +1,246 @@
+"""User blocks: block types from a diagram's ``imports:`` or from installed packages.
+
+* ``imports: [my_blocks, sensors.py]`` in a diagram imports Python modules
+  (by name, from ``sys.path``) or ``.py`` files (relative to the diagram)
+  before its blocks are built; a module adds block types with
+  :func:`blocks.core.model.block.register`.
+* An installed package adds block types to every command through the
+  entry-point group ``divesim.blocks``: each entry point names a module
+  (imported, so that its ``@register`` classes register) or a
+  :class:`~blocks.core.model.block.Block` subclass (registered). They are loaded
+  once, the first time a block type is not found, or by ``divesim blocks``.
+
+A mistake in user code (a bad import, a syntax error, an exception in
+``setup``, ``initialize``, ``output``, ``derivatives`` or ``update``) is
+reported with the block, its type and the file and line it came from, never
+with a traceback: a :class:`UserError` before a run, a
+:class:`SimulationError` during one.
+"""
+from __future__ import annotations
+
+import hashlib
+import importlib
+import importlib.util
+import linecache
+import re
+from importlib import resources
+import sys
+import traceback
+from contextlib import contextmanager
+from pathlib import Path
+
+from ..model.block import REGISTRY, Block, register
+from ..errors import Loc, SimulationError, UserError
+
+GROUP = "divesim.blocks"
+_PACKAGE_DIRS = tuple(str(resources.files(name)) for name in ("blocks", "fmu"))  # divesim's own code
+_SOURCES: dict[str, str] = {}      # user block type -> where it came from
+_IMPORTED: dict[str, object] = {}  # resolved .py path -> its module
+_entry_points_loaded = False
+
+
+# ---------------------------------------------------------------- where a block comes from
+def is_user(cls) -> bool:
+    """True for a block type that is not part of divesim."""
+    module = cls.__module__
+    return not (module.split(".")[0] in ("blocks", "fmu"))
+
+
+def _file_of(cls) -> str | None:
+    module = sys.modules.get(cls.__module__)
+    return getattr(module, "__file__", None)
+
+
+def source(cls) -> str | None:
+    """Where a user block type comes from (file, module or entry point); None if shipped."""
+    if not is_user(cls):
+        return None
+    return _SOURCES.get(cls.type_name) or _file_of(cls) or cls.__module__
+
+
+def origin(cls) -> str:
+    """`` (block type 'x' from FILE)`` for a user block type, else ``""``."""
+    where = source(cls)
+    return f" (block type '{cls.type_name}' from {where})" if where else ""
+
+
+def _frame_line(tb, files: set[str] | None = None) -> str:
+    """``FILE:LINE`` of the innermost frame in ``files`` (or outside divesim and Python)."""
+    best = ""
+    for frame in traceback.extract_tb(tb):
+        name = frame.filename
+        if files is not None:
+            ok = name in files
+        else:
+            ok = not name.startswith("<") and not name.startswith(_PACKAGE_DIRS) \
+                and "importlib" not in name
+        if ok:
+            best = f"{name}:{frame.lineno}"
+    return best
+
+
+def _describe(exc: BaseException, cls=None) -> str:
+    files = {_file_of(cls)} if cls is not None and _file_of(cls) else None
+    at = _frame_line(exc.__traceback__, files) or _frame_line(exc.__traceback__)
+    return f"{type(exc).__name__}: {exc}" + (f" ({at})" if at else "")
+
+
+# ---------------------------------------------------------------- imports: and entry points
+def import_all(items, locs: dict, file: str) -> None:
+    """Import a diagram's ``imports:`` (module names, or ``.py`` files relative to ``file``)."""
+    from .loader import _where
+    for i, item in enumerate(items):
+        import_one(item, Path(file).parent, _where(locs, ("imports", i), file))
+
+
+def import_one(item: str, folder: Path, loc: Loc | None = None) -> None:
+    before = set(REGISTRY)
+    if item.endswith(".py"):
+        path = (folder / Path(item).expanduser()).resolve()
+        if str(path) in _IMPORTED:
+            return
+        if not path.is_file():
+            raise UserError(f"imports: no such file '{item}' (looked for {path}; a .py file is "
+                            "relative to the diagram's folder)", loc)
+        name = "divesim_user_" + re.sub(r"\W", "_", path.stem) + "_" + \
+            hashlib.sha256(str(path).encode()).hexdigest()[:8]
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        try:
+            spec.loader.exec_module(module)
+        except Exception as exc:
+            del sys.modules[name]
+            for key in set(REGISTRY) - before:
+                del REGISTRY[key]   # a half-imported file leaves nothing behind
+            raise UserError(f"imports: importing {path} failed: {_import_problem(exc)}",
+                            loc) from None
+        _IMPORTED[str(path)] = module
+        what = str(path)
+    else:
+        if not re.fullmatch(r"[A-Za-z_]\w*(\.[A-Za-z_]\w*)*", item):
+            raise UserError(f"imports: '{item}' is neither a module name (my_blocks, pkg.mod) "
+                            "nor a .py file", loc)
+        try:
+            module = importlib.import_module(item)
+        except ModuleNotFoundError as exc:
+            if exc.name and item.startswith(exc.name):
+                raise UserError(f"imports: no module named '{item}': install it or put its "
+                                "folder on PYTHONPATH (a file beside the diagram is written "
+                                f"with its suffix: {item.split('.')[-1]}.py)", loc) from None
+            raise UserError(f"imports: importing module {item} failed: {_import_problem(exc)}",
+                            loc) from None
+        except Exception as exc:
+            raise UserError(f"imports: importing module {item} failed: {_import_problem(exc)}",
+                            loc) from None
+        what = getattr(module, "__file__", None) or item
+    for key in set(REGISTRY) - before:
+        _SOURCES.setdefault(key, what)
+
+
+def _import_problem(exc: Exception) -> str:
+    if isinstance(exc, SyntaxError):
+        return f"syntax error at {exc.filename}:{exc.lineno}: {exc.msg}"
+    return _describe(exc)
+
+
+def load_entry_points() -> None:
+    """Load the ``divesim.blocks`` entry points of installed packages (once)."""
+    global _entry_points_loaded
+    if _entry_points_loaded:
+        return
+    _entry_points_loaded = True
+    from importlib.metadata import entry_points
+    for ep in entry_points(group=GROUP):
+        dist = ep.dist.name if getattr(ep, "dist", None) is not None else "an installed package"
+        what = f"entry point '{ep.name} = {ep.value}' of {dist}"
+        before = set(REGISTRY)
+        try:
+            obj = ep.load()
+            if isinstance(obj, type) and issubclass(obj, Block) and \
+                    REGISTRY.get(obj.type_name) is not obj:
+                register(obj)
+        except Exception as exc:
+            problem = _import_problem(exc) if isinstance(exc, SyntaxError) else _describe(exc)
+            raise UserError(f"the {GROUP} {what} failed to load: {problem}; fix the package or "
+                            f"uninstall it (pip uninstall {dist})") from None
+        for key in set(REGISTRY) - before:
+            _SOURCES[key] = f"{what}, {_file_of(REGISTRY[key]) or REGISTRY[key].__module__}"
+
+
+def find(type_name: str):
+    """The block class of ``type_name`` after loading the entry points, or None."""
+    load_entry_points()
+    return REGISTRY.get(type_name)
+
+
+# ---------------------------------------------------------------- errors in user code
+@contextmanager
+def guard(cls, name: str, loc: Loc | None):
+    """Turn an exception in a user block's construction (``setup``) into a UserError."""
+    try:
+        yield
+    except UserError:
+        raise
+    except Exception as exc:
+        if not is_user(cls):
+            raise
+        raise UserError(f"block '{name}' ({cls.type_name}, from {source(cls)}) failed in "
+                        f"setup: {_describe(exc, cls)}", loc) from None
+
+
+def run_failure(exc: Exception, schedule) -> SimulationError | None:
+    """A :class:`SimulationError` naming the user block that raised ``exc`` during a run.
+
+    None if the exception did not come from a user block (a bug in divesim:
+    its traceback is shown).
+    """
+    b, t = _failing_block(exc.__traceback__, schedule)
+    if b is None:
+        return None
+    block = schedule.blocks[b]
+    cls = type(block)
+    if not is_user(cls):
+        return None
+    when = f" at t = {t:.6g} s" if t is not None else ""
+    return SimulationError(f"block '{block.name}' ({cls.type_name}, from {source(cls)}) "
+                           f"raised {_describe(exc, cls)}{when}")
+
+
+_CALL = re.compile(r"\b[ofu](\d+)\(")
+_TARGET = re.compile(r"^\s*([\w, ]+?)\s*=[^=]")
+
+
+def _failing_block(tb, schedule):
+    """(block index, time) of the innermost frame of a schedule's block, or (None, None)."""
+    index = {id(b): i for i, b in enumerate(schedule.blocks)}
+    found, t = None, None
+    for frame, lineno in traceback.walk_tb(tb):
+        if "t" in frame.f_locals and frame.f_code.co_filename.startswith("<divesim schedule"):
+            t = frame.f_locals.get("t")
+            b = _block_of_line(linecache.getline(frame.f_code.co_filename, lineno), schedule)
+            if b is not None:
+                found = b
+        this = frame.f_locals.get("self")
+        if id(this) in index:
+            found = index[id(this)]
+    return found, t
+
+
+def _block_of_line(line: str, schedule):
+    m = _CALL.search(line)
+    if m:
+        return int(m.group(1))
+    m = _TARGET.match(line)
+    if not m:
+        return None
+    # a temporary of the optimised loop is named after the line it was taken from
+    first = re.sub(r"__\d+$", "", m.group(1).split(",")[0].strip())
+    if re.fullmatch(r"s\d+", first):
+        return schedule.producer(int(first[1:]))[0]
+    if re.fullmatch(r"k\d+_\d+", first):
+        state = int(first.split("_")[1])
+        offsets = schedule.state_offset
+        return max(i for i, off in enumerate(offsets)
+                   if off <= state and schedule.blocks[i].continuous.names)
+    return None

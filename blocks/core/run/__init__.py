@@ -1,0 +1,1 @@
+"""The simulator: the fixed-step run, the C runtime, the log buffers."""

@@ -1,0 +1,200 @@
+"""Run a :class:`~blocks.core.run.simulator.Simulator` on the C backend.
+
+Per run: the blocks are initialized by the simulator (as on the Python
+backend), the schedule is traced into C (:mod:`blocks.core.compile.c_loop`; a few ms),
+the library is loaded from the cache or compiled (:mod:`blocks.core.compile.c_compiler`)
+and called once per chunk of steps with the states, the log array and the
+run-time tables (interpolation tables, pre-drawn noise) as numpy arrays.
+Python-only blocks of a single run are called back from C.
+"""
+from __future__ import annotations
+
+import ctypes
+import time
+
+import numpy as np
+
+from ..compile import c_loop as cgen
+
+CHUNK = 20000  # steps per call into C (progress is reported between calls)
+
+_P = ctypes.POINTER(ctypes.c_double)
+CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_int64, ctypes.c_int64, ctypes.c_double,
+                            _P, _P, _P)
+_ARGS = [ctypes.c_int64, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
+         ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
+         ctypes.c_void_p, ctypes.c_void_p, CALLBACK, ctypes.c_void_p, ctypes.c_void_p,
+         ctypes.c_int64]
+
+
+def _ptr(a: np.ndarray):
+    return a.ctypes.data_as(ctypes.c_void_p)
+
+
+def _rows(values, lanes: int) -> np.ndarray:
+    """Values (floats, or arrays of variants) as the columns of a (lanes, n) C array."""
+    if lanes == 1 and all(type(v) is float for v in values):  # a single run: no broadcasting
+        return np.array([values], dtype=float).reshape(1, len(values))
+    if not values:
+        return np.zeros((lanes, 0))
+    return np.ascontiguousarray(np.stack([np.broadcast_to(np.asarray(v, dtype=float), (lanes,))
+                                          for v in values], 1), dtype=float)
+
+
+class CRun:
+    """One run's compiled loop and its arrays (the simulator drives it chunk by chunk)."""
+
+    def __init__(self, sim, X, D, L, previous: "Prepared | None" = None):
+        self.sim = sim
+        t0 = time.perf_counter()
+        prep = previous if previous is not None and previous.still_valid(sim) else None
+        if prep is None:
+            prep = Prepared(sim)
+        self.prepared = prep
+        gen = prep.gen
+        self.fn = prep.fn
+        self.compiled = prep.compiled and prep is not previous
+        self.timing = {"trace": prep.trace_time if prep is not previous else 0.0,
+                       "compile_cpu": prep.compile_cpu if prep is not previous else 0.0,
+                       "compile": prep.compile_time if prep is not previous else 0.0,
+                       "compiled": self.compiled, "reused": prep is previous,
+                       "prepare": time.perf_counter() - t0}
+        self.gen = gen
+        sched = sim.schedule
+        lanes = sim.lanes or 1
+        self.lanes = lanes
+        blocks = sched.blocks
+        discrete = [b for b in range(len(blocks)) if blocks[b].is_discrete]
+        self.discrete = discrete
+        # state arrays, one row per variant
+        self.X = _rows(X, lanes)
+        dcols = []
+        self.pystate = {}
+        for b, d in zip(discrete, D):
+            if b in gen.python_only:
+                self.pystate[b] = d
+            else:
+                dcols.extend(d)
+        self.D = _rows(dcols, lanes)
+        self.L = _rows(L, lanes)
+        self.rows = sim.n_steps // sim.log_every + 1
+        self.log = np.empty((gen.log_width, lanes, self.rows))  # every entry is written
+        g = gen.graph
+        self.tables = prep.current_tables(sim)
+        self.T = (ctypes.c_void_p * max(1, len(self.tables)))(
+            *[t.ctypes.data for t in self.tables])
+        self.TN = np.array(g.table_rows or [0], dtype=np.int64)
+        self.LC = np.ascontiguousarray(np.stack(g.lane_consts) if g.lane_consts
+                                       else np.zeros((1, lanes)), dtype=float)
+        self.KBAD = np.full(lanes, -1, dtype=np.int64)
+        self.error = None
+        self.cb = CALLBACK(self._callback)
+
+    def _callback(self, b, kind, t, xp, up, outp):
+        try:
+            blk = self.sim.schedule.blocks[b]
+            u = tuple(up[i] for i in range(len(blk.inputs)))
+            if kind == 2:
+                self.pystate[b] = blk.update(t, self.pystate[b], u)
+                return 0
+            x = (self.pystate[b] if blk.is_discrete
+                 else tuple(xp[i] for i in range(len(blk.continuous.names))))
+            out = blk.output(t, x, u) if kind == 0 else blk.derivatives(t, x, u)
+            for i, v in enumerate(out):
+                outp[i] = float(v)
+            return 0
+        except BaseException as exc:  # raised again in Python after C returns
+            self.error = exc
+            return 1
+
+    def snapshot(self):
+        return (self.X.copy(), self.D.copy(), self.L.copy(), dict(self.pystate))
+
+    def python_state(self, snap):
+        """A snapshot as the Python backend's (X, D, L) tuples (single runs)."""
+        X, D, L, py = snap
+        xs = tuple(float(v) for v in X[0])
+        ds, pos = [], 0
+        for b, n in ((b, len(self.sim.schedule.blocks[b].discrete.initial))
+                     for b in self.discrete):
+            if b in py:
+                ds.append(py[b])
+            else:
+                ds.append(tuple(float(v) for v in D[0, pos:pos + n]))
+                pos += n
+        return xs, tuple(ds), tuple(float(v) for v in L[0])
+
+    def chunk(self, k0: int, k1: int) -> int:
+        k = self.fn(k0, k1, self.lanes, _ptr(self.X), _ptr(self.D), _ptr(self.L),
+                    _ptr(self.log), self.rows, ctypes.cast(self.T, ctypes.c_void_p),
+                    _ptr(self.TN), _ptr(self.LC), _ptr(self.KBAD), self.cb, None, None,
+                    self.sim.n_steps)
+        if k == -2:
+            err, self.error = self.error, None
+            raise err
+        return int(k)
+
+
+class Prepared:
+    """A traced and loaded schedule, reusable by later runs while the blocks are unchanged.
+
+    Tracing happens after ``initialize``; a later run reuses the C when every
+    block's attributes (numbers and strings by value, other objects by
+    identity) are as they were, and re-reads the run-time tables that are
+    block attributes (e.g. the noise block's pre-drawn sequence).
+    """
+
+    def __init__(self, sim):
+        from ..compile import c_compiler as ccompile
+        t0 = time.perf_counter()
+        self.gen = cgen.generate(sim.schedule, cgen_solver(sim.solver), sim.dt, sim.ratios,
+                                 sim.log_signals, sim.log_every, sim.n_steps, sim.lanes)
+        t1 = time.perf_counter()
+        lib, self.compiled = ccompile.load(self.gen.source)
+        self.compile_cpu = ccompile.last_compile_cpu if self.compiled else 0.0
+        self.fn = lib.dv_run
+        self.fn.restype = ctypes.c_int64
+        self.fn.argtypes = _ARGS
+        self.trace_time, self.compile_time = t1 - t0, time.perf_counter() - t1
+        blocks = sim.schedule.blocks
+        self.paths: dict[int, tuple[int, str]] = {}
+        for i, obj in enumerate(self.gen.graph.table_objects):
+            for b, blk in enumerate(blocks):
+                attr = next((k for k, v in vars(blk).items() if v is obj), None)
+                if attr is not None:
+                    self.paths[i] = (b, attr)
+                    break
+        self.fingerprint = self._fingerprint(sim)
+
+    def _fingerprint(self, sim):
+        refreshed = set(self.paths.values())
+        items = []
+        for b, blk in enumerate(sim.schedule.blocks):
+            for k, v in vars(blk).items():
+                if (b, k) in refreshed:
+                    items.append((b, k, np.shape(v)))
+                elif v is None or isinstance(v, (bool, int, float, str)):
+                    items.append((b, k, v))
+                elif isinstance(v, np.ndarray) and v.size <= 256:
+                    items.append((b, k, v.dtype.str, v.shape, v.tobytes()))
+                else:
+                    items.append((b, k, id(v)))
+        return tuple(items)
+
+    def still_valid(self, sim) -> bool:
+        return self._fingerprint(sim) == self.fingerprint
+
+    def current_tables(self, sim) -> list[np.ndarray]:
+        out = []
+        blocks = sim.schedule.blocks
+        for i, t in enumerate(self.gen.graph.tables):
+            if i in self.paths:
+                b, attr = self.paths[i]
+                t = np.asarray(getattr(blocks[b], attr), dtype=float).ravel()
+            out.append(np.ascontiguousarray(t, dtype=float))
+        return out
+
+
+def cgen_solver(name):
+    from ..compile.python_loop import SOLVERS
+    return SOLVERS[name]

@@ -1,0 +1,538 @@
+"""Run a diagram with a fixed-step solver and return the logged signals."""
+from __future__ import annotations
+
+import math
+import zlib
+import os
+from contextlib import contextmanager, suppress
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+import numpy as np
+
+from ..util.interrupts import check_interrupted
+from ..model import ops as _ops
+from ..model.diagram import Diagram, Schedule
+from ..errors import DiagramError, SimulationError, did_you_mean
+from ..util.gcpause import gc_paused
+
+CHUNK = 2000  # most steps between progress reports (fewer if the logged rows are large)
+MAX_STEPS = 1e12  # more steps than any run could finish (and than an int64 counter needs)
+BACKENDS = ("python", "c")
+
+
+class Divergence(SimulationError):
+    """A NaN or inf in a signal: names the block, the port and the time."""
+
+    def __init__(self, message: str, block: str = "", port: str = "", t: float = math.nan):
+        super().__init__(message)
+        self.block, self.port, self.t = block, port, t
+
+
+@dataclass
+class RunContext:
+    """What a block may know about the run it is in (see Block.initialize)."""
+    dt: float
+    t_end: float
+    seed: int
+    block_name: str
+    lanes: int | None = None
+    seeds: tuple[int, ...] | None = None  # one per variant in a batch run
+    solver: str | None = None  # the fixed-step solver of the run (None outside a run)
+
+    def rng(self, lane: int | None = None) -> np.random.Generator:
+        """This block's own generator: depends only on the seed and block name."""
+        seed = self.seed if lane is None or self.seeds is None else self.seeds[lane]
+        return np.random.default_rng([seed, zlib.crc32(self.block_name.encode())])
+
+
+@dataclass
+class Result:
+    """Logged signals by name ("block.port"), sampled at ``t``."""
+    t: np.ndarray
+    signals: dict[str, np.ndarray]
+    solver: str
+    dt: float
+    seed: int
+    diverged: np.ndarray | None = None  # batch runs: first bad time per variant, or NaN
+    meta: dict = field(default_factory=dict)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self.signals[name]
+        except KeyError:
+            raise KeyError(f"no logged signal '{name}'{did_you_mean(name, self.signals)}") from None
+
+    def __contains__(self, name: str) -> bool:
+        return name in self.signals
+
+    @property
+    def names(self) -> list[str]:
+        """The logged signals' names, in logging order."""
+        return list(self.signals)
+
+    def to_csv(self, path=None) -> str:
+        """The CSV text of ``divesim run`` (``t`` then one column per signal); also
+        written to ``path`` if given. Batch results have no CSV form."""
+        from ..io.results import csv_text, write_bytes
+        self._single("to_csv")
+        text = csv_text(self.t, self.signals)
+        if path is not None:
+            write_bytes(path, text.encode())
+        return text
+
+    def to_dataframe(self):
+        """A pandas DataFrame indexed by ``t``, one column per signal (needs pandas)."""
+        from ..util.extras import require
+        pd = require("pandas", "pandas", "Result.to_dataframe")
+        self._single("to_dataframe")
+        return pd.DataFrame(self.signals, index=pd.Index(self.t, name="t"))
+
+    def plot(self, panels=None, path=None, title: str = "") -> bytes:
+        """PNG bytes of ``panels`` (as in a diagram's ``outputs.plot``; default one panel
+        per signal, at most 6); also written to ``path`` if given."""
+        from ..io.plot import default_panels, figure_png, panel_signals
+        from ..io.results import write_bytes
+        panels = panels or default_panels(self.names)
+        for panel in panels:
+            for name, _ in panel_signals(panel):
+                self[name]  # a clear KeyError for an unknown signal
+        png = figure_png(self.t, self.signals, panels, title)
+        if path is not None:
+            write_bytes(path, png)
+        return png
+
+    def _single(self, what: str) -> None:
+        if any(np.ndim(v) != 1 for v in self.signals.values()):
+            raise ValueError(f"Result.{what}: a batch result (one row per variant); "
+                             "take one variant's signals first")
+
+
+def steps_per_period(period: float | None, dt: float, what: str, loc=None) -> int:
+    """A sample period as a whole number of base steps, or a clear error."""
+    if period is None:
+        return 1
+    ratio = period / dt
+    if not (math.isfinite(ratio) and ratio <= MAX_STEPS):
+        raise DiagramError(f"{what}: sample period {period:g} s is more than {MAX_STEPS:.0e} "
+                           f"base steps of dt = {dt:g} s; make it shorter", loc)
+    m = round(ratio)
+    if m < 1 or abs(ratio - m) > 1e-9 * max(1.0, ratio):
+        raise DiagramError(f"{what}: sample period {period:g} s is not a multiple of the "
+                           f"base step dt = {dt:g} s; make it k*dt for a whole k >= 1", loc)
+    return m
+
+
+def _resolve_log(schedule: Schedule, log: Sequence[str] | None) -> list[int]:
+    if log is None:  # every output port of the diagram's blocks (not the input defaults)
+        hidden = set(schedule.defaults)
+        return [j for j in range(len(schedule.signal_names)) if j not in hidden]
+    index = {n: i for i, n in enumerate(schedule.signal_names)}
+    out = [j for b, blk in enumerate(schedule.blocks) if blk.is_sink
+           for j in schedule.input_signals[b]]
+    for name in log:
+        if name not in index:
+            raise DiagramError(f"cannot log '{name}': no such output port"
+                               f"{did_you_mean(name, index)}")
+        out.append(index[name])
+    return list(dict.fromkeys(out))
+
+
+class Simulator:
+    """A diagram compiled for one solver and step, ready to run repeatedly."""
+
+    @gc_paused
+    def __init__(self, diagram: Diagram, dt: float, t_end: float, solver: str = "rk4",
+                 log: Sequence[str] | None = None, log_every: int = 1,
+                 lanes: int | None = None, backend: str = "python"):
+        from ..compile import python_loop as codegen  # here, not at the top: ``import blocks`` need not load it
+        if backend not in BACKENDS:
+            raise DiagramError(f"unknown backend '{backend}'{did_you_mean(backend, BACKENDS)}")
+        if solver not in codegen.SOLVERS:
+            raise DiagramError(f"unknown solver '{solver}'{did_you_mean(solver, codegen.SOLVERS)}")
+        if not (dt > 0 and math.isfinite(dt)):
+            raise DiagramError(f"dt must be a positive number of seconds, got {dt}")
+        if not (t_end >= 0 and math.isfinite(t_end)):
+            raise DiagramError(f"t_end must be >= 0 s, got {t_end}")
+        if not t_end / dt <= MAX_STEPS:
+            raise DiagramError(f"t_end / dt = {t_end:g} s / {dt:g} s is more than {MAX_STEPS:.0e} "
+                               "steps; make dt larger or t_end shorter")
+        n = round(t_end / dt)
+        if abs(n * dt - t_end) > 1e-9 * max(1.0, t_end):
+            raise DiagramError(f"t_end = {t_end:g} s is not a whole number of steps of "
+                               f"dt = {dt:g} s")
+        if log_every < 1:
+            raise DiagramError(f"log_every must be a whole number >= 1, got {log_every}")
+        self.diagram, self.dt, self.t_end, self.n_steps = diagram, dt, t_end, n
+        self.solver, self.log_every, self.lanes = solver, log_every, lanes
+        self.backend = backend
+        self.c_timing: dict = {}
+        self._c_prepared = None
+        self.c_python_only: dict[str, str] = {}  # C backend: blocks called back, and why
+        self.schedule = schedule = diagram.compile()
+        self.ratios = {b: steps_per_period(blk.discrete.period, dt, f"block '{blk.name}'",
+                                           diagram.block_locs.get(blk.name))
+                       for b, blk in enumerate(schedule.blocks) if blk.is_discrete}
+        self.log_signals = _resolve_log(schedule, log)
+        self.ops = _ops.ARRAY if lanes is not None else _ops.SCALAR
+        for block in schedule.blocks:
+            block.bind_ops(self.ops)
+        tab = codegen.SOLVERS[solver]
+        # a single run is rewritten, and checks finiteness once per chunk, if a failed
+        # chunk can be re-run as written (whose lines name the block that raised)
+        rerun = all(getattr(b, "rerunnable", True) for b in schedule.blocks)
+        chunks = lanes is None and rerun
+        lean = lanes is not None and backend == "python"
+        self._traced: dict = {}  # batch: fingerprints of the blocks traced into the loop
+        self.generated = codegen.generate(schedule, tab, dt, self.ratios, self.log_signals,
+                                          log_every, n, batch=lanes is not None,
+                                          check_chunks=chunks or (lean and rerun),
+                                          optimize=chunks or lean,
+                                          traced=self._traced, lanes=lanes)
+        self._bad_first: np.ndarray | None = None
+        self._fast = codegen.build(self.generated, schedule, self.ops, self._chk, self._bad)
+        self._steps = None  # the loop checked at every step (built when a chunk fails)
+        if chunks:
+            self._fast = self._chunk_checked(self._fast)
+        elif lean and rerun:
+            self._fast = self._lanes_checked(self._fast)
+
+    # -- failure handling --------------------------------------------------
+    def _chk(self, k, t, b, what, values):
+        block = self.schedule.blocks[b]
+        for i, v in enumerate(values):
+            if not np.all(np.isfinite(v)):
+                if what == "output":
+                    port = block.outputs[i].name
+                    kind = "output"
+                elif what == "derivative":
+                    port = block.continuous.names[i]
+                    kind = "derivative of state"
+                else:
+                    port = f"state[{i}]"
+                    kind = "discrete"
+                raise Divergence(
+                    f"signal blew up: {kind} '{block.name}.{port}' is {_show_bad(v)} at "
+                    f"t = {t:.6g} s (step {k}). Check the block's parameters and inputs, "
+                    "or reduce dt", block.name, port, t)
+
+    def _bad(self, k, finite):
+        newly = (~finite) & np.isnan(self._bad_first)
+        self._bad_first[newly] = k * self.dt
+
+    def _chunk_checked(self, fast):
+        """``fast`` (checking a chunk's finiteness at its end), re-run checked at every
+        step when the chunk fails: ``k_bad`` and the errors are those of a loop that
+        stops at the first step with a NaN or inf."""
+        def run_chunk(k0, k1, X, D, L, append):
+            try:
+                k_bad, *end = fast(k0, k1, X, D, L, append)
+            except Exception:  # it ran on past a NaN, maybe into an error
+                k_bad, *_ = self._stepwise()(k0, k1, X, D, L, _discard)
+                if k_bad < 0:
+                    raise
+                return k_bad, X, D, L
+            if k_bad >= 0:  # some step of the chunk: find it
+                k_bad, *_ = self._stepwise()(k0, k1, X, D, L, _discard)
+            # k_bad < 0 now: the states turned at the chunk's end, the next chunk's first step
+            return (k_bad, *end)
+        return run_chunk
+
+    def _lanes_checked(self, fast):
+        """``fast`` (a batch checking its states at the chunk's end), re-run checked at
+        every step when a variant not yet known to have diverged did in the chunk:
+        ``Result.diverged`` is that of a loop checking every step."""
+        def run_chunk(k0, k1, X, D, L, append):
+            rows: list = []
+            if self._bad_first is None:
+                self._bad_first = np.full(self.lanes, np.nan)
+            known = self._bad_first.copy()  # the held outputs' checks may mark variants
+            k_bad, *end = fast(k0, k1, X, D, L, rows.append)
+            if k_bad >= 0:
+                total = end[0][0]
+                for x in end[0][1:]:  # the sum the loop tested
+                    total = total + x
+                if np.any(~np.isfinite(total) & np.isnan(known)):
+                    self._bad_first[:] = known
+                    return self._stepwise()(k0, k1, X, D, L, append)
+            for row in rows:
+                append(row)
+            return (-1, *end)
+        return run_chunk
+
+    def _stepwise(self):
+        """The loop checked at every step, built on first use: a batch's plain lane loop,
+        or a single run's loop not rewritten by the passes (an exception's line then
+        names its block)."""
+        if self._steps is None:
+            from ..compile import python_loop as codegen
+            tab = codegen.SOLVERS[self.solver]
+            kind = {"batch": True} if self.lanes is not None else {"optimize": False}
+            src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
+                                   self.log_every, self.n_steps, **kind)
+            self._steps = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
+        return self._steps
+
+    # -- running -----------------------------------------------------------
+    def _initial(self, seed: int, seeds):
+        sched = self.schedule
+        for block in sched.blocks:
+            block.initialize(RunContext(self.dt, self.t_end, seed, block.name, self.lanes, seeds,
+                                        self.solver))
+        X, D, L = [], [], []
+        for block in sched.blocks:
+            X.extend(self._lane(v) for v in block.continuous.initial)
+            if block.is_discrete:
+                D.append(tuple(self._lane(v) for v in block.discrete.initial))
+                L.extend(self._lane(0.0) for _ in block.outputs)
+        if self._traced:
+            self._untraced_if_changed()
+        return tuple(X), tuple(D), tuple(L)
+
+    def _untraced_if_changed(self) -> None:
+        """The batch loop without traced blocks if ``initialize`` changed one of them."""
+        from ..compile import python_loop as codegen, batch_trace as lanetrace  # batch runs only
+        blocks = self.schedule.blocks
+        if all(lanetrace.fingerprint(blocks[b]) == fp for b, fp in self._traced.items()):
+            return
+        self._traced = {}
+        tab = codegen.SOLVERS[self.solver]
+        self.generated = codegen.generate(self.schedule, tab, self.dt, self.ratios,
+                                          self.log_signals, self.log_every, self.n_steps,
+                                          batch=True)
+        self._fast = codegen.build(self.generated, self.schedule, self.ops, self._chk, self._bad)
+
+    def _lane(self, value):
+        if self.lanes is None:
+            return float(value)
+        return np.array(np.broadcast_to(np.asarray(value, dtype=float), (self.lanes,)))
+
+    def run(self, seed: int = 0, seeds: Sequence[int] | None = None,
+            progress: Callable[[float], None] | None = None, stream=None) -> Result:
+        """Run from t = 0 to t_end; ``progress`` gets the fraction done.
+
+        ``stream``: a path; the log is written there chunk by chunk as an NPZ
+        (``t`` and one array per signal, as :func:`numpy.savez`) and the result's
+        arrays are read-only memory maps of it (see :mod:`blocks.core.run.log_buffers`).
+        """
+        with self._user_errors():
+            return self._run(seed, seeds, progress, stream)
+
+    @contextmanager
+    def _user_errors(self):
+        """An exception raised by a user block is a failed run naming it (no traceback)."""
+        try:
+            yield
+        except (SimulationError, KeyboardInterrupt):
+            raise
+        except Exception as exc:
+            from ..load import user_blocks as plugins
+            failure = plugins.run_failure(exc, self.schedule)
+            if failure is None:
+                raise
+            raise failure from None
+
+    @property
+    def log_names(self) -> list[str]:
+        """The logged signals' names, in logging order."""
+        return [self.schedule.signal_names[j] for j in self.log_signals]
+
+    def _log(self, stream):
+        from . import log_buffers as logbuf
+        samples = self.n_steps // self.log_every + 1
+        if stream is None:
+            return logbuf.MemoryLog(self.log_names, samples, self.lanes)
+        return logbuf.StreamLog(self.log_names, samples, self.lanes, stream)
+
+    def _run(self, seed, seeds, progress, stream=None) -> Result:
+        from . import log_buffers as logbuf
+        X, D, L = self._initial(seed, seeds)
+        if self.backend == "c":
+            return self._run_c(X, D, L, seed, seeds, progress, stream)
+        rows: list = []  # one chunk's logged rows, copied into the log after the chunk
+        if self.lanes is not None:
+            self._bad_first = np.full(self.lanes, np.nan)
+        last = self.n_steps
+        step = logbuf.chunk_steps(CHUNK, len(self.log_signals), self.lanes, self.log_every)
+        k = 0
+        with logbuf.opened(self._log(stream)) as log, np.errstate(all="ignore"):
+            while k <= last:
+                k1 = min(k + step, last + 1)
+                start = (X, D, L, 0)
+                k_bad, X, D, L = self._fast(k, k1, X, D, L, rows.append)
+                if k_bad >= 0:
+                    self._diagnose(start, k, k1, k_bad)
+                log.add(rows)
+                rows.clear()
+                k = k1
+                check_interrupted()  # an interrupt some library swallowed
+                if progress is not None:
+                    progress(min(1.0, k / (last + 1)))
+            t, signals = log.finish()
+        result = Result(t, signals, self.solver, self.dt, seed, self._bad_first)
+        if not log.finite:
+            self._checked_log(result, seed, seeds, stream)
+        return result
+
+    def _checked_log(self, result, seed, seeds, stream) -> None:
+        """:meth:`_check_log`; a streamed NPZ of a run that fails there is removed."""
+        try:
+            self._check_log(result, seed, seeds)
+        except BaseException:
+            if stream is not None:
+                result.signals.clear()
+                with suppress(FileNotFoundError):
+                    os.unlink(stream)
+            raise
+
+    def _run_c(self, X, D, L, seed, seeds, progress, stream=None) -> Result:
+        """The run on the C backend (see blocks.core.run.c_runtime); same results, same errors."""
+        from . import c_runtime as cbackend, log_buffers as logbuf
+        crun = cbackend.CRun(self, X, D, L, self._c_prepared)
+        self._c_prepared = crun.prepared
+        self.c_timing = crun.timing
+        self.c_python_only = {self.schedule.blocks[b].name: why
+                              for b, why in crun.gen.python_only.items()}
+        single = self.lanes is None
+        last = self.n_steps
+        k = 0
+        with np.errstate(all="ignore"):
+            while k <= last:
+                k1 = min(k + cbackend.CHUNK, last + 1)
+                snap = crun.snapshot() if single else None
+                k_bad = crun.chunk(k, k1)
+                if k_bad >= 0:  # re-run the chunk in Python, checked, to name the culprit
+                    self._diagnose((*crun.python_state(snap), 0), k, k1, k_bad)
+                k = k1
+                check_interrupted()  # an interrupt some library swallowed
+                if progress is not None:
+                    progress(min(1.0, k / (last + 1)))
+        names = self.log_names
+        log = crun.log  # (t + signals, lanes, samples): each signal's series is contiguous
+        t = log[0, 0]
+        if single:
+            signals = {n: log[i + 1, 0] for i, n in enumerate(names)}
+            result = Result(t, signals, self.solver, self.dt, seed, None)
+        else:
+            signals = {n: log[i + 1] for i, n in enumerate(names)}
+            bad = np.where(crun.KBAD >= 0, crun.KBAD * self.dt, np.nan)
+            result = Result(t, signals, self.solver, self.dt, seed, bad)
+        finite = bool(np.isfinite(log).all())
+        if stream is not None:  # the C loop logs into memory; the NPZ is written after it
+            with logbuf.opened(logbuf.StreamLog(names, len(t), self.lanes, stream)) as out:
+                out.add_arrays(result.t, result.signals)
+                result.t, result.signals = out.finish()
+            del log
+        if not finite:
+            self._checked_log(result, seed, seeds, stream)
+        return result
+
+    def final_state(self, seed: int = 0) -> tuple:
+        """The continuous states at t_end, without logging anything."""
+        with self._user_errors():
+            X, D, L = self._initial(seed, None)
+            with np.errstate(all="ignore"):
+                _, X, _, _ = self._fast(0, self.n_steps + 1, X, D, L, lambda row: None)
+        return X
+
+    def _check_log(self, result: Result, seed, seeds) -> None:
+        """A NaN in a logged signal the states did not see also stops the run.
+
+        In a batch run it marks the variant as diverged (its first bad logged
+        time joins ``Result.diverged``) and the other variants go on.
+        """
+        if self.lanes is not None:
+            for values in result.signals.values():
+                bad = ~np.isfinite(values)
+                if bad.any():
+                    first = np.where(bad.any(axis=1), result.t[np.argmax(bad, axis=1)], np.nan)
+                    result.diverged = np.fmin(result.diverged, first)
+            return
+        for name, values in result.signals.items():
+            bad = ~np.isfinite(values)
+            if bad.any():
+                i = int(np.argmax(bad))
+                k = int(round(result.t[i] / self.dt))
+                X, D, L = self._initial(seed, seeds)
+                # re-run from the start with checks: it names the first bad block
+                self._diagnose((X, D, L, 0), 0, k + 1, k)
+                raise Divergence(f"signal blew up: '{name}' is {_show_bad(values[i])} at "
+                                 f"t = {result.t[i]:.6g} s", *name.rsplit(".", 1), result.t[i])
+
+    def _diagnose(self, start, k0, k1, k_bad) -> None:
+        """Re-run the failed chunk with a check after every block call."""
+        X, D, L, _ = start
+        if any(not getattr(b, "rerunnable", True) for b in self.schedule.blocks):
+            self._raise_from_state(k_bad, X, L)
+        from ..compile import python_loop as codegen
+        tab = codegen.SOLVERS[self.solver]
+        src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
+                               self.log_every, self.n_steps, batch=False, checked=True)
+        checked = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
+        _, X, _, L = checked(k0, min(k1, k_bad + 1), X, D, L, [].append)
+        self._raise_from_state(k_bad, X, L)
+
+    def _raise_from_state(self, k_bad, X, L=()):
+        """No block call gave a NaN or inf: name the state or held signal that did, or
+        the largest one (finite values near the float limit overflow when summed)."""
+        t = k_bad * self.dt
+        sched = self.schedule
+        held = [(b.name, p.name) for b in sched.blocks if b.is_discrete for p in b.outputs]
+        named = ([tuple(n.split(".", 1)) + ("state",) for n in sched.state_names]
+                 + [h + ("output",) for h in held])
+        values = [np.max(np.abs(np.asarray(v, dtype=float))) for v in tuple(X) + tuple(L)]
+        pairs = list(zip(named, values))
+        if pairs:
+            with np.errstate(invalid="ignore"):
+                bad = [p for p in pairs if not np.isfinite(p[1])]
+            (block, port, kind), v = bad[0] if bad else max(pairs, key=lambda p: p[1])
+            if bad or v > 1e300:
+                how = _show_bad(v) if bad else f"{v:.3g}, too close to the float limit 1.8e308"
+                raise Divergence(f"the run diverged at t = {t:.6g} s (step {k_bad}): {kind} "
+                                 f"'{block}.{port}' is {how}; check the block's parameters "
+                                 "and initial values, or reduce dt", block, port, t)
+        raise Divergence(f"the run diverged (a NaN or inf) at t = {t:.6g} s "
+                         f"(step {k_bad}); reduce dt or check the parameters", t=t)
+
+
+def _discard(row) -> None:
+    pass
+
+
+def _show_bad(v) -> str:
+    a = np.asarray(v, dtype=float)
+    if np.isnan(a).any():
+        return "NaN"
+    return "inf" if (a > 0).any() else "-inf"
+
+
+def simulate(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",
+             log: Sequence[str] | None = None, log_every: int = 1, seed: int = 0,
+             progress: Callable[[float], None] | None = None,
+             backend: str = "python", stream=None) -> Result:
+    """Simulate ``diagram`` from 0 to ``t_end`` with a fixed step ``dt``.
+
+    Parameters
+    ----------
+    diagram : Diagram
+    t_end, dt : float
+        End time and base step in seconds; ``t_end`` must be a multiple of ``dt``.
+    solver : {"rk4", "heun", "euler"}
+    log : list of "block.port", optional
+        Signals to log; all output ports by default.
+    log_every : int
+        Log every k-th step.
+    seed : int
+        Seed for every random block (each block draws from its own stream).
+    backend : {"python", "c"}
+        ``c`` compiles the loop to C (see docs/c-backend.md); same results.
+    stream : path, optional
+        Write the log to this NPZ chunk by chunk (memory stays bounded); the
+        result's arrays are then read-only memory maps of it.
+
+    Returns
+    -------
+    Result
+    """
+    sim = Simulator(diagram, dt, t_end, solver, log, log_every, backend=backend)
+    return sim.run(seed=seed, progress=progress, stream=stream)
