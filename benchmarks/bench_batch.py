@@ -10,7 +10,7 @@
    and a long one cannot). Printed: the ratio single-run time / (batch time /
    lanes) (target >= 50), run only and with building and compiling included,
    on Python also the batch loop as written (without the rewrite of
-   blocks/core/lanepasses.py and the traced blocks, timed interleaved: what
+   blocks/core/compile/batch_passes.py and the traced blocks, timed interleaved: what
    the rewrite gains), and what bounds the ratio, from numbers measured in
    the same run:
 

@@ -3,7 +3,7 @@ starts it: the real CLI in a new process each time.
 
 Each run sets ``DIVESIM_PROFILE=1`` and reads the phase split the CLI prints
 to stderr (import, parse, compile, checks, simulate, write; see
-``blocks/core/phases.py``); the Python start-up is the wall time left over.
+``blocks/core/util/phases.py``); the Python start-up is the wall time left over.
 A fresh cache folder is used, so the first run pays for everything (fuzzy
 table, schema validation, the full checks) and the others read the user
 cache as a rerun would. Also timed: ``python -c "import blocks"`` against

@@ -5,7 +5,7 @@ simulation.t_end=2000`` (a long run; the check cache off, so that the checks
 import python-control and scipy after the lock), waits until it holds its output lock,
 sleeps ``delay`` seconds, sends SIGINT and times the exit. A signal that lands
 while the run's checks import python-control and scipy is held until that
-import is done (see blocks/core/cleanup.py), so it takes longer than one that
+import is done (see blocks/core/util/interrupts.py), so it takes longer than one that
 lands in the simulation. The baseline in the same run is a late delay
 (``--baseline``, default 8 s, well into the simulation). Printed: the exit
 codes seen (all must be 130), the median and the largest signal-to-exit time

@@ -1,6 +1,10 @@
-"""The divesim framework core: blocks, diagrams, compilation and simulation.
+"""The divesim framework core, in layers (each imports only those below it):
 
-It knows nothing about AUVs; block libraries live in sibling packages.
+``errors`` < ``util`` < ``io`` < ``model`` < ``load`` | ``compile`` < ``run`` < ``analysis``.
+
+It speaks of signals, blocks and loops only; the block libraries live in
+sibling packages (``blocks.std``, ``blocks.auv``). Users import the public
+surface, :mod:`blocks`; ``docs/architecture.md`` says what each layer holds.
 """
 from .model.block import REGISTRY, Block, Param, register
 from .model.diagram import Diagram, Schedule

@@ -112,7 +112,7 @@ def trim_block(block: Block, fixed_x: dict[str, float] | None = None,
     if res > 1e-8:
         raise UserError(f"no trim of block '{block.name}' with {fixed_x or ''} {fixed_u or ''} "
                         f"and derivatives {target_dx or 'zero'}: the best point leaves a "
-                        f"residual of {res:.3g} (e.g. a dive rate above what the plant can do)")
+                        f"residual of {res:.3g} (e.g. a rate above what the block can reach)")
     return dict(zip(xs, x)), dict(zip(us, u))
 
 
