@@ -19,7 +19,8 @@ def test_python_api_example_runs_and_settles(capsys):
 
 def test_the_readme_commands_are_the_ci_commands():
     lines = README.read_text().splitlines()
-    first = lines[lines.index("```bash") + 1: lines.index("```bash") + 3]
-    assert first[0].startswith("pip install -e . && divesim run diagrams/")
-    ci = (README.parent / ".ci" / "run").read_text()
-    assert first[1] in ci
+    first = lines[lines.index("```bash") + 1: lines.index("```bash") + 4]
+    assert first[0] == "python3 -m venv .venv && . .venv/bin/activate"
+    assert first[1].startswith("pip install -e . && divesim run diagrams/")
+    ci = (README.parent / ".ci" / "run").read_text().splitlines()
+    assert first[0] in ci and first[2] in ci
