@@ -10,8 +10,8 @@ import numpy as np
 from ..core.analysis import check_table as _registry
 from ..core.util import phases
 from ..core.util.interrupts import check_interrupted
-from ..core.errors import DiagramError, UserError
-from ..core.load.loader import DiagramFile, _where
+from ..core.errors import DiagramError, UserError, where as _where
+from ..core.load.loader import DiagramFile
 from ..core.util.phases import phase
 from ..core.io.plot import default_panels, figure_png, panel_signals
 from ..core.io.results import expected_size, write_run

@@ -34,7 +34,7 @@ def spec_from_file(df) -> SweepSpec:
     spec = SweepSpec()
     if raw is None:
         return spec
-    from ..core.load.loader import _where
+    from ..core.errors import where as _where
     file = df.path
 
     def loc(*path):

@@ -25,6 +25,17 @@ class Loc:
         return ":".join(parts)
 
 
+def where(locs: dict, path: tuple, file: str) -> Loc:
+    """The location of ``path`` in ``locs`` (a loaded diagram's map from key paths to places).
+
+    A path not in the map falls back to its nearest parent in it, and then to ``file``.
+    """
+    path = tuple(path)
+    while path and path not in locs:
+        path = path[:-1]
+    return locs.get(path, Loc(file))
+
+
 class UserError(Exception):
     """A mistake in the user's input: shown as a message, exit code 2."""
 

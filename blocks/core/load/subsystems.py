@@ -12,12 +12,13 @@ and a parent uses it as ``auto: {type: subsystem, file: loop.yaml, params:
 :func:`embed` reads every subsystem file (recursively, a cycle of files is
 an error naming it) into the parent's data when the diagram is loaded, so
 that the data alone describes the diagram (a sweep's workers rebuild it
-without reading files). :func:`flatten` adds the leaf blocks under their
-path (``auto.ctrl``) and the wires between leaves: nothing of the subsystem
-is left at run time but its interface, ``Diagram.subsystems[path]`` (a
+without reading files). :func:`flatten` builds every diagram level, the
+top one too: it adds the leaf blocks (:func:`build_block`) under their path
+(``auto.ctrl``) and the wires between leaves. Nothing of the subsystem is
+left at run time but its interface, ``Diagram.subsystems[path]`` (a
 :class:`Ports`: which leaf inputs each inport feeds, which leaf output each
-outport is), which ``divesim fmu export --subsystem`` reads. The locations of a subsystem's keys point into its own
-file.
+outport is), which ``divesim fmu export --subsystem`` reads. The locations
+of a subsystem's keys point into its own file.
 """
 from __future__ import annotations
 
@@ -25,10 +26,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import user_blocks as plugins
-from ..model.diagram import Diagram, split_port
-from ..errors import Loc, UserError, did_you_mean
+from ..errors import DiagramError, ParamError, UserError, did_you_mean, where
 from ..model.arithmetic import ExpressionError
-from ..model.parameters import _value, evaluate_section
+from ..model.block import REGISTRY
+from ..model.diagram import Diagram, split_port
+from ..model.parameters import evaluate_section, parameter_value, resolve
+from .schema import check_schema
+from .yaml_source import read
 
 TYPE = "subsystem"
 INPORT = "in"          # the pseudo-block whose ports are a subsystem's inports
@@ -36,31 +40,25 @@ EMBED = "__diagram__"  # where a subsystem block's spec holds its file's data
 FILE = "__file__"      # where that data holds its file name
 
 
-def _where(locs, path, file) -> Loc:
-    from .loader import _where as where
-    return where(locs, path, file)
-
-
 # ---------------------------------------------------------------- loading
 def embed(data: dict, locs: dict, file: str, stack: tuple = ()) -> None:
     """Read the files of ``data``'s subsystem blocks into their specs (recursively)."""
-    from .loader import check_schema, read
     stack = stack or (str(Path(file).resolve()),)
     plugins.import_all(data.get("imports") or [], locs, file)
     for name, spec in data["blocks"].items():
         if spec.get("type") != TYPE:
             continue
-        where = lambda *p: _where(locs, ("blocks", name) + p, file)  # noqa: E731
+        at = lambda *p: where(locs, ("blocks", name) + p, file)  # noqa: E731
         child = str(Path(file).parent / Path(spec["file"]).expanduser())
         key = str(Path(child).resolve())
         if key in stack:
             chain = " -> ".join(Path(f).name for f in stack[stack.index(key):] + (key,))
             raise UserError(f"subsystem '{name}': recursive inclusion {chain}; a diagram "
-                            "cannot contain itself", where("file"))
+                            "cannot contain itself", at("file"))
         if not Path(child).is_file():
             raise UserError(f"subsystem '{name}': no such file '{spec['file']}' (looked for "
                             f"{child}; a subsystem's file is relative to the diagram)",
-                            where("file"))
+                            at("file"))
         cdata, clocs = read(child)
         check_schema(cdata, clocs, child)
         embed(cdata, clocs, child, stack + (key,))
@@ -82,16 +80,14 @@ class Ports:
 def flatten(diagram: Diagram, data: dict, locs: dict, file: str, base: tuple = (),
             prefix: str = "", given: dict | None = None) -> Ports:
     """Add the leaf blocks and wires of one diagram level (and its subsystems) to ``diagram``."""
-    from .loader import build_block
+    def at(*path):
+        return where(locs, base + path, file)
 
-    def where(*path):
-        return _where(locs, base + path, file)
-
-    env = evaluate_section(data.get("parameters"), lambda p: where("parameters", *p), given)
+    env = evaluate_section(data.get("parameters"), lambda p: at("parameters", *p), given)
     inports = list(data.get("inports") or [])
     if inports and INPORT in data["blocks"]:
         raise UserError(f"a subsystem with inports cannot have a block named '{INPORT}': "
-                        f"wires read its inports as {INPORT}.PORT", where("blocks", INPORT, "__key__"))
+                        f"wires read its inports as {INPORT}.PORT", at("blocks", INPORT, "__key__"))
     subs: dict[str, Ports] = {}
     for name, spec in data["blocks"].items():
         if spec["type"] == TYPE:
@@ -102,7 +98,7 @@ def flatten(diagram: Diagram, data: dict, locs: dict, file: str, base: tuple = (
     ports = Ports(file, {p: [] for p in inports})
     wired: set[tuple[str, str]] = set()
     for i, line in enumerate(data["wires"]):
-        loc = where("wires", i)
+        loc = at("wires", i)
         src, _, dsts = line.partition("->")
         sb, sp = split_port(src, loc)
         if sb == INPORT and inports:
@@ -139,9 +135,9 @@ def flatten(diagram: Diagram, data: dict, locs: dict, file: str, base: tuple = (
             if targets and (name, port) not in wired:
                 raise UserError(f"inport '{name}.{port}' of subsystem '{name}' is not "
                                 f"connected: add a wire such as 'SOURCE.PORT -> {name}.{port}'",
-                                where("blocks", name, "__key__"))
+                                at("blocks", name, "__key__"))
     for port, ref in (data.get("outports") or {}).items():
-        loc = where("outports", port)
+        loc = at("outports", port)
         ob, op = split_port(ref, loc)
         if ob == INPORT and inports:
             raise UserError(f"outport '{port}': a subsystem's outport must be the output of "
@@ -177,13 +173,53 @@ def _subsystem(diagram, name, spec, env, locs, file, base, prefix) -> Ports:
         at = base + ("blocks", name, "params", key)
         if key not in params:
             raise UserError(f"subsystem '{name}' ({child[FILE]}) has no parameter '{key}'"
-                            f"{did_you_mean(key, params)}", _where(locs, at + ("__key__",), file))
+                            f"{did_you_mean(key, params)}", where(locs, at + ("__key__",), file))
         try:
-            given[key] = _value(value, env, f"parameter '{key}' of subsystem '{name}'")
+            given[key] = parameter_value(value, env, f"parameter '{key}' of subsystem '{name}'")
         except ExpressionError as exc:
             raise UserError(f"parameter '{key}' of subsystem '{name}': {exc}",
-                            _where(locs, at, file)) from None
+                            where(locs, at, file)) from None
     ports = flatten(diagram, child, locs, child[FILE], base + ("blocks", name, EMBED),
                     f"{prefix}{name}.", given)
     diagram.subsystems[prefix + name] = ports
     return ports
+
+
+def build_block(name: str, spec: dict, full_name: str, env: dict, locs: dict, file: str,
+                base: tuple = ()):
+    """One leaf block from its spec, its parameter expressions evaluated with ``env``.
+
+    ``base`` is the path of the diagram level in ``locs``; ``full_name`` the
+    block's name in the flattened diagram.
+    """
+    def at(*path):
+        return where(locs, base + ("blocks", name) + path, file)
+
+    type_name = spec["type"]
+    cls = REGISTRY.get(type_name)
+    if cls is None:
+        cls = plugins.find(type_name)
+    if cls is None:
+        raise UserError(f"block '{name}': unknown block type '{type_name}'"
+                        f"{did_you_mean(type_name, REGISTRY)}; `divesim blocks` lists them",
+                        at("type"))
+    values = {k: v for k, v in spec.items() if k != "type"}
+    for key, value in values.items():
+        if key in cls.params:
+            try:
+                values[key] = resolve(value, cls.params[key].kind, env)
+            except ExpressionError as exc:
+                raise UserError(f"parameter '{key}' of block '{name}': {exc}", at(key)) from None
+    # file names a block declares in ``file_params`` are relative to the diagram's folder
+    for key in getattr(cls, "file_params", ()):
+        if isinstance(values.get(key), str) and values[key]:
+            values[key] = str(Path(file).parent / Path(values[key]).expanduser())
+    try:
+        with plugins.guard(cls, name, at()):
+            block = cls(full_name, **values)
+    except ParamError as exc:
+        path = (exc.param,) if exc.param in cls.params else (exc.param, "__key__")
+        raise UserError(exc.message + plugins.origin(cls), at(*path)) from None
+    except DiagramError as exc:
+        raise UserError(exc.message + plugins.origin(cls), at()) from None
+    return block, at("__key__")

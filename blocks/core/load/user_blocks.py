@@ -30,7 +30,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from ..model.block import REGISTRY, Block, register
-from ..errors import Loc, SimulationError, UserError
+from ..errors import Loc, SimulationError, UserError, where
 
 GROUP = "divesim.blocks"
 _PACKAGE_DIRS = tuple(str(resources.files(name)) for name in ("blocks", "fmu"))  # divesim's own code
@@ -88,9 +88,8 @@ def _describe(exc: BaseException, cls=None) -> str:
 # ---------------------------------------------------------------- imports: and entry points
 def import_all(items, locs: dict, file: str) -> None:
     """Import a diagram's ``imports:`` (module names, or ``.py`` files relative to ``file``)."""
-    from .loader import _where
     for i, item in enumerate(items):
-        import_one(item, Path(file).parent, _where(locs, ("imports", i), file))
+        import_one(item, Path(file).parent, where(locs, ("imports", i), file))
 
 
 def import_one(item: str, folder: Path, loc: Loc | None = None) -> None:

@@ -38,7 +38,7 @@ def _deps(value: Any, known) -> set[str]:
     return _names(value) & set(known)
 
 
-def _value(value: Any, env: dict, what: str):
+def parameter_value(value: Any, env: dict, what: str):
     """A parameter's value: float, array, or nested list of them."""
     if isinstance(value, bool):
         raise ExpressionError(f"{what} must be a number, an expression or a list, got {value!r}")
@@ -49,7 +49,7 @@ def _value(value: Any, env: dict, what: str):
     if isinstance(value, str):
         return evaluate(value, env)
     if isinstance(value, list):
-        return [_value(v, env, what) for v in value]
+        return [parameter_value(v, env, what) for v in value]
     raise ExpressionError(f"{what} must be a number, an expression or a list, got {value!r}")
 
 
@@ -92,7 +92,7 @@ def evaluate_section(section: dict | None, where: Callable[[tuple], Loc],
             for dep in sorted(_deps(section[name], section)):
                 visit(dep, path + [name])
             try:
-                env[name] = _value(section[name], env, f"parameter '{name}'")
+                env[name] = parameter_value(section[name], env, f"parameter '{name}'")
             except ExpressionError as exc:
                 raise UserError(f"parameter '{name}': {exc}", where((name,))) from None
         state[name] = 2
