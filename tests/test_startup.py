@@ -84,7 +84,7 @@ def test_run_and_check_start_without_the_command_modules(tmp_path):
 
 
 def test_the_fmu_block_type_is_registered_by_name_and_imported_on_first_use():
-    probe = ("import sys, blocks\nfrom blocks.core.load.loader import REGISTRY\n"
+    probe = ("import sys, blocks, blocks.core.load.loader\nfrom blocks.core.model.block import REGISTRY\n"
              "seen = ['fmu.block' in sys.modules, 'fmu' in REGISTRY, 'fmu.block' in sys.modules]\n"
              "seen.append(REGISTRY.get('fmu').__module__)\n"
              "print(seen, 'fmu' in sorted(REGISTRY), REGISTRY.get('nope'))")
