@@ -43,7 +43,6 @@ needed, within limits) by :mod:`fmu.archive`.
 """
 from __future__ import annotations
 
-import math
 import os
 import re
 import shlex
@@ -54,73 +53,10 @@ from pathlib import Path
 
 from blocks.core.util import interrupts as cleanup
 from blocks.core.model.block import Block, Param, StateDeclaration, register
-from blocks.core.errors import DiagramError, SimulationError, did_you_mean
-from blocks.core.model.arithmetic import ExpressionError, evaluate
+from blocks.core.errors import DiagramError, SimulationError
 
 from . import fmi
-
-
-def start_variable(by_name: dict, name: str, value, input_hint: str):
-    """The model variable a start value ``name = value`` sets, or a ValueError saying why not."""
-    if name not in by_name:
-        params = [n for n, v in by_name.items() if v.causality == "parameter"]
-        raise ValueError(f"no variable '{name}'{did_you_mean(name, params)}")
-    v = by_name[name]
-    if v.causality != "parameter":
-        raise ValueError(f"'{name}' is {'an' if v.causality[0] in 'aeiou' else 'a'} "
-                         f"{v.causality}, not a parameter"
-                         + (f"; {input_hint}" if v.causality == "input" else ""))
-    if (v.type in ("Integer", "Enumeration") and isinstance(value, (int, float))
-            and value != int(value)):
-        raise ValueError(f"'{name}' is an Integer, got {value!r}")
-    return v
-
-
-def parse_start_items(text: str | dict | None) -> list[tuple[str, object]]:
-    """``"u0=1.8, tag=abc"`` (or a mapping) as ``[("u0", "1.8"), ("tag", "abc")]``, unevaluated.
-
-    Raises :class:`ValueError` naming an item that is not ``name=value``.
-    """
-    if text is None:
-        return []
-    if isinstance(text, dict):
-        return list(text.items())
-    items = []
-    for part in (p.strip() for p in str(text).replace(";", ",").split(",")):
-        if not part:
-            continue
-        name, eq, value = part.partition("=")
-        if not eq or not name.strip():
-            raise ValueError(f"'{part}' is not name=value")
-        items.append((name.strip(), value.strip()))
-    return items
-
-
-def start_number(name: str, value):
-    """One start value as a number or bool: arithmetic (``pi/6``) or ``true``/``false``."""
-    if isinstance(value, bool):
-        return value
-    if isinstance(value, (int, float)):
-        out = value
-    elif isinstance(value, str) and value.lower() in ("true", "false"):
-        return value.lower() == "true"
-    else:
-        try:
-            out = evaluate(str(value))
-        except ExpressionError as exc:
-            raise ValueError(f"value of '{name}': {exc}") from None
-    if not math.isfinite(out):
-        raise ValueError(f"value of '{name}' must be finite, got {out}")
-    return out
-
-
-def parse_start_values(text: str | dict | None) -> dict[str, float | int | bool]:
-    """``"u0=1.8, h_int=5e-4"`` (or a mapping) as ``{"u0": 1.8, "h_int": 0.0005}``.
-
-    Values may be arithmetic (``pi/6``) or ``true``/``false``. Raises
-    :class:`ValueError` with a message naming the bad item.
-    """
-    return {name: start_number(name, value) for name, value in parse_start_items(text)}
+from .start_values import parse_start_items, start_number, start_variable
 
 
 def _port_name(variable_name: str) -> str:
@@ -140,36 +76,6 @@ def _build_hint(path: Path) -> str:
     except ValueError:  # another drive
         pass
     return f"; build it with: divesim fmu build --out {shlex.quote(folder)}"
-
-
-class _Log:
-    """fmi2 callbacks (and the fmi3 logger) collecting the FMU's log messages (for error reports)."""
-
-    def __init__(self):
-        from fmpy import calloc, free
-        from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-        self.messages: list[str] = []
-
-        def logger(env, instance, status, category, message):
-            if status >= 1:  # warnings and errors
-                text = message.decode("utf-8", "replace") if message else ""
-                self.messages.append(text)
-                del self.messages[:-20]
-
-        def log_message(env, status, category, message):  # the FMI 3.0 logger
-            logger(env, None, status, category, message)
-
-        self.log_message = log_message
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-
-    def take(self) -> str:
-        text = "; ".join(self.messages)
-        self.messages.clear()
-        return f": {text}" if text else ""
 
 
 def _release(instances: list, unzipdir: str | None, log=None) -> None:
@@ -227,7 +133,7 @@ class FmuBlock(Block):
 
         self._instances: list = []
         self._unzipdir: str | None = None
-        self._log = _Log()
+        self._log = fmi.MessageLog()
         path = Path(os.path.expanduser(self.path or ""))
         self._where = f"block '{self.name}' (fmu '{self.path}')"
         if not self.path:

@@ -157,7 +157,7 @@ def variables() -> list[Variable]:
     return out
 
 
-def _number(x: float) -> str:
+def float_text(x: float) -> str:
     """Shortest text that reads back as exactly ``x`` (in XML and in C)."""
     text = repr(float(x))
     return text if any(ch in text for ch in ".en") else text + ".0"
@@ -223,7 +223,7 @@ def model_description_xml(guid: str = "@GUID@", fmi_version: str = "2.0") -> str
         lines.append(f'      {attrs[v.kind]}>')
         real = f'unit="{v.unit}"'
         if v.start is not None:
-            real += f' start="{_number(v.start)}"'
+            real += f' start="{float_text(v.start)}"'
         if v.derivative_of is not None:
             real += f' derivative="{v.derivative_of}"'
         lines.append(f'      <Real {real}/>')
@@ -250,7 +250,7 @@ def _units_xml(vs: list[Variable]) -> list[str]:
         lines.append(f'      <BaseUnit {exps}/>' if exps else '      <BaseUnit/>')
         if unit in DISPLAY_UNITS:
             dname, factor = DISPLAY_UNITS[unit]
-            lines.append(f'      <DisplayUnit name="{dname}" factor="{_number(factor)}"/>')
+            lines.append(f'      <DisplayUnit name="{dname}" factor="{float_text(factor)}"/>')
         lines.append('    </Unit>')
     return lines + ['  </UnitDefinitions>', '']
 
@@ -295,7 +295,7 @@ def _model_description_xml3(guid: str) -> str:
     for v in vs:
         extra = f' unit="{v.unit}"'
         if v.start is not None:
-            extra += f' start="{_number(v.start)}"'
+            extra += f' start="{float_text(v.start)}"'
         if v.derivative_of is not None:
             extra += f' derivative="{v.derivative_of - 1}"'  # the state's value reference
         lines.append(f'    <Float64 name={quoteattr(v.name)} valueReference="{v.vr}" '
@@ -339,7 +339,7 @@ def params_header(guid: str) -> str:
     ]
     out += [f"#define VR_{v.cname} {v.vr}  /* {v.name} [{v.unit}] {v.kind} */" for v in vs]
     out += ["", "#define REAL_START_VALUES { \\"]
-    out += [f"    {_number(v.start or 0.0)}, /* {v.name} */ \\" for v in vs]
+    out += [f"    {float_text(v.start or 0.0)}, /* {v.name} */ \\" for v in vs]
     out += ["}", "", "#define REAL_NAMES { \\"]
     out += [f'    "{v.name}", \\' for v in vs]
     out += ["}", "", "#define REAL_KINDS { \\"]
@@ -383,7 +383,8 @@ def fmi_headers_dir() -> Path:
     return Path(os.path.dirname(fmpy.__file__)) / "c-code"
 
 
-def _platform_dir(fmi_version: str) -> str:
+def platform_dir(fmi_version: str) -> str:
+    """The FMU's ``binaries/`` folder for this platform (x86_64 Linux only)."""
     if sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64"):
         return "linux64" if fmi_version == "2.0" else "x86_64-linux"
     raise FmuBuildError(f"building the FMU is supported on x86_64 Linux only, "
@@ -409,8 +410,9 @@ def compile_binary(source_dir: Path, out_file: Path, fmi_version: str = "2.0") -
                             f"  {' '.join(command)}\n{result.stderr.strip()}")
 
 
-def _zip_write(zf: zipfile.ZipFile, name: str, data: bytes, executable: bool = False) -> None:
-    info = zipfile.ZipInfo(name, date_time=(1980, 1, 1, 0, 0, 0))  # reproducible
+def zip_write(zf: zipfile.ZipFile, name: str, data: bytes, executable: bool = False) -> None:
+    """Add ``name`` to an FMU archive, with a fixed date so that builds are reproducible."""
+    info = zipfile.ZipInfo(name, date_time=(1980, 1, 1, 0, 0, 0))
     info.compress_type = zipfile.ZIP_DEFLATED
     info.external_attr = (0o755 if executable else 0o644) << 16
     zf.writestr(info, data)
@@ -431,7 +433,7 @@ def build_fmu(out_path: str | Path, fmi_version: str = "2.0") -> Path:
     target.parent.mkdir(parents=True, exist_ok=True)
     guid = instantiation_token(fmi_version)
     xml = model_description_xml(guid, fmi_version)
-    binary_dir = _platform_dir(fmi_version)
+    binary_dir = platform_dir(fmi_version)
     with tempfile.TemporaryDirectory(prefix="auvfmu-") as tmp:
         sources = Path(tmp) / "sources"
         sources.mkdir()
@@ -444,11 +446,11 @@ def build_fmu(out_path: str | Path, fmi_version: str = "2.0") -> Path:
         library = Path(tmp) / f"{MODEL_IDENTIFIER}.so"
         compile_binary(sources, library, fmi_version)
         with atomic_path(target, 0o644) as partial, zipfile.ZipFile(partial, "w") as zf:
-            _zip_write(zf, "modelDescription.xml", xml.encode())
-            _zip_write(zf, f"binaries/{binary_dir}/{MODEL_IDENTIFIER}.so",
+            zip_write(zf, "modelDescription.xml", xml.encode())
+            zip_write(zf, f"binaries/{binary_dir}/{MODEL_IDENTIFIER}.so",
                        library.read_bytes(), executable=True)
             for name in sorted(files):
-                _zip_write(zf, f"sources/{name}", files[name].encode())
+                zip_write(zf, f"sources/{name}", files[name].encode())
     return target
 
 

@@ -57,7 +57,8 @@ def prefix_of(subsystem: str | None) -> str:
     return f"{subsystem}." if subsystem else ""
 
 
-def _identifier(name: str) -> str:
+def c_identifier(name: str) -> str:
+    """``name`` as a C identifier (the FMU's model identifier): other characters as ``_``."""
     out = "".join(c if c.isalnum() or c == "_" else "_" for c in name)
     return out if out and not out[0].isdigit() else f"m_{out}"
 
@@ -88,7 +89,7 @@ class Export:
         from .params import block_params
         src = df.diagram
         default = Path(df.path).stem + (f"_{subsystem.replace('.', '_')}" if subsystem else "")
-        self.name = _identifier(name or default)
+        self.name = c_identifier(name or default)
         sim = df.simulation
         self.dt, self.solver = float(sim["dt"]), sim["solver"]
         self.t_end, self.seed = float(sim["t_end"]), int(sim["seed"])
@@ -413,7 +414,7 @@ long model_do_step(double r[N_REAL], double H) {
         files["params.h"] = self.params_h(token)
         files["buildDescription.xml"] = build_description(self.name, version)
         xml = model_description(self, token, version)
-        binary_dir = _build._platform_dir(version)
+        binary_dir = _build.platform_dir(version)
         with tempfile.TemporaryDirectory(prefix="dvfmu-") as tmp:
             sources = Path(tmp) / "sources"
             sources.mkdir()
@@ -422,11 +423,11 @@ long model_do_step(double r[N_REAL], double H) {
             library = Path(tmp) / f"{self.name}.so"
             _build.compile_binary(sources, library, version)
             with atomic_path(target, 0o644) as partial, zipfile.ZipFile(partial, "w") as zf:
-                _build._zip_write(zf, "modelDescription.xml", xml.encode())
-                _build._zip_write(zf, f"binaries/{binary_dir}/{self.name}.so",
+                _build.zip_write(zf, "modelDescription.xml", xml.encode())
+                _build.zip_write(zf, f"binaries/{binary_dir}/{self.name}.so",
                                   library.read_bytes(), executable=True)
                 for n in sorted(files):
-                    _build._zip_write(zf, f"sources/{n}", files[n].encode())
+                    _build.zip_write(zf, f"sources/{n}", files[n].encode())
         return target
 
 

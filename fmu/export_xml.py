@@ -72,7 +72,7 @@ def _variable(v, vr: int, v3: bool, derivative_of, attrs: str, unit: str, num) -
 
 def model_description(ex, token: str, version: str) -> str:
     """The text of ``modelDescription.xml`` of Export ``ex`` (FMI 2.0 or 3.0)."""
-    num = _build._number
+    num = _build.float_text
     vs = ex.variables()
     desc = quoteattr(f"divesim diagram {ex.schedule.diagram.name}: {ex.solver}, "
                      f"dt = {ex.dt:g} s; a doStep takes H/dt steps")

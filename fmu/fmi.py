@@ -296,3 +296,33 @@ class Instance:
             raise RuntimeError("the event iteration did not settle in 1000 rounds")
         fmu.enterContinuousTimeMode()
         return changed, False, (float(t_next) if defined else None)
+
+
+class MessageLog:
+    """fmi2 callbacks (and the fmi3 logger) collecting the FMU's log messages (for error reports)."""
+
+    def __init__(self):
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+        self.messages: list[str] = []
+
+        def logger(env, instance, status, category, message):
+            if status >= 1:  # warnings and errors
+                text = message.decode("utf-8", "replace") if message else ""
+                self.messages.append(text)
+                del self.messages[:-20]
+
+        def log_message(env, status, category, message):  # the FMI 3.0 logger
+            logger(env, None, status, category, message)
+
+        self.log_message = log_message
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+
+    def take(self) -> str:
+        text = "; ".join(self.messages)
+        self.messages.clear()
+        return f": {text}" if text else ""

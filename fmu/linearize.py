@@ -35,7 +35,8 @@ import numpy as np
 from blocks.core.util import interrupts as cleanup
 from blocks.core.errors import UserError, did_you_mean
 
-from .block import start_variable
+from . import fmi
+from .start_values import parse_start_values, start_variable
 
 _REAL = ("Real", "Float64")
 
@@ -146,8 +147,7 @@ class _Session:
             self.fmu = FMU3Model(**kwargs)
             self.call("instantiation", self.fmu.instantiate, logMessage=log)
         else:
-            from fmu.block import _Log
-            self._log = _Log()
+            self._log = fmi.MessageLog()
             self.messages = self._log.messages
             from fmpy.fmi2 import FMU2Model
             self.fmu = FMU2Model(**kwargs)
@@ -239,8 +239,6 @@ def linearization(path, x=None, u=None, start_values=None, t: float = 0.0) -> Fm
     start values). ``start_values`` sets parameters (a mapping or
     ``"name=value, ..."``) before initialization, as the ``fmu`` block does.
     """
-    from fmu.block import parse_start_values
-
     archive = _read(path)
     path, md = archive.path, archive.md
     states, inputs, outputs = _signals(md)

@@ -35,14 +35,14 @@ def full_disk_halfway(monkeypatch):
 def zip_fails_after_first_entry(monkeypatch):
     """An FMU's zip fails (full disk) after its first entry is written."""
     import fmu.build as fb
-    real, calls = fb._zip_write, []
+    real, calls = fb.zip_write, []
 
     def write(zf, name, data, executable=False):
         if calls:
             raise OSError(errno.ENOSPC, "No space left on device")
         calls.append(name)
         real(zf, name, data, executable)
-    monkeypatch.setattr(fb, "_zip_write", write)
+    monkeypatch.setattr(fb, "zip_write", write)
 
 
 def only_the_old_file(path: Path) -> None:

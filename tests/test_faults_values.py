@@ -161,7 +161,7 @@ def test_linearize_never_crashes(cli, args):
 
 @pytest.mark.parametrize("text", ["u0=inf", "u0=1e400", "h_int=-inf", {"u0": math.nan}])
 def test_fmu_start_values_must_be_finite(text):
-    from fmu.block import parse_start_values
+    from fmu.start_values import parse_start_values
     with pytest.raises(ValueError, match="must be finite"):
         parse_start_values(text)
     assert parse_start_values("u0=1.8, flag=true") == {"u0": 1.8, "flag": True}

@@ -18,7 +18,8 @@ from blocks.core.errors import DiagramError, SimulationError, UserError
 from blocks.core.load.loader import load
 from blocks.core.run.simulator import Simulator
 from fmu import build as fmubuild
-from fmu.block import FmuBlock, parse_start_values
+from fmu.block import FmuBlock
+from fmu.start_values import parse_start_values
 
 DIAGRAMS = Path(__file__).resolve().parents[1] / "diagrams"
 
