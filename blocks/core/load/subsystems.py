@@ -170,15 +170,15 @@ def _subsystem(diagram, name, spec, env, locs, file, base, prefix) -> Ports:
     params = child.get("parameters") or {}
     given = {}
     for key, value in (spec.get("params") or {}).items():
-        at = base + ("blocks", name, "params", key)
+        path = base + ("blocks", name, "params", key)
         if key not in params:
             raise UserError(f"subsystem '{name}' ({child[FILE]}) has no parameter '{key}'"
-                            f"{did_you_mean(key, params)}", where(locs, at + ("__key__",), file))
+                            f"{did_you_mean(key, params)}", where(locs, path + ("__key__",), file))
         try:
             given[key] = parameter_value(value, env, f"parameter '{key}' of subsystem '{name}'")
         except ExpressionError as exc:
             raise UserError(f"parameter '{key}' of subsystem '{name}': {exc}",
-                            where(locs, at, file)) from None
+                            where(locs, path, file)) from None
     ports = flatten(diagram, child, locs, child[FILE], base + ("blocks", name, EMBED),
                     f"{prefix}{name}.", given)
     diagram.subsystems[prefix + name] = ports
