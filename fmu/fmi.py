@@ -299,7 +299,7 @@ class Instance:
 
 
 class MessageLog:
-    """fmi2 callbacks (and the fmi3 logger) collecting the FMU's log messages (for error reports)."""
+    """fmi2 callbacks (and the fmi3 logger) keeping the FMU's last messages for error reports."""
 
     def __init__(self):
         from fmpy import calloc, free
