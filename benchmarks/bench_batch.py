@@ -110,9 +110,8 @@ def as_written(sim):
     """``sim`` (a Python batch) running its loop as generated, without the rewrite of
     blocks.core.compile.batch_passes and without traced blocks (the same bits)."""
     from blocks.core.compile import python_loop as codegen
-    src = codegen.generate(sim.schedule, codegen.SOLVERS[sim.solver], sim.dt, sim.ratios,
-                           sim.log_signals, sim.log_every, sim.n_steps, batch=True,
-                           optimize=False)
+    from dataclasses import replace
+    src = codegen.generate(replace(sim.spec, optimize=False))
     sim._fast = codegen.build(src, sim.schedule, sim.ops, sim._chk, sim._bad)
     return sim
 

@@ -498,7 +498,7 @@ class FmuBlock(Block):
         n_stages = None
         solver = getattr(context, "solver", None)
         if me and solver is not None:
-            from blocks.core.compile.python_loop import SOLVERS
+            from blocks.core.compile.loop_spec import SOLVERS
             n_stages = len(SOLVERS[solver].c)
         self._n_stages, self._stage_calls = n_stages, 0
         self._dt = float(context.dt)

@@ -80,7 +80,7 @@ class Export:
                  name: str | None = None, subsystem: str | None = None,
                  keep: list[str] | None = None, tunable: bool = True):
         from blocks.core.compile import c_loop as cgen
-        from blocks.core.compile.python_loop import SOLVERS
+        from blocks.core.compile.loop_spec import SOLVERS, LoopSpec
         from blocks.core.model.diagram import Diagram
         from blocks.core.run.simulator import RunContext, steps_per_period
         from blocks.std.sources import Constant
@@ -145,8 +145,8 @@ class Export:
             wanted: dict[int, dict[str, str]] = {}
             for i, p in enumerate(tun):
                 wanted.setdefault(at[p.block], {})[p.attr] = f"LC[{i}]"
-            gen = cgen.generate(schedule, SOLVERS[self.solver], self.dt, ratios, [], 1, 0, None,
-                                inputs=feeder_signals, outputs=out_signals,
+            spec = LoopSpec(schedule, SOLVERS[self.solver], self.dt, ratios)
+            gen = cgen.generate(spec, inputs=feeder_signals, outputs=out_signals,
                                 refuse_python_only="exporting an FMU", params=wanted, **kw)
             return gen, gen.params == wanted
 
@@ -292,6 +292,7 @@ class Export:
     def _me_c(self) -> str:
         """The Model Exchange evaluation: outputs and derivatives at r[VR_T], r[VR_X]."""
         from blocks.core.compile.c_emit import PRELUDE
+        from blocks.core.compile.c_loop import RUN_TYPES
         if not self.model_exchange:
             return r"""
 /* Co-Simulation only: outputs at the current step from the current inputs */
@@ -299,8 +300,7 @@ void model_update_derivatives(double r[N_REAL]) {
     dv_outputs(r);
 }
 """
-        src = self.gen_me.source.replace(PRELUDE, "", 1)
-        src = "\n".join(line for line in src.splitlines() if not line.startswith("typedef"))
+        src = self.gen_me.source.replace(PRELUDE, "", 1).replace(RUN_TYPES, "", 1)
         src = src.replace("int64_t dv_run(", "static int64_t dv_me(", 1)
         return "\n".join([src, *self._tables(self.gen_me.graph, "METAB"), r"""
 /* outputs and state derivatives at time r[VR_T] and state r[VR_X] from the current inputs:
@@ -309,7 +309,9 @@ void model_update_derivatives(double r[N_REAL]) {
     double x[N_X];
     (void)dv_outputs;  /* Co-Simulation reads its outputs here too (r[VR_T] = k dt) */
     memcpy(x, &r[VR_X], sizeof(x));
-    dv_me(0, 1, 1, x, 0, 0, 0, 0, METABS, METABROWS, &r[VR_P], 0, 0, &r[VR_U], &r[VR_Y], -1);
+    const dv_args a = {.lanes = 1, .X = x, .T = METABS, .TN = METABROWS, .LC = &r[VR_P],
+                       .U = &r[VR_U], .Y = &r[VR_Y], .klast = -1};
+    dv_me(0, 1, &a);
 }
 """])
 
@@ -333,8 +335,9 @@ void model_update_derivatives(double r[N_REAL]) {
 /* outputs at the current step from the current inputs (a step of length 0) */
 static int64_t dv_outputs(double r[N_REAL]) {
     int64_t k = (int64_t)r[VR_K];
-    return dv_run(k, k + 1, 1, &r[VR_X], &r[VR_D], &r[VR_L], 0, 0, TABS, TABROWS, &r[VR_P], 0,
-                  0, &r[VR_U], &r[VR_Y], k);
+    const dv_args a = {.lanes = 1, .X = &r[VR_X], .D = &r[VR_D], .Lh = &r[VR_L], .T = TABS,
+                       .TN = TABROWS, .LC = &r[VR_P], .U = &r[VR_U], .Y = &r[VR_Y], .klast = k};
+    return dv_run(k, k + 1, &a);
 }
 
 void model_set_start_values(double r[N_REAL]) {
@@ -386,9 +389,11 @@ long model_substeps(double H, double h_int) {
 long model_do_step(double r[N_REAL], double H) {
     const double n = floor(H / DT + 0.5);
     int64_t k = (int64_t)r[VR_K];
+    const dv_args a = {.lanes = 1, .X = &r[VR_X], .D = &r[VR_D], .Lh = &r[VR_L], .T = TABS,
+                       .TN = TABROWS, .LC = &r[VR_P], .U = &r[VR_U], .Y = &r[VR_Y],
+                       .klast = k + (int64_t)n};
     if (fabs(n * DT - H) > 1e-9 * (H > 1.0 ? H : 1.0)) return MODEL_STEP_NOT_MULTIPLE;
-    if (dv_run(k, k + (int64_t)n + 1, 1, &r[VR_X], &r[VR_D], &r[VR_L], 0, 0, TABS, TABROWS,
-               &r[VR_P], 0, 0, &r[VR_U], &r[VR_Y], k + (int64_t)n) >= 0) return -1;
+    if (dv_run(k, k + (int64_t)n + 1, &a) >= 0) return -1;
     r[VR_K] = (double)(k + (int64_t)n);
     r[VR_T] = r[VR_K] * DT;  /* the time Model Exchange evaluates at, kept in step */
     return (long)n;

@@ -6,6 +6,7 @@ work, never change a value, a logged sample or a diverged time.
 """
 from __future__ import annotations
 
+from dataclasses import replace
 import ast
 from pathlib import Path
 
@@ -31,9 +32,7 @@ LANES = 3
 
 def as_written(sim: Simulator) -> Simulator:
     """``sim`` running the batch loop without the rewrite."""
-    src = codegen.generate(sim.schedule, codegen.SOLVERS[sim.solver], sim.dt, sim.ratios,
-                           sim.log_signals, sim.log_every, sim.n_steps, batch=True,
-                           optimize=False)
+    src = codegen.generate(replace(sim.spec, optimize=False))
     assert "Q_" not in src[0] and "W_" not in src[0]
     sim.generated = src
     sim._fast = codegen.build(src, sim.schedule, sim.ops, sim._chk, sim._bad)
@@ -104,7 +103,8 @@ def test_the_dive_loop_is_rewritten():
     no stage value nothing reads (the depth's stage values), numbers as 0-d arrays."""
     make = batch(REPO / "diagrams" / "anfsmc_dive_5m.yaml",
                  {"plant.u0": np.array([1.2, 1.5, 1.8])})
-    src, values = make().generated
+    generated = make().generated
+    src, values = generated.source, generated.values
     run = next(n for n in ast.walk(ast.parse(src))
                if isinstance(n, ast.FunctionDef) and n.name == "run_chunk")
     body = ast.unparse(run)

@@ -7,6 +7,7 @@ error message.
 """
 from __future__ import annotations
 
+from dataclasses import replace
 import ast
 import math
 import re
@@ -35,8 +36,7 @@ DIAGRAMS = sorted(p for p in [*(REPO / "diagrams").glob("*.yaml"),
 
 def checked(sim: Simulator) -> Simulator:
     """``sim`` running the unoptimised loop, checked after every block call."""
-    src = codegen.generate(sim.schedule, codegen.SOLVERS[sim.solver], sim.dt, sim.ratios,
-                           sim.log_signals, sim.log_every, sim.n_steps, checked=True)
+    src = codegen.generate(replace(sim.spec, checked=True))
     assert "chk(" in src[0]  # as written, not rewritten
     sim._fast = codegen.build(src, sim.schedule, sim.ops, sim._chk, sim._bad)
     return sim
@@ -255,8 +255,7 @@ def test_an_error_in_a_shared_subexpression_names_its_block():
 
 def test_the_rewritten_source_is_valid_and_smaller():
     sim = Simulator(feedback(-1.0), 0.01, 1.0)
-    ref = codegen.generate(sim.schedule, codegen.SOLVERS["rk4"], 0.01, sim.ratios,
-                           sim.log_signals, 1, sim.n_steps, checked=True)[0]
+    ref = codegen.generate(replace(sim.spec, checked=True))[0]
     ast.parse(sim.generated[0])
     assert len(sim.generated[0].splitlines()) < len(ref.splitlines())
 
@@ -275,8 +274,7 @@ def test_a_long_chain_is_rewritten_without_deep_nesting():
     d.connect(prev, "x.u")
     make = lambda: Simulator(d, 0.01, 0.2, log=["x.y", "g299.y"])  # noqa: E731
     sim = make()
-    plain = codegen.generate(sim.schedule, codegen.SOLVERS["rk4"], 0.01, sim.ratios,
-                             sim.log_signals, 1, sim.n_steps, optimize=False)[0]
+    plain = codegen.generate(replace(sim.spec, optimize=False))[0]
     assert len(sim.generated[0].splitlines()) < len(plain.splitlines())  # rewritten
 
     def depth(node):

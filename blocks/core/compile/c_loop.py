@@ -11,11 +11,10 @@ of the plant and of the controller, say) are computed once.
 
 The generated function::
 
-    int64_t dv_run(int64_t k0, int64_t k1, int64_t lanes, double *X, double *D,
-                   double *Lh, double *LOG, int64_t rows, const double *const *T,
-                   const int64_t *TN, const double *LC, int64_t *KBAD, dv_cb cb)
+    int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)
 
-advances every variant (``lanes``; 1 in a single run) over steps
+with ``a`` holding ``lanes, X, D, Lh, LOG, rows, T, TN, LC, KBAD, cb, U, Y, klast``
+(:data:`RUN_TYPES`), advances every variant (``lanes``; 1 in a single run) over steps
 ``k0 <= k < k1``. ``X``, ``D``, ``Lh`` hold per variant the continuous states,
 the discrete states and the held outputs of discrete blocks; ``LOG`` the
 logged series, ``LOG[(j * lanes + lane) * rows + row]`` for column ``j``
@@ -37,7 +36,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from .c_emit import PRELUDE, CEmitter, literal
-from .python_loop import stage_blocks
+from .loop_spec import LoopSpec, stage_blocks
 from ..errors import DiagramError
 from .trace import BoundTrace, Graph, TraceError, trace_block
 
@@ -69,13 +68,29 @@ class _Untraceable(Exception):
         self.b, self.why = b, why
 
 
-def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: list[int],
-             log_every: int, last_step: int, lanes: int | None = None,
-             inputs: dict[int, str] | None = None, outputs: list[int] | None = None,
-             refuse_python_only: str | None = None,
+#: the C types of ``dv_run``'s arguments (an FMU's Model Exchange copy of the loop,
+#: in the same file, leaves them out)
+RUN_TYPES = """typedef int (*dv_cb)(int64_t b, int64_t kind, double t, const double *x, \
+const double *u, double *out);
+typedef struct dv_args {
+  int64_t lanes; double *X; double *D; double *Lh; double *LOG; int64_t rows;
+  const double *const *T; const int64_t *TN; const double *LC; int64_t *KBAD; dv_cb cb;
+  const double *U; double *Y; int64_t klast;
+} dv_args;
+"""
+#: ``dv_args``' members, unpacked into locals of the same names at the top of ``dv_run``
+_ARGS = ("const int64_t lanes = a->lanes; double *X = a->X; double *D = a->D; "
+         "double *Lh = a->Lh; double *LOG = a->LOG; const int64_t rows = a->rows;\n  "
+         "const double *const *T = a->T; const int64_t *TN = a->TN; const double *LC = a->LC; "
+         "int64_t *KBAD = a->KBAD; dv_cb cb = a->cb;\n  "
+         "const double *U = a->U; double *Y = a->Y; const int64_t klast = a->klast;")
+
+
+def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
+             outputs: list[int] | None = None, refuse_python_only: str | None = None,
              params: dict[int, dict[str, str]] | None = None, time: str | None = None,
              derivatives: str | None = None) -> Generated:
-    """C source of the loop (see the module docstring); blocks must be initialized.
+    """C source of the loop of ``spec`` (see the module docstring); blocks must be initialized.
 
     ``inputs`` maps signals to C expressions read instead of their producing
     block (an FMU's inputs, ``U[i]``); ``outputs`` lists signals written to
@@ -92,18 +107,12 @@ def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: l
     a C array the first Runge-Kutta stage's state derivatives are written to
     (the derivatives at the major step, for Model Exchange).
     """
+    schedule = spec.schedule
     inputs = inputs or {}
     params = dict(params or {})
     notes: list[str] = []
-    python_only: dict[int, str] = {}
-    probe = Graph(lanes)
-    feeders = {schedule.producer(j)[0] for j in inputs}
-    for b, blk in enumerate(schedule.blocks):
-        why = None if b in feeders else trace_block(blk, probe)
-        if why is not None:
-            python_only[b] = why
-    refuse = refuse_python_only or ("batch runs on the C backend" if lanes is not None
-                                    else None)
+    python_only = _python_only(schedule, spec.lanes, inputs)
+    refuse = refuse_python_only or ("batch runs on the C backend" if spec.batch else None)
     if refuse and python_only:
         b, why = next(iter(python_only.items()))
         blk = schedule.blocks[b]
@@ -111,12 +120,11 @@ def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: l
                            f"({why}); {refuse} needs C forms for every block"
                            + ("; run this batch with backend python" if refuse_python_only is None
                               else ""))
+    ports = _Ports(inputs, outputs or [], time or "(double)k * H", derivatives)
     while True:
         try:
             with _no_gc():  # a large graph is many small objects: no cycles to collect
-                gen = _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step,
-                                lanes, python_only, inputs, outputs or [], params,
-                                time or "(double)k * H", derivatives)
+                gen = _generate(spec, python_only, ports, params)
             gen.notes += notes
             gen.params = params
             return gen
@@ -133,6 +141,27 @@ def generate(schedule, tableau, h: float, ratios: dict[int, int], log_signals: l
             python_only[exc.b] = exc.why
 
 
+def _python_only(schedule, lanes, inputs) -> dict[int, str]:
+    """The blocks whose code does not trace alone, and why (an input's feeder is not traced)."""
+    probe = Graph(lanes)
+    feeders = {schedule.producer(j)[0] for j in inputs}
+    python_only: dict[int, str] = {}
+    for b, blk in enumerate(schedule.blocks):
+        why = None if b in feeders else trace_block(blk, probe)
+        if why is not None:
+            python_only[b] = why
+    return python_only
+
+
+@dataclass(frozen=True)
+class _Ports:
+    """What the loop reads and writes besides its states and log (an FMU's interface)."""
+    inputs: dict[int, str]
+    outputs: list[int]
+    time: str
+    derivatives: str | None
+
+
 @contextmanager
 def _no_gc():
     enabled = gc.isenabled()
@@ -144,252 +173,257 @@ def _no_gc():
             gc.enable()
 
 
-def _generate(schedule, tableau, h, ratios, log_signals, log_every, last_step, lanes,
-              python_only, inputs, outputs, params, time, derivatives) -> Generated:
-    s = schedule
-    blocks = s.blocks
-    g = Graph(lanes)
-    em = CEmitter(batch=lanes is not None)
-    nb = len(blocks)
-    discrete = [b for b in range(nb) if blocks[b].is_discrete]
-    continuous = [b for b in range(nb) if blocks[b].continuous.names]
-    held = [s.signal_of[(b, o)] for b in discrete for o in range(len(blocks[b].outputs))]
-    held_var = {j: f"L{i}" for i, j in enumerate(held)}
-    d_layout = [(b, len(blocks[b].discrete.initial)) for b in discrete if b not in python_only]
-    d_var: dict[int, list[str]] = {}
-    pos = 0
-    for b, n in d_layout:
-        d_var[b] = [f"d{pos + i}" for i in range(n)]
-        pos += n
-    nx = s.n_states
-    feeders = {s.producer(j)[0] for j in inputs}
-    bound = {b: BoundTrace(blocks[b]) for b in range(nb)
+def _generate(spec: LoopSpec, python_only, ports: _Ports, params) -> Generated:
+    blocks = spec.schedule.blocks
+    g = Graph(spec.lanes)
+    feeders = {spec.schedule.producer(j)[0] for j in ports.inputs}
+    bound = {b: BoundTrace(blocks[b]) for b in range(len(blocks))
              if b not in python_only and b not in feeders}
     for b, attrs in params.items():  # after BoundTrace saved them: restored after
         for attr, c in (attrs.items() if b in bound else ()):
             setattr(blocks[b], attr, g.leaf(c))
     try:
-        return _emit(s, g, em, tableau, h, ratios, log_signals, log_every, last_step, lanes,
-                     python_only, discrete, continuous, held, held_var, d_layout, d_var, nx,
-                     bound, inputs, outputs, time, derivatives)
+        return _CLoopWriter(spec, g, python_only, bound, ports).write()
     finally:
         for bt in bound.values():
             bt.restore()
 
 
-def _emit(s, g, em, tab, h, ratios, log_signals, log_every, last_step, lanes, python_only,
-          discrete, continuous, held, held_var, d_layout, d_var, nx, bound, inputs,
-          out_signals, time, derivatives) -> Generated:
-    blocks = s.blocks
-    sig: dict[int, object] = {}                 # signal index -> node of its current value
-    fed = {s.producer(j)[0]: g.leaf(c) for j, c in inputs.items()}  # block -> input leaf
-    poison = g.leaf("DV_UNAVAILABLE")           # an input not computed yet at this point
-    for j, v in held_var.items():
-        sig[j] = g.leaf(v)
-    x_leaf = [g.leaf(f"x{n}") for n in range(nx)]
-    d_tuple = {b: tuple(g.leaf(v) for v in d_var[b]) for b in d_var}
-    n_cb = [0]
+class _CLoopWriter:
+    """The C of one loop, traced block by block into ``self.em`` (see :func:`generate`)."""
 
-    def states(b, xs):
-        off = s.state_offset[b]
-        return tuple(xs[off:off + len(blocks[b].continuous.names)])
+    def __init__(self, spec: LoopSpec, g: Graph, python_only, bound, ports: _Ports):
+        self.spec, self.g, self.python_only, self.bound, self.ports = spec, g, python_only, bound, ports
+        self.s = s = spec.schedule
+        self.blocks = blocks = s.blocks
+        self.em = CEmitter(batch=spec.batch)
+        self.discrete = [b for b in range(len(blocks)) if blocks[b].is_discrete]
+        self.continuous = [b for b in range(len(blocks)) if blocks[b].continuous.names]
+        self.held = [s.signal_of[(b, o)] for b in self.discrete
+                     for o in range(len(blocks[b].outputs))]
+        self.held_var = {j: f"L{i}" for i, j in enumerate(self.held)}
+        self.d_layout = [(b, len(blocks[b].discrete.initial)) for b in self.discrete
+                         if b not in python_only]
+        self.d_var: dict[int, list[str]] = {}
+        pos = 0
+        for b, n in self.d_layout:
+            self.d_var[b] = [f"d{pos + i}" for i in range(n)]
+            pos += n
+        self.nx = s.n_states
+        self.sig: dict[int, object] = {}                 # signal index -> node of its value
+        self.fed = {s.producer(j)[0]: g.leaf(c) for j, c in ports.inputs.items()}  # block -> leaf
+        self.poison = g.leaf("DV_UNAVAILABLE")           # an input not computed yet here
+        for j, v in self.held_var.items():
+            self.sig[j] = g.leaf(v)
+        self.x_leaf = [g.leaf(f"x{n}") for n in range(self.nx)]
+        self.d_tuple = {b: tuple(g.leaf(v) for v in self.d_var[b]) for b in self.d_var}
+        self.n_cb = 0
+        self.t_major = g.leaf("t")
 
-    def inputs(b):
-        return tuple(sig.get(j, poison) for j in s.input_signals[b])
+    # -- one block's values
+    def states(self, b, xs):
+        off = self.s.state_offset[b]
+        return tuple(xs[off:off + len(self.blocks[b].continuous.names)])
 
-    def check_poison(b, nodes):
-        if poison not in inputs(b):
+    def inputs(self, b):
+        return tuple(self.sig.get(j, self.poison) for j in self.s.input_signals[b])
+
+    def check_poison(self, b, nodes):
+        if self.poison not in self.inputs(b):
             return
         stack, seen = list(nodes), set()
         while stack:
             n = stack.pop()
-            if n is poison:
+            if n is self.poison:
                 raise _Untraceable(b, "an output uses an input it does not declare as "
                                    "direct feedthrough")
             if id(n) not in seen:
                 seen.add(id(n))
                 stack.extend(n.args)
 
-    def callback(b, kind, tvar, xs):
+    def callback(self, b, kind, tvar, xs):
         """C lines calling block b back; returns the C names of its results."""
-        blk = blocks[b]
-        i = n_cb[0]
-        n_cb[0] += 1
+        blk, em = self.blocks[b], self.em
+        i = self.n_cb
+        self.n_cb += 1
         nout = len(blk.outputs) if kind == 0 else (len(blk.continuous.names) if kind == 1 else 0)
-        us = [em.expr(n) if n is not poison else "0.0" for n in inputs(b)]
+        us = [em.expr(n) if n is not self.poison else "0.0" for n in self.inputs(b)]
         em.line(f"double cbu{i}[{max(1, len(us))}] = {{{', '.join(us) or '0.0'}}};")
-        xv = [em.expr(n) for n in states(b, xs)] if blk.continuous.names else []
+        xv = [em.expr(n) for n in self.states(b, xs)] if blk.continuous.names else []
         em.line(f"double cbx{i}[{max(1, len(xv))}] = {{{', '.join(xv) or '0.0'}}};")
         em.line(f"double cbo{i}[{max(1, nout)}];")
         em.line(f"if (cb({b}, {kind}, {tvar}, cbx{i}, cbu{i}, cbo{i})) return -2;")
         return [f"cbo{i}[{o}]" for o in range(nout)]
 
-    def outputs(b, tnode, xs, tvar):
-        blk = blocks[b]
-        if b in fed:
-            return [fed[b]]
-        if b in python_only:
-            return [g.leaf(c) for c in callback(b, 0, tvar, xs)]
-        x = d_tuple[b] if blk.is_discrete else states(b, xs)
-        nodes = _trace(b, "output", bound[b], tnode, x, inputs(b), tk=t_major)
-        check_poison(b, nodes)
+    def outputs(self, b, tnode, xs, tvar):
+        blk = self.blocks[b]
+        if b in self.fed:
+            return [self.fed[b]]
+        if b in self.python_only:
+            return [self.g.leaf(c) for c in self.callback(b, 0, tvar, xs)]
+        x = self.d_tuple[b] if blk.is_discrete else self.states(b, xs)
+        nodes = _trace(b, "output", self.bound[b], tnode, x, self.inputs(b), tk=self.t_major)
+        self.check_poison(b, nodes)
         return list(nodes)
 
-    L = [PRELUDE]
-    L.append("typedef int (*dv_cb)(int64_t b, int64_t kind, double t, const double *x, "
-             "const double *u, double *out);")
-    L.append("int64_t dv_run(int64_t k0, int64_t k1, int64_t lanes, double *X, double *D, "
-             "double *Lh, double *LOG, int64_t rows, const double *const *T, "
-             "const int64_t *TN, const double *LC, int64_t *KBAD, dv_cb cb, const double *U, "
-             "double *Y, int64_t klast)\n{")
-    L.append(f"  const double H = {literal(h)};")
-    L.append("  (void)T; (void)TN; (void)LC; (void)KBAD; (void)cb; (void)rows; (void)LOG; "
-             "(void)U; (void)Y;")
-    L.append("  for (int64_t lane = 0; lane < lanes; lane++) {")
-    head_at = len(L)
-    nd = sum(n for _, n in d_layout)
-    nl = len(held)
-    width = 1 + len(log_signals)
+    # -- the step, part by part
+    def write(self) -> Generated:
+        self.em.indent = "      "
+        self.em.line(f"const double t = {self.ports.time};")
+        self._major_outputs()
+        major_sig = dict(self.sig)
+        self._fmu_outputs_and_log()
+        self._finite_check()
+        self.em.line("if (k == klast) break;")
+        self._discrete_updates()
+        self.sig = dict(major_sig)
+        self._stages()
+        nd = sum(n for _, n in self.d_layout)
+        source = self._function(nd, len(self.held))
+        return Generated(source, self.g, self.python_only, self.d_layout, self.held, self.nx,
+                         1 + len(self.spec.log_signals))
 
-    em.indent = "      "
-    em.line(f"const double t = {time};")
-    t_major = g.leaf("t")
-    # -- major step: outputs in sorted order
-    for b in s.order:
-        blk = blocks[b]
-        if not blk.outputs:
-            continue
-        if blk.is_discrete:
-            hit = ratios[b] > 1
-            if hit:
-                em.line(f"if (k % {ratios[b]} == 0) {{")
-                em.push()
-                em.indent += "  "
-            outs = outputs(b, t_major, x_leaf, "t")
-            cs = [em.expr(n) for n in outs]
-            for o, c in enumerate(cs):
-                em.line(f"{held_var[s.signal_of[(b, o)]]} = {c};")
-            if hit:
-                em.indent = em.indent[:-2]
-                em.pop()
-                em.line("}")
+    def _at_hit(self, b, always: str | None = None):
+        """Open the block at its sample hits (``always``: what opens it at every step)."""
+        ratio = self.spec.ratios[b]
+        if ratio > 1:
+            self.em.line(f"if (k % {ratio} == 0) {{")
+        elif always is not None:
+            self.em.line(always)
         else:
-            for o, n in enumerate(outputs(b, t_major, x_leaf, "t")):
-                sig[s.signal_of[(b, o)]] = n
-    major_sig = dict(sig)
-    # -- outputs (FMU) and log
-    if out_signals:
-        em.line("if (Y) {")
-        em.push()
-        for i, j in enumerate(out_signals):
-            em.line(f"  Y[{i}] = {em.expr(sig[j])};")
-        em.pop()
-        em.line("}")
-    if log_every == 1:
-        em.line("if (LOG) {")
-    else:
-        em.line(f"if (LOG && k % {log_every} == 0) {{")
-    em.push()
-    em.indent += "  "
-    em.line(f"double *r = LOG + lane * rows + k / {log_every};")
-    em.line("r[0] = t;")
-    for i, j in enumerate(log_signals):
-        em.line(f"r[{i + 1} * lanes * rows] = {em.expr(sig[j])};")
-    em.indent = em.indent[:-2]
-    em.pop()
-    em.line("}")
-    # -- finite check of the states and held outputs
-    watch = [f"x{n}" for n in range(nx)] + [held_var[j] for j in held]
-    if watch:
-        em.line(f"if (!isfinite({' + '.join(watch)})) {{")
-        if lanes is None:
-            em.line("  return k;")
-        else:
-            em.line("  if (KBAD[lane] < 0) KBAD[lane] = k;")
-        em.line("}")
-    em.line("if (k == klast) break;")
-    # -- discrete updates
-    for b in discrete:
-        blk = blocks[b]
-        hit = ratios[b] > 1
-        if hit:
-            em.line(f"if (k % {ratios[b]} == 0) {{")
-        else:
-            em.line("{")
+            return False
+        self.em.push()
+        self.em.indent += "  "
+        return True
+
+    def _close(self) -> None:
+        self.em.indent = self.em.indent[:-2]
+        self.em.pop()
+        self.em.line("}")
+
+    def _major_outputs(self) -> None:
+        """Outputs in sorted order at the major step (discrete ones into held variables)."""
+        s, em = self.s, self.em
+        for b in s.order:
+            blk = self.blocks[b]
+            if not blk.outputs:
+                continue
+            if blk.is_discrete:
+                opened = self._at_hit(b)
+                outs = self.outputs(b, self.t_major, self.x_leaf, "t")
+                cs = [em.expr(n) for n in outs]
+                for o, c in enumerate(cs):
+                    em.line(f"{self.held_var[s.signal_of[(b, o)]]} = {c};")
+                if opened:
+                    self._close()
+            else:
+                for o, n in enumerate(self.outputs(b, self.t_major, self.x_leaf, "t")):
+                    self.sig[s.signal_of[(b, o)]] = n
+
+    def _fmu_outputs_and_log(self) -> None:
+        em, sig, every = self.em, self.sig, self.spec.log_every
+        if self.ports.outputs:
+            em.line("if (Y) {")
+            em.push()
+            for i, j in enumerate(self.ports.outputs):
+                em.line(f"  Y[{i}] = {em.expr(sig[j])};")
+            em.pop()
+            em.line("}")
+        em.line("if (LOG) {" if every == 1 else f"if (LOG && k % {every} == 0) {{")
         em.push()
         em.indent += "  "
-        if b in python_only:
-            callback(b, 2, "t", x_leaf)
-        else:
-            new = _trace(b, "update", bound[b], t_major, d_tuple[b], inputs(b))
-            check_poison(b, new)
-            cs = [em.expr(n) for n in new]
-            for v, c in zip(d_var[b], cs):
-                em.line(f"{v} = {c};")
-        em.indent = em.indent[:-2]
-        em.pop()
-        em.line("}")
-    # -- Runge-Kutta stages
-    minor, constant = stage_blocks(s, blocks, continuous)
-    sig = dict(major_sig)
-    for i in range(len(tab.c)):
-        if i == 0:
-            tnode, xs, tvar = t_major, x_leaf, "t"
-        else:
-            tvar = f"ts{i}"
-            em.line(f"const double {tvar} = t + {literal(tab.c[i] * h)};")
-            tnode = g.leaf(tvar)
-            names = []
-            for n in range(nx):
-                terms = [f"{literal(a * h)} * k{j}_{n}" for j, a in enumerate(tab.a[i])
-                         if a != 0.0]
-                em.line(f"const double xs{i}_{n} = x{n} + {' + '.join(terms)};")
-                names.append(f"xs{i}_{n}")
-            xs = [g.leaf(v) for v in names]
-            for b in minor:
-                for o, n in enumerate(outputs(b, tnode, xs, tvar)):
-                    sig[s.signal_of[(b, o)]] = n
-        for b in continuous:
-            blk = blocks[b]
-            if b in python_only:
-                cs = callback(b, 1, tvar, xs)
-            else:
-                x = states(b, xs)
-                nodes = _trace(b, "derivatives", bound[b], tnode, x, inputs(b), tk=t_major)
-                check_poison(b, nodes)
-                cs = [em.expr(n) for n in nodes]
-            off = s.state_offset[b]
-            for m, c in enumerate(cs):
-                em.line(f"const double k{i}_{off + m} = {c};")
-                if derivatives and i == 0:
-                    em.line(f"{derivatives}[{off + m}] = k0_{off + m};")
-    for n in range(nx):
-        terms = " + ".join((f"{literal(w)} * " if w != 1.0 else "") + f"k{i}_{n}"
-                           for i, w in enumerate(tab.b_num))
-        em.line(f"x{n} = x{n} + {literal(h / tab.b_den)} * ({terms});")
+        em.line(f"double *r = LOG + lane * rows + k / {every};")
+        em.line("r[0] = t;")
+        for i, j in enumerate(self.spec.log_signals):
+            em.line(f"r[{i + 1} * lanes * rows] = {em.expr(sig[j])};")
+        self._close()
 
-    # per-variant loads and stores around the step loop
-    head = []
-    for n in range(nx):
-        head.append(f"    double x{n} = X[lane * {nx} + {n}];")
-    for i in range(nd):
-        head.append(f"    double d{i} = D[lane * {nd} + {i}];")
-    for i in range(nl):
-        head.append(f"    double L{i} = Lh[lane * {nl} + {i}];")
-    for c in range(len(g.lane_consts)):
-        head.append(f"    const double c{c} = LC[{c} * lanes + lane];")
-    head.append("    int64_t k;")
-    head.append("    for (k = k0; k < k1; k++) {")
-    L[head_at:head_at] = head
-    L.extend(em.lines)
-    L.append("    }")
-    for n in range(nx):
-        L.append(f"    X[lane * {nx} + {n}] = x{n};")
-    for i in range(nd):
-        L.append(f"    D[lane * {nd} + {i}] = d{i};")
-    for i in range(nl):
-        L.append(f"    Lh[lane * {nl} + {i}] = L{i};")
-    L.append("  }")
-    L.append("  return -1;")
-    L.append("}")
-    return Generated("\n".join(L) + "\n", g, python_only, d_layout, held, nx, width)
+    def _finite_check(self) -> None:
+        """The test of the states and held outputs: a single run returns, a batch marks."""
+        watch = [f"x{n}" for n in range(self.nx)] + [self.held_var[j] for j in self.held]
+        if watch:
+            self.em.line(f"if (!isfinite({' + '.join(watch)})) {{")
+            self.em.line("  if (KBAD[lane] < 0) KBAD[lane] = k;" if self.spec.batch
+                         else "  return k;")
+            self.em.line("}")
+
+    def _discrete_updates(self) -> None:
+        em = self.em
+        for b in self.discrete:
+            self._at_hit(b, always="{")
+            if b in self.python_only:
+                self.callback(b, 2, "t", self.x_leaf)
+            else:
+                new = _trace(b, "update", self.bound[b], self.t_major, self.d_tuple[b],
+                             self.inputs(b))
+                self.check_poison(b, new)
+                cs = [em.expr(n) for n in new]
+                for v, c in zip(self.d_var[b], cs):
+                    em.line(f"{v} = {c};")
+            self._close()
+
+    def _stages(self) -> None:
+        """The Runge-Kutta stages and the step of the states."""
+        em, tab, h, nx = self.em, self.spec.tableau, self.spec.dt, self.nx
+        minor, _ = stage_blocks(self.s, self.blocks, self.continuous)
+        for i in range(len(tab.c)):
+            if i == 0:
+                tnode, xs, tvar = self.t_major, self.x_leaf, "t"
+            else:
+                tvar = f"ts{i}"
+                em.line(f"const double {tvar} = t + {literal(tab.c[i] * h)};")
+                tnode = self.g.leaf(tvar)
+                names = []
+                for n in range(nx):
+                    terms = [f"{literal(a * h)} * k{j}_{n}" for j, a in enumerate(tab.a[i])
+                             if a != 0.0]
+                    em.line(f"const double xs{i}_{n} = x{n} + {' + '.join(terms)};")
+                    names.append(f"xs{i}_{n}")
+                xs = [self.g.leaf(v) for v in names]
+                for b in minor:
+                    for o, n in enumerate(self.outputs(b, tnode, xs, tvar)):
+                        self.sig[self.s.signal_of[(b, o)]] = n
+            for b in self.continuous:
+                self._derivatives(b, i, tnode, xs, tvar)
+        for n in range(nx):
+            terms = " + ".join((f"{literal(w)} * " if w != 1.0 else "") + f"k{i}_{n}"
+                               for i, w in enumerate(tab.b_num))
+            em.line(f"x{n} = x{n} + {literal(h / tab.b_den)} * ({terms});")
+
+    def _derivatives(self, b, stage, tnode, xs, tvar) -> None:
+        em, derivatives = self.em, self.ports.derivatives
+        if b in self.python_only:
+            cs = self.callback(b, 1, tvar, xs)
+        else:
+            nodes = _trace(b, "derivatives", self.bound[b], tnode, self.states(b, xs),
+                           self.inputs(b), tk=self.t_major)
+            self.check_poison(b, nodes)
+            cs = [em.expr(n) for n in nodes]
+        off = self.s.state_offset[b]
+        for m, c in enumerate(cs):
+            em.line(f"const double k{stage}_{off + m} = {c};")
+            if derivatives and stage == 0:
+                em.line(f"{derivatives}[{off + m}] = k0_{off + m};")
+
+    def _function(self, nd: int, nl: int) -> str:
+        """``dv_run``: per-variant loads and stores around the step loop."""
+        nx = self.nx
+        L = [PRELUDE, RUN_TYPES + "int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)\n{",
+             "  " + _ARGS,
+             f"  const double H = {literal(self.spec.dt)};",
+             "  (void)X; (void)D; (void)Lh; (void)T; (void)TN; (void)LC; (void)KBAD; (void)cb; "
+             "(void)rows; (void)LOG; (void)U; (void)Y;",
+             "  for (int64_t lane = 0; lane < lanes; lane++) {"]
+        L += [f"    double x{n} = X[lane * {nx} + {n}];" for n in range(nx)]
+        L += [f"    double d{i} = D[lane * {nd} + {i}];" for i in range(nd)]
+        L += [f"    double L{i} = Lh[lane * {nl} + {i}];" for i in range(nl)]
+        L += [f"    const double c{c} = LC[{c} * lanes + lane];"
+              for c in range(len(self.g.lane_consts))]
+        L += ["    int64_t k;", "    for (k = k0; k < k1; k++) {"]
+        L += self.em.lines
+        L.append("    }")
+        L += [f"    X[lane * {nx} + {n}] = x{n};" for n in range(nx)]
+        L += [f"    D[lane * {nd} + {i}] = d{i};" for i in range(nd)]
+        L += [f"    Lh[lane * {nl} + {i}] = L{i};" for i in range(nl)]
+        L += ["  }", "  return -1;", "}"]
+        return "\n".join(L) + "\n"

@@ -24,48 +24,19 @@ import itertools
 import linecache
 import re
 import sys
-from dataclasses import dataclass
-from pathlib import Path
+from typing import NamedTuple
 
 from ..model import expressions, ops
+from . import loop_names as names
+from .loop_spec import SOLVERS, LoopSpec, Tableau, stage_blocks  # noqa: F401 (SOLVERS, Tableau: re-exported)
 
 
-@dataclass(frozen=True)
-class Tableau:
-    """An explicit Runge-Kutta method. ``b`` is ``b_num / b_den``."""
-    name: str
-    order: int
-    c: tuple[float, ...]
-    a: tuple[tuple[float, ...], ...]
-    b_num: tuple[float, ...]
-    b_den: float
-
-
-SOLVERS = {
-    "euler": Tableau("euler", 1, (0.0,), ((),), (1.0,), 1.0),
-    "heun": Tableau("heun", 2, (0.0, 1.0), ((), (1.0,)), (1.0, 1.0), 2.0),
-    "rk4": Tableau("rk4", 4, (0.0, 0.5, 0.5, 1.0),
-                   ((), (0.5,), (0.0, 0.5), (0.0, 0.0, 1.0)), (1.0, 2.0, 2.0, 1.0), 6.0),
-}
-
-
-def stage_blocks(s, blocks, continuous: list[int]) -> tuple[list[int], set[int]]:
-    """The blocks evaluated at the Runge-Kutta stages, in schedule order, and the constant ones.
-
-    A stage evaluates the non-discrete, non-constant blocks with outputs that feed a
-    derivative, directly or through other non-discrete blocks (both backends use this).
-    """
-    needed: set[int] = set()
-    todo = [s.producer(j)[0] for b in continuous for j in s.input_signals[b]] + continuous
-    while todo:
-        b = todo.pop()
-        if b in needed or blocks[b].is_discrete:
-            continue
-        needed.add(b)
-        todo.extend(s.producer(j)[0] for j in s.input_signals[b])
-    constant = {b for b in range(len(blocks)) if blocks[b].is_constant}
-    minor = [b for b in s.order if b in needed and blocks[b].outputs and b not in constant]
-    return minor, constant
+class GeneratedLoop(NamedTuple):
+    """The output of :func:`generate`: the source of ``make``, the values it binds and the
+    :func:`~blocks.core.compile.batch_trace.fingerprint` of each discrete block traced."""
+    source: str
+    values: dict
+    traced: dict
 
 
 def _tuple(names: list[str]) -> str:
@@ -78,18 +49,15 @@ def _targets(names: list[str]) -> str:
     return ", ".join(names) + ("," if len(names) == 1 else "")
 
 
-def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_signals: list[int],
-             log_every: int, last_step: int, batch: bool = False, checked: bool = False,
-             check_chunks: bool = False, optimize: bool = True,
-             traced: dict | None = None, lanes: int | None = None) -> str:
+def generate(spec: LoopSpec) -> GeneratedLoop:
     """Source of ``make(**functions) -> run_chunk``, and the values it binds.
 
     ``run_chunk(k0, k1, X, D, L, append)`` advances steps ``k0 <= k < k1``
-    (the output pass of ``last_step`` is done, its integration is not) and
+    (the output pass of ``spec.last_step`` is done, its integration is not) and
     returns ``(k_bad, X, D, L)``; ``k_bad`` is -1, or in a single run the
     step whose signals were not finite. ``X`` holds the continuous states,
     ``D`` the discrete state tuples, ``L`` the held outputs of discrete
-    blocks. ``ratios`` maps each discrete block to its period in steps.
+    blocks.
 
     A single run that is not ``checked`` is rewritten by :mod:`blocks.core.compile.python_passes`
     (same values, less work). A batch run (``optimize``, ``check_chunks``) checks its
@@ -103,243 +71,306 @@ def generate(schedule, tableau: Tableau, h: float, ratios: dict[int, int], log_s
     statement of their own, so an exception's line names its block.
 
     A batch run's discrete blocks without expressions are traced into numpy lines
-    (:mod:`blocks.core.compile.batch_trace`) when ``traced`` is a dict (and ``lanes`` the number
-    of variants); it receives the :func:`lanetrace.fingerprint` of each block traced.
+    (:mod:`blocks.core.compile.batch_trace`) with ``trace_discrete``.
     """
-    s = schedule
-    blocks = s.blocks
-    sig = [f"s{j}" for j in range(len(s.signal_names))]
-    discrete = [b for b in range(len(blocks)) if blocks[b].is_discrete]
-    continuous = [b for b in range(len(blocks)) if blocks[b].continuous.names]
-    held = [s.signal_of[(b, o)] for b in discrete for o in range(len(blocks[b].outputs))]
-    xs = [f"x{i}" for i in range(s.n_states)]
-    # Batch runs (arrays of variants) skip work that cannot change a value: an
-    # inlined output nothing reads, a block recomputed at a Runge-Kutta stage
-    # from inputs that are held over the step, and a repeated call of a
-    # function on one state variable. The values are the same bits.
-    lean = batch and not checked
-    single = not batch and not checked  # rewritten by the passes at the end
-    # a batch checks its states at the chunk's end (a NaN or inf in a state stays one)
-    # and returns k1 - 1 when one is not finite: the caller re-runs the chunk checked
-    lane_chunks = lean and check_chunks and optimize
-    check_chunks = single and check_chunks
-    used = {sig[j] for j in log_signals} | {sig[j] for b in range(len(blocks))
-                                            for j in s.input_signals[b]}
+    return _LoopWriter(spec).write()
 
-    def states(b: int, prefix: str) -> list[str]:
-        off = s.state_offset[b]
-        return [f"{prefix}{off + i}" for i in range(len(blocks[b].continuous.names))]
 
-    def block_x(b: int, prefix: str) -> str:
-        return f"d{b}" if blocks[b].is_discrete else _tuple(states(b, prefix))
+class _LoopWriter:
+    """The lines of one loop (:func:`generate`), written step by step into ``self.L``."""
 
-    def block_u(b: int) -> str:
-        return _tuple([sig[j] for j in s.input_signals[b]])
+    def __init__(self, spec: LoopSpec):
+        s = spec.schedule
+        self.h = spec.dt
+        self.ratios, self.log_signals, self.log_every = spec.ratios, spec.log_signals, spec.log_every
+        self.last_step, self.tableau = spec.last_step, spec.tableau
+        self.s, self.blocks = s, s.blocks
+        blocks = s.blocks
+        self.sig = [names.signal(j) for j in range(len(s.signal_names))]
+        self.discrete = [b for b in range(len(blocks)) if blocks[b].is_discrete]
+        self.continuous = [b for b in range(len(blocks)) if blocks[b].continuous.names]
+        self.held = [s.signal_of[(b, o)] for b in self.discrete
+                     for o in range(len(blocks[b].outputs))]
+        self.xs = [f"x{i}" for i in range(s.n_states)]
+        # Batch runs (arrays of variants) skip work that cannot change a value: an
+        # inlined output nothing reads, a block recomputed at a Runge-Kutta stage
+        # from inputs that are held over the step, and a repeated call of a
+        # function on one state variable. The values are the same bits.
+        self.batch, self.checked, self.optimize = spec.batch, spec.checked, spec.optimize
+        self.lean = spec.batch and not spec.checked
+        self.single = not spec.batch and not spec.checked  # rewritten by the passes at the end
+        # a batch checks its states at the chunk's end (a NaN or inf in a state stays one)
+        # and returns k1 - 1 when one is not finite: the caller re-runs the chunk checked
+        self.lane_chunks = self.lean and spec.check_chunks and spec.optimize
+        self.check_chunks = self.single and spec.check_chunks
+        self.used = {self.sig[j] for j in spec.log_signals} | {
+            self.sig[j] for b in range(len(blocks)) for j in s.input_signals[b]}
+        self.values: dict = {}
+        self.traced: dict = {}
+        self.minor, self.constant = stage_blocks(s, blocks, self.continuous)
+        self.hits: dict = {}  # traced discrete blocks: batch_trace.Traced
+        if self.lean and spec.optimize and spec.trace_discrete and spec.lanes:
+            self._trace_discrete(spec.lanes)
+        if self.lean:
+            self._drop_invariant_stage_blocks()
+        self.L: list[str] = []
 
-    def outputs(b: int) -> list[str]:
-        return [sig[s.signal_of[(b, o)]] for o in range(len(blocks[b].outputs))]
+    # -- names of one block's values
+    def states(self, b: int, prefix: str) -> list[str]:
+        off = self.s.state_offset[b]
+        return [f"{prefix}{off + i}" for i in range(len(self.blocks[b].continuous.names))]
 
-    values: dict = {}
+    def block_x(self, b: int, prefix: str) -> str:
+        return f"d{b}" if self.blocks[b].is_discrete else _tuple(self.states(b, prefix))
 
-    def names(b: int, prefix: str, tvar: str) -> dict[str, str]:
+    def block_u(self, b: int) -> str:
+        return _tuple([self.sig[j] for j in self.s.input_signals[b]])
+
+    def outputs(self, b: int) -> list[str]:
+        return [self.sig[self.s.signal_of[(b, o)]] for o in range(len(self.blocks[b].outputs))]
+
+    def expression_names(self, b: int, prefix: str, tvar: str) -> dict[str, str]:
+        blk = self.blocks[b]
         m = {"t": tvar, "tk": "t"}
-        m.update({p.name: sig[j] for p, j in zip(blocks[b].inputs, s.input_signals[b])})
-        m.update(zip(blocks[b].continuous.names, states(b, prefix)))
+        m.update({p.name: self.sig[j] for p, j in zip(blk.inputs, self.s.input_signals[b])})
+        m.update(zip(blk.continuous.names, self.states(b, prefix)))
         return m
 
-    minor, constant = stage_blocks(s, blocks, continuous)
-    hits: dict[int, lanetrace.Traced] = {}  # traced discrete blocks
-    if lean and optimize and traced is not None and lanes:
+    # -- what the batch loop leaves out or traces
+    def _trace_discrete(self, lanes: int) -> None:
         from . import batch_trace as lanetrace  # batch runs only: ``import blocks`` skips it
+        s, sig = self.s, self.sig
         at = {b: i for i, b in enumerate(s.order)}
-        for b in discrete:
-            blk = blocks[b]
+        for b in self.discrete:
+            blk = self.blocks[b]
             # its update is computed with its outputs: its inputs must be known there
-            ready = all(p in constant or at[p] < at[b]
+            ready = all(p in self.constant or at[p] < at[b]
                         for p in (s.producer(j)[0] for j in s.input_signals[b]))
             if blk.outputs and not blk.output_expr and ready:
                 got = lanetrace.trace_discrete(
                     blk, b, lanes, [sig[j] for j in s.input_signals[b]],
-                    [f"d{b}_{i}" for i in range(len(blk.discrete.initial))], values)
+                    [f"d{b}_{i}" for i in range(len(blk.discrete.initial))], self.values)
                 if got is not None:
-                    hits[b] = got
-                    traced[b] = lanetrace.fingerprint(blk)
+                    self.hits[b] = got
+                    self.traced[b] = lanetrace.fingerprint(blk)
 
-    def call(b: int, kind: str, targets: list[str], prefix: str, tvar: str,
-             ind: str) -> list[str]:
-        """Lines computing a block's outputs or derivatives into ``targets``."""
-        blk = blocks[b]
-        if kind == "output" and b in hits:  # its update is computed here too
-            n = len(blk.discrete.initial)
-            lines = [f"{ind}{_targets([f'd{b}_{i}' for i in range(n)])} = d{b}"] if n else []
-            lines += [ind + line for line in hits[b].lines]
-            return lines + [f"{ind}{v} = {e}" for v, e in zip(targets, hits[b].outputs)]
-        exprs, fn = ((blk.output_expr, f"o{b}") if kind == "output"
-                     else (blk.derivative_expr, f"f{b}"))
-        if exprs:
-            m = names(b, prefix, tvar)
-            lines = [f"{ind}{v} = {expressions.inline(blk, e, m, values)}"
-                     for v, e in zip(targets, exprs.values())
-                     if not (lean and kind == "output" and v not in used)]
-        else:
-            lines = [f"{ind}{_targets(targets)} = {fn}({tvar}, {block_x(b, prefix)}, "
-                     f"{block_u(b)})"]
-        if checked:
-            lines.append(f"{ind}chk(k, {tvar}, {b}, '{kind}', {_tuple(targets)})")
-        return lines
-
-    def call_output(b: int, prefix: str, tvar: str, ind: str) -> list[str]:
-        return call(b, "output", outputs(b), prefix, tvar, ind)
-
-    def call_derivs(b: int, prefix: str, tvar: str, stage: int) -> list[str]:
-        ks = [f"k{stage}_{name[1:]}" for name in states(b, "x")]
-        return call(b, "derivative", ks, prefix, tvar, "        ")
-
-    if lean:
-        invariant = set(held)  # signals that keep their major-step value over the stages
+    def _drop_invariant_stage_blocks(self) -> None:
+        """Leave out of the stages the blocks whose inputs are held over the step."""
+        s, blocks = self.s, self.blocks
+        invariant = set(self.held)  # signals that keep their major-step value over the stages
         for b in s.order:
             blk = blocks[b]
             outs = [s.signal_of[(b, o)] for o in range(len(blk.outputs))]
             pure = (blk.output_expr and not blk.is_discrete and not blk.continuous.names
                     and all("t" not in expressions.names_in(blk, e)
                             for e in blk.output_expr.values()))
-            if b in constant or (pure and all(j in invariant for j in s.input_signals[b])):
+            if b in self.constant or (pure and all(j in invariant for j in s.input_signals[b])):
                 invariant.update(outs)
-        minor = [b for b in minor if not all(s.signal_of[(b, o)] in invariant
-                                             for o in range(len(blocks[b].outputs)))]
+        self.minor = [b for b in self.minor if not all(s.signal_of[(b, o)] in invariant
+                                                       for o in range(len(blocks[b].outputs)))]
 
-    L = []
-    L.append("def make(" + ", ".join(
-        [f"o{b}" for b in range(len(blocks))] + [f"f{b}" for b in continuous]
-        + [f"u{b}" for b in discrete] + ["isfinite", "chk", "bad", "ops", "V"]) + "):")
-    L.append("    E = ()")
-    L.extend(f"    F_{n} = ops.{n}" for n in expressions.FUNCTIONS)
-    if hits:
-        L.extend(["    F_asin = ops.asin", "    F_interp = ops.interp"])
-    values_at = len(L)
-    L.append(f"    H = {h!r}")
-    L.append("    def run_chunk(k0, k1, X, D, L, append):")
-    if xs:
-        L.append(f"        {_targets(xs)} = X")
-    if discrete:
-        L.append(f"        {_targets([f'd{b}' for b in discrete])} = D")
-    if held:
-        L.append(f"        {_targets([sig[j] for j in held])} = L")
-    others = [sig[j] for j in range(len(sig)) if j not in set(held)]
-    if others:
-        L.append(f"        {' = '.join(others)} = 0.0")
-    L.append("        k = k0")
-    for b in sorted(constant):
-        L.extend(call_output(b, "x", "k0 * H", "        "))
-    ret = (f"{_tuple(xs)}, {_tuple([f'd{b}' for b in discrete])}, "
-           f"{_tuple([sig[j] for j in held])}")
-    if check_chunks and held:
-        L.append("        bad = False")
-    if single:  # the last step (outputs only) after the loop: no test in every step
-        L.append(f"        for k in range(k0, min(k1, {last_step})):")
-    else:
-        L.append("        for k in range(k0, k1):")
-    L.append(f"            t = k * {h!r}")
-    major_at = len(L)
-    for b in s.order:
-        if not blocks[b].outputs or b in constant:
-            continue
-        ind = "            "
-        if blocks[b].is_discrete and ratios[b] > 1:
-            L.append(f"{ind}if k % {ratios[b]} == 0:")
-            ind += "    "
-        L.extend(call_output(b, "x", "t", ind))
-        if lean and blocks[b].is_discrete:  # held outputs change only here
-            L.append(f"{ind}fin = isfinite({' + '.join(outputs(b))})")
-            L.append(f"{ind}if not fin.all():")
-            L.append(f"{ind}    bad(k, fin)")
-        if check_chunks and blocks[b].is_discrete and blocks[b].outputs:
-            L.append(f"{ind}if not isfinite({' + '.join(outputs(b))}):")
-            L.append(f"{ind}    bad = True")
-    logged = ["t"] + [sig[j] for j in log_signals]
-    if log_every == 1:
-        L.append(f"            append({_tuple(logged)})")
-    else:
-        L.append(f"            if k % {log_every} == 0:")
-        L.append(f"                append({_tuple(logged)})")
-    watch = xs + ([] if lean else [sig[j] for j in held])
-    if watch and not checked and not check_chunks and not lane_chunks:
-        expr = " + ".join(watch)
-        if batch:
-            L.append(f"            fin = isfinite({expr})")
-            L.append("            if not fin.all():")
-            L.append("                bad(k, fin)")
+    # -- block calls
+    def call(self, b: int, kind: str, targets: list[str], prefix: str, tvar: str,
+             ind: str) -> list[str]:
+        """Lines computing a block's outputs or derivatives into ``targets``."""
+        blk = self.blocks[b]
+        if kind == "output" and b in self.hits:  # its update is computed here too
+            n = len(blk.discrete.initial)
+            lines = [f"{ind}{_targets([f'd{b}_{i}' for i in range(n)])} = d{b}"] if n else []
+            lines += [ind + line for line in self.hits[b].lines]
+            return lines + [f"{ind}{v} = {e}" for v, e in zip(targets, self.hits[b].outputs)]
+        exprs, fn = ((blk.output_expr, names.output_call(b)) if kind == "output"
+                     else (blk.derivative_expr, names.derivatives_call(b)))
+        if exprs:
+            m = self.expression_names(b, prefix, tvar)
+            lines = [f"{ind}{v} = {expressions.inline(blk, e, m, self.values)}"
+                     for v, e in zip(targets, exprs.values())
+                     if not (self.lean and kind == "output" and v not in self.used)]
         else:
-            L.append(f"            if not isfinite({expr}):")
-            L.append(f"                return k, {ret}")
-    last_pass = L[major_at:]
-    if not single:
-        L.append(f"            if k == {last_step}:")
-        L.append("                break")
-    for b in discrete:
-        ind = "            "
-        if ratios[b] > 1:
-            L.append(f"{ind}if k % {ratios[b]} == 0:")
-            ind += "    "
-        if b in hits:
-            L.append(f"{ind}d{b} = {_tuple(hits[b].update)}")
+            lines = [f"{ind}{_targets(targets)} = {fn}({tvar}, {self.block_x(b, prefix)}, "
+                     f"{self.block_u(b)})"]
+        if self.checked:
+            lines.append(f"{ind}chk(k, {tvar}, {b}, '{kind}', {_tuple(targets)})")
+        return lines
+
+    def call_output(self, b: int, prefix: str, tvar: str, ind: str) -> list[str]:
+        return self.call(b, "output", self.outputs(b), prefix, tvar, ind)
+
+    def call_derivs(self, b: int, prefix: str, tvar: str, stage: int) -> list[str]:
+        ks = [names.derivative(stage, int(x[1:])) for x in self.states(b, "x")]
+        return self.call(b, "derivative", ks, prefix, tvar, "        ")
+
+    # -- the loop, part by part
+    def write(self) -> GeneratedLoop:
+        L = self.L
+        values_at = self._head()
+        major_at = len(L)
+        self._major_outputs()
+        self._log()
+        self._finite_check()
+        last_pass = L[major_at:]
+        if not self.single:
+            L.append(f"            if k == {self.last_step}:")
+            L.append("                break")
+        self._discrete_updates()
+        L.extend("    " + line for line in self._stages(major_at))
+        self._tail(last_pass)
+        L[values_at:values_at] = [f"    {key} = V['{key}']" for key in self.values]
+        source = "\n".join(L) + "\n"
+        values = self.values
+        if self.optimize and len(L) <= MAX_OPTIMIZED_LINES:
+            if self.single:
+                source = _optimize(source)
+            elif self.lean:
+                source, values = _optimize_lanes(source, values)
+        return GeneratedLoop(source, values, self.traced)
+
+    def _head(self) -> int:
+        """``make``'s and ``run_chunk``'s first lines up to the loop; where the values go."""
+        L, sig, blocks, h = self.L, self.sig, self.blocks, self.h
+        L.append("def make(" + ", ".join(
+            [names.output_call(b) for b in range(len(blocks))]
+            + [names.derivatives_call(b) for b in self.continuous]
+            + [names.update_call(b) for b in self.discrete]
+            + ["isfinite", "chk", "bad", "ops", "V"]) + "):")
+        L.append("    E = ()")
+        L.extend(f"    F_{n} = ops.{n}" for n in expressions.FUNCTIONS)
+        if self.hits:
+            L.extend(["    F_asin = ops.asin", "    F_interp = ops.interp"])
+        values_at = len(L)
+        L.append(f"    H = {h!r}")
+        L.append("    def run_chunk(k0, k1, X, D, L, append):")
+        if self.xs:
+            L.append(f"        {_targets(self.xs)} = X")
+        if self.discrete:
+            L.append(f"        {_targets([f'd{b}' for b in self.discrete])} = D")
+        if self.held:
+            L.append(f"        {_targets([sig[j] for j in self.held])} = L")
+        others = [sig[j] for j in range(len(sig)) if j not in set(self.held)]
+        if others:
+            L.append(f"        {' = '.join(others)} = 0.0")
+        L.append("        k = k0")
+        for b in sorted(self.constant):
+            L.extend(self.call_output(b, "x", "k0 * H", "        "))
+        if self.check_chunks and self.held:
+            L.append("        bad = False")
+        if self.single:  # the last step (outputs only) after the loop: no test in every step
+            L.append(f"        for k in range(k0, min(k1, {self.last_step})):")
         else:
-            L.append(f"{ind}d{b} = u{b}(t, d{b}, {block_u(b)})")
-        if checked:
-            L.append(f"{ind}chk(k, t, {b}, 'state', d{b})")
-    # Runge-Kutta stages, unrolled. Body lines below are indented 8 spaces and
-    # shifted into the loop at the end.
-    body: list[str] = []
-    tab = tableau
-    for i in range(len(tab.c)):
-        stage: list[str] = []
-        if i == 0:
-            prefix, tvar = "x", "t"
-        else:
-            prefix, tvar = "xs", "ts"
-            body.append(f"        ts = t + {tab.c[i] * h!r}")
-            for n in range(s.n_states):
-                terms = [f"{a * h!r} * k{j}_{n}" for j, a in enumerate(tab.a[i]) if a != 0.0]
-                body.append(f"        xs{n} = x{n} + " + " + ".join(terms))
-            for b in minor:
-                stage.extend(call_output(b, prefix, tvar, "        "))
-        for b in continuous:
-            stage.extend(call_derivs(b, prefix, tvar, i))
-        if lean and i == 0:  # the major-step outputs and the first stage share x
-            major = L[major_at:]
-            hoist, lines = _share_calls(major + stage, "x", " " * 12)
-            L[major_at:] = hoist + lines[:len(major)]
-            stage = lines[len(major):]
-        elif lean:
-            hoist, stage = _share_calls(stage, "xs", " " * 8)
-            stage = hoist + stage
-        body.extend(stage)
-    for n in range(s.n_states):
-        terms = " + ".join((f"{w!r} * " if w != 1.0 else "") + f"k{i}_{n}"
-                           for i, w in enumerate(tab.b_num))
-        body.append(f"        x{n} = x{n} + {h / tab.b_den!r} * ({terms})")
-    L.extend("    " + line for line in body)
-    if single:
-        L.append(f"        if k1 > {last_step}:")
-        L.append(f"            k = {last_step}")
+            L.append("        for k in range(k0, k1):")
         L.append(f"            t = k * {h!r}")
-        L.extend(last_pass)
-    if check_chunks and (xs or held):
-        tests = (["bad"] if held else []) + ([f"not isfinite({' + '.join(xs)})"] if xs else [])
-        L.append(f"        if {' or '.join(tests)}:")
-        L.append(f"            return k1 - 1, {ret}")
-    if lane_chunks and xs:
-        L.append(f"        if not isfinite({' + '.join(xs)}).all():")
-        L.append(f"            return k1 - 1, {ret}")
-    L.append(f"        return -1, {ret}")
-    L.append("    return run_chunk")
-    L[values_at:values_at] = [f"    {key} = V['{key}']" for key in values]
-    source = "\n".join(L) + "\n"
-    if single and optimize and len(L) <= MAX_OPTIMIZED_LINES:
-        source = _optimize(source)
-    elif lean and optimize and len(L) <= MAX_OPTIMIZED_LINES:
-        source, values = _optimize_lanes(source, values)
-    return source, values
+        return values_at
+
+    def _returned(self) -> str:
+        return (f"{_tuple(self.xs)}, {_tuple([f'd{b}' for b in self.discrete])}, "
+                f"{_tuple([self.sig[j] for j in self.held])}")
+
+    def _major_outputs(self) -> None:
+        """Every block's outputs at ``t_k``, in sorted order (discrete ones at their hits)."""
+        L, blocks = self.L, self.blocks
+        for b in self.s.order:
+            if not blocks[b].outputs or b in self.constant:
+                continue
+            ind = "            "
+            if blocks[b].is_discrete and self.ratios[b] > 1:
+                L.append(f"{ind}if k % {self.ratios[b]} == 0:")
+                ind += "    "
+            L.extend(self.call_output(b, "x", "t", ind))
+            if self.lean and blocks[b].is_discrete:  # held outputs change only here
+                L.append(f"{ind}fin = isfinite({' + '.join(self.outputs(b))})")
+                L.append(f"{ind}if not fin.all():")
+                L.append(f"{ind}    bad(k, fin)")
+            if self.check_chunks and blocks[b].is_discrete and blocks[b].outputs:
+                L.append(f"{ind}if not isfinite({' + '.join(self.outputs(b))}):")
+                L.append(f"{ind}    bad = True")
+
+    def _log(self) -> None:
+        logged = _tuple(["t"] + [self.sig[j] for j in self.log_signals])
+        if self.log_every == 1:
+            self.L.append(f"            append({logged})")
+        else:
+            self.L.append(f"            if k % {self.log_every} == 0:")
+            self.L.append(f"                append({logged})")
+
+    def _finite_check(self) -> None:
+        """The every-step test of the states (and held outputs) of a loop checking each step."""
+        watch = self.xs + ([] if self.lean else [self.sig[j] for j in self.held])
+        if not watch or self.checked or self.check_chunks or self.lane_chunks:
+            return
+        expr = " + ".join(watch)
+        if self.batch:
+            self.L.append(f"            fin = isfinite({expr})")
+            self.L.append("            if not fin.all():")
+            self.L.append("                bad(k, fin)")
+        else:
+            self.L.append(f"            if not isfinite({expr}):")
+            self.L.append(f"                return k, {self._returned()}")
+
+    def _discrete_updates(self) -> None:
+        L = self.L
+        for b in self.discrete:
+            ind = "            "
+            if self.ratios[b] > 1:
+                L.append(f"{ind}if k % {self.ratios[b]} == 0:")
+                ind += "    "
+            if b in self.hits:
+                L.append(f"{ind}d{b} = {_tuple(self.hits[b].update)}")
+            else:
+                L.append(f"{ind}d{b} = {names.update_call(b)}(t, d{b}, {self.block_u(b)})")
+            if self.checked:
+                L.append(f"{ind}chk(k, t, {b}, 'state', d{b})")
+
+    def _stages(self, major_at: int) -> list[str]:
+        """The Runge-Kutta stages, unrolled, indented 8 spaces (shifted into the loop)."""
+        body: list[str] = []
+        tab, h, n_states = self.tableau, self.h, self.s.n_states
+        for i in range(len(tab.c)):
+            stage: list[str] = []
+            if i == 0:
+                prefix, tvar = "x", "t"
+            else:
+                prefix, tvar = "xs", "ts"
+                body.append(f"        ts = t + {tab.c[i] * h!r}")
+                for n in range(n_states):
+                    terms = [f"{a * h!r} * {names.derivative(j, n)}"
+                             for j, a in enumerate(tab.a[i]) if a != 0.0]
+                    body.append(f"        xs{n} = x{n} + " + " + ".join(terms))
+                for b in self.minor:
+                    stage.extend(self.call_output(b, prefix, tvar, "        "))
+            for b in self.continuous:
+                stage.extend(self.call_derivs(b, prefix, tvar, i))
+            if self.lean and i == 0:  # the major-step outputs and the first stage share x
+                major = self.L[major_at:]
+                hoist, lines = _share_calls(major + stage, "x", " " * 12)
+                self.L[major_at:] = hoist + lines[:len(major)]
+                stage = lines[len(major):]
+            elif self.lean:
+                hoist, stage = _share_calls(stage, "xs", " " * 8)
+                stage = hoist + stage
+            body.extend(stage)
+        for n in range(n_states):
+            terms = " + ".join((f"{w!r} * " if w != 1.0 else "") + names.derivative(i, n)
+                               for i, w in enumerate(tab.b_num))
+            body.append(f"        x{n} = x{n} + {h / tab.b_den!r} * ({terms})")
+        return body
+
+    def _tail(self, last_pass: list[str]) -> None:
+        """After the loop: a single run's last step, the end-of-chunk checks, the return."""
+        L, xs, held, ret = self.L, self.xs, self.held, self._returned()
+        if self.single:
+            L.append(f"        if k1 > {self.last_step}:")
+            L.append(f"            k = {self.last_step}")
+            L.append(f"            t = k * {self.h!r}")
+            L.extend(last_pass)
+        if self.check_chunks and (xs or held):
+            tests = (["bad"] if held else []) + ([f"not isfinite({' + '.join(xs)})"] if xs else [])
+            L.append(f"        if {' or '.join(tests)}:")
+            L.append(f"            return k1 - 1, {ret}")
+        if self.lane_chunks and xs:
+            L.append(f"        if not isfinite({' + '.join(xs)}).all():")
+            L.append(f"            return k1 - 1, {ret}")
+        L.append(f"        return -1, {ret}")
+        L.append("    return run_chunk")
 
 
 #: Longest generated loop (lines) the passes rewrite: they take about 0.3 ms a line
@@ -436,22 +467,22 @@ def _share_calls(lines: list[str], prefix: str, indent: str) -> tuple[list[str],
 _BUILDS = itertools.count()
 
 
-def build(generated: tuple[str, dict], schedule, ops, chk, bad):
+def build(generated: GeneratedLoop, schedule, ops, chk, bad):
     """Compile the output of :func:`generate` and bind it to the schedule's blocks."""
-    source, values = generated
+    source, values = generated.source, generated.values
     namespace: dict = {}
-    # a unique name in linecache: tracebacks (and plugins.run_failure) can read the lines
+    # a unique name in linecache: tracebacks (and run.failures) can read the lines
     filename = f"<divesim schedule of {schedule.diagram.name} #{next(_BUILDS)}>"
     linecache.cache[filename] = (len(source), None, source.splitlines(True), filename)
     code = compile(source, filename, "exec")
     exec(code, namespace)  # our own generated source, not user input
     fns = {}
     for b, block in enumerate(schedule.blocks):
-        fns[f"o{b}"] = block.output
+        fns[names.output_call(b)] = block.output
         if block.continuous.names:
-            fns[f"f{b}"] = block.derivatives
+            fns[names.derivatives_call(b)] = block.derivatives
         if block.is_discrete:
-            fns[f"u{b}"] = block.update
+            fns[names.update_call(b)] = block.update
     fns.update(isfinite=ops.isfinite, chk=chk, bad=bad, ops=ops, V=values)
     make = namespace["make"]
     # positionally: CPython matches each keyword against every parameter name, which

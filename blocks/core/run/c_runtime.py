@@ -21,10 +21,19 @@ CHUNK = 20000  # steps per call into C (progress is reported between calls)
 _P = ctypes.POINTER(ctypes.c_double)
 CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_int64, ctypes.c_int64, ctypes.c_double,
                             _P, _P, _P)
-_ARGS = [ctypes.c_int64, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
-         ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
-         ctypes.c_void_p, ctypes.c_void_p, CALLBACK, ctypes.c_void_p, ctypes.c_void_p,
-         ctypes.c_int64]
+
+
+class RunArgs(ctypes.Structure):
+    """``dv_args`` of :data:`blocks.core.compile.c_loop.RUN_TYPES`: what ``dv_run`` reads
+    besides the steps (the arrays stay owned by the :class:`CRun`)."""
+    _fields_ = [("lanes", ctypes.c_int64), ("X", ctypes.c_void_p), ("D", ctypes.c_void_p),
+                ("Lh", ctypes.c_void_p), ("LOG", ctypes.c_void_p), ("rows", ctypes.c_int64),
+                ("T", ctypes.c_void_p), ("TN", ctypes.c_void_p), ("LC", ctypes.c_void_p),
+                ("KBAD", ctypes.c_void_p), ("cb", CALLBACK), ("U", ctypes.c_void_p),
+                ("Y", ctypes.c_void_p), ("klast", ctypes.c_int64)]
+
+
+_ARGS = [ctypes.c_int64, ctypes.c_int64, ctypes.POINTER(RunArgs)]
 
 
 def _ptr(a: np.ndarray):
@@ -89,6 +98,11 @@ class CRun:
         self.KBAD = np.full(lanes, -1, dtype=np.int64)
         self.error = None
         self.cb = CALLBACK(self._callback)
+        self.args = RunArgs(lanes=lanes, X=_ptr(self.X), D=_ptr(self.D), Lh=_ptr(self.L),
+                            LOG=_ptr(self.log), rows=self.rows,
+                            T=ctypes.cast(self.T, ctypes.c_void_p), TN=_ptr(self.TN),
+                            LC=_ptr(self.LC), KBAD=_ptr(self.KBAD), cb=self.cb,
+                            klast=sim.n_steps)
 
     def _callback(self, b, kind, t, xp, up, outp):
         try:
@@ -125,10 +139,7 @@ class CRun:
         return xs, tuple(ds), tuple(float(v) for v in L[0])
 
     def chunk(self, k0: int, k1: int) -> int:
-        k = self.fn(k0, k1, self.lanes, _ptr(self.X), _ptr(self.D), _ptr(self.L),
-                    _ptr(self.log), self.rows, ctypes.cast(self.T, ctypes.c_void_p),
-                    _ptr(self.TN), _ptr(self.LC), _ptr(self.KBAD), self.cb, None, None,
-                    self.sim.n_steps)
+        k = self.fn(k0, k1, ctypes.byref(self.args))
         if k == -2:
             err, self.error = self.error, None
             raise err
@@ -147,8 +158,7 @@ class Prepared:
     def __init__(self, sim):
         from ..compile import c_compiler as ccompile
         t0 = time.perf_counter()
-        self.gen = cgen.generate(sim.schedule, cgen_solver(sim.solver), sim.dt, sim.ratios,
-                                 sim.log_signals, sim.log_every, sim.n_steps, sim.lanes)
+        self.gen = cgen.generate(sim.spec)
         t1 = time.perf_counter()
         lib, self.compiled = ccompile.load(self.gen.source)
         self.compile_cpu = ccompile.last_compile_cpu if self.compiled else 0.0
@@ -194,7 +204,3 @@ class Prepared:
             out.append(np.ascontiguousarray(t, dtype=float))
         return out
 
-
-def cgen_solver(name):
-    from ..compile.python_loop import SOLVERS
-    return SOLVERS[name]

@@ -5,7 +5,7 @@ import math
 import zlib
 import os
 from contextlib import contextmanager, suppress
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable, Sequence
 
 import numpy as np
@@ -146,10 +146,11 @@ class Simulator:
                  log: Sequence[str] | None = None, log_every: int = 1,
                  lanes: int | None = None, backend: str = "python"):
         from ..compile import python_loop as codegen  # here, not at the top: ``import blocks`` need not load it
+        from ..compile.loop_spec import SOLVERS, LoopSpec
         if backend not in BACKENDS:
             raise DiagramError(f"unknown backend '{backend}'{did_you_mean(backend, BACKENDS)}")
-        if solver not in codegen.SOLVERS:
-            raise DiagramError(f"unknown solver '{solver}'{did_you_mean(solver, codegen.SOLVERS)}")
+        if solver not in SOLVERS:
+            raise DiagramError(f"unknown solver '{solver}'{did_you_mean(solver, SOLVERS)}")
         if not (dt > 0 and math.isfinite(dt)):
             raise DiagramError(f"dt must be a positive number of seconds, got {dt}")
         if not (t_end >= 0 and math.isfinite(t_end)):
@@ -177,18 +178,16 @@ class Simulator:
         self.ops = _ops.ARRAY if lanes is not None else _ops.SCALAR
         for block in schedule.blocks:
             block.bind_ops(self.ops)
-        tab = codegen.SOLVERS[solver]
         # a single run is rewritten, and checks finiteness once per chunk, if a failed
         # chunk can be re-run as written (whose lines name the block that raised)
         rerun = all(getattr(b, "rerunnable", True) for b in schedule.blocks)
         chunks = lanes is None and rerun
         lean = lanes is not None and backend == "python"
-        self._traced: dict = {}  # batch: fingerprints of the blocks traced into the loop
-        self.generated = codegen.generate(schedule, tab, dt, self.ratios, self.log_signals,
-                                          log_every, n, batch=lanes is not None,
-                                          check_chunks=chunks or (lean and rerun),
-                                          optimize=chunks or lean,
-                                          traced=self._traced, lanes=lanes)
+        self.spec = LoopSpec(schedule, SOLVERS[solver], dt, self.ratios, tuple(self.log_signals),
+                             log_every, n, lanes)
+        self.generated = codegen.generate(replace(self.spec, check_chunks=chunks or (lean and rerun),
+                                                  optimize=chunks or lean, trace_discrete=lean))
+        self._traced = self.generated.traced  # batch: fingerprints of the blocks traced
         self._bad_first: np.ndarray | None = None
         self._fast = codegen.build(self.generated, schedule, self.ops, self._chk, self._bad)
         self._steps = None  # the loop checked at every step (built when a chunk fails)
@@ -266,10 +265,9 @@ class Simulator:
         names its block)."""
         if self._steps is None:
             from ..compile import python_loop as codegen
-            tab = codegen.SOLVERS[self.solver]
-            kind = {"batch": True} if self.lanes is not None else {"optimize": False}
-            src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
-                                   self.log_every, self.n_steps, **kind)
+            # a batch's lane loop is rewritten (its rows name no block), a single run's not
+            spec = replace(self.spec, optimize=self.lanes is not None)
+            src = codegen.generate(spec)
             self._steps = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
         return self._steps
 
@@ -296,10 +294,7 @@ class Simulator:
         if all(lanetrace.fingerprint(blocks[b]) == fp for b, fp in self._traced.items()):
             return
         self._traced = {}
-        tab = codegen.SOLVERS[self.solver]
-        self.generated = codegen.generate(self.schedule, tab, self.dt, self.ratios,
-                                          self.log_signals, self.log_every, self.n_steps,
-                                          batch=True)
+        self.generated = codegen.generate(self.spec)
         self._fast = codegen.build(self.generated, self.schedule, self.ops, self._chk, self._bad)
 
     def _lane(self, value):
@@ -465,9 +460,7 @@ class Simulator:
         if any(not getattr(b, "rerunnable", True) for b in self.schedule.blocks):
             self._raise_from_state(k_bad, X, L)
         from ..compile import python_loop as codegen
-        tab = codegen.SOLVERS[self.solver]
-        src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
-                               self.log_every, self.n_steps, batch=False, checked=True)
+        src = codegen.generate(replace(self.spec, checked=True))
         checked = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
         _, X, _, L = checked(k0, min(k1, k_bad + 1), X, D, L, [].append)
         self._raise_from_state(k_bad, X, L)
