@@ -246,10 +246,10 @@ def test_an_error_in_a_shared_subexpression_names_its_block():
     d.connect("r.y", "root.u")
     sim = Simulator(d, 0.01, 1.0)
     assert re.search(r"s\d+__\d+ = F_sqrt\(", sim.generated[0])
-    from blocks.core.load import user_blocks as plugins
+    from blocks.core.run import failures
     with pytest.raises(ValueError) as info:
         sim._fast(0, 101, *sim._initial(0, None), [].append)
-    b, t = plugins._failing_block(info.value.__traceback__, sim.schedule)
+    b, t = failures.failing_block(info.value.__traceback__, sim.schedule)
     assert sim.schedule.blocks[b].name == "root" and t == pytest.approx(0.51)
 
 

@@ -14,6 +14,12 @@ OUTPUT_CALL = "o"       # o<b>(...): block b's outputs
 DERIVATIVES_CALL = "f"  # f<b>(...): block b's derivatives
 UPDATE_CALL = "u"       # u<b>(...): block b's discrete update
 TEMPORARY = "__"        # <target>__<n>: a value the rewrite took out of target's line
+LOOP_FILE = "<divesim schedule"  # how a generated loop's file name (in linecache) begins
+
+
+def loop_file(diagram: str, n: int) -> str:
+    """The file name of the ``n``-th loop built, of diagram ``diagram``."""
+    return f"{LOOP_FILE} of {diagram} #{n}>"
 
 
 def signal(j: int) -> str:

@@ -472,7 +472,7 @@ def build(generated: GeneratedLoop, schedule, ops, chk, bad):
     source, values = generated.source, generated.values
     namespace: dict = {}
     # a unique name in linecache: tracebacks (and run.failures) can read the lines
-    filename = f"<divesim schedule of {schedule.diagram.name} #{next(_BUILDS)}>"
+    filename = names.loop_file(schedule.diagram.name, next(_BUILDS))
     linecache.cache[filename] = (len(source), None, source.splitlines(True), filename)
     code = compile(source, filename, "exec")
     exec(code, namespace)  # our own generated source, not user input

@@ -14,14 +14,13 @@ A mistake in user code (a bad import, a syntax error, an exception in
 ``setup``, ``initialize``, ``output``, ``derivatives`` or ``update``) is
 reported with the block, its type and the file and line it came from, never
 with a traceback: a :class:`UserError` before a run, a
-:class:`SimulationError` during one.
+:class:`SimulationError` during one (see :func:`blocks.core.run.failures.run_failure`).
 """
 from __future__ import annotations
 
 import hashlib
 import importlib
 import importlib.util
-import linecache
 import re
 from importlib import resources
 import sys
@@ -30,7 +29,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from ..model.block import REGISTRY, Block, register
-from ..errors import Loc, SimulationError, UserError
+from ..errors import Loc, UserError
 
 GROUP = "divesim.blocks"
 _PACKAGE_DIRS = tuple(str(resources.files(name)) for name in ("blocks", "fmu"))  # divesim's own code
@@ -79,7 +78,8 @@ def _frame_line(tb, files: set[str] | None = None) -> str:
     return best
 
 
-def _describe(exc: BaseException, cls=None) -> str:
+def describe(exc: BaseException, cls=None) -> str:
+    """``exc`` as "Type: message (file:line)", the line in ``cls``'s file if it is there."""
     files = {_file_of(cls)} if cls is not None and _file_of(cls) else None
     at = _frame_line(exc.__traceback__, files) or _frame_line(exc.__traceback__)
     return f"{type(exc).__name__}: {exc}" + (f" ({at})" if at else "")
@@ -141,7 +141,7 @@ def import_one(item: str, folder: Path, loc: Loc | None = None) -> None:
 def _import_problem(exc: Exception) -> str:
     if isinstance(exc, SyntaxError):
         return f"syntax error at {exc.filename}:{exc.lineno}: {exc.msg}"
-    return _describe(exc)
+    return describe(exc)
 
 
 def load_entry_points() -> None:
@@ -161,7 +161,7 @@ def load_entry_points() -> None:
                     REGISTRY.get(obj.type_name) is not obj:
                 register(obj)
         except Exception as exc:
-            problem = _import_problem(exc) if isinstance(exc, SyntaxError) else _describe(exc)
+            problem = _import_problem(exc) if isinstance(exc, SyntaxError) else describe(exc)
             raise UserError(f"the {GROUP} {what} failed to load: {problem}; fix the package or "
                             f"uninstall it (pip uninstall {dist})") from None
         for key in set(REGISTRY) - before:
@@ -186,61 +186,4 @@ def guard(cls, name: str, loc: Loc | None):
         if not is_user(cls):
             raise
         raise UserError(f"block '{name}' ({cls.type_name}, from {source(cls)}) failed in "
-                        f"setup: {_describe(exc, cls)}", loc) from None
-
-
-def run_failure(exc: Exception, schedule) -> SimulationError | None:
-    """A :class:`SimulationError` naming the user block that raised ``exc`` during a run.
-
-    None if the exception did not come from a user block (a bug in divesim:
-    its traceback is shown).
-    """
-    b, t = _failing_block(exc.__traceback__, schedule)
-    if b is None:
-        return None
-    block = schedule.blocks[b]
-    cls = type(block)
-    if not is_user(cls):
-        return None
-    when = f" at t = {t:.6g} s" if t is not None else ""
-    return SimulationError(f"block '{block.name}' ({cls.type_name}, from {source(cls)}) "
-                           f"raised {_describe(exc, cls)}{when}")
-
-
-_CALL = re.compile(r"\b[ofu](\d+)\(")
-_TARGET = re.compile(r"^\s*([\w, ]+?)\s*=[^=]")
-
-
-def _failing_block(tb, schedule):
-    """(block index, time) of the innermost frame of a schedule's block, or (None, None)."""
-    index = {id(b): i for i, b in enumerate(schedule.blocks)}
-    found, t = None, None
-    for frame, lineno in traceback.walk_tb(tb):
-        if "t" in frame.f_locals and frame.f_code.co_filename.startswith("<divesim schedule"):
-            t = frame.f_locals.get("t")
-            b = _block_of_line(linecache.getline(frame.f_code.co_filename, lineno), schedule)
-            if b is not None:
-                found = b
-        this = frame.f_locals.get("self")
-        if id(this) in index:
-            found = index[id(this)]
-    return found, t
-
-
-def _block_of_line(line: str, schedule):
-    m = _CALL.search(line)
-    if m:
-        return int(m.group(1))
-    m = _TARGET.match(line)
-    if not m:
-        return None
-    # a temporary of the optimised loop is named after the line it was taken from
-    first = re.sub(r"__\d+$", "", m.group(1).split(",")[0].strip())
-    if re.fullmatch(r"s\d+", first):
-        return schedule.producer(int(first[1:]))[0]
-    if re.fullmatch(r"k\d+_\d+", first):
-        state = int(first.split("_")[1])
-        offsets = schedule.state_offset
-        return max(i for i, off in enumerate(offsets)
-                   if off <= state and schedule.blocks[i].continuous.names)
-    return None
+                        f"setup: {describe(exc, cls)}", loc) from None

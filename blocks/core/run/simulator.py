@@ -5,7 +5,7 @@ import math
 import zlib
 import os
 from contextlib import contextmanager, suppress
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from typing import Callable, Sequence
 
 import numpy as np
@@ -15,18 +15,14 @@ from ..model import ops as _ops
 from ..model.diagram import Diagram, Schedule
 from ..errors import DiagramError, SimulationError, did_you_mean
 from ..util.gcpause import gc_paused
+from .failures import Divergence, check_values, raise_from_state, run_failure, show_bad
+from .result import Result
+
+__all__ = ["Simulator", "simulate", "RunContext", "steps_per_period", "Result", "Divergence"]
 
 CHUNK = 2000  # most steps between progress reports (fewer if the logged rows are large)
 MAX_STEPS = 1e12  # more steps than any run could finish (and than an int64 counter needs)
 BACKENDS = ("python", "c")
-
-
-class Divergence(SimulationError):
-    """A NaN or inf in a signal: names the block, the port and the time."""
-
-    def __init__(self, message: str, block: str = "", port: str = "", t: float = math.nan):
-        super().__init__(message)
-        self.block, self.port, self.t = block, port, t
 
 
 @dataclass
@@ -44,68 +40,6 @@ class RunContext:
         """This block's own generator: depends only on the seed and block name."""
         seed = self.seed if lane is None or self.seeds is None else self.seeds[lane]
         return np.random.default_rng([seed, zlib.crc32(self.block_name.encode())])
-
-
-@dataclass
-class Result:
-    """Logged signals by name ("block.port"), sampled at ``t``."""
-    t: np.ndarray
-    signals: dict[str, np.ndarray]
-    solver: str
-    dt: float
-    seed: int
-    diverged: np.ndarray | None = None  # batch runs: first bad time per variant, or NaN
-    meta: dict = field(default_factory=dict)
-
-    def __getitem__(self, name: str) -> np.ndarray:
-        try:
-            return self.signals[name]
-        except KeyError:
-            raise KeyError(f"no logged signal '{name}'{did_you_mean(name, self.signals)}") from None
-
-    def __contains__(self, name: str) -> bool:
-        return name in self.signals
-
-    @property
-    def names(self) -> list[str]:
-        """The logged signals' names, in logging order."""
-        return list(self.signals)
-
-    def to_csv(self, path=None) -> str:
-        """The CSV text of ``divesim run`` (``t`` then one column per signal); also
-        written to ``path`` if given. Batch results have no CSV form."""
-        from ..io.results import csv_text, write_bytes
-        self._single("to_csv")
-        text = csv_text(self.t, self.signals)
-        if path is not None:
-            write_bytes(path, text.encode())
-        return text
-
-    def to_dataframe(self):
-        """A pandas DataFrame indexed by ``t``, one column per signal (needs pandas)."""
-        from ..util.extras import require
-        pd = require("pandas", "pandas", "Result.to_dataframe")
-        self._single("to_dataframe")
-        return pd.DataFrame(self.signals, index=pd.Index(self.t, name="t"))
-
-    def plot(self, panels=None, path=None, title: str = "") -> bytes:
-        """PNG bytes of ``panels`` (as in a diagram's ``outputs.plot``; default one panel
-        per signal, at most 6); also written to ``path`` if given."""
-        from ..io.plot import default_panels, figure_png, panel_signals
-        from ..io.results import write_bytes
-        panels = panels or default_panels(self.names)
-        for panel in panels:
-            for name, _ in panel_signals(panel):
-                self[name]  # a clear KeyError for an unknown signal
-        png = figure_png(self.t, self.signals, panels, title)
-        if path is not None:
-            write_bytes(path, png)
-        return png
-
-    def _single(self, what: str) -> None:
-        if any(np.ndim(v) != 1 for v in self.signals.values()):
-            raise ValueError(f"Result.{what}: a batch result (one row per variant); "
-                             "take one variant's signals first")
 
 
 def steps_per_period(period: float | None, dt: float, what: str, loc=None) -> int:
@@ -198,22 +132,7 @@ class Simulator:
 
     # -- failure handling --------------------------------------------------
     def _chk(self, k, t, b, what, values):
-        block = self.schedule.blocks[b]
-        for i, v in enumerate(values):
-            if not np.all(np.isfinite(v)):
-                if what == "output":
-                    port = block.outputs[i].name
-                    kind = "output"
-                elif what == "derivative":
-                    port = block.continuous.names[i]
-                    kind = "derivative of state"
-                else:
-                    port = f"state[{i}]"
-                    kind = "discrete"
-                raise Divergence(
-                    f"signal blew up: {kind} '{block.name}.{port}' is {_show_bad(v)} at "
-                    f"t = {t:.6g} s (step {k}). Check the block's parameters and inputs, "
-                    "or reduce dt", block.name, port, t)
+        check_values(self.schedule.blocks[b], k, t, what, values)
 
     def _bad(self, k, finite):
         newly = (~finite) & np.isnan(self._bad_first)
@@ -321,8 +240,7 @@ class Simulator:
         except (SimulationError, KeyboardInterrupt):
             raise
         except Exception as exc:
-            from ..load import user_blocks as plugins
-            failure = plugins.run_failure(exc, self.schedule)
+            failure = run_failure(exc, self.schedule)
             if failure is None:
                 raise
             raise failure from None
@@ -451,7 +369,7 @@ class Simulator:
                 X, D, L = self._initial(seed, seeds)
                 # re-run from the start with checks: it names the first bad block
                 self._diagnose((X, D, L, 0), 0, k + 1, k)
-                raise Divergence(f"signal blew up: '{name}' is {_show_bad(values[i])} at "
+                raise Divergence(f"signal blew up: '{name}' is {show_bad(values[i])} at "
                                  f"t = {result.t[i]:.6g} s", *name.rsplit(".", 1), result.t[i])
 
     def _diagnose(self, start, k0, k1, k_bad) -> None:
@@ -466,37 +384,11 @@ class Simulator:
         self._raise_from_state(k_bad, X, L)
 
     def _raise_from_state(self, k_bad, X, L=()):
-        """No block call gave a NaN or inf: name the state or held signal that did, or
-        the largest one (finite values near the float limit overflow when summed)."""
-        t = k_bad * self.dt
-        sched = self.schedule
-        held = [(b.name, p.name) for b in sched.blocks if b.is_discrete for p in b.outputs]
-        named = ([tuple(n.split(".", 1)) + ("state",) for n in sched.state_names]
-                 + [h + ("output",) for h in held])
-        values = [np.max(np.abs(np.asarray(v, dtype=float))) for v in tuple(X) + tuple(L)]
-        pairs = list(zip(named, values))
-        if pairs:
-            with np.errstate(invalid="ignore"):
-                bad = [p for p in pairs if not np.isfinite(p[1])]
-            (block, port, kind), v = bad[0] if bad else max(pairs, key=lambda p: p[1])
-            if bad or v > 1e300:
-                how = _show_bad(v) if bad else f"{v:.3g}, too close to the float limit 1.8e308"
-                raise Divergence(f"the run diverged at t = {t:.6g} s (step {k_bad}): {kind} "
-                                 f"'{block}.{port}' is {how}; check the block's parameters "
-                                 "and initial values, or reduce dt", block, port, t)
-        raise Divergence(f"the run diverged (a NaN or inf) at t = {t:.6g} s "
-                         f"(step {k_bad}); reduce dt or check the parameters", t=t)
+        raise_from_state(self.schedule, k_bad * self.dt, k_bad, X, L)
 
 
 def _discard(row) -> None:
     pass
-
-
-def _show_bad(v) -> str:
-    a = np.asarray(v, dtype=float)
-    if np.isnan(a).any():
-        return "NaN"
-    return "inf" if (a > 0).any() else "-inf"
 
 
 def simulate(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",

@@ -1,0 +1,127 @@
+"""What a failed run reports: the block, port and time of a NaN or inf, or of an exception.
+
+A divergence names the block whose call gave the first non-finite value
+(:func:`check_values`, called by the checked loop after every block call) or
+the state that holds it (:func:`raise_from_state`). An exception raised by a
+user block names the block from the generated loop's line it was raised on
+(:func:`run_failure`; the names are read with :mod:`blocks.core.compile.loop_names`).
+"""
+from __future__ import annotations
+
+import linecache
+import math
+import traceback
+
+import numpy as np
+
+from ..compile import loop_names
+from ..errors import SimulationError
+
+
+class Divergence(SimulationError):
+    """A NaN or inf in a signal: names the block, the port and the time."""
+
+    def __init__(self, message: str, block: str = "", port: str = "", t: float = math.nan):
+        super().__init__(message)
+        self.block, self.port, self.t = block, port, t
+
+
+def show_bad(v) -> str:
+    """"NaN", "inf" or "-inf": what makes ``v`` not finite."""
+    a = np.asarray(v, dtype=float)
+    if np.isnan(a).any():
+        return "NaN"
+    return "inf" if (a > 0).any() else "-inf"
+
+
+def check_values(block, k: int, t: float, what: str, values) -> None:
+    """Raise :class:`Divergence` if a value of a ``block`` call (``what``: "output",
+    "derivative" or "state") at step ``k`` is not finite."""
+    for i, v in enumerate(values):
+        if not np.all(np.isfinite(v)):
+            if what == "output":
+                port, kind = block.outputs[i].name, "output"
+            elif what == "derivative":
+                port, kind = block.continuous.names[i], "derivative of state"
+            else:
+                port, kind = f"state[{i}]", "discrete"
+            raise Divergence(
+                f"signal blew up: {kind} '{block.name}.{port}' is {show_bad(v)} at "
+                f"t = {t:.6g} s (step {k}). Check the block's parameters and inputs, "
+                "or reduce dt", block.name, port, t)
+
+
+def raise_from_state(schedule, t: float, k_bad: int, X, L=()) -> None:
+    """No block call gave a NaN or inf: name the state or held signal that did, or
+    the largest one (finite values near the float limit overflow when summed)."""
+    held = [(b.name, p.name) for b in schedule.blocks if b.is_discrete for p in b.outputs]
+    named = ([tuple(n.split(".", 1)) + ("state",) for n in schedule.state_names]
+             + [h + ("output",) for h in held])
+    values = [np.max(np.abs(np.asarray(v, dtype=float))) for v in tuple(X) + tuple(L)]
+    pairs = list(zip(named, values))
+    if pairs:
+        with np.errstate(invalid="ignore"):
+            bad = [p for p in pairs if not np.isfinite(p[1])]
+        (block, port, kind), v = bad[0] if bad else max(pairs, key=lambda p: p[1])
+        if bad or v > 1e300:
+            how = show_bad(v) if bad else f"{v:.3g}, too close to the float limit 1.8e308"
+            raise Divergence(f"the run diverged at t = {t:.6g} s (step {k_bad}): {kind} "
+                             f"'{block}.{port}' is {how}; check the block's parameters "
+                             "and initial values, or reduce dt", block, port, t)
+    raise Divergence(f"the run diverged (a NaN or inf) at t = {t:.6g} s "
+                     f"(step {k_bad}); reduce dt or check the parameters", t=t)
+
+
+def run_failure(exc: Exception, schedule) -> SimulationError | None:
+    """A :class:`SimulationError` naming the user block that raised ``exc`` during a run.
+
+    None if the exception did not come from a user block (a bug in divesim:
+    its traceback is shown).
+    """
+    b, t = failing_block(exc.__traceback__, schedule)
+    if b is None:
+        return None
+    from ..load import user_blocks  # only a failed run needs it: ``import blocks`` skips it
+    block = schedule.blocks[b]
+    cls = type(block)
+    if not user_blocks.is_user(cls):
+        return None
+    when = f" at t = {t:.6g} s" if t is not None else ""
+    return SimulationError(f"block '{block.name}' ({cls.type_name}, from "
+                           f"{user_blocks.source(cls)}) raised "
+                           f"{user_blocks.describe(exc, cls)}{when}")
+
+
+def failing_block(tb, schedule):
+    """(block index, time) of the innermost frame of a schedule's block, or (None, None)."""
+    index = {id(b): i for i, b in enumerate(schedule.blocks)}
+    found, t = None, None
+    for frame, lineno in traceback.walk_tb(tb):
+        if "t" in frame.f_locals and frame.f_code.co_filename.startswith(loop_names.LOOP_FILE):
+            t = frame.f_locals.get("t")
+            b = block_of_line(linecache.getline(frame.f_code.co_filename, lineno), schedule)
+            if b is not None:
+                found = b
+        this = frame.f_locals.get("self")
+        if id(this) in index:
+            found = index[id(this)]
+    return found, t
+
+
+def block_of_line(line: str, schedule) -> int | None:
+    """The block a line of the generated loop computes, or None."""
+    b = loop_names.called_block(line)
+    if b is not None:
+        return b
+    first = loop_names.first_target(line)
+    if first is None:
+        return None
+    j = loop_names.signal_index(first)
+    if j is not None:
+        return schedule.producer(j)[0]
+    state = loop_names.derivative_state(first)
+    if state is not None:
+        offsets = schedule.state_offset
+        return max(i for i, off in enumerate(offsets)
+                   if off <= state and schedule.blocks[i].continuous.names)
+    return None
