@@ -34,6 +34,7 @@ import numpy as np
 
 from ..model import expressions, ops
 from . import python_passes as passes
+from .value_numbering import number_literal
 
 #: the loop's names whose values are the same for every variant (time and step)
 _SCALAR_NAMES = {"t", "ts", "k", "k0", "k1", "H"}
@@ -119,7 +120,7 @@ class _Prepare(ast.NodeTransformer):
 
     def _numpy(self, node):
         """A literal as a numpy scalar (what np.where gave: numpy's arithmetic after it)."""
-        lit = passes._literal(node)
+        lit = number_literal(node)
         if lit is None:
             return node
         value = np.float64(lit[0])
@@ -255,7 +256,7 @@ def _array_numbers(run: ast.FunctionDef, values: dict) -> None:
     made: dict[str, str] = {}
 
     def number(node):
-        lit = passes._literal(node)
+        lit = number_literal(node)
         if lit is not None and not isinstance(lit[0], bool):
             value = np.array(float(lit[0]))
         elif isinstance(node, ast.Name) and isinstance(values.get(node.id), np.float64):

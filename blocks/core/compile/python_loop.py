@@ -383,8 +383,10 @@ MAX_NESTING = 100
 
 
 #: the code a rewritten loop depends on besides its source (a change there rewrites again)
-# the passes module located, not imported (``import blocks`` skips it)
-_REWRITE_SOURCES = (__file__, importlib.util.find_spec(f"{__package__}.python_passes").origin,
+# the passes' modules located, not imported (``import blocks`` skips them)
+_REWRITE_SOURCES = (__file__, *(importlib.util.find_spec(f"{__package__}.{name}").origin
+                                for name in ("python_passes", "value_numbering", "dead_stores",
+                                             "ast_facts", "loop_names")),
                     expressions.__file__,
                     ops.__file__)
 
