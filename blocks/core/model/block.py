@@ -225,7 +225,7 @@ class Block:
         self.bind_ops(_ops.SCALAR)
 
     def bind_ops(self, ops) -> None:
-        """Compute with ``ops`` from now on (the framework calls this before a run)."""
+        """Compute with ``ops`` from now on (a Simulator binds its own before each run)."""
         self.ops = ops
         if self.output_expr:
             self.output = expressions.method(self, "output_expr")

@@ -110,8 +110,7 @@ class Simulator:
                        for b, blk in enumerate(schedule.blocks) if blk.is_discrete}
         self.log_signals = _resolve_log(schedule, log)
         self.ops = _ops.ARRAY if lanes is not None else _ops.SCALAR
-        for block in schedule.blocks:
-            block.bind_ops(self.ops)
+        self._bind_ops()
         # a single run is rewritten, and checks finiteness once per chunk, if a failed
         # chunk can be re-run as written (whose lines name the block that raised)
         rerun = all(getattr(b, "rerunnable", True) for b in schedule.blocks)
@@ -191,7 +190,15 @@ class Simulator:
         return self._steps
 
     # -- running -----------------------------------------------------------
+    def _bind_ops(self) -> None:
+        """Make the blocks compute with this simulator's operations (scalar or arrays of
+        variants): another simulator of the same diagram may have bound its own since."""
+        for block in self.schedule.blocks:
+            if block.ops is not self.ops:
+                block.bind_ops(self.ops)
+
     def _initial(self, seed: int, seeds):
+        self._bind_ops()  # every run starts here
         sched = self.schedule
         for block in sched.blocks:
             block.initialize(RunContext(self.dt, self.t_end, seed, block.name, self.lanes, seeds,
