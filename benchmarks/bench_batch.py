@@ -272,11 +272,9 @@ def traced_ops(df, lanes: int, values: dict) -> dict[str, float]:
     the transcendental calls are counted by function.
     """
     from blocks.core.compile import c_loop as cgen
-    from blocks.core.compile.python_loop import SOLVERS
     sim = simulator(df, lanes, values, "c")
     sim._initial(0, [0] * lanes)
-    gen = cgen.generate(sim.schedule, SOLVERS[sim.solver], sim.dt, sim.ratios,
-                        sim.log_signals, sim.log_every, sim.n_steps, lanes)
+    gen = cgen.generate(sim.spec)
     return count_ops(gen.source)
 
 
