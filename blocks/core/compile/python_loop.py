@@ -80,12 +80,9 @@ class _LoopWriter:
     """The lines of one loop (:func:`generate`), written step by step into ``self.L``."""
 
     def __init__(self, spec: LoopSpec):
-        s = spec.schedule
-        self.h = spec.dt
-        self.ratios, self.log_signals, self.log_every = spec.ratios, spec.log_signals, spec.log_every
-        self.last_step, self.tableau = spec.last_step, spec.tableau
-        self.s, self.blocks = s, s.blocks
-        blocks = s.blocks
+        self.spec = spec
+        self.s = s = spec.schedule
+        self.blocks = blocks = s.blocks
         self.sig = [names.signal(j) for j in range(len(s.signal_names))]
         self.discrete = [b for b in range(len(blocks)) if blocks[b].is_discrete]
         self.continuous = [b for b in range(len(blocks)) if blocks[b].continuous.names]
@@ -96,7 +93,6 @@ class _LoopWriter:
         # inlined output nothing reads, a block recomputed at a Runge-Kutta stage
         # from inputs that are held over the step, and a repeated call of a
         # function on one state variable. The values are the same bits.
-        self.batch, self.checked, self.optimize = spec.batch, spec.checked, spec.optimize
         self.lean = spec.batch and not spec.checked
         self.single = not spec.batch and not spec.checked  # rewritten by the passes at the end
         # a batch checks its states at the chunk's end (a NaN or inf in a state stays one)
@@ -189,7 +185,7 @@ class _LoopWriter:
         else:
             lines = [f"{ind}{_targets(targets)} = {fn}({tvar}, {self.block_x(b, prefix)}, "
                      f"{self.block_u(b)})"]
-        if self.checked:
+        if self.spec.checked:
             lines.append(f"{ind}chk(k, {tvar}, {b}, '{kind}', {_tuple(targets)})")
         return lines
 
@@ -210,7 +206,7 @@ class _LoopWriter:
         self._finite_check()
         last_pass = L[major_at:]
         if not self.single:
-            L.append(f"            if k == {self.last_step}:")
+            L.append(f"            if k == {self.spec.last_step}:")
             L.append("                break")
         self._discrete_updates()
         L.extend("    " + line for line in self._stages(major_at))
@@ -218,7 +214,7 @@ class _LoopWriter:
         L[values_at:values_at] = [f"    {key} = V['{key}']" for key in self.values]
         source = "\n".join(L) + "\n"
         values = self.values
-        if self.optimize and len(L) <= MAX_OPTIMIZED_LINES:
+        if self.spec.optimize and len(L) <= MAX_OPTIMIZED_LINES:
             if self.single:
                 source = _optimize(source)
             elif self.lean:
@@ -227,7 +223,7 @@ class _LoopWriter:
 
     def _head(self) -> int:
         """``make``'s and ``run_chunk``'s first lines up to the loop; where the values go."""
-        L, sig, blocks, h = self.L, self.sig, self.blocks, self.h
+        L, sig, blocks, h = self.L, self.sig, self.blocks, self.spec.dt
         L.append("def make(" + ", ".join(
             [names.output_call(b) for b in range(len(blocks))]
             + [names.derivatives_call(b) for b in self.continuous]
@@ -255,7 +251,7 @@ class _LoopWriter:
         if self.check_chunks and self.held:
             L.append("        bad = False")
         if self.single:  # the last step (outputs only) after the loop: no test in every step
-            L.append(f"        for k in range(k0, min(k1, {self.last_step})):")
+            L.append(f"        for k in range(k0, min(k1, {self.spec.last_step})):")
         else:
             L.append("        for k in range(k0, k1):")
         L.append(f"            t = k * {h!r}")
@@ -272,8 +268,8 @@ class _LoopWriter:
             if not blocks[b].outputs or b in self.constant:
                 continue
             ind = "            "
-            if blocks[b].is_discrete and self.ratios[b] > 1:
-                L.append(f"{ind}if k % {self.ratios[b]} == 0:")
+            if blocks[b].is_discrete and self.spec.ratios[b] > 1:
+                L.append(f"{ind}if k % {self.spec.ratios[b]} == 0:")
                 ind += "    "
             L.extend(self.call_output(b, "x", "t", ind))
             if self.lean and blocks[b].is_discrete:  # held outputs change only here
@@ -285,20 +281,20 @@ class _LoopWriter:
                 L.append(f"{ind}    bad = True")
 
     def _log(self) -> None:
-        logged = _tuple(["t"] + [self.sig[j] for j in self.log_signals])
-        if self.log_every == 1:
+        logged = _tuple(["t"] + [self.sig[j] for j in self.spec.log_signals])
+        if self.spec.log_every == 1:
             self.L.append(f"            append({logged})")
         else:
-            self.L.append(f"            if k % {self.log_every} == 0:")
+            self.L.append(f"            if k % {self.spec.log_every} == 0:")
             self.L.append(f"                append({logged})")
 
     def _finite_check(self) -> None:
         """The every-step test of the states (and held outputs) of a loop checking each step."""
         watch = self.xs + ([] if self.lean else [self.sig[j] for j in self.held])
-        if not watch or self.checked or self.check_chunks or self.lane_chunks:
+        if not watch or self.spec.checked or self.check_chunks or self.lane_chunks:
             return
         expr = " + ".join(watch)
-        if self.batch:
+        if self.spec.batch:
             self.L.append(f"            fin = isfinite({expr})")
             self.L.append("            if not fin.all():")
             self.L.append("                bad(k, fin)")
@@ -310,20 +306,20 @@ class _LoopWriter:
         L = self.L
         for b in self.discrete:
             ind = "            "
-            if self.ratios[b] > 1:
-                L.append(f"{ind}if k % {self.ratios[b]} == 0:")
+            if self.spec.ratios[b] > 1:
+                L.append(f"{ind}if k % {self.spec.ratios[b]} == 0:")
                 ind += "    "
             if b in self.hits:
                 L.append(f"{ind}d{b} = {_tuple(self.hits[b].update)}")
             else:
                 L.append(f"{ind}d{b} = {names.update_call(b)}(t, d{b}, {self.block_u(b)})")
-            if self.checked:
+            if self.spec.checked:
                 L.append(f"{ind}chk(k, t, {b}, 'state', d{b})")
 
     def _stages(self, major_at: int) -> list[str]:
         """The Runge-Kutta stages, unrolled, indented 8 spaces (shifted into the loop)."""
         body: list[str] = []
-        tab, h, n_states = self.tableau, self.h, self.s.n_states
+        tab, h, n_states = self.spec.tableau, self.spec.dt, self.s.n_states
         for i in range(len(tab.c)):
             stage: list[str] = []
             if i == 0:
@@ -358,9 +354,9 @@ class _LoopWriter:
         """After the loop: a single run's last step, the end-of-chunk checks, the return."""
         L, xs, held, ret = self.L, self.xs, self.held, self._returned()
         if self.single:
-            L.append(f"        if k1 > {self.last_step}:")
-            L.append(f"            k = {self.last_step}")
-            L.append(f"            t = k * {self.h!r}")
+            L.append(f"        if k1 > {self.spec.last_step}:")
+            L.append(f"            k = {self.spec.last_step}")
+            L.append(f"            t = k * {self.spec.dt!r}")
             L.extend(last_pass)
         if self.check_chunks and (xs or held):
             tests = (["bad"] if held else []) + ([f"not isfinite({' + '.join(xs)})"] if xs else [])
