@@ -35,7 +35,8 @@ _FACTS: dict = {}
 def facts(node) -> tuple[frozenset, frozenset | None, frozenset]:
     """(names read, functions called or None if something else is not pure, names
     assigned), memoised by node (a node is not changed once the passes have built
-    it, except by the forwarding of :mod:`.dead_stores`, which forgets what it changes (:func:`forget`))."""
+    it, except by the forwarding of :mod:`.dead_stores`, which forgets what it changes
+    with :func:`forget`)."""
     got = _FACTS.get(id(node))
     if got is not None and got[0] is node:
         return got[1]

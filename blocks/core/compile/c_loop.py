@@ -193,7 +193,8 @@ class _CLoopWriter:
     """The C of one loop, traced block by block into ``self.em`` (see :func:`generate`)."""
 
     def __init__(self, spec: LoopSpec, g: Graph, python_only, bound, ports: _Ports):
-        self.spec, self.g, self.python_only, self.bound, self.ports = spec, g, python_only, bound, ports
+        self.spec, self.g, self.ports = spec, g, ports
+        self.python_only, self.bound = python_only, bound
         self.s = s = spec.schedule
         self.blocks = blocks = s.blocks
         self.em = CEmitter(batch=spec.batch)

@@ -28,7 +28,8 @@ from typing import NamedTuple
 
 from ..model import expressions, ops
 from . import loop_names as names
-from .loop_spec import SOLVERS, LoopSpec, Tableau, stage_blocks  # noqa: F401 (SOLVERS, Tableau: re-exported)
+from .loop_spec import SOLVERS, Tableau  # noqa: F401 (re-exported)
+from .loop_spec import LoopSpec, stage_blocks
 
 
 class GeneratedLoop(NamedTuple):

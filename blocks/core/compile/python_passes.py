@@ -4,20 +4,21 @@ The single-run loop of :mod:`blocks.core.compile.python_loop` is written plainly
 block's outputs at every stage, one assignment per signal. These passes
 rewrite it without changing a value:
 
-* **value numbering** (:class:`~blocks.core.compile.value_numbering.ValueNumbering`) follows straight-line code and
-  gives equal values one number: a copy (``s7 = x0``) makes ``s7`` another
-  name of ``x0``'s value, a constant is propagated and folded with Python's
-  own arithmetic, an expression computed again while its value is still held
-  by a variable is read from it (a source that depends on the major step's
-  time is computed once per step, one on the stage time once per stage
-  time), and a subexpression computed more than once (``sin(theta)``) goes
-  into a temporary ``<target>__<n>`` before its first use;
+* **value numbering** (:class:`~blocks.core.compile.value_numbering.ValueNumbering`)
+  follows straight-line code and gives equal values one number: a copy
+  (``s7 = x0``) makes ``s7`` another name of ``x0``'s value, a constant is
+  propagated and folded with Python's own arithmetic, an expression computed
+  again while its value is still held by a variable is read from it (a source
+  that depends on the major step's time is computed once per step, one on the
+  stage time once per stage time), and a subexpression computed more than once
+  (``sin(theta)``) goes into a temporary ``<target>__<n>`` before its first use;
 * functions given as **inline** (``clip``, ``where``, ``minimum``, ``maximum``,
   ``sign``, ``bipolar_sigmoid``) become conditional expressions with the
   semantics of :mod:`blocks.core.model.ops`, which saves a Python call each;
-* **dead-store elimination** (:func:`~blocks.core.compile.dead_stores.without_dead_stores`) drops assignments of pure
-  expressions whose value nothing reads later (an output that no block
-  reads and nothing logs).
+* **dead-store elimination** (:func:`~blocks.core.compile.dead_stores.without_dead_stores`)
+  drops assignments of pure expressions whose value nothing reads later (an
+  output that no block reads and nothing logs), and moves a value read once
+  into the statement that reads it.
 
 Pure means built from names, numbers, arithmetic, comparisons and the calls
 named in ``pure``; every other call (a block method, ``append``) is kept

@@ -116,10 +116,12 @@ class Simulator:
         rerun = all(getattr(b, "rerunnable", True) for b in schedule.blocks)
         chunks = lanes is None and rerun
         lean = lanes is not None and backend == "python"
-        self.spec = LoopSpec(schedule, SOLVERS[solver], dt, self.ratios, tuple(self.log_signals),
-                             log_every, n, lanes)
-        self.generated = codegen.generate(replace(self.spec, check_chunks=chunks or (lean and rerun),
-                                                  optimize=chunks or lean, trace_discrete=lean))
+        self.spec = LoopSpec(schedule, SOLVERS[solver], dt, self.ratios,
+                             log_signals=tuple(self.log_signals), log_every=log_every,
+                             last_step=n, lanes=lanes)
+        fast = replace(self.spec, check_chunks=chunks or (lean and rerun),
+                       optimize=chunks or lean, trace_discrete=lean)
+        self.generated = codegen.generate(fast)
         self._traced = self.generated.traced  # batch: fingerprints of the blocks traced
         self._bad_first: np.ndarray | None = None
         self._fast = codegen.build(self.generated, schedule, self.ops, self._chk, self._bad)
