@@ -73,7 +73,12 @@ def _resolve_log(schedule: Schedule, log: Sequence[str] | None) -> list[int]:
 
 
 class Simulator:
-    """A diagram compiled for one solver and step, ready to run repeatedly."""
+    """A diagram compiled for one solver and step, ready to run repeatedly.
+
+    Simulators of one diagram share its blocks; each binds its own operations
+    (scalar, or arrays of variants) before each of its runs, so they may run in
+    turn, not at the same time (from threads).
+    """
 
     @gc_paused
     def __init__(self, diagram: Diagram, dt: float, t_end: float, solver: str = "rk4",
