@@ -5,7 +5,7 @@ import math
 import zlib
 import os
 from contextlib import contextmanager, suppress
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
 from typing import Callable, Sequence
 
 import numpy as np
@@ -15,18 +15,14 @@ from ..model import ops as _ops
 from ..model.diagram import Diagram, Schedule
 from ..errors import DiagramError, SimulationError, did_you_mean
 from ..util.gcpause import gc_paused
+from .failures import Divergence, check_values, raise_from_state, run_failure, show_bad
+from .result import Result
+
+__all__ = ["Simulator", "simulate", "RunContext", "steps_per_period", "Result", "Divergence"]
 
 CHUNK = 2000  # most steps between progress reports (fewer if the logged rows are large)
 MAX_STEPS = 1e12  # more steps than any run could finish (and than an int64 counter needs)
 BACKENDS = ("python", "c")
-
-
-class Divergence(SimulationError):
-    """A NaN or inf in a signal: names the block, the port and the time."""
-
-    def __init__(self, message: str, block: str = "", port: str = "", t: float = math.nan):
-        super().__init__(message)
-        self.block, self.port, self.t = block, port, t
 
 
 @dataclass
@@ -44,68 +40,6 @@ class RunContext:
         """This block's own generator: depends only on the seed and block name."""
         seed = self.seed if lane is None or self.seeds is None else self.seeds[lane]
         return np.random.default_rng([seed, zlib.crc32(self.block_name.encode())])
-
-
-@dataclass
-class Result:
-    """Logged signals by name ("block.port"), sampled at ``t``."""
-    t: np.ndarray
-    signals: dict[str, np.ndarray]
-    solver: str
-    dt: float
-    seed: int
-    diverged: np.ndarray | None = None  # batch runs: first bad time per variant, or NaN
-    meta: dict = field(default_factory=dict)
-
-    def __getitem__(self, name: str) -> np.ndarray:
-        try:
-            return self.signals[name]
-        except KeyError:
-            raise KeyError(f"no logged signal '{name}'{did_you_mean(name, self.signals)}") from None
-
-    def __contains__(self, name: str) -> bool:
-        return name in self.signals
-
-    @property
-    def names(self) -> list[str]:
-        """The logged signals' names, in logging order."""
-        return list(self.signals)
-
-    def to_csv(self, path=None) -> str:
-        """The CSV text of ``divesim run`` (``t`` then one column per signal); also
-        written to ``path`` if given. Batch results have no CSV form."""
-        from ..io.results import csv_text, write_bytes
-        self._single("to_csv")
-        text = csv_text(self.t, self.signals)
-        if path is not None:
-            write_bytes(path, text.encode())
-        return text
-
-    def to_dataframe(self):
-        """A pandas DataFrame indexed by ``t``, one column per signal (needs pandas)."""
-        from ..util.extras import require
-        pd = require("pandas", "pandas", "Result.to_dataframe")
-        self._single("to_dataframe")
-        return pd.DataFrame(self.signals, index=pd.Index(self.t, name="t"))
-
-    def plot(self, panels=None, path=None, title: str = "") -> bytes:
-        """PNG bytes of ``panels`` (as in a diagram's ``outputs.plot``; default one panel
-        per signal, at most 6); also written to ``path`` if given."""
-        from ..io.plot import default_panels, figure_png, panel_signals
-        from ..io.results import write_bytes
-        panels = panels or default_panels(self.names)
-        for panel in panels:
-            for name, _ in panel_signals(panel):
-                self[name]  # a clear KeyError for an unknown signal
-        png = figure_png(self.t, self.signals, panels, title)
-        if path is not None:
-            write_bytes(path, png)
-        return png
-
-    def _single(self, what: str) -> None:
-        if any(np.ndim(v) != 1 for v in self.signals.values()):
-            raise ValueError(f"Result.{what}: a batch result (one row per variant); "
-                             "take one variant's signals first")
 
 
 def steps_per_period(period: float | None, dt: float, what: str, loc=None) -> int:
@@ -139,17 +73,23 @@ def _resolve_log(schedule: Schedule, log: Sequence[str] | None) -> list[int]:
 
 
 class Simulator:
-    """A diagram compiled for one solver and step, ready to run repeatedly."""
+    """A diagram compiled for one solver and step, ready to run repeatedly.
+
+    Simulators of one diagram share its blocks; each binds its own operations
+    (scalar, or arrays of variants) before each of its runs, so they may run in
+    turn, not at the same time (from threads).
+    """
 
     @gc_paused
     def __init__(self, diagram: Diagram, dt: float, t_end: float, solver: str = "rk4",
                  log: Sequence[str] | None = None, log_every: int = 1,
                  lanes: int | None = None, backend: str = "python"):
         from ..compile import python_loop as codegen  # here, not at the top: ``import blocks`` need not load it
+        from ..compile.loop_spec import SOLVERS, LoopSpec
         if backend not in BACKENDS:
             raise DiagramError(f"unknown backend '{backend}'{did_you_mean(backend, BACKENDS)}")
-        if solver not in codegen.SOLVERS:
-            raise DiagramError(f"unknown solver '{solver}'{did_you_mean(solver, codegen.SOLVERS)}")
+        if solver not in SOLVERS:
+            raise DiagramError(f"unknown solver '{solver}'{did_you_mean(solver, SOLVERS)}")
         if not (dt > 0 and math.isfinite(dt)):
             raise DiagramError(f"dt must be a positive number of seconds, got {dt}")
         if not (t_end >= 0 and math.isfinite(t_end)):
@@ -175,20 +115,19 @@ class Simulator:
                        for b, blk in enumerate(schedule.blocks) if blk.is_discrete}
         self.log_signals = _resolve_log(schedule, log)
         self.ops = _ops.ARRAY if lanes is not None else _ops.SCALAR
-        for block in schedule.blocks:
-            block.bind_ops(self.ops)
-        tab = codegen.SOLVERS[solver]
+        self._bind_ops()
         # a single run is rewritten, and checks finiteness once per chunk, if a failed
         # chunk can be re-run as written (whose lines name the block that raised)
         rerun = all(getattr(b, "rerunnable", True) for b in schedule.blocks)
         chunks = lanes is None and rerun
         lean = lanes is not None and backend == "python"
-        self._traced: dict = {}  # batch: fingerprints of the blocks traced into the loop
-        self.generated = codegen.generate(schedule, tab, dt, self.ratios, self.log_signals,
-                                          log_every, n, batch=lanes is not None,
-                                          check_chunks=chunks or (lean and rerun),
-                                          optimize=chunks or lean,
-                                          traced=self._traced, lanes=lanes)
+        self.spec = LoopSpec(schedule, SOLVERS[solver], dt, self.ratios,
+                             log_signals=tuple(self.log_signals), log_every=log_every,
+                             last_step=n, lanes=lanes)
+        fast = replace(self.spec, check_chunks=chunks or (lean and rerun),
+                       optimize=chunks or lean, trace_discrete=lean)
+        self.generated = codegen.generate(fast)
+        self._traced = self.generated.traced  # batch: fingerprints of the blocks traced
         self._bad_first: np.ndarray | None = None
         self._fast = codegen.build(self.generated, schedule, self.ops, self._chk, self._bad)
         self._steps = None  # the loop checked at every step (built when a chunk fails)
@@ -199,22 +138,7 @@ class Simulator:
 
     # -- failure handling --------------------------------------------------
     def _chk(self, k, t, b, what, values):
-        block = self.schedule.blocks[b]
-        for i, v in enumerate(values):
-            if not np.all(np.isfinite(v)):
-                if what == "output":
-                    port = block.outputs[i].name
-                    kind = "output"
-                elif what == "derivative":
-                    port = block.continuous.names[i]
-                    kind = "derivative of state"
-                else:
-                    port = f"state[{i}]"
-                    kind = "discrete"
-                raise Divergence(
-                    f"signal blew up: {kind} '{block.name}.{port}' is {_show_bad(v)} at "
-                    f"t = {t:.6g} s (step {k}). Check the block's parameters and inputs, "
-                    "or reduce dt", block.name, port, t)
+        check_values(self.schedule.blocks[b], k, t, what, values)
 
     def _bad(self, k, finite):
         newly = (~finite) & np.isnan(self._bad_first)
@@ -266,15 +190,22 @@ class Simulator:
         names its block)."""
         if self._steps is None:
             from ..compile import python_loop as codegen
-            tab = codegen.SOLVERS[self.solver]
-            kind = {"batch": True} if self.lanes is not None else {"optimize": False}
-            src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
-                                   self.log_every, self.n_steps, **kind)
+            # a batch's lane loop is rewritten (its rows name no block), a single run's not
+            spec = replace(self.spec, optimize=self.lanes is not None)
+            src = codegen.generate(spec)
             self._steps = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
         return self._steps
 
     # -- running -----------------------------------------------------------
+    def _bind_ops(self) -> None:
+        """Make the blocks compute with this simulator's operations (scalar or arrays of
+        variants): another simulator of the same diagram may have bound its own since."""
+        for block in self.schedule.blocks:
+            if block.ops is not self.ops:
+                block.bind_ops(self.ops)
+
     def _initial(self, seed: int, seeds):
+        self._bind_ops()  # every run starts here
         sched = self.schedule
         for block in sched.blocks:
             block.initialize(RunContext(self.dt, self.t_end, seed, block.name, self.lanes, seeds,
@@ -296,10 +227,7 @@ class Simulator:
         if all(lanetrace.fingerprint(blocks[b]) == fp for b, fp in self._traced.items()):
             return
         self._traced = {}
-        tab = codegen.SOLVERS[self.solver]
-        self.generated = codegen.generate(self.schedule, tab, self.dt, self.ratios,
-                                          self.log_signals, self.log_every, self.n_steps,
-                                          batch=True)
+        self.generated = codegen.generate(self.spec)
         self._fast = codegen.build(self.generated, self.schedule, self.ops, self._chk, self._bad)
 
     def _lane(self, value):
@@ -326,8 +254,7 @@ class Simulator:
         except (SimulationError, KeyboardInterrupt):
             raise
         except Exception as exc:
-            from ..load import user_blocks as plugins
-            failure = plugins.run_failure(exc, self.schedule)
+            failure = run_failure(exc, self.schedule)
             if failure is None:
                 raise
             raise failure from None
@@ -456,7 +383,7 @@ class Simulator:
                 X, D, L = self._initial(seed, seeds)
                 # re-run from the start with checks: it names the first bad block
                 self._diagnose((X, D, L, 0), 0, k + 1, k)
-                raise Divergence(f"signal blew up: '{name}' is {_show_bad(values[i])} at "
+                raise Divergence(f"signal blew up: '{name}' is {show_bad(values[i])} at "
                                  f"t = {result.t[i]:.6g} s", *name.rsplit(".", 1), result.t[i])
 
     def _diagnose(self, start, k0, k1, k_bad) -> None:
@@ -465,45 +392,17 @@ class Simulator:
         if any(not getattr(b, "rerunnable", True) for b in self.schedule.blocks):
             self._raise_from_state(k_bad, X, L)
         from ..compile import python_loop as codegen
-        tab = codegen.SOLVERS[self.solver]
-        src = codegen.generate(self.schedule, tab, self.dt, self.ratios, self.log_signals,
-                               self.log_every, self.n_steps, batch=False, checked=True)
+        src = codegen.generate(replace(self.spec, checked=True))
         checked = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
         _, X, _, L = checked(k0, min(k1, k_bad + 1), X, D, L, [].append)
         self._raise_from_state(k_bad, X, L)
 
     def _raise_from_state(self, k_bad, X, L=()):
-        """No block call gave a NaN or inf: name the state or held signal that did, or
-        the largest one (finite values near the float limit overflow when summed)."""
-        t = k_bad * self.dt
-        sched = self.schedule
-        held = [(b.name, p.name) for b in sched.blocks if b.is_discrete for p in b.outputs]
-        named = ([tuple(n.split(".", 1)) + ("state",) for n in sched.state_names]
-                 + [h + ("output",) for h in held])
-        values = [np.max(np.abs(np.asarray(v, dtype=float))) for v in tuple(X) + tuple(L)]
-        pairs = list(zip(named, values))
-        if pairs:
-            with np.errstate(invalid="ignore"):
-                bad = [p for p in pairs if not np.isfinite(p[1])]
-            (block, port, kind), v = bad[0] if bad else max(pairs, key=lambda p: p[1])
-            if bad or v > 1e300:
-                how = _show_bad(v) if bad else f"{v:.3g}, too close to the float limit 1.8e308"
-                raise Divergence(f"the run diverged at t = {t:.6g} s (step {k_bad}): {kind} "
-                                 f"'{block}.{port}' is {how}; check the block's parameters "
-                                 "and initial values, or reduce dt", block, port, t)
-        raise Divergence(f"the run diverged (a NaN or inf) at t = {t:.6g} s "
-                         f"(step {k_bad}); reduce dt or check the parameters", t=t)
+        raise_from_state(self.schedule, k_bad * self.dt, k_bad, X, L)
 
 
 def _discard(row) -> None:
     pass
-
-
-def _show_bad(v) -> str:
-    a = np.asarray(v, dtype=float)
-    if np.isnan(a).any():
-        return "NaN"
-    return "inf" if (a > 0).any() else "-inf"
 
 
 def simulate(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",
