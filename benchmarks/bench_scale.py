@@ -9,9 +9,9 @@ the next), the CPU time of each phase of getting to a runnable simulator:
 * ``build``: build the blocks and the diagram (``loader.build``);
 * ``sort``: ``Diagram.compile()`` (wiring and the topological sort; the loader
   and the simulator each compile once);
-* ``codegen``: generate the Python loop's source (``codegen.generate``);
-* ``pycompile``: Python's ``compile()`` of it and binding (``codegen.build``);
-* ``c``: with ``--c``, trace + generate C (``cgen.generate``) + the C compiler's
+* ``codegen``: generate the Python loop's source (``python_loop.generate``);
+* ``pycompile``: Python's ``compile()`` of it and binding (``python_loop.build``);
+* ``c``: with ``--c``, trace + generate C (``c_loop.generate``) + the C compiler's
   CPU time (an empty cache folder); its wall time is printed beside it.
 
 ``total`` is ``loader.load`` plus the ``Simulator`` (everything above but C),
@@ -52,7 +52,9 @@ def chain_yaml(n: int) -> str:
 CHILD = r"""
 import json, sys, time
 import blocks
-from blocks.core import codegen, diagram, loader
+from blocks.core.compile import python_loop as codegen
+from blocks.core.load import loader
+from blocks.core.model import diagram
 from blocks.core.run.simulator import Simulator
 path, with_c = sys.argv[1], sys.argv[2] == "1"
 out = {}
@@ -73,7 +75,7 @@ df = loader.load(path)
 sim = Simulator(df.diagram, 0.001, 0.01, "rk4", ["lag.y"])
 out["total"] = time.process_time() - t0
 if with_c:
-    from blocks.core import cgen
+    from blocks.core.compile import c_loop as cgen
     timed(cgen, "generate", "c")       # trace + C source, CPU
     csim = Simulator(df.diagram, 0.001, 0.01, "rk4", ["lag.y"], backend="c")
     csim.run()
