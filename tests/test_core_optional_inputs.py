@@ -7,7 +7,8 @@ import control
 import numpy as np
 import pytest
 
-from blocks.cli import describe_block, main
+from blocks.app.base_commands import describe_block
+from blocks.cli import main
 from blocks.core import Block, Diagram, DiagramError, Simulator
 from blocks.core import simulate
 from blocks.core.analysis import linearize as lin

@@ -2,5 +2,6 @@
 
 Nothing below (``blocks.core``, ``blocks.std``, ``blocks.auv``, ``blocks.batch``)
 imports from here. Each module registers its commands with
-:func:`blocks.cli.command`; :data:`blocks.cli.COMMAND_MODULES` lists them.
+:func:`blocks.app.commands.command`; :data:`~blocks.app.commands.COMMAND_MODULES`
+lists them, and :mod:`blocks.cli` dispatches to them.
 """

@@ -16,9 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cli import command
+from .commands import command
 from ..core.errors import UserError, did_you_mean
 from . import compare as C
+from .report_tables import format_number
 
 
 
@@ -59,7 +60,7 @@ def markdown(rows: list[dict]) -> str:
              "|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append("| " + " | ".join([r["title"], r["variant"]] + [
-            C._fmt(r[c], 4) for c in COLUMNS]) + " |")
+            format_number(r[c], 4) for c in COLUMNS]) + " |")
     return "\n".join(lines) + "\n"
 
 

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cli import _add_diagram_args, command, load_diagram, positive_float
+from .commands import add_diagram_args, command, load_diagram, positive_float
 from ..core.errors import UserError
 
 DEG = 180.0 / math.pi
@@ -182,7 +182,7 @@ def cmd_bound(argv) -> int:
                     "depth error for the diagram's nonlinear plant (direct optimal control: "
                     "RK4 adjoint gradients, L-BFGS-B, several starts). A local optimum: the "
                     "true infimum can only be lower.")
-    _add_diagram_args(p)
+    add_diagram_args(p)
     add_bound_args(p)
     p.add_argument("--out", default=None, help="output folder (default results/<name>_bound)")
     args = p.parse_args(argv)

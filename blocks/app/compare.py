@@ -10,12 +10,12 @@ import argparse
 import time
 from pathlib import Path
 
-from ..cli import command, positive_float
+from .commands import command, positive_float
 from ..core.errors import UserError, did_you_mean
 from .scenarios import (ADAPTIVE, ADAPTIVE_COLUMNS, BY_KEY, COLUMNS, CONTROLLERS,  # noqa: F401
                         DIAGRAMS, QUICK_DT, SCENARIOS, Scenario, adaptive_ranges,
                         run_scenario, scenario_metrics)
-from .report_tables import _fmt, bound_section, csv_table, markdown_table  # noqa: F401
+from .report_tables import bound_section, csv_table, markdown_table  # noqa: F401
 from .report_figures import figures  # noqa: F401
 
 

@@ -12,7 +12,7 @@ import argparse
 from html import escape as _html_escape
 from pathlib import Path
 
-from ..cli import _add_diagram_args, command, load_diagram
+from .commands import add_diagram_args, command, load_diagram
 from ..core.errors import UserError
 from .layout import Edge, Layout, Node, layout
 
@@ -172,7 +172,7 @@ def draw(diagram, expand: bool = False) -> tuple[Layout, dict]:
 @command("draw", "draw a diagram as SVG or PNG: blocks, ports and wires (feedback runs back)")
 def cmd_draw(argv) -> int:
     p = argparse.ArgumentParser(prog="divesim draw", description="Draw a block diagram.")
-    _add_diagram_args(p)
+    add_diagram_args(p)
     p.add_argument("-o", "--out", help="output file, .svg or .png (default: NAME.svg here)")
     p.add_argument("--expand", action="store_true",
                    help="draw the blocks inside subsystems (in dashed frames)")

@@ -13,7 +13,7 @@ import json
 
 import numpy as np
 
-from ..cli import _add_diagram_args, command, load_diagram
+from .commands import add_diagram_args, command, load_diagram
 from ..core.errors import UserError, did_you_mean
 
 
@@ -37,7 +37,7 @@ def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="divesim linearize",
         description="Trim and linearise a diagram between two points, one block, or an FMU.")
-    _add_diagram_args(p, required=False)
+    add_diagram_args(p, required=False)
     p.add_argument("--input", metavar="BLOCK.PORT",
                    help="input point: a signal added at this input port (or at every input an "
                    "output port feeds); default: where check opens the first feedback loop. "

@@ -5,7 +5,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..cli import Progress, command, overrides
+from .commands import Progress, command, overrides
 from ..core.errors import UserError
 
 EPILOG = """\

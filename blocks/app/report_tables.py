@@ -26,7 +26,8 @@ def csv_table(rows: list[dict], columns) -> str:
     return buf.getvalue()
 
 
-def _fmt(v, digits=4, missing="—") -> str:
+def format_number(v, digits=4, missing="—") -> str:
+    """``v`` to ``digits`` significant digits; ``missing`` for None or NaN."""
     if v is None or (isinstance(v, float) and math.isnan(v)):
         return missing
     return f"{v:.{digits}g}"
@@ -54,11 +55,11 @@ def markdown_table(rows: list[dict], settings: dict) -> str:
                     for c, _ in CONTROLLERS:
                         r = by.get((s.key, c))
                         if src == "paper":
-                            cells.append(_fmt(s.paper[c][idx]))
+                            cells.append(format_number(s.paper[c][idx]))
                         else:
-                            cells.append(_fmt(r[metric]) if r else "—")
+                            cells.append(format_number(r[metric]) if r else "—")
                     any_r = by.get((s.key, "fsmc")) or by.get((s.key, "anfsmc"))
-                    cells.append(_fmt(any_r[f"{metric}_lower_bound"], 3) if any_r else "—")
+                    cells.append(format_number(any_r[f"{metric}_lower_bound"], 3) if any_r else "—")
                 lines.append(f"| {s.title} | {who} | " + " | ".join(cells) + " |")
         lines.append("")
     lines += bound_section(rows, settings)
@@ -70,13 +71,13 @@ def markdown_table(rows: list[dict], settings: dict) -> str:
     for r in rows:
         s = BY_KEY[r["scenario"]]
         settle = r["settling_2pct_s"]
-        settle_txt = "not settled" if settle is not None and math.isnan(settle) else _fmt(settle)
+        settle_txt = "not settled" if settle is not None and math.isnan(settle) else format_number(settle)
         lines.append("| " + " | ".join([
-            s.title, r["label"], _fmt(r["ISE"]), _fmt(r["IAE"]), _fmt(r["ITAE"]),
-            _fmt(r["overshoot_pct"], 3), settle_txt, _fmt(r["max_abs_delta_deg"], 3),
-            _fmt(r["energy_delta2_rad2s"]), _fmt(r["tv_delta_rad"]),
-            _fmt(r["paper_ISE"]), _fmt(r["paper_IAE"]),
-            _fmt(r["ISE_lower_bound"], 3), _fmt(r["IAE_lower_bound"], 3)]) + " |")
+            s.title, r["label"], format_number(r["ISE"]), format_number(r["IAE"]), format_number(r["ITAE"]),
+            format_number(r["overshoot_pct"], 3), settle_txt, format_number(r["max_abs_delta_deg"], 3),
+            format_number(r["energy_delta2_rad2s"]), format_number(r["tv_delta_rad"]),
+            format_number(r["paper_ISE"]), format_number(r["paper_IAE"]),
+            format_number(r["ISE_lower_bound"], 3), format_number(r["IAE_lower_bound"], 3)]) + " |")
     lines.append("")
     return "\n".join(lines)
 
@@ -103,8 +104,8 @@ def bound_section(rows: list[dict], settings: dict) -> list[str]:
         any_r = f or a
         cells = []
         for m in ("ISE", "IAE"):
-            cells += [_fmt(any_r[f"{m}_optimum"]), _fmt(f.get(f"{m}_ratio"), 3),
-                      _fmt(a.get(f"{m}_ratio"), 3), _fmt(any_r[f"{m}_lower_bound"], 3)]
+            cells += [format_number(any_r[f"{m}_optimum"]), format_number(f.get(f"{m}_ratio"), 3),
+                      format_number(a.get(f"{m}_ratio"), 3), format_number(any_r[f"{m}_lower_bound"], 3)]
         lines.append(f"| {BY_KEY[key].title} | " + " | ".join(cells) + " |")
     lines.append("")
     return lines

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cli import Progress, command
+from .commands import Progress, command
 from ..core.errors import UserError
 
 #: The five plant variation factors (blocks/auv/plant_table.py).

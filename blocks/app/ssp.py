@@ -4,7 +4,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ..cli import command
+from .commands import command
 
 
 @command("ssp", "write a diagram as an SSP archive: one FMU per part, connections, "

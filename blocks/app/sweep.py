@@ -5,7 +5,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..cli import Progress, _add_diagram_args, command, load_diagram
+from .commands import Progress, add_diagram_args, command, load_diagram
 from ..core.errors import UserError
 
 EPILOG = """\
@@ -28,7 +28,7 @@ def cmd_sweep(argv) -> int:
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
                                 description="Run the variants of a diagram as batches and "
                                 "write one CSV row of metrics per variant, a summary and plots.")
-    _add_diagram_args(p)
+    add_diagram_args(p)
     p.add_argument("--sweep", dest="sweeps", action="append", default=[],
                    metavar="B.P=SPEC", help="a swept float parameter (see below)")
     p.add_argument("--samples", type=int, default=None,

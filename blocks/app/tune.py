@@ -7,7 +7,7 @@ import time
 from pathlib import Path
 
 
-from ..cli import command
+from .commands import command
 from ..core.errors import UserError, did_you_mean
 from .report_tables import csv_table
 

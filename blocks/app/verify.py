@@ -4,7 +4,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ..cli import command
+from .commands import command
 
 
 @command("verify", "check a result folder's files against the SHA-256s in its JSON")

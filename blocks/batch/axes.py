@@ -62,7 +62,8 @@ def _num(text: str, what: str, loc: Loc | None) -> float:
     return value
 
 
-def _target(key: str, what: str, loc: Loc | None) -> tuple[str, str]:
+def split_target(key: str, what: str, loc: Loc | None) -> tuple[str, str]:
+    """``BLOCK.PARAM`` as ``(block, param)``; a :class:`UserError` naming ``what`` if not."""
     parts = key.strip().split(".")
     if len(parts) != 2 or not all(p.strip() for p in parts):
         raise UserError(f"{what}: '{key}' is not BLOCK.PARAM; {SYNTAX}", loc)
@@ -150,5 +151,5 @@ def parse_arg(text: str) -> Axis:
     what = f"--sweep '{text}'"
     if not eq or not value.strip():
         raise UserError(f"{what}: {SYNTAX}")
-    block, param = _target(key, what, None)
+    block, param = split_target(key, what, None)
     return parse_value(block, param, value.strip(), what)

@@ -13,7 +13,7 @@ import numpy as np
 
 from ..core.errors import UserError, did_you_mean
 from ..core.model.parameters import PREFIX as PARAMS, check_target
-from .axes import COMBINE, MAX_VARIANTS, Axis, _target, parse_value
+from .axes import COMBINE, MAX_VARIANTS, Axis, parse_value, split_target
 
 # ---------------------------------------------------------------- the plan
 @dataclass
@@ -50,7 +50,7 @@ def spec_from_file(df) -> SweepSpec:
         raise UserError("sweep.params must map BLOCK.PARAM to a sweep, e.g. "
                         "plant.u0: '1.2:1.8:7'", loc("params"))
     for key, value in params.items():
-        block, param = _target(key, f"sweep.params.{key}", loc("params", key, "__key__"))
+        block, param = split_target(key, f"sweep.params.{key}", loc("params", key, "__key__"))
         axis = parse_value(block, param, value, f"sweep.params.{key}", loc("params", key))
         spec.axes.append(axis)
         spec.locs[axis.target] = loc("params", key)

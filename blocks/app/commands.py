@@ -1,0 +1,91 @@
+"""The command table of ``divesim`` and the helpers the commands share.
+
+Each application module registers its commands with :func:`command`;
+:data:`COMMAND_MODULES` lists those modules. ``blocks.cli`` reads the table and
+dispatches. This module imports nothing heavy: ``divesim run`` and ``check``
+start without the command modules.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+#: command name -> (function(argv) -> exit code, one-line help)
+COMMANDS = {}
+
+#: Modules of the application layer that register commands with :func:`command`.
+#: Add a module here to add its commands. They are imported only for a command
+#: not defined in :mod:`blocks.app.base_commands`, or for the help.
+COMMAND_MODULES = ("blocks.app.compare", "blocks.app.tune", "blocks.app.sweep",
+                   "blocks.app.optimize", "blocks.app.linearize", "blocks.app.draw",
+                   "blocks.app.robustness", "blocks.app.ablation", "blocks.app.bound",
+                   "blocks.app.verify", "blocks.app.ssp")
+
+
+def command(name: str, help: str):
+    """Register the decorated ``fn(argv) -> int`` as ``divesim NAME``."""
+    def deco(fn):
+        COMMANDS[name] = (fn, help)
+        return fn
+    return deco
+
+
+class Progress:
+    """A one-line progress bar on stderr, shown only on a terminal after 2 s."""
+
+    def __init__(self, enabled: bool, label: str = "run"):
+        self.enabled = enabled and sys.stderr.isatty()
+        self.start = time.monotonic()
+        self.label = label
+        self.shown = False
+
+    def __call__(self, fraction: float, note: str = "") -> None:
+        if not self.enabled or time.monotonic() - self.start < 2.0:
+            return
+        n = int(30 * fraction)
+        note = f" {note}" if note else ""
+        sys.stderr.write(f"\r{self.label} [{'#' * n}{'.' * (30 - n)}] {100 * fraction:5.1f}%"
+                         f"{note}\033[K")
+        sys.stderr.flush()
+        self.shown = True
+
+    def close(self) -> None:
+        if self.shown:
+            sys.stderr.write("\n")
+
+
+def positive_float(text: str, unit: str = "") -> float:
+    """An argparse ``type``: a positive number, arithmetic allowed (``1/50``)."""
+    from ..core.model.arithmetic import ExpressionError, evaluate
+    try:
+        v = evaluate(text)
+    except ExpressionError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+    if not v > 0:
+        raise argparse.ArgumentTypeError(f"must be > 0{' ' + unit if unit else ''}, got {text}")
+    return v
+
+
+def add_diagram_args(p: argparse.ArgumentParser, required: bool = True) -> None:
+    """Add the diagram argument and its ``--set`` and ``--set-file`` options to ``p``."""
+    p.add_argument("diagram", nargs=None if required else "?", help="YAML diagram file")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="B.P=V",
+                   help="override a parameter, e.g. --set plant.u0=1.8 or --set simulation.dt=0.01")
+    p.add_argument("--set-file", dest="set_files", action="append", default=[], metavar="FILE",
+                   help="apply a YAML fragment 'blocks: {B: {P: V}}' (e.g. divesim optimize's "
+                   "optimize_best.yaml) as --set options, before the --set options")
+
+
+def overrides(args) -> list[str]:
+    """The ``--set-file`` fragments' overrides, then the ``--set`` options."""
+    from ..core.load.loader import fragment_overrides
+    files = getattr(args, "set_files", None) or []
+    return [o for f in files for o in fragment_overrides(f)] + list(args.overrides)
+
+
+def load_diagram(args):
+    """Load ``args.diagram`` with its overrides (:func:`add_diagram_args`)."""
+    import blocks  # noqa: F401  (registers the block libraries)
+    from ..core.load.loader import load
+    return load(args.diagram, overrides(args))
