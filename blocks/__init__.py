@@ -9,7 +9,7 @@ import time as _time
 _IMPORT_START = _time.perf_counter()  # where DIVESIM_PROFILE's "import" phase begins
 
 from .core import *  # noqa: F401,F403,E402
-from .core import __all__ as _core_all  # noqa: E402
+from .core import __all__ as _core_all, __version__  # noqa: E402
 from . import std  # noqa: F401,E402
 from . import auv  # noqa: F401,E402
 from . import batch  # noqa: F401,E402  (registers the sweep: section check)
@@ -19,5 +19,4 @@ _REGISTRY.lazy("fmu", "fmu.block")  # its module is imported when a diagram uses
 from .core.util import phases as _phases  # noqa: E402
 
 _phases.START = _IMPORT_START
-__version__ = "0.1.0"
 __all__ = list(_core_all)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from blocks.auv.tuning import integral_costs, tune
-from blocks.batch.tuning import dead_band_costs, speculative, tune_batched
+from blocks.auv.batch_tuning import dead_band_costs, speculative, tune_batched
 from blocks.core.load.loader import load
 from blocks.core.run.simulator import Simulator
 

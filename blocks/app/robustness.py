@@ -104,7 +104,8 @@ def corner_axes(factors, spread: float):
 def robustness(df, factors=FACTORS, spread: float = SPREAD, out: Path | None = None,
                scheduler: str = "none", plot: bool = False, progress=None) -> Report:
     """Run the 2^len(factors) corners of ``df`` as one sweep and summarise them."""
-    from ..batch.batch import run_sweep, signal_unit
+    from ..batch.batch import run_sweep
+    from ..batch.signals import signal_unit
     from ..batch.variants import spec_from_file
     spec = spec_from_file(df)  # keeps the diagram's sweep.metrics signals, if any
     spec.axes, spec.locs, spec.combine, spec.samples = corner_axes(tuple(factors), spread), \

@@ -59,7 +59,8 @@ def cmd_sweep(argv) -> int:
     p.add_argument("--no-plot", action="store_true", help="write no PNGs")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = p.parse_args(argv)
-    from ..batch.batch import describe, run_sweep
+    from ..batch.batch import run_sweep
+    from ..batch.outputs import describe
     from ..batch.variants import parse_arg, spec_from_file
     for name in ("samples", "workers", "chunk"):
         v = getattr(args, name)

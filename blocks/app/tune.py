@@ -91,7 +91,7 @@ def cmd_tune(argv) -> int:
     if args.signal not in ("pitch", "error") and args.signal not in names:
         raise UserError(f"--signal: no signal '{args.signal}'{did_you_mean(args.signal, names)}")
 
-    from ..batch.tuning import dead_band_costs, speculative
+    from ..auv.batch_tuning import dead_band_costs, speculative
     # the trials of the printed algorithm, evaluated with their x1.25 and x0.8
     # follow-ups as one batch run (same trials and costs as one run at a time)
     run = speculative(dead_band_costs(df, args.block, cost=cost_of), d_min=d_min, d_max=d_max)

@@ -282,6 +282,18 @@ def segments(t, ref) -> list[tuple[int, int]]:
     return list(zip(starts, starts[1:] + [int(ref.size)]))
 
 
+def _register_sweeps() -> None:
+    """Tell the sweeps what to measure in an AUV diagram: the plant's depth ``z`` (down),
+    its stern plane ``delta``, a controller's set point ``z_d``; name the control's metrics
+    for ``delta`` (the sweep CSV's ``max_abs_delta``, ``tv_delta``)."""
+    from ..batch import metrics as sweep_metrics, signals
+    signals.PLANTS["auv_plant"] = ("z", "delta")
+    signals.REFERENCE_INPUTS.append("z_d")
+    signals.DOWNWARD_OUTPUTS.add("z")
+    sweep_metrics.rename("max_abs", "max_abs_delta")
+    sweep_metrics.rename("total_variation", "tv_delta")
+
+
 def _register() -> None:
     """Offer these measures to ``outputs.metrics`` of any diagram."""
     from ..core.analysis.metric_table import register_metric
@@ -310,3 +322,4 @@ def _register() -> None:
 
 
 _register()
+_register_sweeps()

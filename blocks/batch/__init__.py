@@ -3,9 +3,8 @@
 ``variants`` reads sweep specifications and builds the variants (one array
 value per swept float parameter, one seed per variant), ``batch`` runs them
 in chunks (in-process or on dask.distributed) and writes the results,
-``metrics`` computes the step-response metrics, ``tuning`` runs the dead-band
-tuning of Sect. 4.1 with batches, and ``checks`` registers the check of a
-diagram's ``sweep:`` section (``divesim sweep`` itself is ``blocks/app/sweep.py``).
+``metrics`` computes the step-response metrics, and ``checks`` registers the
+check of a diagram's ``sweep:`` section (``divesim sweep`` itself is ``blocks/app/sweep.py``).
 """
 import importlib
 
@@ -13,7 +12,7 @@ from . import checks  # noqa: F401  (registers the sweep: section check)
 
 #: exported name -> its module; imported on first use, so that a library importing
 #: one submodule (``blocks.batch.measures``) does not load the batch runner
-_EXPORTS = {"SweepResult": "batch", "batch_run": "batch", "metric_signals": "batch",
+_EXPORTS = {"SweepResult": "sweep_result", "batch_run": "batch", "metric_signals": "signals",
             "run_sweep": "batch", "Axis": "variants", "Plan": "variants",
             "SweepSpec": "variants", "make_plan": "variants", "parse_arg": "variants",
             "spec_from_file": "variants", "variant_seed": "variants"}

@@ -11,7 +11,7 @@ parameters), never on where it ran, so the results are the same bit for bit.
 
 Every finished chunk is written at once (``OUT/NAME_sweep.parts/``); a
 sweep started again with the same plan skips the chunks already there.
-When all are done the per-variant CSV, the summary, the depth band and the
+When all are done the per-variant CSV, the summary, the output's band and the
 plots are written atomically, the metadata JSON last
 (:mod:`blocks.batch.outputs`); the measured signals are chosen by
 :mod:`blocks.batch.signals`.
@@ -36,14 +36,13 @@ from ..core.io.resultset import ResultSet
 from ..core.io.results import atomic_path, write_bytes
 from ..core.run.simulator import Result, Simulator
 from . import metrics as _metrics
+from .outputs import write_outputs
+from .signals import metric_signals, signal_unit
+from .sweep_result import SweepResult
 from .variants import Plan, SweepSpec, build_chunk, check_buildable, make_plan
 
 SCHEDULERS = ("auto", "local", "none")
 _ADDRESS = re.compile(r"^(tcp|tls)://[^\s:/]+:\d+$")
-# signals and outputs live in their own modules; their names are re-exported here
-from .outputs import (describe, plots, summary, summary_csv, table_csv,  # noqa: F401,E402
-                      write_outputs)
-from .signals import metric_signals, signal_unit  # noqa: F401,E402
 
 
 # ---------------------------------------------------------------- one chunk
@@ -82,7 +81,7 @@ def batch_run(data: dict, file: str, simulation: dict, values: dict, seeds,
 
 
 def run_chunk(task: ChunkTask, progress: Callable[[float], None] | None = None) -> dict:
-    """Run one chunk; its metrics (NaN for diverged variants) and depth band statistics."""
+    """Run one chunk; its metrics (NaN for diverged variants) and the output's band statistics."""
     res = batch_run(task.data, task.file, task.simulation, task.values, task.seeds,
                     list(dict.fromkeys(task.signals)), task.base_seed, progress)
     n = task.stop - task.start
@@ -250,26 +249,6 @@ def execute(tasks: list[ChunkTask], scheduler: str, on_done: Callable[[dict], No
 
 
 # ---------------------------------------------------------------- the sweep
-@dataclass
-class SweepResult:
-    """A finished sweep: the per-variant table, the depth band and the files written."""
-    plan: Plan
-    signals: tuple[str, str, str]
-    seeds: np.ndarray
-    metrics: dict[str, np.ndarray]
-    diverged_t: np.ndarray
-    band: dict[str, np.ndarray]
-    units: dict[str, str] = field(default_factory=dict)
-    paths: dict[str, Path] = field(default_factory=dict)
-    ran: list[int] = field(default_factory=list)       # chunks run now
-    resumed: list[int] = field(default_factory=list)   # chunks found on disk
-    scheduler: str = "none"
-
-    @property
-    def diverged(self) -> np.ndarray:
-        return ~np.isnan(self.diverged_t)
-
-
 def plan_sweep(df, spec: SweepSpec, chunk: int | None = None) -> tuple[Plan, tuple]:
     """The checked plan and metric signals of a sweep (nothing runs)."""
     signals = metric_signals(df, spec.metrics)
@@ -342,7 +321,7 @@ def _assemble(plan: Plan, signals, parts: list[dict]) -> SweepResult:
     if not np.array_equal(seeds, plan.seeds):
         raise UserError("the chunks on disk do not match the plan's seeds; use --restart")
     t = parts[0]["t"]
-    # combine the chunks' depth statistics in chunk order (Chan et al.)
+    # combine the chunks' output statistics in chunk order (Chan et al.)
     n, mean, m2 = 0, np.full(t.size, np.nan), np.full(t.size, np.nan)
     lo, hi, rsum = np.full(t.size, np.inf), np.full(t.size, -np.inf), np.zeros(t.size)
     for p in parts:

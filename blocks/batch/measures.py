@@ -4,8 +4,8 @@
 function returns one value per lane (a float for 1-D input, an ``(N,)``
 array otherwise). Integrals use the trapezoidal rule on the samples, except
 :func:`control_energy`, which holds each sample to the next (a sampled
-control). Nothing here knows what the signals are: :mod:`blocks.auv.metrics`
-gives the depth-loop meaning (eqs 58-59) and the physical bounds.
+control). Nothing here knows what the signals are: a block library's
+single-run metrics give them their meaning.
 """
 from __future__ import annotations
 

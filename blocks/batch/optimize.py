@@ -48,9 +48,9 @@ import numpy as np
 from ..core.errors import UserError, did_you_mean
 from ..core.io.results import write_bytes
 from ..core.model.parameters import PREFIX as PARAMS
-from .batch import (batch_run, diagram_digest, dask_client, execute, metric_signals,
-                    resolve_scheduler)
+from .batch import batch_run, dask_client, diagram_digest, execute, resolve_scheduler
 from .cost import Cost, default_hint
+from .signals import metric_signals
 from .variants import Axis, check_axes, check_buildable, parse_value
 
 #: Name of the cost's per-lane flag of the nominal run (``--nominal``).
@@ -211,7 +211,7 @@ class Problem:
 
     def fingerprint(self) -> str:
         """A hash of everything that decides a candidate's cost."""
-        from .. import __version__
+        from ..core import __version__
         h = hashlib.sha256()
         h.update(json.dumps({
             "version": __version__,

@@ -6,15 +6,14 @@ import io
 import json
 import time
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..core.io.results import package_versions
 from . import metrics as _metrics
+from .signals import DOWNWARD_OUTPUTS
+from .sweep_result import SweepResult
 
-if TYPE_CHECKING:
-    from .batch import SweepResult
 # ---------------------------------------------------------------- outputs
 def _fmt(v) -> str:
     return repr(float(v)) if np.isfinite(v) else ("nan" if np.isnan(v) else
@@ -80,8 +79,8 @@ def plots(result: SweepResult, title: str) -> dict[str, bytes]:
                     alpha=0.35, label="mean ± σ")
     ax.plot(b["t"], b["mean"], color="C0", label=f"{out_sig} (mean)")
     ax.plot(b["t"], b["reference"], "k--", lw=1, label=f"{ref_sig} (mean)")
-    if out_sig.endswith(".z"):
-        ax.invert_yaxis()  # depth positive down
+    if out_sig.rsplit(".", 1)[-1] in DOWNWARD_OUTPUTS:
+        ax.invert_yaxis()
     ax.set_xlabel("t [s]")
     ax.set_title(f"{title}: {int(b['count'])} of {result.plan.n} variants"
                  f" ({int(result.diverged.sum())} diverged)", fontsize=10)

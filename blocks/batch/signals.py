@@ -2,9 +2,18 @@
 its metrics, chosen by the user or found from the wiring, and their units."""
 from __future__ import annotations
 
-
 from ..core.errors import UserError, did_you_mean
-# ---------------------------------------------------------------- signals
+
+# What block libraries register, for the signals not given:
+#: block type -> (output port, control input): the default output and control are those of
+#: the diagram's first block of a registered type (a library's plant)
+PLANTS: dict[str, tuple[str, str]] = {}
+#: input ports whose source is the default reference (e.g. a controller's set point)
+REFERENCE_INPUTS: list[str] = []
+#: output ports that grow downwards (e.g. a depth): the band plot turns their axis over
+DOWNWARD_OUTPUTS: set[str] = set()
+
+
 def _wire_sources(diagram) -> dict[tuple[str, str], str]:
     return {w.dst: f"{w.src[0]}.{w.src[1]}" for w in diagram.wires}
 
@@ -14,10 +23,11 @@ def metric_signals(df, chosen: dict | None = None,
                    options: dict | None = None) -> tuple[str, str, str]:
     """(output, reference, control) signal names for the metrics.
 
-    Given ones are checked; missing ones are inferred: the output is the
-    ``z`` of the diagram's ``auv_plant``, the control the signal wired to its
-    ``delta``, the reference the signal wired to an input named ``z_d`` (a
-    controller's) or to the other input of a ``sum`` fed by the output.
+    Given ones are checked; missing ones are inferred: the output and the
+    control are those of the diagram's first block of a type in
+    :data:`PLANTS` (its output port, the signal wired to its control input),
+    the reference the signal wired to an input of :data:`REFERENCE_INPUTS`
+    or to the other input of a ``sum`` fed by the output.
     One that cannot be inferred is an error if it is in ``need`` (``options``
     names the option that gives it, for the message), else None.
     """
@@ -25,15 +35,16 @@ def metric_signals(df, chosen: dict | None = None,
     diagram = df.diagram
     names = diagram.compile().signal_names
     src = _wire_sources(diagram)
-    plants = [b for b in diagram.blocks.values() if b.type_name == "auv_plant"]
-    out = chosen.get("output") or (f"{plants[0].name}.z" if plants else None)
+    plant = next((b for b in diagram.blocks.values() if b.type_name in PLANTS), None)
+    output_port, control_port = PLANTS[plant.type_name] if plant else (None, None)
+    out = chosen.get("output") or (f"{plant.name}.{output_port}" if plant else None)
     ctrl = chosen.get("control")
-    if ctrl is None and plants:
-        ctrl = src.get((plants[0].name, "delta"))
+    if ctrl is None and plant:
+        ctrl = src.get((plant.name, control_port))
     ref = chosen.get("reference")
     if ref is None:
         for (block, port), s in src.items():
-            if port == "z_d":
+            if port in REFERENCE_INPUTS:
                 ref = s
                 break
     if ref is None and out is not None:

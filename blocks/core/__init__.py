@@ -10,3 +10,6 @@ from .run.simulator import Divergence, Result, Simulator, simulate
 __all__ = ["Block", "Param", "register", "REGISTRY", "Diagram", "Schedule", "simulate",
            "Simulator", "Result", "Divergence", "DiagramError", "SimulationError",
            "UserError", "Loc"]
+
+#: divesim's version (``blocks.__version__``; part of what optimisation caches are keyed by)
+__version__ = "0.1.0"

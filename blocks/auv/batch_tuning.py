@@ -23,7 +23,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..auv.tuning import TuneResult, integral_costs, tune
+from .tuning import TuneResult, integral_costs, tune
 
 
 @dataclass
@@ -105,7 +105,7 @@ def dead_band_costs(df, block: str = "ctrl", param: str = "d", signal: str = "pl
     ``log`` should name those signals, default all). Every lane runs with the
     diagram's seed, as a single run does. A lane that diverges costs ``inf``.
     """
-    from .batch import batch_run
+    from ..batch.batch import batch_run
     data = {k: v for k, v in df.data.items() if k != "sweep"}
     base = int(df.simulation["seed"] if seed is None else seed)
     target = f"{block}.{param}"
