@@ -71,7 +71,7 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory(prefix="bench-fmu-") as tmp:
         fmu_path = args.fmu
         if fmu_path is None:
-            from fmu.build import build_fmu
+            from blocks.auv.plant_fmu import build_fmu
             fmu_path = str(build_fmu(tmp))
         return run(fmu_path, args.repeat)
 

@@ -35,22 +35,15 @@ variables, the generated C and the archive.
 from __future__ import annotations
 
 import argparse
-import hashlib
 import sys
-import tempfile
-import uuid
-import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
 from blocks.core.errors import DiagramError, UserError
-from blocks.core.io.results import atomic_path
 
-from . import build as _build
-from .export_xml import build_description, model_description
+from . import package
+from .export_xml import model_description
 from .interface import interface
-
-SHARED = ("model.h", "cosimulation.h", "cosimulation.c")
 
 
 def prefix_of(subsystem: str | None) -> str:
@@ -397,37 +390,20 @@ long model_do_step(double r[N_REAL], double H) {
 
     # ------------------------------------------------------------ FMU
     def write(self, out: str | Path, version: str = "2.0") -> Path:
-        if version not in _build.FMI_VERSIONS:
+        if version not in package.FMI_VERSIONS:
             raise UserError(f"--fmi-version must be 2.0 or 3.0, got {version}")
         out = Path(out)
         target = out if out.suffix.lower() == ".fmu" else out / f"{self.name}.fmu"
         target.parent.mkdir(parents=True, exist_ok=True)
-        files = {n: (_build.SOURCE_DIR / n).read_text() for n in (*SHARED, _build.WRAPPERS[version])}
+        files = package.shared_sources(version)
         files["config.h"] = self.config_h()
         files["model.c"] = self.model_c()
-        body = hashlib.sha256()
-        body.update(model_description(self, "@GUID@", version).encode())
-        for n in sorted(files):
-            body.update(n.encode() + b"\0" + files[n].encode())
-        token = "{" + str(uuid.UUID(bytes=body.digest()[:16], version=4)) + "}"
+        token = package.content_token(model_description(self, "@GUID@", version),
+                                      ((n, files[n].encode()) for n in sorted(files)))
         files["params.h"] = self.params_h(token)
-        files["buildDescription.xml"] = build_description(self.name, version)
-        xml = model_description(self, token, version)
-        binary_dir = _build._platform_dir(version)
-        with tempfile.TemporaryDirectory(prefix="dvfmu-") as tmp:
-            sources = Path(tmp) / "sources"
-            sources.mkdir()
-            for n, text in files.items():
-                (sources / n).write_text(text)
-            library = Path(tmp) / f"{self.name}.so"
-            _build.compile_binary(sources, library, version)
-            with atomic_path(target, 0o644) as partial, zipfile.ZipFile(partial, "w") as zf:
-                _build._zip_write(zf, "modelDescription.xml", xml.encode())
-                _build._zip_write(zf, f"binaries/{binary_dir}/{self.name}.so",
-                                  library.read_bytes(), executable=True)
-                for n in sorted(files):
-                    _build._zip_write(zf, f"sources/{n}", files[n].encode())
-        return target
+        files["buildDescription.xml"] = package.build_description(self.name, version)
+        return package.package(target, self.name, version,
+                               model_description(self, token, version), files)
 
 
 def export_fmu(df, out, inputs=None, outputs=None, fmi_version="2.0", name=None,
@@ -447,7 +423,7 @@ def main(argv: list[str]) -> int:
                         "unconnected input ports are FMU inputs anyway")
     p.add_argument("--outputs", default="", metavar="B.P,...",
                    help="signals that become FMU outputs (default: every output port)")
-    p.add_argument("--fmi-version", choices=_build.FMI_VERSIONS, default="2.0")
+    p.add_argument("--fmi-version", choices=package.FMI_VERSIONS, default="2.0")
     p.add_argument("--out", default="build", metavar="DIR", help="folder or .fmu path")
     p.add_argument("--subsystem", default=None, metavar="NAME",
                    help="export only this subsystem (its inports and outports are the FMU's "
@@ -461,7 +437,7 @@ def main(argv: list[str]) -> int:
         ex = Export(df, split(args.inputs) or None, split(args.outputs) or None, args.name,
                     args.subsystem)
         path = ex.write(args.out, args.fmi_version)
-    except _build.FmuBuildError as exc:
+    except package.FmuBuildError as exc:
         print(f"divesim fmu export: error: {exc}", file=sys.stderr)
         return 1
     for note in ex.notes:

@@ -3,31 +3,7 @@ from __future__ import annotations
 
 from xml.sax.saxutils import quoteattr
 
-from . import build as _build
-
-_BASE = {"kg": {"kg": 1}, "m": {"m": 1}, "s": {"s": 1}, "A": {"A": 1}, "K": {"K": 1},
-         "mol": {"mol": 1}, "cd": {"cd": 1}, "rad": {"rad": 1},
-         "N": {"kg": 1, "m": 1, "s": -2}}
-
-
-def base_unit(unit: str) -> dict[str, int] | None:
-    """SI base-unit exponents of a unit written like ``kg.m2``, ``1/m``, ``N.m``, ``m/s2``.
-
-    None for a unit this cannot read (it is then declared without a BaseUnit).
-    """
-    num, _, den = unit.partition("/")
-    out: dict[str, int] = {}
-    for sign, text in ((1, num), (-1, den)):
-        for factor in filter(None, text.split(".")):
-            if factor == "1":
-                continue
-            sym = factor.rstrip("0123456789-")
-            power = int(factor[len(sym):] or 1)
-            if sym not in _BASE:
-                return None
-            for k, e in _BASE[sym].items():
-                out[k] = out.get(k, 0) + sign * power * e
-    return {k: e for k, e in out.items() if e}
+from .package import base_unit, c_sources, exact_number
 
 
 
@@ -72,7 +48,7 @@ def _variable(v, vr: int, v3: bool, derivative_of, attrs: str, unit: str, num) -
 
 def model_description(ex, token: str, version: str) -> str:
     """The text of ``modelDescription.xml`` of Export ``ex`` (FMI 2.0 or 3.0)."""
-    num = _build._number
+    num = exact_number
     vs = ex.variables()
     desc = quoteattr(f"divesim diagram {ex.schedule.diagram.name}: {ex.solver}, "
                      f"dt = {ex.dt:g} s; a doStep takes H/dt steps")
@@ -93,7 +69,7 @@ def model_description(ex, token: str, version: str) -> str:
     state_vr = {v.name: vr for vr, v in shown if v.kind == "state"}
     if version == "2.0":
         sources = ['    <SourceFiles>',
-                   *[f'      <File name="{f}"/>' for f in _build.c_sources("2.0")],
+                   *[f'      <File name="{f}"/>' for f in c_sources("2.0")],
                    '    </SourceFiles>']
         lines = ['<?xml version="1.0" encoding="UTF-8"?>',
                  f'<fmiModelDescription fmiVersion="2.0" modelName="{ex.name}" '
@@ -150,13 +126,3 @@ def model_description(ex, token: str, version: str) -> str:
               *[f'    <InitialUnknown valueReference="{vr}"/>' for vr in initial],
               '  </ModelStructure>', '</fmiModelDescription>', '']
     return "\n".join(lines)
-
-def build_description(name: str, version: str) -> str:
-    """``sources/buildDescription.xml``: the C files of the binary."""
-    files = "\n".join(f'      <SourceFile name="{f}"/>' for f in _build.c_sources(version))
-    return ('<?xml version="1.0" encoding="UTF-8"?>\n'
-            '<fmiBuildDescription fmiVersion="3.0">\n'
-            f'  <BuildConfiguration modelIdentifier="{name}">\n'
-            '    <SourceFileSet language="C99">\n'
-            f'{files}\n    </SourceFileSet>\n  </BuildConfiguration>\n'
-            '</fmiBuildDescription>\n')

@@ -36,9 +36,9 @@ from xml.sax.saxutils import quoteattr
 from blocks.core.errors import UserError, did_you_mean
 from blocks.core.io.results import atomic_path
 
-from . import build as _build
+from . import package
 from .export import Export, _identifier
-from .export_xml import base_unit
+from .package import base_unit
 
 NS = ('xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
       'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
@@ -238,7 +238,7 @@ def ssv_xml(c: Component) -> str:
              '  <ssv:Parameters>']
     for p in ex.parameters:
         lines.append(f'    <ssv:Parameter name={quoteattr(ex.param_name(p))}>'
-                     f'<ssv:Real value="{_build._number(p.value)}"/></ssv:Parameter>')
+                     f'<ssv:Real value="{package.exact_number(p.value)}"/></ssv:Parameter>')
     lines += ['  </ssv:Parameters>', '</ssv:ParameterSet>', '']
     return "\n".join(lines)
 
@@ -275,7 +275,7 @@ def write_ssp(df, out: str | Path, parts=None, outputs=None, fmi_version: str = 
                 files[f"resources/{c.part.name}.ssv"] = ssv_xml(c).encode()
         with atomic_path(out, 0o644) as partial, zipfile.ZipFile(partial, "w") as zf:
             for n, data in files.items():
-                _build._zip_write(zf, n, data)
+                package.zip_write(zf, n, data)
     return out
 
 

@@ -130,7 +130,7 @@ int main(int argc, char **argv) {
 def c_host(tmp_path_factory):
     """Bare C hosts compiled with gcc (no Python at run time), by FMI version; see HOST_C."""
     import subprocess
-    from fmu.build import fmi_headers_dir
+    from fmu.package import fmi_headers_dir
     tmp = tmp_path_factory.mktemp("host")
     (tmp / "host.c").write_text(HOST_C)
     hosts = {}

@@ -31,7 +31,7 @@ def diagram_files() -> list[Path]:
 
 def _copy_with_fmu(path: Path, folder: Path) -> Path:
     """The FMU diagram beside a freshly built AUVDiving.fmu (its ../build/ path)."""
-    from fmu.build import build_fmu as build_plant_fmu
+    from blocks.auv.plant_fmu import build_fmu as build_plant_fmu
     (folder / "build").mkdir(exist_ok=True)
     build_plant_fmu(folder / "build")
     (folder / "d").mkdir(exist_ok=True)

@@ -62,8 +62,8 @@ def test_every_shipped_diagram_agrees_with_the_python_backend(path):
 
 
 def test_fmu_plant_runs_through_the_callback(tmp_path):
-    from fmu import build as fmubuild
-    fmu = fmubuild.build_fmu(tmp_path)
+    from blocks.auv import plant_fmu
+    fmu = plant_fmu.build_fmu(tmp_path)
     df = load(REPO / "diagrams" / "anfsmc_dive_5m_fmu.yaml", [f"plant.path={fmu}"])
     a, b = both(df.diagram, df.simulation["dt"], 2.0, seed=0, python_only=["plant"])
     assert_agree(a, b)

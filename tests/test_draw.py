@@ -17,8 +17,8 @@ SHIPPED = sorted((REPO / "diagrams").glob("*.yaml"))
 
 @pytest.fixture(scope="module")
 def fmu_file(tmp_path_factory):
-    from fmu import build as fmubuild
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("draw_fmu"))
+    from blocks.auv import plant_fmu
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("draw_fmu"))
 
 
 def shipped(path, fmu_file, tmp_path):

@@ -28,13 +28,13 @@ COMMANDS = ["run", "linearize"]
 
 @pytest.fixture(scope="module")
 def real(tmp_path_factory) -> Path:
-    from fmu.build import build_fmu
+    from blocks.auv.plant_fmu import build_fmu
     return build_fmu(tmp_path_factory.mktemp("real"))
 
 
 @pytest.fixture(scope="module")
 def real3(tmp_path_factory) -> Path:
-    from fmu.build import build_fmu
+    from blocks.auv.plant_fmu import build_fmu
     return build_fmu(tmp_path_factory.mktemp("real3") / "AUVDiving3.fmu", fmi_version="3.0")
 
 

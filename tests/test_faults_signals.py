@@ -111,7 +111,7 @@ def test_a_signal_during_the_swap_waits_for_it(cli, tmp_path, monkeypatch):
 @pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: s.name)
 def test_an_fmu_run_interrupted_removes_the_extracted_fmu(cli, tmp_path, monkeypatch,
                                                           private_tmp, sig):
-    from fmu.build import build_fmu
+    from blocks.auv.plant_fmu import build_fmu
     fmu = build_fmu(tmp_path / "build")
     text = (REPO / "diagrams" / "anfsmc_dive_5m_fmu.yaml").read_text()
     diagram = tmp_path / "d" / "dive_fmu.yaml"

@@ -34,15 +34,15 @@ def full_disk_halfway(monkeypatch):
 
 def zip_fails_after_first_entry(monkeypatch):
     """An FMU's zip fails (full disk) after its first entry is written."""
-    import fmu.build as fb
-    real, calls = fb._zip_write, []
+    import fmu.package as fb
+    real, calls = fb.zip_write, []
 
     def write(zf, name, data, executable=False):
         if calls:
             raise OSError(errno.ENOSPC, "No space left on device")
         calls.append(name)
         real(zf, name, data, executable)
-    monkeypatch.setattr(fb, "_zip_write", write)
+    monkeypatch.setattr(fb, "zip_write", write)
 
 
 def only_the_old_file(path: Path) -> None:
@@ -100,7 +100,7 @@ def test_linearize_json_half_written_keeps_the_old_json(cli, tmp_path, monkeypat
 
 
 def test_fmu_build_failing_mid_zip_keeps_the_old_fmu(tmp_path, monkeypatch):
-    from fmu.build import build_fmu
+    from blocks.auv.plant_fmu import build_fmu
     target = tmp_path / "b" / "AUVDiving.fmu"
     target.parent.mkdir()
     target.write_bytes(OLD)

@@ -17,7 +17,7 @@ from blocks.core import simulate
 from blocks.core.errors import DiagramError, SimulationError, UserError
 from blocks.core.load.loader import load
 from blocks.core.run.simulator import Simulator
-from fmu import build as fmubuild
+from blocks.auv import plant_fmu
 from fmu.block import FmuBlock, parse_start_values
 
 DIAGRAMS = Path(__file__).resolve().parents[1] / "diagrams"
@@ -25,7 +25,7 @@ DIAGRAMS = Path(__file__).resolve().parents[1] / "diagrams"
 
 @pytest.fixture(scope="session")
 def fmu_path(tmp_path_factory) -> Path:
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("fmu_block"))
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("fmu_block"))
 
 
 def context(dt=0.01, t_end=1.0, lanes=None):

@@ -31,7 +31,8 @@ from fmpy.fmi2 import (FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2Callback
 from fmpy.fmi1 import FMICallException
 
 from blocks.auv import plant_table
-from fmu import build as fmubuild
+from blocks.auv import plant_fmu
+from fmu import package as fmu_package
 
 PARAM_NAMES = [p.name for p in plant_table.PARAMETERS]
 LINUX_X86_64 = sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64")
@@ -41,7 +42,7 @@ LINUX_X86_64 = sys.platform.startswith("linux") and platform.machine() in ("x86_
 
 @pytest.fixture(scope="session")
 def fmu_path(tmp_path_factory) -> Path:
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("fmu"))
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("fmu"))
 
 
 @pytest.fixture(scope="session")
@@ -195,15 +196,15 @@ def test_model_description_follows_plant_table(md, unzipdir):
 
 
 def test_guid_is_a_content_hash(monkeypatch):
-    first = fmubuild.instantiation_token()
-    assert first == fmubuild.instantiation_token()  # reproducible
+    first = plant_fmu.instantiation_token()
+    assert first == plant_fmu.instantiation_token()  # reproducible
     changed = tuple(plant_table.PlantParameter(p.name, p.default + (p.name == "u0"), p.unit,
                                                p.description, p.kind)
                     for p in plant_table.PARAMETERS)
     monkeypatch.setattr(plant_table, "PARAMETERS", changed)
-    assert fmubuild.instantiation_token() != first
-    assert 'start="2.5"' in fmubuild.model_description_xml()
-    assert "2.5, /* u0 */" in fmubuild.params_header("{x}")
+    assert plant_fmu.instantiation_token() != first
+    assert 'start="2.5"' in plant_fmu.model_description_xml()
+    assert "2.5, /* u0 */" in plant_fmu.params_header("{x}")
 
 
 def test_exports_only_fmi2_symbols_and_needs_no_python(unzipdir):
@@ -611,7 +612,7 @@ def test_c_host_runs_the_fmu_without_python(unzipdir, md, vr, tmp_path):
     (tmp_path / "host.c").write_text(source)
     exe = tmp_path / "host"
     subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-o", str(exe),
-                    str(tmp_path / "host.c"), f"-I{fmubuild.fmi_headers_dir()}", "-ldl"],
+                    str(tmp_path / "host.c"), f"-I{fmu_package.fmi_headers_dir()}", "-ldl"],
                    check=True, capture_output=True, text=True)
     so = unzipdir / "binaries" / "linux64" / "AUVDiving.so"
     run = subprocess.run([str(exe), str(so), md.guid], capture_output=True, text=True,
@@ -652,31 +653,31 @@ def test_fmpy_compile_rebuilds_from_sources(fmu_path, tmp_path, vr):
 
 
 def test_cli_builds_and_reports_compiler_failures(tmp_path, capsys, monkeypatch):
-    assert fmubuild.main(["--out", str(tmp_path / "a")]) == 0
+    assert plant_fmu.main(["--out", str(tmp_path / "a")]) == 0
     printed = capsys.readouterr().out.strip()
     assert printed == str(tmp_path / "a" / "AUVDiving.fmu") and Path(printed).is_file()
-    assert fmubuild.main(["build", "--out", str(tmp_path / "b" / "x.fmu")]) == 0
+    assert plant_fmu.main(["build", "--out", str(tmp_path / "b" / "x.fmu")]) == 0
     assert (tmp_path / "b" / "x.fmu").is_file()
     capsys.readouterr()
 
     monkeypatch.setenv("CC", "false")  # a compiler that always fails
-    assert fmubuild.main(["--out", str(tmp_path / "c")]) == 1
+    assert plant_fmu.main(["--out", str(tmp_path / "c")]) == 1
     err = capsys.readouterr().err
     assert "error: false failed" in err and "Traceback" not in err
     assert not (tmp_path / "c" / "AUVDiving.fmu").exists()
     assert list((tmp_path / "c").iterdir()) == []  # nothing half-written
     monkeypatch.setenv("CC", "no-such-compiler-here")
-    assert fmubuild.main(["--out", str(tmp_path / "c")]) == 1
+    assert plant_fmu.main(["--out", str(tmp_path / "c")]) == 1
     assert "not found" in capsys.readouterr().err
     monkeypatch.delenv("CC")
-    assert fmubuild.main(["--fmi-version", "1.0"]) == 2  # argparse's usage error
+    assert plant_fmu.main(["--fmi-version", "1.0"]) == 2  # argparse's usage error
 
 
 def test_rebuild_replaces_atomically_and_reproducibly(tmp_path):
-    first = fmubuild.build_fmu(tmp_path)
+    first = plant_fmu.build_fmu(tmp_path)
     a = zipfile.ZipFile(first).read("modelDescription.xml")
     inode = os.stat(first).st_ino
-    second = fmubuild.build_fmu(tmp_path / "AUVDiving.fmu")
+    second = plant_fmu.build_fmu(tmp_path / "AUVDiving.fmu")
     assert second == first and os.stat(second).st_ino != inode  # replaced, not rewritten
     assert zipfile.ZipFile(second).read("modelDescription.xml") == a
     assert sorted(p.name for p in tmp_path.iterdir()) == ["AUVDiving.fmu"]

@@ -15,7 +15,7 @@ from fmpy.validation import validate_fmu
 
 from blocks.core import Simulator
 from blocks.core.load.loader import load
-from fmu import build as fmubuild
+from blocks.auv import plant_fmu
 from fmu.export import export_fmu
 
 REPO = Path(__file__).resolve().parents[1]
@@ -34,7 +34,7 @@ def plant_fmus(tmp_path_factory):
     (tmp / "plant.yaml").write_text(PLANT)
     df = load(tmp / "plant.yaml", check_wiring=False)
     gen = export_fmu(df, tmp, outputs=["plant.z", "plant.theta", "plant.q"])
-    return gen, fmubuild.build_fmu(tmp / "hand")
+    return gen, plant_fmu.build_fmu(tmp / "hand")
 
 
 def test_generated_plant_fmu_matches_the_hand_written_one(plant_fmus):
@@ -92,7 +92,7 @@ def test_python_only_block_and_unknown_port_are_user_errors(cli, tmp_path):
     code, out, err = cli("fmu", "export", tmp_path / "plant.yaml", "--inputs", "plant.x",
                          "--out", tmp_path)
     assert code == 2 and "no input port 'x'" in err
-    fmu = fmubuild.build_fmu(tmp_path / "hand")
+    fmu = plant_fmu.build_fmu(tmp_path / "hand")
     code, out, err = cli("fmu", "export", REPO / "diagrams" / "anfsmc_dive_5m_fmu.yaml",
                          "--set", f"plant.path={fmu}", "--out", tmp_path)
     assert code == 2 and "block 'plant' (fmu) has no C form" in err

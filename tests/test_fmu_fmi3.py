@@ -19,7 +19,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3Model, FMU3Slave
 
 from blocks.auv import plant_table
-from fmu import build as fmubuild
+from blocks.auv import plant_fmu
 
 # the independent oracle of the FMI 2.0 tests
 try:  # tests/ is on sys.path (pytest's default import mode)
@@ -34,7 +34,7 @@ DERS = ["der(z)", "der(theta)", "der(q)"]
 
 @pytest.fixture(scope="session")
 def fmu3_path(tmp_path_factory) -> Path:
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("fmu3"), fmi_version="3.0")
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("fmu3"), fmi_version="3.0")
 
 
 @pytest.fixture(scope="session")
@@ -89,7 +89,7 @@ def test_validates_and_has_the_same_variables_as_fmi2(fmu3_path, md3):
     assert md3.fmiVersion == "3.0" and md3.modelExchange and md3.coSimulation
     names = set(zipfile.ZipFile(fmu3_path).namelist())
     assert "binaries/x86_64-linux/AUVDiving.so" in names and "sources/fmi3Functions.c" in names
-    md2_vars = {v.name: v.vr for v in fmubuild.variables()}
+    md2_vars = {v.name: v.vr for v in plant_fmu.variables()}
     vr = {v.name: v.valueReference for v in md3.modelVariables}
     assert vr.pop("time") == len(md2_vars) and vr == md2_vars
     for p in plant_table.PARAMETERS:
@@ -224,6 +224,6 @@ def test_fmpy_compile_rebuilds_from_build_description(fmu3_path, tmp_path):
 
 
 def test_cli_fmi3(tmp_path, capsys):
-    assert fmubuild.main(["--out", str(tmp_path), "--fmi-version", "3.0"]) == 0
+    assert plant_fmu.main(["--out", str(tmp_path), "--fmi-version", "3.0"]) == 0
     path = Path(capsys.readouterr().out.strip())
     assert read_model_description(path).fmiVersion == "3.0"

@@ -34,7 +34,8 @@ from blocks.core.model.block import REGISTRY
 from blocks.core.errors import DiagramError, SimulationError, UserError
 from blocks.core.load.loader import load
 from blocks.core.run.simulator import Simulator
-from fmu import build as fmubuild
+from blocks.auv import plant_fmu
+from fmu import package as fmu_package
 from fmu.block import FmuBlock
 from fmu.fmi import round_half_away, to_boolean, to_integer
 
@@ -45,12 +46,12 @@ DT = 1e-3
 # ------------------------------------------------------------------ test FMUs
 @pytest.fixture(scope="module")
 def plant2(tmp_path_factory) -> Path:
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("imp2") / "AUVDiving.fmu")
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("imp2") / "AUVDiving.fmu")
 
 
 @pytest.fixture(scope="module")
 def plant3(tmp_path_factory) -> Path:
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("imp3") / "AUVDiving.fmu",
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("imp3") / "AUVDiving.fmu",
                               fmi_version="3.0")
 
 
@@ -82,7 +83,7 @@ def compile_fmu(root: Path, xml: str, source: str, platform_dir: str, name: str)
     (tree / "binaries" / platform_dir).mkdir(parents=True)
     shutil.copy(TYPES_SRC / xml, tree / "modelDescription.xml")
     subprocess.run(["gcc", "-std=c99", "-O2", "-fPIC", "-shared", "-Wall",
-                    f"-I{fmubuild.fmi_headers_dir()}", str(TYPES_SRC / source),
+                    f"-I{fmu_package.fmi_headers_dir()}", str(TYPES_SRC / source),
                     "-o", str(tree / "binaries" / platform_dir / f"{name}.so"), "-lm"],
                    check=True, capture_output=True)
     out = root / f"{name}.fmu"

@@ -22,7 +22,7 @@ from blocks.auv.plant import AUVPlant
 from blocks.cli import main as cli_main
 from blocks.core.errors import UserError
 from blocks.core.analysis.linearize import linearize_block
-from fmu import build as fmubuild
+from blocks.auv import plant_fmu
 from fmu.linearize import linearization, linearize_fmu, signals
 
 STATES, INPUTS = ["z", "theta", "q"], ["delta", "d_q"]
@@ -30,12 +30,12 @@ STATES, INPUTS = ["z", "theta", "q"], ["delta", "d_q"]
 
 @pytest.fixture(scope="module")
 def fmu_path(tmp_path_factory) -> Path:
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("fmu_lin"))
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("fmu_lin"))
 
 
 @pytest.fixture(scope="module")
 def fmu3_path(tmp_path_factory) -> Path:
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("fmu_lin3"), fmi_version="3.0")
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("fmu_lin3"), fmi_version="3.0")
 
 
 RECOMPUTED = plant_table.COEFFICIENT_SETS["recomputed"]

@@ -26,7 +26,7 @@ from blocks.cli import main as cli_main
 from blocks.core.errors import DiagramError, UserError
 from blocks.core.load.loader import load
 from blocks.core.run.simulator import Simulator
-from fmu import build as fmubuild
+from blocks.auv import plant_fmu
 from fmu.block import FmuBlock
 
 DIAGRAMS = Path(__file__).resolve().parents[1] / "diagrams"
@@ -37,7 +37,7 @@ STATES = ("z", "theta", "q")
 
 @pytest.fixture(scope="module")
 def fmu_path(tmp_path_factory) -> Path:
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("fmu_loop"))
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("fmu_loop"))
 
 
 def run(df, solver=None, **overrides):

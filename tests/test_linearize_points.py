@@ -165,8 +165,8 @@ def test_a_sampled_controller_counts_as_half_a_period_of_delay():
 
 
 def test_the_loop_check_reads_an_fmu_plant_through_its_directional_derivatives(tmp_path, cli):
-    from fmu import build as fmubuild
-    fmu = fmubuild.build_fmu(tmp_path / "fmu")
+    from blocks.auv import plant_fmu
+    fmu = plant_fmu.build_fmu(tmp_path / "fmu")
     text = (REPO / "diagrams" / "anfsmc_dive_5m_fmu.yaml").read_text()
     text = text.replace("path: ../build/AUVDiving.fmu", f"path: {fmu}")
     fmu_df = load(write(tmp_path, text, "fmu_loop.yaml"))

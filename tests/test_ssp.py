@@ -11,7 +11,7 @@ from fmpy.ssp.ssd import read_ssd, read_ssv
 
 from blocks.core import Simulator
 from blocks.core.load.loader import load
-from fmu import build as fmubuild
+from blocks.auv import plant_fmu
 from fmu.export import export_fmu
 from fmu.ssp import simulate_sequential, write_ssp
 
@@ -62,7 +62,7 @@ def ssps(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def hand_plant(tmp_path_factory):
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("hand"))
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("hand"))
 
 
 @pytest.fixture(scope="module")

@@ -122,5 +122,5 @@ def cmd_fmu(argv) -> int:
         raise UserError("usage: divesim fmu build [--out DIR] [--fmi-version 2.0|3.0] | "
                         "divesim fmu export DIAGRAM [--subsystem NAME] [--inputs B.P,...] "
                         "[--outputs B.P,...] [--fmi-version 2.0|3.0] [--out DIR]")
-    from fmu.build import main as build_main
+    from ..auv.plant_fmu import main as build_main
     return build_main(argv[1:])

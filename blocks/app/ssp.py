@@ -27,7 +27,7 @@ def cmd_ssp(argv) -> int:
     p.add_argument("--fmi-version", choices=("2.0", "3.0"), default="2.0")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="B.P=V")
     args = p.parse_args(argv)
-    from fmu.build import FmuBuildError
+    from fmu.package import FmuBuildError
     from fmu.ssp import parse_part, write_ssp
 
     from ..core.load.loader import load

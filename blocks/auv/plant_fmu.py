@@ -4,9 +4,11 @@ The FMU is generated from :mod:`blocks.auv.plant_table`, the one table of the
 plant's parameters, states, inputs and outputs: this module writes both the
 ``modelDescription.xml`` and the C header ``params.h`` (value references,
 start values, names) from it, so the FMU and the native ``auv_plant`` block
-cannot drift apart. The equations themselves are in ``fmu/src/model.c``,
-the FMI-version-independent instance logic in ``fmu/src/cosimulation.c``, and
-``fmi2Functions.c`` / ``fmi3Functions.c`` adapt it to each FMI API.
+cannot drift apart. The equations themselves are in ``fmu_src/model.c``
+(beside this module, with its ``config.h``); :mod:`fmu.package` adds the
+shared sources (the FMI-version-independent instance logic
+``fmu/src/cosimulation.c`` and the adapters ``fmi2Functions.c`` /
+``fmi3Functions.c``), compiles and zips.
 
 FMI 2.0: one binary ``binaries/linux64/AUVDiving.so`` serves Co-Simulation
 (fixed-step classic RK4 with parameter ``h_int``) and Model Exchange; the
@@ -14,7 +16,7 @@ FMI 2.0: one binary ``binaries/linux64/AUVDiving.so`` serves Co-Simulation
 
 Usage::
 
-    from fmu.build import build_fmu
+    from blocks.auv.plant_fmu import build_fmu
     path = build_fmu("out")          # -> out/AUVDiving.fmu
 
 or ``divesim fmu build --out DIR`` (see :func:`main`).
@@ -22,32 +24,24 @@ or ``divesim fmu build --out DIR`` (see :func:`main`).
 from __future__ import annotations
 
 import argparse
-import hashlib
 import os
-import platform
-import shutil
-import subprocess
 import sys
-import tempfile
-import uuid
-import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from blocks.auv import plant_table
-from blocks.core.io.results import atomic_path
+from fmu import package
+from fmu.package import FMI_VERSIONS, FmuBuildError, c_sources, exact_number
+
+from . import plant_table
 
 MODEL_IDENTIFIER = "AUVDiving"
 MODEL_NAME = "AUVDiving"
-SOURCE_DIR = Path(__file__).resolve().parent / "src"
-FMI_VERSIONS = ("2.0", "3.0")
-
-#: Hand-written C sources shared by every FMI version, and the wrapper of each.
-COMMON_SOURCES = ("config.h", "model.h", "model.c", "cosimulation.h", "cosimulation.c")
-WRAPPERS = {"2.0": "fmi2Functions.c", "3.0": "fmi3Functions.c"}
-#: The C files compiled for every FMI version (with the version's wrapper).
-COMMON_C_SOURCES = tuple(name for name in COMMON_SOURCES if name.endswith(".c"))
+#: The plant's own C sources: its equations (model.c) and its config.h.
+SOURCE_DIR = Path(__file__).resolve().parent / "fmu_src"
+MODEL_SOURCES = ("config.h", "model.c")
+#: Every hand-written source, in the order the instantiation token hashes them.
+HASHED_SOURCES = ("config.h", "model.h", "model.c", "cosimulation.h", "cosimulation.c")
 
 #: Parameters of the FMU that are not plant parameters (name, default, unit, description).
 FMU_PARAMETERS = (
@@ -55,20 +49,6 @@ FMU_PARAMETERS = (
                          "takes n = ceil(H/h_int) classic RK4 substeps of H/n (must be > 0)"),
 )
 
-#: Base-unit exponents of every unit the table may use (FMI UnitDefinitions).
-UNITS: dict[str, dict[str, int]] = {
-    "1": {},
-    "s": {"s": 1},
-    "m": {"m": 1},
-    "m/s": {"m": 1, "s": -1},
-    "rad": {"rad": 1},
-    "rad/s": {"rad": 1, "s": -1},
-    "rad/s2": {"rad": 1, "s": -2},
-    "kg": {"kg": 1},
-    "kg.m": {"kg": 1, "m": 1},
-    "kg.m2": {"kg": 1, "m": 2},
-    "N.m": {"kg": 1, "m": 2, "s": -2},
-}
 DISPLAY_UNITS = {"rad": ("deg", 57.29577951308232), "rad/s": ("deg/s", 57.29577951308232)}
 DERIVATIVE_UNIT = {"m": "m/s", "rad": "rad/s", "rad/s": "rad/s2"}
 
@@ -101,10 +81,6 @@ LOG_CATEGORIES = (("logStatusError", "errors (always logged)"),
                   ("logAll", "every FMI call, when debug logging is on"))
 
 
-class FmuBuildError(RuntimeError):
-    """The FMU could not be built (no compiler, a compile error, ...)."""
-
-
 @dataclass(frozen=True)
 class Variable:
     """One real variable of the FMU, in value-reference order."""
@@ -135,8 +111,9 @@ def variables() -> list[Variable]:
     def add(name, cname, kind, unit, description, start, derivative_of=None):
         if not cname.isidentifier():
             raise FmuBuildError(f"plant_table name '{name}' is not a C identifier")
-        if unit not in UNITS:
-            raise FmuBuildError(f"unit '{unit}' of '{name}' has no entry in fmu.build.UNITS")
+        if package.base_unit(unit) is None:
+            raise FmuBuildError(f"unit '{unit}' of '{name}' is not made of SI units "
+                                "(fmu.package.base_unit)")
         out.append(Variable(name, cname, len(out), kind, unit, description,
                             None if start is None else float(start), derivative_of))
 
@@ -155,12 +132,6 @@ def variables() -> list[Variable]:
     if len(set(names)) != len(names):
         raise FmuBuildError(f"duplicate variable names in plant_table: {names}")
     return out
-
-
-def _number(x: float) -> str:
-    """Shortest text that reads back as exactly ``x`` (in XML and in C)."""
-    text = repr(float(x))
-    return text if any(ch in text for ch in ".en") else text + ".0"
 
 
 def _unknown(by_name: dict[str, Variable], name: str, deps: dict[str, str],
@@ -223,7 +194,7 @@ def model_description_xml(guid: str = "@GUID@", fmi_version: str = "2.0") -> str
         lines.append(f'      {attrs[v.kind]}>')
         real = f'unit="{v.unit}"'
         if v.start is not None:
-            real += f' start="{_number(v.start)}"'
+            real += f' start="{exact_number(v.start)}"'
         if v.derivative_of is not None:
             real += f' derivative="{v.derivative_of}"'
         lines.append(f'      <Real {real}/>')
@@ -245,12 +216,12 @@ def model_description_xml(guid: str = "@GUID@", fmi_version: str = "2.0") -> str
 def _units_xml(vs: list[Variable]) -> list[str]:
     lines = ['  <UnitDefinitions>']
     for unit in sorted({v.unit for v in vs}):
-        exps = " ".join(f'{k}="{e}"' for k, e in UNITS[unit].items())
+        exps = " ".join(f'{k}="{e}"' for k, e in package.base_unit(unit).items())
         lines.append(f'    <Unit name="{unit}">')
         lines.append(f'      <BaseUnit {exps}/>' if exps else '      <BaseUnit/>')
         if unit in DISPLAY_UNITS:
             dname, factor = DISPLAY_UNITS[unit]
-            lines.append(f'      <DisplayUnit name="{dname}" factor="{_number(factor)}"/>')
+            lines.append(f'      <DisplayUnit name="{dname}" factor="{exact_number(factor)}"/>')
         lines.append('    </Unit>')
     return lines + ['  </UnitDefinitions>', '']
 
@@ -295,7 +266,7 @@ def _model_description_xml3(guid: str) -> str:
     for v in vs:
         extra = f' unit="{v.unit}"'
         if v.start is not None:
-            extra += f' start="{_number(v.start)}"'
+            extra += f' start="{exact_number(v.start)}"'
         if v.derivative_of is not None:
             extra += f' derivative="{v.derivative_of - 1}"'  # the state's value reference
         lines.append(f'    <Float64 name={quoteattr(v.name)} valueReference="{v.vr}" '
@@ -339,7 +310,7 @@ def params_header(guid: str) -> str:
     ]
     out += [f"#define VR_{v.cname} {v.vr}  /* {v.name} [{v.unit}] {v.kind} */" for v in vs]
     out += ["", "#define REAL_START_VALUES { \\"]
-    out += [f"    {_number(v.start or 0.0)}, /* {v.name} */ \\" for v in vs]
+    out += [f"    {exact_number(v.start or 0.0)}, /* {v.name} */ \\" for v in vs]
     out += ["}", "", "#define REAL_NAMES { \\"]
     out += [f'    "{v.name}", \\' for v in vs]
     out += ["}", "", "#define REAL_KINDS { \\"]
@@ -348,72 +319,16 @@ def params_header(guid: str) -> str:
     return "\n".join(out)
 
 
-def c_sources(fmi_version: str = "2.0") -> tuple[str, ...]:
-    """The C files that make the binary of ``fmi_version``, in compile order."""
-    return (*COMMON_C_SOURCES, WRAPPERS[fmi_version])
-
-
-def build_description_xml(fmi_version: str = "2.0") -> str:
-    """``sources/buildDescription.xml`` (the FMI 3.0 format, read by tools for both)."""
-    files = "\n".join(f'      <SourceFile name="{f}"/>' for f in c_sources(fmi_version))
-    return (
-        '<?xml version="1.0" encoding="UTF-8"?>\n'
-        '<fmiBuildDescription fmiVersion="3.0">\n'
-        f'  <BuildConfiguration modelIdentifier="{MODEL_IDENTIFIER}">\n'
-        '    <SourceFileSet language="C99">\n'
-        f'{files}\n'
-        '    </SourceFileSet>\n'
-        '  </BuildConfiguration>\n'
-        '</fmiBuildDescription>\n')
-
-
 def instantiation_token(fmi_version: str = "2.0") -> str:
     """The GUID: a hash of the model description (without GUID) and the C sources."""
-    digest = hashlib.sha256()
-    digest.update(model_description_xml("@GUID@", fmi_version).encode())
-    for name in (*COMMON_SOURCES, WRAPPERS[fmi_version]):
-        digest.update(name.encode() + b"\0" + (SOURCE_DIR / name).read_bytes())
-    return "{" + str(uuid.UUID(bytes=digest.digest()[:16], version=4)) + "}"
+    files = {**_model_sources(), **package.shared_sources(fmi_version)}
+    hashed = (*HASHED_SOURCES, package.WRAPPERS[fmi_version])
+    return package.content_token(model_description_xml("@GUID@", fmi_version),
+                                 ((name, files[name].encode()) for name in hashed))
 
 
-def fmi_headers_dir() -> Path:
-    """The official FMI headers shipped with fmpy."""
-    from blocks.core.util.extras import require
-    fmpy = require("fmpy", None, "divesim fmu build (the FMI headers)")
-    return Path(os.path.dirname(fmpy.__file__)) / "c-code"
-
-
-def _platform_dir(fmi_version: str) -> str:
-    if sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64"):
-        return "linux64" if fmi_version == "2.0" else "x86_64-linux"
-    raise FmuBuildError(f"building the FMU is supported on x86_64 Linux only, "
-                        f"not {sys.platform}/{platform.machine()}")
-
-
-def compile_binary(source_dir: Path, out_file: Path, fmi_version: str = "2.0") -> None:
-    """Compile the shared library from ``source_dir`` (which holds params.h) with gcc."""
-    cc = os.environ.get("CC", "gcc")
-    if shutil.which(cc) is None:
-        raise FmuBuildError(f"C compiler '{cc}' not found: install gcc (or set CC)")
-    command = [cc, "-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden",
-               "-Wall", "-Wextra", "-Wl,-z,defs",
-               f"-I{source_dir}", f"-I{fmi_headers_dir()}",
-               *(str(source_dir / name) for name in c_sources(fmi_version)),
-               "-o", str(out_file), "-lm"]
-    try:
-        result = subprocess.run(command, capture_output=True, text=True, timeout=300)
-    except (OSError, subprocess.SubprocessError) as exc:
-        raise FmuBuildError(f"could not run {cc}: {exc}") from None
-    if result.returncode != 0:
-        raise FmuBuildError(f"{cc} failed (exit code {result.returncode}):\n"
-                            f"  {' '.join(command)}\n{result.stderr.strip()}")
-
-
-def _zip_write(zf: zipfile.ZipFile, name: str, data: bytes, executable: bool = False) -> None:
-    info = zipfile.ZipInfo(name, date_time=(1980, 1, 1, 0, 0, 0))  # reproducible
-    info.compress_type = zipfile.ZIP_DEFLATED
-    info.external_attr = (0o755 if executable else 0o644) << 16
-    zf.writestr(info, data)
+def _model_sources() -> dict[str, str]:
+    return {name: (SOURCE_DIR / name).read_text() for name in MODEL_SOURCES}
 
 
 def build_fmu(out_path: str | Path, fmi_version: str = "2.0") -> Path:
@@ -430,26 +345,11 @@ def build_fmu(out_path: str | Path, fmi_version: str = "2.0") -> Path:
     target = out_path if out_path.suffix.lower() == ".fmu" else out_path / f"{MODEL_IDENTIFIER}.fmu"
     target.parent.mkdir(parents=True, exist_ok=True)
     guid = instantiation_token(fmi_version)
-    xml = model_description_xml(guid, fmi_version)
-    binary_dir = _platform_dir(fmi_version)
-    with tempfile.TemporaryDirectory(prefix="auvfmu-") as tmp:
-        sources = Path(tmp) / "sources"
-        sources.mkdir()
-        files = {name: (SOURCE_DIR / name).read_text() for name in
-                 (*COMMON_SOURCES, WRAPPERS[fmi_version])}
-        files["params.h"] = params_header(guid)
-        files["buildDescription.xml"] = build_description_xml(fmi_version)
-        for name, text in files.items():
-            (sources / name).write_text(text)
-        library = Path(tmp) / f"{MODEL_IDENTIFIER}.so"
-        compile_binary(sources, library, fmi_version)
-        with atomic_path(target, 0o644) as partial, zipfile.ZipFile(partial, "w") as zf:
-            _zip_write(zf, "modelDescription.xml", xml.encode())
-            _zip_write(zf, f"binaries/{binary_dir}/{MODEL_IDENTIFIER}.so",
-                       library.read_bytes(), executable=True)
-            for name in sorted(files):
-                _zip_write(zf, f"sources/{name}", files[name].encode())
-    return target
+    files = {**_model_sources(), **package.shared_sources(fmi_version),
+             "params.h": params_header(guid),
+             "buildDescription.xml": package.build_description(MODEL_IDENTIFIER, fmi_version)}
+    return package.package(target, MODEL_IDENTIFIER, fmi_version,
+                           model_description_xml(guid, fmi_version), files)
 
 
 def main(argv: list[str] | None = None) -> int:
