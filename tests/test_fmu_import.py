@@ -1,7 +1,7 @@
 """Import in the ``fmu`` block: FMI 2.0 and 3.0, Co-Simulation and Model Exchange,
 Integer, Boolean and String variables.
 
-Test FMUs, all built here: the project's plant (``fmu/build.py``) as FMI 2.0 and
+Test FMUs, all built here: the project's plant (``blocks/auv/plant_fmu.py``) as FMI 2.0 and
 3.0, the 2.0 plant repackaged without its CoSimulation element (Model Exchange
 only), and ``tests/data/fmu_types`` (a tiny hand-written FMI 2.0 FMU with Real,
 Integer, Boolean and String variables and a time event), compiled with gcc.
