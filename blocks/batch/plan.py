@@ -30,7 +30,7 @@ class SweepSpec:
 
 def spec_from_file(df) -> SweepSpec:
     """The :class:`SweepSpec` of a diagram's ``sweep:`` section (empty if none)."""
-    raw = df.sweep
+    raw = df.sections.get("sweep")
     spec = SweepSpec()
     if raw is None:
         return spec

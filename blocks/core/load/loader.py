@@ -25,6 +25,7 @@ from ..errors import DiagramError, Loc, ParamError, UserError, did_you_mean
 from ..model.arithmetic import ExpressionError, evaluate
 from ..util.gcpause import gc_paused
 from ..model.parameters import PREFIX as PARAMS, check_target, resolve
+from .sections import SECTIONS
 
 SIMULATION_DEFAULTS = {"t_end": 10.0, "dt": 0.001, "solver": "rk4", "log_every": 1, "seed": 0}
 
@@ -39,8 +40,8 @@ class DiagramFile:
     data: dict
     sha256: str
     locs: dict = field(default_factory=dict)
-    sweep: dict | None = None
-    scenario: dict = field(default_factory=dict)
+    #: the raw data of the sections the upper layers registered (:mod:`.sections`), by name
+    sections: dict = field(default_factory=dict)
     overrides: list = field(default_factory=list)
     name: str = ""  # the diagram's name: key, or the file name (names the results)
 
@@ -167,7 +168,10 @@ def _where(locs: dict, path: tuple, file: str) -> Loc:
 
 # ---------------------------------------------------------------- schema
 def schema() -> dict:
-    return json.loads(resources.files("blocks").joinpath("schema/diagram.schema.json").read_text())
+    """The diagram schema, with the sections the upper layers registered."""
+    out = json.loads(resources.files("blocks").joinpath("schema/diagram.schema.json").read_text())
+    out["properties"].update(SECTIONS)
+    return out
 
 
 def _schema_key(data: Any) -> str | None:
@@ -179,9 +183,11 @@ def _schema_key(data: Any) -> str | None:
         stamp = os.stat(spec.origin)
         schema_text = resources.files("blocks").joinpath("schema/diagram.schema.json").read_bytes()
         text = json.dumps(data, sort_keys=True, allow_nan=True)
+        sections = json.dumps(SECTIONS, sort_keys=True)
     except (OSError, TypeError, ValueError, AttributeError):
         return None
-    return usercache.key(text, schema_text, spec.origin, stamp.st_size, stamp.st_mtime_ns)
+    return usercache.key(text, schema_text, sections, spec.origin, stamp.st_size,
+                         stamp.st_mtime_ns)
 
 
 def check_schema(data: Any, locs: dict, file: str) -> None:
@@ -417,9 +423,9 @@ def load(path: str | Path, overrides: list[str] | None = None,
         raise UserError(exc.message, exc.loc or Loc(file)) from None
     outputs = data.get("outputs") or {}
     digest = hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()
-    return DiagramFile(file, diagram, sim, outputs, data, digest, locs,
-                       data.get("sweep"), data.get("scenario") or {}, list(overrides or []),
-                       diagram.name)
+    sections = {name: data[name] for name in SECTIONS if name in data}
+    return DiagramFile(file, diagram, sim, outputs, data, digest, locs, sections,
+                       list(overrides or []), diagram.name)
 
 
 def read(file: str) -> tuple[dict, dict]:
