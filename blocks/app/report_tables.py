@@ -59,7 +59,8 @@ def markdown_table(rows: list[dict], settings: dict) -> str:
                         else:
                             cells.append(format_number(r[metric]) if r else "—")
                     any_r = by.get((s.key, "fsmc")) or by.get((s.key, "anfsmc"))
-                    cells.append(format_number(any_r[f"{metric}_lower_bound"], 3) if any_r else "—")
+                    cells.append(format_number(any_r[f"{metric}_lower_bound"], 3)
+                                 if any_r else "—")
                 lines.append(f"| {s.title} | {who} | " + " | ".join(cells) + " |")
         lines.append("")
     lines += bound_section(rows, settings)
@@ -71,13 +72,15 @@ def markdown_table(rows: list[dict], settings: dict) -> str:
     for r in rows:
         s = BY_KEY[r["scenario"]]
         settle = r["settling_2pct_s"]
-        settle_txt = "not settled" if settle is not None and math.isnan(settle) else format_number(settle)
-        lines.append("| " + " | ".join([
-            s.title, r["label"], format_number(r["ISE"]), format_number(r["IAE"]), format_number(r["ITAE"]),
-            format_number(r["overshoot_pct"], 3), settle_txt, format_number(r["max_abs_delta_deg"], 3),
-            format_number(r["energy_delta2_rad2s"]), format_number(r["tv_delta_rad"]),
-            format_number(r["paper_ISE"]), format_number(r["paper_IAE"]),
-            format_number(r["ISE_lower_bound"], 3), format_number(r["IAE_lower_bound"], 3)]) + " |")
+        unsettled = settle is not None and math.isnan(settle)
+        settle_txt = "not settled" if unsettled else format_number(settle)
+        cells = [format_number(r[c]) for c in ("ISE", "IAE", "ITAE")]
+        cells += [format_number(r["overshoot_pct"], 3), settle_txt,
+                  format_number(r["max_abs_delta_deg"], 3)]
+        cells += [format_number(r[c]) for c in ("energy_delta2_rad2s", "tv_delta_rad",
+                                                "paper_ISE", "paper_IAE")]
+        cells += [format_number(r[c], 3) for c in ("ISE_lower_bound", "IAE_lower_bound")]
+        lines.append("| " + " | ".join([s.title, r["label"], *cells]) + " |")
     lines.append("")
     return "\n".join(lines)
 
@@ -104,8 +107,9 @@ def bound_section(rows: list[dict], settings: dict) -> list[str]:
         any_r = f or a
         cells = []
         for m in ("ISE", "IAE"):
-            cells += [format_number(any_r[f"{m}_optimum"]), format_number(f.get(f"{m}_ratio"), 3),
-                      format_number(a.get(f"{m}_ratio"), 3), format_number(any_r[f"{m}_lower_bound"], 3)]
+            cells += [format_number(any_r[f"{m}_optimum"]),
+                      format_number(f.get(f"{m}_ratio"), 3), format_number(a.get(f"{m}_ratio"), 3),
+                      format_number(any_r[f"{m}_lower_bound"], 3)]
         lines.append(f"| {BY_KEY[key].title} | " + " | ".join(cells) + " |")
     lines.append("")
     return lines
