@@ -1,7 +1,7 @@
 """A diagram as an SSP 1.0 archive: one exported FMU per part, their connections and parameters.
 
 ``divesim ssp DIAGRAM -o loop.ssp [--part NAME=PATTERN,... ...]``
-(:mod:`blocks.app.ssp`) writes a zip with
+(:mod:`blocks.app.ssp_command`) writes a zip with
 
 * ``SystemStructure.ssd``: one ``Component`` per part, ``resources/NAME.fmu``
   (:mod:`fmu.export`, the part's blocks with every wire from another part cut

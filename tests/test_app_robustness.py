@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import blocks  # noqa: F401
-from blocks.app.robustness import FACTORS, robustness
+from blocks.app.robustness_command import FACTORS, robustness
 from blocks.auv import metrics as M
 from blocks.auv.plant_table import PARAMETERS
 from blocks.cli import main

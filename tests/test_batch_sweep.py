@@ -11,7 +11,7 @@ import pytest
 import blocks.batch.batch as bb
 import blocks.batch.outputs as outputs
 from blocks.auv import metrics as auv_metrics
-from blocks.batch import metrics
+from blocks.batch import sweep_metrics as metrics
 from blocks.batch.variants import SweepSpec, make_plan, parse_arg, spec_from_file, variant_seed
 from blocks.core.errors import UserError
 from blocks.core.load.loader import load

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import blocks.std  # noqa: F401  (registers the std blocks)
-from blocks.app import compare as R
+from blocks.app import compare_command as R
 from blocks.auv.controllers import ANFSMC, FSMC, PRESETS
 from blocks.core import Diagram
 from blocks.core import simulate
@@ -241,7 +241,7 @@ def test_ablation_command_switches_one_part_off_per_row(cli):
     assert code == 0, err
     rows = [line.split(" | ") for line in out.splitlines()[2:]]
     assert [r[1] for r in rows] == [v[0] for v in __import__(
-        "blocks.app.ablation", fromlist=["VARIANTS"]).VARIANTS]
+        "blocks.app.ablation_command", fromlist=["VARIANTS"]).VARIANTS]
     rms = {r[1]: float(r[-1].strip(" |")) for r in rows}
     # the network helps on the moving reference (measured 0.0031 m with it, 0.0053 m
     # without; the tuned surface and reaching gain do most of the tracking)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from blocks.app.draw import draw
+from blocks.app.draw_command import draw
 from blocks.app.layout import overlaps
 from blocks.core.load.loader import load
 

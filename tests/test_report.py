@@ -1,4 +1,4 @@
-"""Scenario diagrams, ``divesim compare`` and ``divesim tune`` (blocks/app/compare.py).
+"""Scenario diagrams, ``divesim compare`` and ``divesim tune`` (blocks/app/compare_command.py).
 
 Runs use the coarse step dt = 0.01 s (the controllers' sample period): with
 RK4 on this plant it reproduces the 1 ms results to ~1e-9 relative
@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from blocks.auv import metrics as M
-from blocks.app import compare as R
+from blocks.app import compare_command as R
 
 QUICK = R.QUICK_DT
 KEYS = [s.key for s in R.SCENARIOS]

@@ -14,13 +14,16 @@ import time
 #: command name -> (function(argv) -> exit code, one-line help)
 COMMANDS = {}
 
-#: Modules of the application layer that register commands with :func:`command`.
-#: Add a module here to add its commands. They are imported only for a command
-#: not defined in :mod:`blocks.app.base_commands`, or for the help.
-COMMAND_MODULES = ("blocks.app.compare", "blocks.app.tune", "blocks.app.sweep",
-                   "blocks.app.optimize", "blocks.app.linearize", "blocks.app.draw",
-                   "blocks.app.robustness", "blocks.app.ablation", "blocks.app.bound",
-                   "blocks.app.verify", "blocks.app.ssp")
+#: Modules of the application layer that register commands with :func:`command`, each
+#: named for its command (``NAME_command.py``). Add a module here to add its commands.
+#: They are imported only for a command not defined in :mod:`blocks.app.base_commands`,
+#: or for the help.
+COMMAND_MODULES = ("blocks.app.compare_command", "blocks.app.tune_command",
+                   "blocks.app.sweep_command", "blocks.app.optimize_command",
+                   "blocks.app.linearize_command", "blocks.app.draw_command",
+                   "blocks.app.robustness_command", "blocks.app.ablation_command",
+                   "blocks.app.bound_command", "blocks.app.verify_command",
+                   "blocks.app.ssp_command")
 
 
 def command(name: str, help: str):

@@ -286,7 +286,7 @@ def _register_sweeps() -> None:
     """Tell the sweeps what to measure in an AUV diagram: the plant's depth ``z`` (down),
     its stern plane ``delta``, a controller's set point ``z_d``; name the control's metrics
     for ``delta`` (the sweep CSV's ``max_abs_delta``, ``tv_delta``)."""
-    from ..batch import metrics as sweep_metrics, signals
+    from ..batch import signals, sweep_metrics
     signals.PLANTS["auv_plant"] = ("z", "delta")
     signals.REFERENCE_INPUTS.append("z_d")
     signals.DOWNWARD_OUTPUTS.add("z")

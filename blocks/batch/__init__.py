@@ -3,12 +3,13 @@
 ``variants`` reads sweep specifications and builds the variants (one array
 value per swept float parameter, one seed per variant), ``batch`` runs them
 in chunks (in-process or on dask.distributed) and writes the results,
-``metrics`` computes the step-response metrics, and ``checks`` registers the
-check of a diagram's ``sweep:`` section (``divesim sweep`` itself is ``blocks/app/sweep.py``).
+``sweep_metrics`` computes the step-response metrics, and ``sweep_check``
+registers a diagram's ``sweep:`` section and its check (``divesim sweep``
+itself is ``blocks/app/sweep_command.py``).
 """
 import importlib
 
-from . import checks  # noqa: F401  (registers the sweep: section check)
+from . import sweep_check  # noqa: F401  (registers the sweep: section check)
 
 #: exported name -> its module; imported on first use, so that a library importing
 #: one submodule (``blocks.batch.measures``) does not load the batch runner

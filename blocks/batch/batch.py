@@ -35,7 +35,7 @@ from ..core.errors import UserError
 from ..core.io.resultset import ResultSet
 from ..core.io.results import atomic_path, write_bytes
 from ..core.run.simulator import Result, Simulator
-from . import metrics as _metrics
+from . import sweep_metrics
 from .outputs import write_outputs
 from .signals import metric_signals, signal_unit
 from .sweep_result import SweepResult
@@ -86,8 +86,8 @@ def run_chunk(task: ChunkTask, progress: Callable[[float], None] | None = None) 
                     list(dict.fromkeys(task.signals)), task.base_seed, progress)
     n = task.stop - task.start
     y, r, u = (np.broadcast_to(res[s], (n, res.t.size)) for s in task.signals)
-    m = _metrics.compute(res.t, y, r, u)
-    table = np.column_stack([m[k] for k in _metrics.NAMES])
+    m = sweep_metrics.compute(res.t, y, r, u)
+    table = np.column_stack([m[k] for k in sweep_metrics.NAMES])
     diverged_t = np.asarray(res.diverged, dtype=float)
     bad = ~np.isnan(diverged_t)
     table[bad] = np.nan
@@ -309,7 +309,7 @@ def run_sweep(df, spec: SweepSpec, out: str | Path, scheduler: str = "auto",
         parts = [store.load(t.index) for t in tasks]
         result = _assemble(plan, signals, parts)
         result.ran, result.resumed, result.scheduler = sorted(ran), sorted(finished), sched
-        result.units = _metrics.units(signal_unit(df, signals[0]), signal_unit(df, signals[2]))
+        result.units = sweep_metrics.units(signal_unit(df, signals[0]), signal_unit(df, signals[2]))
         result.paths = write_outputs(df, result, rs, stem, fingerprint, plot)
     return result
 
@@ -345,5 +345,5 @@ def _assemble(plan: Plan, signals, parts: list[dict]) -> SweepResult:
         lo, hi = np.full(t.size, np.nan), np.full(t.size, np.nan)
     band = {"t": t, "mean": mean, "std": std, "min": lo, "max": hi, "reference": rmean,
             "count": np.array(n)}
-    m = {k: table[:, i] for i, k in enumerate(_metrics.NAMES)}
+    m = {k: table[:, i] for i, k in enumerate(sweep_metrics.NAMES)}
     return SweepResult(plan, tuple(signals), seeds, m, diverged_t, band)

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.io.results import package_versions
-from . import metrics as _metrics
+from . import sweep_metrics
 from .signals import DOWNWARD_OUTPUTS
 from .sweep_result import SweepResult
 
@@ -23,13 +23,13 @@ def _fmt(v) -> str:
 def table_csv(result: SweepResult) -> str:
     plan = result.plan
     cols = ["variant", "seed"] + list(plan.values) + ["diverged", "t_diverged"] + \
-        list(_metrics.NAMES)
+        list(sweep_metrics.NAMES)
     lines = [",".join(cols)]
     for i in range(plan.n):
         row = [str(i), str(int(result.seeds[i]))]
         row += [_fmt(v[i]) for v in plan.values.values()]
         row += ["1" if result.diverged[i] else "0", _fmt(result.diverged_t[i])]
-        row += [_fmt(result.metrics[k][i]) for k in _metrics.NAMES]
+        row += [_fmt(result.metrics[k][i]) for k in sweep_metrics.NAMES]
         lines.append(",".join(row))
     return "\n".join(lines) + "\n"
 
@@ -38,7 +38,7 @@ def summary(result: SweepResult) -> dict[str, dict]:
     """Per metric over the non-diverged variants with a finite value: n, mean, std
     (sample, ddof=1), min, max."""
     out = {}
-    for name, unit in _metrics.METRICS:
+    for name, unit in sweep_metrics.METRICS:
         v = result.metrics[name]
         v = v[np.isfinite(v)]
         out[name] = {"unit": result.units.get(name, unit), "n": int(v.size),
@@ -89,7 +89,7 @@ def plots(result: SweepResult, title: str) -> dict[str, bytes]:
     fig.tight_layout()
     out["band"] = _png(fig)
     fig, axes = plt.subplots(2, 3, figsize=(11, 6))
-    for ax, name in zip(axes.flat, _metrics.NAMES):
+    for ax, name in zip(axes.flat, sweep_metrics.NAMES):
         unit = result.units.get(name, "")
         v = result.metrics[name]
         v = v[np.isfinite(v)]
@@ -103,7 +103,7 @@ def plots(result: SweepResult, title: str) -> dict[str, bytes]:
         (xname, x), *rest = result.plan.values.items()
         color = rest[0][1] if rest else None
         fig, axes = plt.subplots(2, 3, figsize=(11, 6.5), layout="constrained")
-        for ax, name in zip(axes.flat, _metrics.NAMES):
+        for ax, name in zip(axes.flat, sweep_metrics.NAMES):
             unit = result.units.get(name, "")
             v = result.metrics[name]
             sc = ax.scatter(x, v, c=color, s=8, cmap="viridis" if rest else None)

@@ -18,7 +18,7 @@ import numpy as np
 
 from .commands import command
 from ..core.errors import UserError, did_you_mean
-from . import compare as C
+from . import compare_command as C
 from .report_tables import format_number
 
 

@@ -2,7 +2,7 @@
 
 The scenarios live in :mod:`.scenarios`, the tables in :mod:`.report_tables`, the
 figures in :mod:`.report_figures` (their names are re-exported here);
-``divesim tune`` is in :mod:`.tune`.
+``divesim tune`` is in :mod:`.tune_command`.
 """
 from __future__ import annotations
 
@@ -30,7 +30,7 @@ def compare(out: Path, keys: list[str], dt: float | None = None, diagrams: Path 
     folder is checked before the runs and replaced as a unit after them.
 
     ``bound`` ("full", "quick" or None) adds the open-loop optimum of every step
-    scenario (:func:`blocks.app.bound.cached_bound`, cached in
+    scenario (:func:`blocks.app.bound_command.cached_bound`, cached in
     ``out/bound_cache``) and each controller's ratio to it.
     """
     from ..core.io.resultset import ResultSet
@@ -74,7 +74,7 @@ def _compare(rs, out, keys, dt, diagrams, with_figures, command_line, seed, boun
     settings = {"command": command_line, "solver": "/".join(sorted(solver)),
                 "dt": "/".join(f"{s:g} s" for s in sorted(steps))}
     if bound:
-        from .bound import COMPARE_SETTINGS
+        from .bound_command import COMPARE_SETTINGS
         cs = COMPARE_SETTINGS[bound]
         settings["bound"] = {"text": f"stern plane constant on {cs['cell']:g} s cells"
                              + (", coarse --quick settings" if bound == "quick" else "")}
@@ -103,7 +103,7 @@ def scenario_bounds(keys, rows, runs, dfs, out: Path, mode: str) -> dict:
     problem (the noise scenario's plant, limits and reference are the 5 m
     dive's) share one optimum within a run.
     """
-    from .bound import cached_bound
+    from .bound_command import cached_bound
     found, memo = {}, {}
     for key in keys:
         if BY_KEY[key].kind != "step":
