@@ -59,7 +59,7 @@ class FmuLinearization:
     def statespace(self):
         """As a named ``control.StateSpace``."""
         import control
-        from blocks.core.analysis.linearize import label
+        from blocks.core.analysis.linearization import label
         return control.ss(self.A, self.B, self.C, self.D, name=label(self.name),
                           states=[label(n) for n in self.states] or None,
                           inputs=[label(n) for n in self.inputs],

@@ -209,7 +209,7 @@ def test_model_exchange_plant_in_the_shipped_closed_loop_matches_native(me_only,
 def test_model_exchange_block_reruns_and_linearises(me_only):
     """A second run resets the FMU (same bits); the block linearised by finite
     differences matches the FMU's analytic directional derivatives."""
-    from blocks.core.analysis.linearize import linearize_block
+    from blocks.core.analysis.linearization import linearize_block
     from blocks.core.run.simulator import RunContext
     from fmu.linearize import linearization
 

@@ -1,7 +1,7 @@
 """fmu.linearize: the exported FMU linearised through its directional derivatives.
 
 Oracles: the native ``auv_plant`` block linearised by
-blocks.core.analysis.linearize.linearize_block (its analytic Jacobian, and central
+blocks.core.analysis.linearization.linearize_block (its analytic Jacobian, and central
 differences of its equations), and the open-loop poles of docs/paper-notes.md.
 """
 from __future__ import annotations
@@ -21,7 +21,7 @@ from blocks.auv import plant_table
 from blocks.auv.plant import AUVPlant
 from blocks.cli import main as cli_main
 from blocks.core.errors import UserError
-from blocks.core.analysis.linearize import linearize_block
+from blocks.core.analysis.linearization import linearize_block
 from blocks.auv import plant_fmu
 from fmu.linearize import linearization, linearize_fmu, signals
 

@@ -14,7 +14,7 @@ from blocks.auv import checks
 from blocks.auv.plant import AUVPlant
 from blocks.cli import main
 from blocks.core import Diagram
-from blocks.core.analysis import linearize as lin
+from blocks.core.analysis import linearization as lin
 from blocks.core.load.loader import load
 from blocks.app.runner import CheckReport
 from blocks.std.dynamic import StateSpace

@@ -9,7 +9,7 @@ import control
 import numpy as np
 import pytest
 
-from blocks.core.analysis import linearize as lin
+from blocks.core.analysis import linearization as lin
 from blocks.core.analysis import stability
 from blocks.core.load.loader import load
 from blocks.core.analysis.loops import feedback_loops, loop_path

@@ -12,7 +12,7 @@ import blocks  # noqa: F401
 from blocks.auv import checks
 from blocks.core import Diagram, Simulator
 from blocks.core import simulate
-from blocks.core.analysis import linearize as lin
+from blocks.core.analysis import linearization as lin
 from blocks.core.load.loader import load
 from blocks.app.runner import CheckReport
 from blocks.std.reference import ReferenceModel

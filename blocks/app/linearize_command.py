@@ -94,7 +94,7 @@ def _linearize(args, at) -> int:
         sys_, trim_text = _block(load_diagram(args), args, at)
     else:
         return _diagram(load_diagram(args), args, at)
-    from ..core.analysis.linearize import describe
+    from ..core.analysis.linearization import describe
     print(f"{'operating point (not trimmed)' if args.fmu else 'trim'}: {trim_text}")
     print(describe(sys_))
     i, o = _channel(sys_, args.input, args.output)
@@ -130,7 +130,7 @@ def _fmu(args, at):
 
 
 def _block(df, args, at):
-    from ..core.analysis.linearize import linearize_block, trim_block
+    from ..core.analysis.linearization import linearize_block, trim_block
     if args.block not in df.diagram.blocks:
         raise UserError(f"no block '{args.block}'{did_you_mean(args.block, df.diagram.blocks)}")
     blk = df.diagram.blocks[args.block]
@@ -152,7 +152,7 @@ def _block(df, args, at):
 
 
 def _diagram(df, args, at) -> int:
-    from ..core.analysis import linearize as lin
+    from ..core.analysis import linearization as lin
     from ..core.analysis import stability
     from ..core.analysis.loops import feedback_loops, loop_of
     from ..core.analysis.surrogate import for_analysis

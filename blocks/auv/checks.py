@@ -35,7 +35,7 @@ def sliding_zeros(plant: AUVPlant, c_z: float, c_theta: float, c_q: float) -> np
     """Poles of the sliding dynamics on S = c_z (z - z_d) + c_theta theta + c_q q = 0:
     the transmission zeros from delta to S of the plant linearised at rest (numpy,
     sorted by real part; python-control agrees, tested)."""
-    from ..core.analysis import linearize as lin, siso
+    from ..core.analysis import linearization as lin, siso
     A, B, _, _ = lin.block_jacobian(plant, (0.0, 0.0, 0.0), (0.0, 0.0))
     return siso.zeros(siso.ss(A, B[:, :1], [[c_z, c_theta, c_q]], 0.0))
 

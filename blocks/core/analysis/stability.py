@@ -95,7 +95,7 @@ def analyse(diagram, t: float, dt: float, margins_too: bool = True) -> dict:
     the margins out and finds the poles with the sampling delay in numpy
     (:mod:`~blocks.core.analysis.siso`), so python-control is not imported.
     """
-    from . import linearize as lin
+    from . import linearization as lin
     try:  # the operating point that grows out of rest, else where a coarse run ends
         trim = lin.trim_diagram(diagram, t, continuation=CONTINUATION)
     except UserError:
