@@ -1,7 +1,7 @@
 """Packaging an FMU from C sources: compile against fmpy's FMI headers, zip, token, units.
 
-Every FMU divesim writes (the AUV plant, :mod:`blocks.auv.plant_fmu`, and
-an exported diagram, :mod:`fmu.export`) is a ``model.c`` implementing
+Every FMU divesim writes (a block library's hand-written model, or an
+exported diagram, :mod:`fmu.export`) is a ``model.c`` implementing
 ``src/model.h`` with its ``config.h`` and ``params.h``, built together with
 the shared sources of ``src/``: ``cosimulation.c`` (the instance logic
 that does not depend on the FMI version) and the version's adapter
