@@ -50,7 +50,8 @@ def prefix_of(subsystem: str | None) -> str:
     return f"{subsystem}." if subsystem else ""
 
 
-def _identifier(name: str) -> str:
+def model_identifier(name: str) -> str:
+    """``name`` as a C identifier for an FMU's modelIdentifier (other characters become ``_``)."""
     out = "".join(c if c.isalnum() or c == "_" else "_" for c in name)
     return out if out and not out[0].isdigit() else f"m_{out}"
 
@@ -81,7 +82,7 @@ class Export:
         from .params import block_params
         src = df.diagram
         default = Path(df.path).stem + (f"_{subsystem.replace('.', '_')}" if subsystem else "")
-        self.name = _identifier(name or default)
+        self.name = model_identifier(name or default)
         sim = df.simulation
         self.dt, self.solver = float(sim["dt"]), sim["solver"]
         self.t_end, self.seed = float(sim["t_end"]), int(sim["seed"])

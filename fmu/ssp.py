@@ -37,7 +37,7 @@ from blocks.core.errors import UserError, did_you_mean
 from blocks.core.io.results import atomic_path
 
 from . import package
-from .export import Export, _identifier
+from .export import Export, model_identifier
 from .package import base_unit
 
 NS = ('xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
@@ -144,7 +144,7 @@ def plan(df, parts=None, outputs=None) -> list[Component]:
     comps = []
     for p in ps:
         ex = Export(df, outputs=crossing[p.name] or None, keep=p.blocks,
-                    name=_identifier(f"{Path(df.path).stem}_{p.name}"))
+                    name=model_identifier(f"{Path(df.path).stem}_{p.name}"))
         comps.append(Component(p, ex, feeds[p.name]))
     return comps
 
