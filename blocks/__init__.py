@@ -14,6 +14,7 @@ import time as _time
 
 _IMPORT_START = _time.perf_counter()  # where DIVESIM_PROFILE's "import" phase begins
 
+from .core import __version__  # noqa: E402
 from .core.errors import DiagramError, Loc, SimulationError, UserError  # noqa: E402
 from .core.model import ops  # noqa: E402
 from .core.model.block import REGISTRY, Block, Param, register  # noqa: E402
@@ -27,7 +28,6 @@ REGISTRY.lazy("fmu", "fmu.block")  # its module is imported when a diagram uses 
 from .core.util import phases as _phases  # noqa: E402
 
 _phases.START = _IMPORT_START
-__version__ = "0.1.0"
 __all__ = ["load", "Simulator", "simulate", "Result", "Divergence", "Diagram", "Block",
            "Param", "register", "REGISTRY", "ops", "DiagramError", "SimulationError",
            "UserError", "Loc"]

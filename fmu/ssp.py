@@ -1,7 +1,7 @@
 """A diagram as an SSP 1.0 archive: one exported FMU per part, their connections and parameters.
 
 ``divesim ssp DIAGRAM -o loop.ssp [--part NAME=PATTERN,... ...]``
-(:mod:`blocks.app.ssp`) writes a zip with
+(:mod:`blocks.app.ssp_command`) writes a zip with
 
 * ``SystemStructure.ssd``: one ``Component`` per part, ``resources/NAME.fmu``
   (:mod:`fmu.export`, the part's blocks with every wire from another part cut
@@ -36,9 +36,9 @@ from xml.sax.saxutils import quoteattr
 from blocks.core.errors import UserError, did_you_mean
 from blocks.core.io.results import atomic_path
 
-from . import build as _build
-from .export import Export, c_identifier
-from .export_xml import base_unit
+from . import package
+from .export import Export, model_identifier
+from .package import base_unit
 
 NS = ('xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
       'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
@@ -144,7 +144,7 @@ def plan(df, parts=None, outputs=None) -> list[Component]:
     comps = []
     for p in ps:
         ex = Export(df, outputs=crossing[p.name] or None, keep=p.blocks,
-                    name=c_identifier(f"{Path(df.path).stem}_{p.name}"))
+                    name=model_identifier(f"{Path(df.path).stem}_{p.name}"))
         comps.append(Component(p, ex, feeds[p.name]))
     return comps
 
@@ -238,7 +238,7 @@ def ssv_xml(c: Component) -> str:
              '  <ssv:Parameters>']
     for p in ex.parameters:
         lines.append(f'    <ssv:Parameter name={quoteattr(ex.param_name(p))}>'
-                     f'<ssv:Real value="{_build.float_text(p.value)}"/></ssv:Parameter>')
+                     f'<ssv:Real value="{package.exact_number(p.value)}"/></ssv:Parameter>')
     lines += ['  </ssv:Parameters>', '</ssv:ParameterSet>', '']
     return "\n".join(lines)
 
@@ -275,7 +275,7 @@ def write_ssp(df, out: str | Path, parts=None, outputs=None, fmi_version: str = 
                 files[f"resources/{c.part.name}.ssv"] = ssv_xml(c).encode()
         with atomic_path(out, 0o644) as partial, zipfile.ZipFile(partial, "w") as zf:
             for n, data in files.items():
-                _build.zip_write(zf, n, data)
+                package.zip_write(zf, n, data)
     return out
 
 

@@ -1,7 +1,7 @@
 """fmu.linearize: the exported FMU linearised through its directional derivatives.
 
 Oracles: the native ``auv_plant`` block linearised by
-blocks.core.analysis.linearize.linearize_block (its analytic Jacobian, and central
+blocks.core.analysis.linearization.linearize_block (its analytic Jacobian, and central
 differences of its equations), and the open-loop poles of docs/paper-notes.md.
 """
 from __future__ import annotations
@@ -21,8 +21,8 @@ from blocks.auv import plant_table
 from blocks.auv.plant import AUVPlant
 from blocks.cli import main as cli_main
 from blocks.core.errors import UserError
-from blocks.core.analysis.linearize import linearize_block
-from fmu import build as fmubuild
+from blocks.core.analysis.linearization import linearize_block
+from blocks.auv import plant_fmu
 from fmu.linearize import linearization, linearize_fmu, signals
 
 STATES, INPUTS = ["z", "theta", "q"], ["delta", "d_q"]
@@ -30,12 +30,12 @@ STATES, INPUTS = ["z", "theta", "q"], ["delta", "d_q"]
 
 @pytest.fixture(scope="module")
 def fmu_path(tmp_path_factory) -> Path:
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("fmu_lin"))
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("fmu_lin"))
 
 
 @pytest.fixture(scope="module")
 def fmu3_path(tmp_path_factory) -> Path:
-    return fmubuild.build_fmu(tmp_path_factory.mktemp("fmu_lin3"), fmi_version="3.0")
+    return plant_fmu.build_fmu(tmp_path_factory.mktemp("fmu_lin3"), fmi_version="3.0")
 
 
 RECOMPUTED = plant_table.COEFFICIENT_SETS["recomputed"]

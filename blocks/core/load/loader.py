@@ -20,6 +20,7 @@ from ..model.diagram import Diagram
 from ..util.gcpause import gc_paused
 from .overrides import apply_overrides, fragment_overrides, parse_override
 from .schema import check_schema
+from .sections import SECTIONS
 from .subsystems import embed, flatten
 from .yaml_source import MAX_BLOCKS, MAX_DEPTH, read
 
@@ -41,8 +42,8 @@ class DiagramFile:
     data: dict
     sha256: str
     locs: dict = field(default_factory=dict)
-    sweep: dict | None = None
-    scenario: dict = field(default_factory=dict)
+    #: the raw data of the sections the upper layers registered (:mod:`.sections`), by name
+    sections: dict = field(default_factory=dict)
     overrides: list = field(default_factory=list)
     name: str = ""  # the diagram's name: key, or the file name (names the results)
 
@@ -111,6 +112,6 @@ def load(path: str | Path, overrides: list[str] | None = None,
         raise UserError(exc.message, exc.loc or Loc(file)) from None
     outputs = data.get("outputs") or {}
     digest = hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()
-    return DiagramFile(file, diagram, sim, outputs, data, digest, locs,
-                       data.get("sweep"), data.get("scenario") or {}, list(overrides or []),
-                       diagram.name)
+    sections = {name: data[name] for name in SECTIONS if name in data}
+    return DiagramFile(file, diagram, sim, outputs, data, digest, locs, sections=sections,
+                       overrides=list(overrides or []), name=diagram.name)

@@ -7,14 +7,18 @@ from importlib import resources
 from typing import Any
 
 from ..errors import UserError, did_you_mean, where
+from .sections import SECTIONS
 
 
 _FILE = "schema/diagram.schema.json"  # in the blocks package
 
 
 def schema() -> dict:
-    """The diagram schema (JSON Schema 2020-12) as data."""
-    return json.loads(resources.files("blocks").joinpath(_FILE).read_text())
+    """The diagram schema (JSON Schema 2020-12) as data, with the sections the upper
+    layers registered (:mod:`.sections`)."""
+    out = json.loads(resources.files("blocks").joinpath(_FILE).read_text())
+    out["properties"].update(SECTIONS)
+    return out
 
 
 def _schema_key(data: Any) -> str | None:
@@ -26,9 +30,11 @@ def _schema_key(data: Any) -> str | None:
         stamp = os.stat(spec.origin)
         schema_text = resources.files("blocks").joinpath(_FILE).read_bytes()
         text = json.dumps(data, sort_keys=True, allow_nan=True)
+        sections = json.dumps(SECTIONS, sort_keys=True)
     except (OSError, TypeError, ValueError, AttributeError):
         return None
-    return usercache.key(text, schema_text, spec.origin, stamp.st_size, stamp.st_mtime_ns)
+    return usercache.key(text, schema_text, sections, spec.origin, stamp.st_size,
+                         stamp.st_mtime_ns)
 
 
 def check_schema(data: Any, locs: dict, file: str) -> None:

@@ -5,7 +5,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..cli import Progress, _add_diagram_args, command, load_diagram
+from .commands import Progress, add_diagram_args, command, load_diagram
 from ..core.errors import UserError
 
 EPILOG = """\
@@ -28,7 +28,7 @@ def cmd_sweep(argv) -> int:
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
                                 description="Run the variants of a diagram as batches and "
                                 "write one CSV row of metrics per variant, a summary and plots.")
-    _add_diagram_args(p)
+    add_diagram_args(p)
     p.add_argument("--sweep", dest="sweeps", action="append", default=[],
                    metavar="B.P=SPEC", help="a swept float parameter (see below)")
     p.add_argument("--samples", type=int, default=None,
@@ -59,7 +59,8 @@ def cmd_sweep(argv) -> int:
     p.add_argument("--no-plot", action="store_true", help="write no PNGs")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = p.parse_args(argv)
-    from ..batch.batch import describe, run_sweep
+    from ..batch.batch import run_sweep
+    from ..batch.outputs import describe
     from ..batch.variants import parse_arg, spec_from_file
     for name in ("samples", "workers", "chunk"):
         v = getattr(args, name)

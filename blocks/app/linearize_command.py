@@ -13,7 +13,7 @@ import json
 
 import numpy as np
 
-from ..cli import _add_diagram_args, command, load_diagram
+from .commands import add_diagram_args, command, load_diagram
 from ..core.errors import UserError, did_you_mean
 
 
@@ -37,7 +37,7 @@ def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="divesim linearize",
         description="Trim and linearise a diagram between two points, one block, or an FMU.")
-    _add_diagram_args(p, required=False)
+    add_diagram_args(p, required=False)
     p.add_argument("--input", metavar="BLOCK.PORT",
                    help="input point: a signal added at this input port (or at every input an "
                    "output port feeds); default: where check opens the first feedback loop. "
@@ -94,7 +94,7 @@ def _linearize(args, at) -> int:
         sys_, trim_text = _block(load_diagram(args), args, at)
     else:
         return _diagram(load_diagram(args), args, at)
-    from ..core.analysis.linearize import describe
+    from ..core.analysis.linearization import describe
     print(f"{'operating point (not trimmed)' if args.fmu else 'trim'}: {trim_text}")
     print(describe(sys_))
     i, o = _channel(sys_, args.input, args.output)
@@ -130,7 +130,7 @@ def _fmu(args, at):
 
 
 def _block(df, args, at):
-    from ..core.analysis.linearize import linearize_block, trim_block
+    from ..core.analysis.linearization import linearize_block, trim_block
     if args.block not in df.diagram.blocks:
         raise UserError(f"no block '{args.block}'{did_you_mean(args.block, df.diagram.blocks)}")
     blk = df.diagram.blocks[args.block]
@@ -152,7 +152,7 @@ def _block(df, args, at):
 
 
 def _diagram(df, args, at) -> int:
-    from ..core.analysis import linearize as lin
+    from ..core.analysis import linearization as lin
     from ..core.analysis import stability
     from ..core.analysis.loops import feedback_loops, loop_of
     from ..core.analysis.surrogate import for_analysis
