@@ -3,7 +3,7 @@
 ``errors`` < ``util`` < ``io`` < ``model`` < ``load`` | ``compile`` < ``run`` < ``analysis``.
 
 It speaks of signals, blocks and loops only; the block libraries live in
-sibling packages (``blocks.std``, ``blocks.auv``). Users import the public
+sibling packages (``blocks.std`` and others). Users import the public
 surface, :mod:`blocks`; ``docs/architecture.md`` says what each layer holds.
 """
 from .model.block import REGISTRY, Block, Param, register

@@ -18,7 +18,7 @@ What does not: turning a symbol into a Python ``bool``, ``float`` or ``int``
 numpy functions applied to a symbol directly. These raise
 :class:`TraceError`, and the block is then Python-only (see
 :func:`trace_block`). ``sym == sym`` is identity (so that a block may cache
-its last call by its arguments, as the ANFSMC does).
+its last call by its arguments, as a controller with a cache does).
 
 In a batch run (``lanes``), a block attribute that holds one value per
 variant becomes a *lane constant* node, loaded per variant at run time.

@@ -2,12 +2,12 @@
 
 A subsystem file is an ordinary diagram that declares its ports::
 
-    inports: [z_d, z]              # inside, wires read them as in.z_d, in.z
-    outports: {u: stern.y}         # each outport is an output of one of its blocks
+    inports: [r, y]                # inside, wires read them as in.r, in.y
+    outports: {u: sat.y}           # each outport is an output of one of its blocks
     parameters: {limit: 25*deg}    # the parent may override them
 
 and a parent uses it as ``auto: {type: subsystem, file: loop.yaml, params:
-{limit: 20*deg}}``, wiring ``ref.y -> auto.z_d`` and ``auto.u -> plant.delta``.
+{limit: 20*deg}}``, wiring ``ref.y -> auto.r`` and ``auto.u -> plant.u``.
 
 :func:`embed` reads every subsystem file (recursively, a cycle of files is
 an error naming it) into the parent's data when the diagram is loaded, so
