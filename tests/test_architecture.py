@@ -141,3 +141,39 @@ def test_the_public_surface():
     import blocks
     assert all(getattr(blocks, name) is not None for name in names)
     assert blocks.Block.__module__.startswith("blocks.core.")
+
+
+def _core_modules():
+    return [p for p in sorted(CORE.rglob("*.py")) if p.name != "__init__.py"]
+
+
+def test_every_core_module_says_what_it_exports():
+    """Each module of the core has an ``__all__``, and every name in it exists."""
+    import importlib
+    missing = [str(p.relative_to(REPO)) for p in _core_modules() if "__all__" not in p.read_text()]
+    assert not missing, missing
+    for path in _core_modules():
+        module = importlib.import_module(_module(path))
+        assert [n for n in module.__all__ if not hasattr(module, n)] == [], path
+
+
+def test_other_modules_import_only_what_a_core_module_exports():
+    """``from blocks.core.X.y import name`` anywhere in the packages: name is in y.__all__."""
+    import importlib
+    exported = {_module(p): set(importlib.import_module(_module(p)).__all__)
+                for p in _core_modules()}
+    found = []
+    for path in _sources():
+        here = _module(path)
+        package = here if path.name == "__init__.py" else here.rpartition(".")[0]
+        for node in ast.walk(ast.parse(path.read_text())):
+            if not isinstance(node, ast.ImportFrom) or node.module == "__future__":
+                continue
+            base = node.module or ""
+            if node.level:
+                parts = package.split(".")
+                base = ".".join(parts[:len(parts) - node.level + 1] + ([base] if base else []))
+            if base in exported and base != here:
+                found += [f"{path.relative_to(REPO)}:{node.lineno} {base}.{a.name}"
+                          for a in node.names if a.name not in exported[base]]
+    assert not found, "\n".join(found)

@@ -3,6 +3,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+__all__ = ["Loc", "where", "UserError", "DiagramError", "ParamError", "OutputError",
+           "SimulationError", "did_you_mean"]
+
 
 @dataclass(frozen=True)
 class Loc:

@@ -8,4 +8,6 @@ from __future__ import annotations
 
 from .stability import check_loops
 
+__all__ = ["CHECKS"]
+
 CHECKS: list = [check_loops]

@@ -19,6 +19,10 @@ from ..model.diagram import Diagram
 from ..errors import UserError, did_you_mean
 from ..run.simulator import RunContext
 
+__all__ = ["EPS", "block_jacobian", "linearize_block", "trim_block", "resolve_point",
+           "diagram_function", "trim_diagram", "linearize_diagram", "loop_gain",
+           "loop_gain_matrices", "closed_loop_poles", "label", "describe"]
+
 EPS = 1e-6  # relative central-difference step
 
 

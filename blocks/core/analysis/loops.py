@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from ..model.diagram import Diagram
 
+__all__ = ["successors", "components", "feedback_loops", "loop_of", "loop_path"]
+
 
 def successors(diagram: Diagram) -> dict[str, list[str]]:
     """Block name -> the blocks its outputs are wired to (in wire order, no repeats)."""

@@ -13,6 +13,9 @@ from typing import Callable
 
 import numpy as np
 
+__all__ = ["Metric", "METRICS", "register_metric", "metric_keys", "compute_metrics",
+           "summary_lines"]
+
 
 @dataclass(frozen=True)
 class Metric:

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+__all__ = ["ss", "pade", "series", "feedback_poles", "zeros"]
+
 
 def ss(A, B, C, D):
     """``(A, B, C, D)`` as float arrays of the SISO shapes."""

@@ -19,6 +19,9 @@ import numpy as np
 from ..errors import DiagramError, UserError
 from .loops import feedback_loops, loop_path
 
+__all__ = ["UNSTABLE", "PADE_ORDER", "CONTINUATION", "opening_point", "sampled_delay",
+           "with_delay", "margins", "settled_state", "analyse", "check_loops"]
+
 UNSTABLE = 1e-7  # a pole with a larger real part is unstable
 PADE_ORDER = 2
 CONTINUATION = 20  # source-scaling steps of the trim

@@ -11,6 +11,8 @@ import numpy as np
 from ..model.block import Block
 from ..model.diagram import Diagram
 
+__all__ = ["LinearSurrogate", "for_analysis"]
+
 
 class LinearSurrogate(Block):
     """dx/dt = dx0 + A (x - x0) + B (u - u0), y = y0 + C (x - x0) + D (u - u0)."""

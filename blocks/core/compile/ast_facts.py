@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import ast
 
+__all__ = ["assigned", "reads", "facts", "is_pure", "forget", "clear"]
+
 
 def assigned(stmts) -> set[str]:
     """Every name ``stmts`` assign (loop targets included), however deep."""

@@ -36,6 +36,8 @@ from ..model import expressions, ops
 from . import python_passes as passes
 from .value_numbering import number_literal
 
+__all__ = ["share_values", "optimize"]
+
 #: the loop's names whose values are the same for every variant (time and step)
 _SCALAR_NAMES = {"t", "ts", "k", "k0", "k1", "H"}
 

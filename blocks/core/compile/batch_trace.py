@@ -23,6 +23,8 @@ import numpy as np
 
 from .trace import BoundTrace, Graph, TraceError, python_only_reason
 
+__all__ = ["FUNCTIONS", "Traced", "trace_discrete", "fingerprint"]
+
 _INFIX = {"add": "+", "sub": "-", "mul": "*", "div": "/", "pow": "**", "lt": "<",
           "le": "<=", "gt": ">", "ge": ">=", "eq": "==", "ne": "!="}
 #: graph operation -> name of the loop's function (bound in make from ops)

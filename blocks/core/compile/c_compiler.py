@@ -21,6 +21,9 @@ from pathlib import Path
 from ..util import usercache
 from ..errors import UserError
 
+__all__ = ["FLAGS", "last_compile_cpu", "cache_dir", "compiler", "key_of", "library_path",
+           "load", "compile_to"]
+
 #: IEEE semantics as Python's: no fused multiply-add, no fast-math; errno
 #: is not used, which lets the compiler treat libm functions as pure; pow
 #: stays a libm call as Python's ``**`` is (gcc would turn pow(x, 2.0) into

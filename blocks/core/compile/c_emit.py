@@ -20,6 +20,8 @@ import math
 
 from .trace import Sym
 
+__all__ = ["PRELUDE", "literal", "CEmitter"]
+
 _INFIX = {"add": "+", "sub": "-", "mul": "*", "div": "/", "lt": "<", "le": "<=",
           "gt": ">", "ge": ">=", "eq": "==", "ne": "!="}
 _LIBM = {"sin": "sin", "cos": "cos", "asin": "asin", "tan": "tan", "tanh": "tanh", "exp": "exp",

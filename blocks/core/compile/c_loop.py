@@ -40,6 +40,8 @@ from .loop_spec import LoopSpec, stage_blocks
 from ..errors import DiagramError
 from .trace import BoundTrace, Graph, TraceError, trace_block
 
+__all__ = ["Generated", "RUN_TYPES", "generate"]
+
 
 @dataclass
 class Generated:

@@ -10,6 +10,8 @@ import ast
 
 from .ast_facts import assigned, forget, is_pure, reads
 
+__all__ = ["without_dead_stores", "MAX_DEPTH"]
+
 
 def without_dead_stores(stmts, live: set[str], pure: set[str],
                         after_loop: set[str] | None = None, forward: bool = False):

@@ -8,6 +8,11 @@ from __future__ import annotations
 
 import re
 
+__all__ = ["SIGNAL", "DERIVATIVE", "OUTPUT_CALL", "DERIVATIVES_CALL", "UPDATE_CALL",
+           "TEMPORARY", "LOOP_FILE", "loop_file", "signal", "derivative", "output_call",
+           "derivatives_call", "update_call", "temporary", "called_block", "first_target",
+           "signal_index", "derivative_state"]
+
 SIGNAL = "s"            # s<j>: signal j
 DERIVATIVE = "k"        # k<stage>_<n>: the derivative of state n at a Runge-Kutta stage
 OUTPUT_CALL = "o"       # o<b>(...): block b's outputs

@@ -8,6 +8,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
+__all__ = ["Tableau", "SOLVERS", "LoopSpec", "stage_blocks"]
+
 
 @dataclass(frozen=True)
 class Tableau:

@@ -31,6 +31,8 @@ from . import loop_names as names
 from .loop_spec import SOLVERS, Tableau  # noqa: F401 (re-exported)
 from .loop_spec import LoopSpec, stage_blocks
 
+__all__ = ["GeneratedLoop", "generate", "MAX_OPTIMIZED_LINES", "MAX_NESTING", "build"]
+
 
 class GeneratedLoop(NamedTuple):
     """The output of :func:`generate`: the source of ``make``, the values it binds and the

@@ -38,6 +38,8 @@ from . import ast_facts
 from .dead_stores import without_dead_stores
 from .value_numbering import ValueNumbering
 
+__all__ = ["optimize"]
+
 
 def optimize(source: str, function: str, pure: set[str], inline: dict[str, str] | None = None,
              fold: dict | None = None) -> str:

@@ -33,6 +33,9 @@ from types import SimpleNamespace
 
 import numpy as np
 
+__all__ = ["TraceError", "Sym", "UNARY", "BINARY", "BOOL_OPS", "Graph", "TRACE",
+           "python_only_reason", "BoundTrace", "trace_block"]
+
 
 class TraceError(Exception):
     """A block's code did something that cannot be turned into C."""

@@ -19,6 +19,8 @@ import operator
 from . import loop_names
 from .ast_facts import assigned
 
+__all__ = ["number_literal", "ValueNumbering"]
+
 _BIN = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul,
         ast.Div: operator.truediv, ast.Pow: operator.pow, ast.Mod: operator.mod,
         ast.FloorDiv: operator.floordiv}

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import io
 
+__all__ = ["pyplot", "panel_signals", "default_panels", "draw_panel", "figure_png"]
+
 
 def pyplot():
     """``matplotlib.pyplot`` on the Agg backend (files only, never a window), imported

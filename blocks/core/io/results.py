@@ -21,6 +21,9 @@ import numpy as np
 from ..util.interrupts import check_interrupted
 from .resultset import ResultSet
 
+__all__ = ["PACKAGES", "package_versions", "atomic_path", "write_bytes", "write_csv",
+           "csv_text", "expected_size", "write_run", "write_result"]
+
 PACKAGES = ("divesim", "numpy", "scipy", "control", "fmpy", "PyYAML", "matplotlib")
 
 

@@ -51,6 +51,8 @@ from pathlib import Path
 from ..util.interrupts import check_interrupted, deferred_signals
 from ..errors import OutputError
 
+__all__ = ["SPACE_MARGIN", "OutputLock", "sha256_file", "inside", "ResultSet", "verify"]
+
 #: Bytes kept free beyond the expected size of a set.
 SPACE_MARGIN = 1 << 20
 

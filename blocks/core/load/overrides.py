@@ -11,6 +11,8 @@ from ..errors import Loc, UserError, did_you_mean, where
 from ..model.parameters import PREFIX as PARAMS, check_target
 from .yaml_source import parse_yaml
 
+__all__ = ["parse_override", "apply_overrides", "fragment_overrides"]
+
 
 def parse_override(text: str) -> tuple[list[str], Any]:
     """``"plant.u0=1.8"`` as (["plant", "u0"], 1.8)."""

@@ -9,6 +9,8 @@ from typing import Any
 from ..errors import UserError, did_you_mean, where
 from .sections import SECTIONS
 
+__all__ = ["schema", "check_schema"]
+
 
 _FILE = "schema/diagram.schema.json"  # in the blocks package
 

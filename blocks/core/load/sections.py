@@ -9,5 +9,7 @@ data for the layer to read and check.
 """
 from __future__ import annotations
 
+__all__ = ["SECTIONS"]
+
 #: section name -> the JSON schema of its value
 SECTIONS: dict[str, dict] = {}

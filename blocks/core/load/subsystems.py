@@ -34,6 +34,8 @@ from ..model.parameters import evaluate_section, parameter_value, resolve
 from .schema import check_schema
 from .yaml_source import read
 
+__all__ = ["TYPE", "INPORT", "EMBED", "FILE", "embed", "Ports", "flatten", "build_block"]
+
 TYPE = "subsystem"
 INPORT = "in"          # the pseudo-block whose ports are a subsystem's inports
 EMBED = "__diagram__"  # where a subsystem block's spec holds its file's data

@@ -31,6 +31,9 @@ from pathlib import Path
 from ..model.block import REGISTRY, Block, register
 from ..errors import Loc, UserError, where
 
+__all__ = ["GROUP", "is_user", "source", "origin", "describe", "import_all", "import_one",
+           "load_entry_points", "find", "guard"]
+
 GROUP = "divesim.blocks"
 _PACKAGE_DIRS = tuple(str(resources.files(name)) for name in ("blocks", "fmu"))  # divesim's own code
 _SOURCES: dict[str, str] = {}      # user block type -> where it came from

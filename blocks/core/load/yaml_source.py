@@ -14,6 +14,8 @@ import yaml
 
 from ..errors import Loc, UserError
 
+__all__ = ["MAX_DEPTH", "MAX_NODES", "MAX_BLOCKS", "read", "parse_yaml"]
+
 MAX_DEPTH = 50  # a diagram nests about 5 levels (blocks > name > matrix > row > value)
 MAX_NODES = 100_000  # a diagram is small; this stops alias bombs ("billion laughs")
 MAX_BLOCKS = 10_000  # loading and compiling stays within seconds up to about this size

@@ -14,6 +14,8 @@ import operator
 
 import numpy as np
 
+__all__ = ["CONSTANTS", "FUNCTIONS", "MAX_LENGTH", "ExpressionError", "names_in", "evaluate"]
+
 CONSTANTS = {"pi": math.pi, "e": math.e, "deg": math.pi / 180.0, "inf": math.inf}
 FUNCTIONS = {"sin": math.sin, "cos": math.cos, "tan": math.tan, "sqrt": math.sqrt,
              "exp": math.exp, "log": math.log, "radians": math.radians,

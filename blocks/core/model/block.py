@@ -29,6 +29,9 @@ from . import ops as _ops
 from ..errors import DiagramError, ParamError, did_you_mean
 from .arithmetic import ExpressionError, evaluate
 
+__all__ = ["KINDS", "MAX_INT", "Param", "Port", "StateDeclaration", "Block", "Registry",
+           "REGISTRY", "register"]
+
 KINDS = ("float", "int", "bool", "str", "floats", "matrix")
 MAX_INT = 2 ** 63 - 1  # integer parameters (counts, seeds) fit in an int64
 

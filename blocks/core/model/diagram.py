@@ -11,6 +11,8 @@ from dataclasses import dataclass
 from .block import Block
 from ..errors import DiagramError, Loc, did_you_mean
 
+__all__ = ["Wire", "split_port", "Diagram", "DefaultInput", "Schedule"]
+
 
 @dataclass(frozen=True)
 class Wire:

@@ -28,6 +28,8 @@ import numpy as np
 
 from ..errors import DiagramError
 
+__all__ = ["FUNCTIONS", "names_in", "check", "inline", "method"]
+
 FUNCTIONS = ("sin", "cos", "tan", "tanh", "exp", "sqrt", "abs", "sign", "clip", "where",
              "minimum", "maximum", "floor", "bipolar_sigmoid")
 

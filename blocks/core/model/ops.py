@@ -18,6 +18,8 @@ from types import SimpleNamespace
 
 import numpy as np
 
+__all__ = ["SCALAR", "ARRAY"]
+
 
 def _clip(x, lo, hi):
     # NaN falls through both comparisons and stays NaN, so divergence is seen.

@@ -17,6 +17,9 @@ import numpy as np
 from ..errors import Loc, UserError, did_you_mean
 from .arithmetic import CONSTANTS, FUNCTIONS, ExpressionError, evaluate, names_in
 
+__all__ = ["RESERVED", "PREFIX", "parameter_value", "evaluate_section", "resolve",
+           "check_target"]
+
 RESERVED = frozenset(CONSTANTS) | frozenset(FUNCTIONS)
 #: The ``--set``/``--sweep`` prefix that targets a parameter: ``params.NAME``.
 PREFIX = "params"

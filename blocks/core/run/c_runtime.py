@@ -16,6 +16,8 @@ import numpy as np
 
 from ..compile import c_loop as cgen
 
+__all__ = ["CHUNK", "CALLBACK", "RunArgs", "CRun", "Prepared"]
+
 CHUNK = 20000  # steps per call into C (progress is reported between calls)
 
 _P = ctypes.POINTER(ctypes.c_double)

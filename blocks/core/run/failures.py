@@ -17,6 +17,9 @@ import numpy as np
 from ..compile import loop_names
 from ..errors import SimulationError
 
+__all__ = ["Divergence", "show_bad", "check_values", "raise_from_state", "run_failure",
+           "failing_block", "block_of_line"]
+
 
 class Divergence(SimulationError):
     """A NaN or inf in a signal: names the block, the port and the time."""

@@ -26,6 +26,9 @@ from pathlib import Path
 
 import numpy as np
 
+__all__ = ["BUFFER_BYTES", "row_bytes", "chunk_steps", "columns", "MemoryLog", "StreamLog",
+           "npz_memmap", "opened"]
+
 #: Bytes the rows of one chunk may take before they are copied into the log arrays.
 BUFFER_BYTES = 8 << 20
 

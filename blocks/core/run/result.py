@@ -7,6 +7,8 @@ import numpy as np
 
 from ..errors import did_you_mean
 
+__all__ = ["Result"]
+
 
 @dataclass
 class Result:

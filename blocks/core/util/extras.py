@@ -5,6 +5,8 @@ import importlib
 
 from ..errors import UserError
 
+__all__ = ["require"]
+
 
 def require(module: str, extra: str | None, purpose: str):
     """Import ``module``, or raise a :class:`UserError` with the pip command.

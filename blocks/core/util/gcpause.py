@@ -11,6 +11,8 @@ from __future__ import annotations
 import functools
 import gc
 
+__all__ = ["gc_paused"]
+
 
 def gc_paused(fn):
     """Decorator: run ``fn`` with the cyclic collector off (restored after, even on error)."""

@@ -34,6 +34,10 @@ import signal
 import sys
 import threading
 
+__all__ = ["Interrupted", "exit_code", "signal_name", "install_signal_handlers",
+           "restore_signal_handlers", "check_interrupted", "deferred_signals", "register",
+           "unregister", "remove_all"]
+
 _PATHS: set[str] = set()
 _RECEIVED: list[int] = []  # signals whose handler ran since install_signal_handlers
 _LOCK = threading.Lock()

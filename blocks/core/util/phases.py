@@ -12,6 +12,8 @@ import sys
 import time
 from contextlib import contextmanager
 
+__all__ = ["START", "enabled", "begin_command", "add", "phase", "report"]
+
 #: perf_counter() when ``blocks`` began importing (set by blocks/__init__.py)
 START = time.perf_counter()
 _times: dict[str, float] = {}

@@ -17,6 +17,8 @@ import os
 import tempfile
 from pathlib import Path
 
+__all__ = ["root", "folder", "enabled", "key", "read", "write", "source_stamp"]
+
 
 def root() -> Path:
     env = os.environ.get("DIVESIM_CACHE_DIR")
