@@ -34,9 +34,7 @@ from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 
-import blocks  # noqa: F401  (registers the block types)
-from blocks.core import Simulator
-from blocks.core.load.loader import load
+from blocks import Simulator, load
 from fmu.ssp import simulate_sequential, write_ssp
 
 REPO = Path(__file__).resolve().parents[1]

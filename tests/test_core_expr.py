@@ -1,4 +1,4 @@
-"""The safe arithmetic evaluator for parameter values (blocks/core/expr.py)."""
+"""The safe arithmetic evaluator for parameter values (blocks/core/model/arithmetic.py)."""
 from __future__ import annotations
 
 import math

@@ -294,7 +294,7 @@ def test_a_real_signal_from_outside(tmp_path, sig):
 
 #: Delays (s) after the run took its lock: while it imports scipy and python-control
 #: for its checks, where a Ctrl-C used to be lost or to end in status -2 (see
-#: blocks/core/cleanup.py), and later in the simulation.
+#: blocks/core/util/interrupts.py), and later in the simulation.
 DELAYS = (0.0, 0.2, 0.6, 1.2)
 #: Trials per delay; DIVESIM_SIGNAL_TRIALS=30 for a stress run (about 2-3 s a trial).
 TRIALS = int(os.environ.get("DIVESIM_SIGNAL_TRIALS", "1"))

@@ -8,7 +8,7 @@ README = Path(__file__).resolve().parents[1] / "README.md"
 
 
 def test_python_api_example_runs_and_settles(capsys):
-    code = re.search(r"## Python API\n\n```python\n(.*?)```", README.read_text(), re.S).group(1)
+    code = re.search(r"## Python API\n.*?```python\n(.*?)```", README.read_text(), re.S).group(1)
     namespace: dict = {}
     exec(compile(code, "README.md", "exec"), namespace)
     res = namespace["res"]

@@ -1,5 +1,5 @@
 """A first-order sensor lag for divesim, written as expressions."""
-from blocks.core.model.block import Block, Param, register
+from blocks import Block, Param, register
 
 
 @register

@@ -1,5 +1,5 @@
 """An example divesim block package: a moving average with discrete state."""
-from blocks.core.model.block import Block, Param, register
+from blocks import Block, Param, register
 
 
 @register
