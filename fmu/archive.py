@@ -3,9 +3,9 @@
 ::
 
     from fmu.archive import open_fmu
-    fmu = open_fmu("build/AUVDiving.fmu")   # checks the archive, reads modelDescription.xml
+    fmu = open_fmu("build/Plant.fmu")       # checks the archive, reads modelDescription.xml
     fmu.md                                  # fmpy's ModelDescription
-    fmu.require_binary("AUVDiving")         # binaries/<this platform>/AUVDiving.so is there
+    fmu.require_binary("Plant")             # binaries/<this platform>/Plant.so is there
     fmu.extract(target)                     # modelDescription.xml, that binary folder, resources/
 
 An FMU is a zip archive (FMI 2.0 and 3.0 alike) with ``modelDescription.xml``

@@ -4,10 +4,10 @@ YAML::
 
     plant:
       type: fmu
-      path: ../build/AUVDiving.fmu    # relative to the diagram file's folder
+      path: ../build/Plant.fmu        # relative to the diagram file's folder
       interface: co-simulation        # or model-exchange; default auto (CS if there)
       step: 0.01                      # CS communication step, s (default: the base step dt)
-      start_values: "u0=1.8, z0=1"    # parameters of the FMU, name=value pairs
+      start_values: "k=1.8, x0=1"     # parameters of the FMU, name=value pairs
 
 The FMU's inputs and outputs become the block's ports (same names); Integer
 and Boolean variables become float signals (rules in :mod:`fmu.fmi`), String
@@ -45,7 +45,6 @@ from __future__ import annotations
 
 import os
 import re
-import shlex
 import shutil
 import tempfile
 import weakref
@@ -56,6 +55,7 @@ from blocks.core.model.block import Block, Param, StateDeclaration, register
 from blocks.core.errors import DiagramError, SimulationError
 
 from . import fmi
+from .hints import build_hint
 from .start_values import parse_start_items, start_number, start_variable
 
 
@@ -63,19 +63,6 @@ def _port_name(variable_name: str) -> str:
     """A diagram port name for an FMU variable (non-identifier characters as _)."""
     name = re.sub(r"\W", "_", variable_name)
     return name if name.isidentifier() else f"_{name}"
-
-
-def _build_hint(path: Path) -> str:
-    """How to make a missing ``AUVDiving.fmu``: the build command for its folder."""
-    if path.name != "AUVDiving.fmu":
-        return ""
-    folder = os.path.normpath(path.parent)
-    try:
-        rel = os.path.relpath(folder)
-        folder = rel if not rel.startswith(os.pardir) else os.path.abspath(folder)
-    except ValueError:  # another drive
-        pass
-    return f"; build it with: divesim fmu build --out {shlex.quote(folder)}"
 
 
 def _release(instances: list, unzipdir: str | None, log=None) -> None:
@@ -140,7 +127,7 @@ class FmuBlock(Block):
             raise DiagramError(f"block '{self.name}' (fmu): parameter 'path' is required "
                                "(the .fmu file)")
         # the archive is checked (limits, names, modelDescription.xml) before anything is used
-        archive = open_fmu(path, where=self._where, error=DiagramError, hint=_build_hint(path))
+        archive = open_fmu(path, where=self._where, error=DiagramError, hint=build_hint(path))
         md = archive.md
         version = md.fmiVersion  # "2.0" or "3.0" (fmu.archive refuses others)
         self._interface = self._pick_interface(md)

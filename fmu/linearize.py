@@ -3,8 +3,8 @@
 ::
 
     from fmu.linearize import linearize_fmu
-    sys = linearize_fmu("build/AUVDiving.fmu", x={"theta": 0.2}, u={"delta": 0.05},
-                        start_values={"u0": 1.8})
+    sys = linearize_fmu("build/Plant.fmu", x={"x1": 0.2}, u={"u": 0.05},
+                        start_values={"k": 1.8})
     sys.A, sys.state_labels            # control.StateSpace, named states/inputs/outputs
 
 The FMU (FMI 2.0 or 3.0, with a Model Exchange interface that provides
@@ -71,10 +71,9 @@ def _read(path):
     from blocks.core.util.extras import require
     require("fmpy", None, "linearising an FMU")
     from .archive import open_fmu
+    from .hints import build_hint
     path = Path(path)
-    hint = ("; build it with: divesim fmu build --out " + str(path.parent)
-            if path.name == "AUVDiving.fmu" else "")
-    archive = open_fmu(path, hint=hint)  # limits, names and modelDescription.xml checked
+    archive = open_fmu(path, hint=build_hint(path))  # limits, names and modelDescription.xml checked
     md = archive.md
     me = md.modelExchange
     if me is None:

@@ -16,3 +16,8 @@ for _module, _names in TYPES.items():
 
 from . import checks  # noqa: F401,E402  (registers the gain sanity checks)
 from . import metrics  # noqa: F401,E402  (registers the metrics for outputs.metrics)
+
+from fmu.hints import BUILD_COMMANDS as _FMU_BUILD_COMMANDS  # noqa: E402
+
+#: a missing plant FMU is reported with the command that builds it
+_FMU_BUILD_COMMANDS["AUVDiving.fmu"] = "divesim fmu build --out {folder}"

@@ -1,5 +1,5 @@
 /*
- * cosimulation.c -- the FMI-version-independent part of the AUVDiving FMU
+ * cosimulation.c -- the FMI-version-independent part of divesim's FMUs
  * (see cosimulation.h): one implementation behind fmi2Functions.c and
  * fmi3Functions.c. Memory comes from calloc/malloc/free
  * (canNotUseMemoryManagementFunctions), and a NULL logger is tolerated.
@@ -398,7 +398,7 @@ CsStatus cs_get_event_indicators(ModelInstance *inst, const char *function, size
 /* ---------------------------------------------------------------- FMU state */
 
 /* Everything that evolves, for the FMU state and its serialization. */
-#define SNAPSHOT_MAGIC "AUVDSNAP"
+#define SNAPSHOT_MAGIC "DVFMSNAP"
 typedef struct {
     char magic[8];
     char token[48];

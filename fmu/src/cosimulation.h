@@ -1,5 +1,5 @@
 /*
- * cosimulation.h -- the part of the AUVDiving FMU that does not depend on the
+ * cosimulation.h -- the part of divesim's FMUs that does not depend on the
  * FMI version: the instance and its state machine, logging, getting and
  * setting variables by value reference, the Co-Simulation step, FMU state
  * and its serialization, and directional / adjoint derivatives.
@@ -10,8 +10,8 @@
  * being called) uses it in its log messages only. Functions that return
  * CsStatus check the instance state themselves unless said otherwise.
  */
-#ifndef AUV_COSIMULATION_H
-#define AUV_COSIMULATION_H
+#ifndef DIVESIM_COSIMULATION_H
+#define DIVESIM_COSIMULATION_H
 
 #include <stddef.h>
 
@@ -206,4 +206,4 @@ CsStatus cs_derivatives(ModelInstance *inst, const char *function,
 #pragma GCC visibility pop
 #endif
 
-#endif /* AUV_COSIMULATION_H */
+#endif /* DIVESIM_COSIMULATION_H */

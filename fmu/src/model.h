@@ -1,12 +1,14 @@
 /*
- * model.h -- the AUV diving-plane model, independent of any FMI version.
+ * model.h -- the model that cosimulation.c drives (one model.c per FMU implements
+ * it: the hand-written plant's, or the one divesim fmu export generates),
+ * independent of any FMI version.
  *
  * All real variables of the model live in one array r[N_REAL] indexed by
  * value reference (see params.h). The FMI wrappers own that array; the
  * functions below only compute with it.
  */
-#ifndef AUV_MODEL_H
-#define AUV_MODEL_H
+#ifndef DIVESIM_MODEL_H
+#define DIVESIM_MODEL_H
 
 #include <stddef.h>
 #include "config.h"
@@ -71,4 +73,4 @@ long model_substeps(double H, double h_int);
 #pragma GCC visibility pop
 #endif
 
-#endif /* AUV_MODEL_H */
+#endif /* DIVESIM_MODEL_H */
