@@ -5,6 +5,7 @@ from __future__ import annotations
 import io
 import json
 import re
+import subprocess
 from pathlib import Path
 
 import matplotlib
@@ -171,8 +172,10 @@ def test_block_class_names_match_their_yaml_types():
 
 
 def test_no_file_mentions_notes_md():
-    files = [p for p in REPO.rglob("*") if p.suffix in (".md", ".py", ".yaml", ".c", ".h")
-             and ".git" not in p.parts and p.name != "test_outputs.py"]
+    tracked = subprocess.run(["git", "ls-files"], cwd=REPO, capture_output=True, text=True,
+                             check=True).stdout.split()
+    files = [REPO / f for f in tracked if Path(f).suffix in (".md", ".py", ".yaml", ".c", ".h")
+             and Path(f).name != "test_outputs.py"]
     assert [str(p) for p in files if "NOTES" in p.read_text(errors="ignore")] == []
     notes = (REPO / "docs" / "paper-notes.md").read_text()
     for fact in ["-3.4533", "-76.18", "s^2 + (Ki/Kd) s - u0 Kp / Kd", "h³/(3 u0)",
