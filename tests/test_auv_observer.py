@@ -13,8 +13,7 @@ import blocks  # noqa: F401
 from blocks.auv.observer import DepthObserver, kalman_gain
 from blocks.auv.plant import AUVPlant
 from blocks.batch.variants import variant_seeds
-from blocks.core import Diagram, DiagramError, Simulator
-from blocks.core import simulate
+from blocks.core import Diagram, DiagramError, Simulator, simulate
 from blocks.core.errors import ParamError
 from blocks.std.math import Sum
 from blocks.std.sources import Constant, GaussianNoise, Sine

@@ -15,8 +15,7 @@ import blocks.std  # noqa: F401  (registers the std blocks)
 from blocks.auv import plant_table
 from blocks.auv.controllers import ANFSMC, FSMC
 from blocks.auv.tuning import integral_costs, tune
-from blocks.core import Diagram, DiagramError
-from blocks.core import simulate
+from blocks.core import Diagram, DiagramError, simulate
 from blocks.core.model.block import REGISTRY
 from blocks.core.run.simulator import Simulator
 

@@ -14,8 +14,7 @@ import pytest
 import blocks.std  # noqa: F401  (registers the std blocks)
 from blocks.app import compare_command as R
 from blocks.auv.controllers import ANFSMC, FSMC, PRESETS
-from blocks.core import Diagram
-from blocks.core import simulate
+from blocks.core import Diagram, simulate
 from blocks.core.model.block import REGISTRY
 from blocks.core.run.simulator import Simulator
 

@@ -7,8 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from blocks.auv.plant import AUVPlant
-from blocks.core import Diagram
-from blocks.core import simulate
+from blocks.core import Diagram, simulate
 from blocks.core.load.loader import load
 from blocks.std.math import Gain, Saturation, Sum
 from blocks.std.sources import Constant, Step

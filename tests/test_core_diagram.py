@@ -5,8 +5,7 @@ import re
 
 import pytest
 
-from blocks.core import Diagram, DiagramError
-from blocks.core import simulate
+from blocks.core import Diagram, DiagramError, simulate
 from blocks.std.dynamic import Integrator, TransferFcn, UnitDelay
 from blocks.std.math import Gain, Sum
 from blocks.std.sources import Constant

@@ -9,8 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from blocks.core import Diagram, DiagramError
-from blocks.core import simulate
+from blocks.core import Diagram, DiagramError, simulate
 from blocks.std.dynamic import Integrator, UnitDelay, ZeroOrderHold
 from blocks.std.sources import Clock, Ramp
 

@@ -6,8 +6,7 @@ import textwrap
 
 import pytest
 
-from blocks.core import Block, Diagram
-from blocks.core import simulate
+from blocks.core import Block, Diagram, simulate
 from blocks.core.run.simulator import Divergence
 from blocks.std.dynamic import Integrator, UnitDelay
 from blocks.std.math import Gain

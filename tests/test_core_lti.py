@@ -5,8 +5,7 @@ import control
 import numpy as np
 import pytest
 
-from blocks.core import Diagram
-from blocks.core import simulate
+from blocks.core import Diagram, simulate
 from blocks.std.dynamic import StateSpace, TransferFcn
 from blocks.std.math import Gain, Sum
 from blocks.std.sources import Ramp, Step

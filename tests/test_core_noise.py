@@ -4,8 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from blocks.core import Diagram, Simulator
-from blocks.core import simulate
+from blocks.core import Diagram, Simulator, simulate
 from blocks.std.math import Gain, Sum
 from blocks.std.sources import GaussianNoise
 

@@ -9,8 +9,7 @@ import pytest
 
 from blocks.app.base_commands import describe_block
 from blocks.cli import main
-from blocks.core import Block, Diagram, DiagramError, Simulator
-from blocks.core import simulate
+from blocks.core import Block, Diagram, DiagramError, Simulator, simulate
 from blocks.core.analysis import linearization as lin
 from blocks.core.model.block import REGISTRY, Param
 from blocks.core.load.loader import load

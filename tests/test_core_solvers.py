@@ -9,8 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from blocks.core import Diagram
-from blocks.core import simulate
+from blocks.core import Diagram, simulate
 from blocks.std.dynamic import Integrator, StateSpace
 from blocks.std.math import Gain
 from blocks.std.sources import Sine

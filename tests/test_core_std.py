@@ -3,8 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from blocks.core import Diagram
-from blocks.core import simulate
+from blocks.core import Diagram, simulate
 from blocks.std.math import DeadZone, Gain, Product, RateLimiter, Saturation, Sum
 from blocks.std.sources import Clock, Constant, Ramp, Sine, Staircase, Step
 

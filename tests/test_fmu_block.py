@@ -12,8 +12,7 @@ import pytest
 
 import blocks  # noqa: F401  (registers the standard block types)
 from blocks.auv import plant_table
-from blocks.core import Diagram
-from blocks.core import simulate
+from blocks.core import Diagram, simulate
 from blocks.core.errors import DiagramError, SimulationError, UserError
 from blocks.core.load.loader import load
 from blocks.core.run.simulator import Simulator

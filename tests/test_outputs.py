@@ -15,8 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from blocks.core import Diagram
-from blocks.core import simulate  # noqa: E402
+from blocks.core import Diagram, simulate  # noqa: E402
 from blocks.core.model.block import REGISTRY  # noqa: E402
 from blocks.core.io.plot import draw_panel  # noqa: E402
 from blocks.std.dynamic import StateSpace  # noqa: E402

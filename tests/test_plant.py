@@ -16,8 +16,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from blocks.auv.plant import AUVPlant
-from blocks.core import Diagram
-from blocks.core import simulate
+from blocks.core import Diagram, simulate
 from blocks.std.sources import Constant, Sine, Step
 
 RHO, L = 1025.0, 1.8

@@ -10,8 +10,7 @@ from scipy.integrate import cumulative_trapezoid
 
 import blocks  # noqa: F401
 from blocks.auv import checks
-from blocks.core import Diagram, Simulator
-from blocks.core import simulate
+from blocks.core import Diagram, Simulator, simulate
 from blocks.core.analysis import linearization as lin
 from blocks.core.load.loader import load
 from blocks.app.runner import CheckReport

@@ -8,8 +8,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from scipy.integrate import cumulative_trapezoid
 
-from blocks.core import Diagram
-from blocks.core import simulate
+from blocks.core import Diagram, simulate
 from blocks.std.sources import Ramp, Sine, Staircase, Step
 
 DT = 1e-3
