@@ -5,6 +5,12 @@ The library for a source lives in the ``c`` folder of divesim's user cache
 by the SHA-256 of the source and the compiler command, so a rerun of the
 same diagram loads it without compiling. Writes are atomic (a temporary
 file renamed into place), so concurrent runs may share the cache.
+
+Beside each library ``dv_KEY.so`` lies ``dv_KEY.so.sha256``, the SHA-256 of
+the library as it was compiled, written (atomically) after it. A library is
+loaded only if it matches its digest; a missing or mismatched digest (a
+damaged file, a crash between the two writes) means the library is rebuilt,
+never loaded: loading damaged machine code could crash the process.
 """
 from __future__ import annotations
 
@@ -22,7 +28,7 @@ from ..util import usercache
 from ..errors import UserError
 
 __all__ = ["FLAGS", "last_compile_cpu", "cache_dir", "compiler", "key_of", "library_path",
-           "load", "compile_to"]
+           "digest_path", "intact", "load", "compile_to"]
 
 #: IEEE semantics as Python's: no fused multiply-add, no fast-math; errno
 #: is not used, which lets the compiler treat libm functions as pure; pow
@@ -57,6 +63,25 @@ def library_path(source: str) -> Path:
     return cache_dir() / f"dv_{key_of(source)[:32]}.so"
 
 
+def digest_path(path: Path) -> Path:
+    """Where the SHA-256 of the library at ``path`` is kept."""
+    return path.with_name(path.name + ".sha256")
+
+
+def _sha256(path: Path) -> str:
+    with open(path, "rb") as fh:
+        return hashlib.file_digest(fh, "sha256").hexdigest()
+
+
+def intact(path: Path) -> bool:
+    """True if the library at ``path`` matches the digest stored beside it."""
+    try:
+        want = digest_path(path).read_text().strip()
+        return len(want) == 64 and _sha256(path) == want
+    except (OSError, UnicodeDecodeError):
+        return False
+
+
 def load(source: str) -> tuple[ctypes.CDLL, bool]:
     """The loaded library of ``source`` and whether it was compiled just now."""
     path = library_path(source)
@@ -64,7 +89,7 @@ def load(source: str) -> tuple[ctypes.CDLL, bool]:
     if key in _loaded:
         return _loaded[key], False
     compiled = False
-    if not path.exists():
+    if not intact(path):
         compile_to(source, path)
         compiled = True
     lib = ctypes.CDLL(str(path))
@@ -88,4 +113,7 @@ def compile_to(source: str, path: Path) -> None:
             # generated code that does not compile is our bug, not the user's
             raise RuntimeError(f"the C backend's generated code failed to compile:\n"
                                f"{' '.join(cmd)}\n{proc.stderr[-4000:]}")
+        digest = Path(tmp) / "model.sha256"
+        digest.write_text(_sha256(out) + "\n")
         os.replace(out, path)
+        os.replace(digest, digest_path(path))
