@@ -25,8 +25,16 @@ stops at the declared size and then fails the CRC check).
 has ``guid`` and ``<ScalarVariable>``), and only then handed to fmpy, as an
 in-memory archive holding that one file: fmpy never opens the untrusted zip.
 
+An SSP archive goes through the same checks (:func:`extract_ssp`): the
+whole archive against :class:`Limits`, then only ``SystemStructure.ssd``
+and its parameter files (``.ssv``, ``.ssm``, ``.ssb``) are read, into memory,
+for fmpy; each component's FMU is copied out of the SSP with a running byte
+count into a folder named by its position (never by the component's name,
+which is only a label) and opened with :func:`open_fmu`. Nothing else of
+the SSP is extracted.
+
 Every problem is a :class:`~blocks.core.errors.UserError` (exit 2) whose
-message starts with ``FMU 'PATH':``. The limits are module-level defaults,
+message starts with ``FMU 'PATH':`` (``SSP 'PATH':`` for an SSP). The limits are module-level defaults,
 overridden by the environment variables ``DIVESIM_FMU_MAX_BYTES``,
 ``DIVESIM_FMU_MAX_ENTRIES`` and ``DIVESIM_FMU_MAX_RATIO``, or by a
 :class:`Limits` argument.
@@ -291,3 +299,61 @@ def open_fmu(path: str | os.PathLike, limits: Limits | None = None, where: str |
         raise fail(f"cannot read modelDescription.xml: {detail}") from None
     archive.xml, archive.root, archive.md = xml, root, md
     return archive
+
+
+_SSP_TEXT = (".ssd", ".ssv", ".ssm", ".ssb")
+
+
+def extract_ssp(path: str | os.PathLike, target: str | os.PathLike,
+                limits: Limits | None = None) -> tuple[object, dict[str, tuple[Path, object]]]:
+    """Check the SSP at ``path`` and extract its components' FMUs into the folder ``target``.
+
+    Returns fmpy's ``SystemStructureDescription`` and, for every component of
+    the top-level system, its name -> (the folder its FMU was extracted to,
+    fmpy's ``ModelDescription`` of it). The caller removes ``target``.
+    """
+    from fmpy.ssp.ssd import read_ssd
+    path, target = Path(path), Path(target)
+    fail = lambda what: UserError(f"SSP '{path}': {what}")  # noqa: E731
+    limits = limits or Limits.from_environment()
+    if not path.is_file():
+        raise fail("no such file" if not path.exists() else "not a file; an SSP is a zip archive")
+    infos = _check_entries(path, limits, fail)
+    archive = FmuArchive(path, infos, limits, fail)
+    budget = [limits.max_bytes]
+    inner = io.BytesIO()
+    with archive._zip() as zf, zipfile.ZipFile(inner, "w") as copy:
+        for info in infos:
+            if not info.is_dir() and info.filename.lower().endswith(_SSP_TEXT):
+                buf = bytearray()
+                archive._stream(zf, info, buf.extend, budget)
+                copy.writestr(info.filename, bytes(buf))
+    if "SystemStructure.ssd" not in {i.filename for i in infos}:
+        raise fail("no SystemStructure.ssd at the root of the archive")
+    try:
+        ssd = read_ssd(inner)
+    except Exception as exc:  # fmpy raises whatever its parsing meets
+        raise fail(f"cannot read SystemStructure.ssd: {type(exc).__name__}: {exc}") from None
+    by_name = {i.filename: i for i in infos}
+    found: dict[str, tuple[Path, object]] = {}
+    with archive._zip() as zf:
+        for k, comp in enumerate(ssd.system.elements):
+            name, source = str(comp.name), str(getattr(comp, "source", None))
+            if name in found:
+                raise fail(f"two components are named {name!r}")
+            info = by_name.get(source)
+            if info is None or info.is_dir():
+                raise fail(f"component {name!r}: its source {source!r} is no file of the "
+                           "archive")
+            packed = target / f"{k}.fmu"
+            with open(packed, "xb") as handle:
+                archive._stream(zf, info, handle.write, budget)
+            fmu = open_fmu(packed, limits, where=f"SSP '{path}': component {name!r}")
+            fmu.require_binary(fmu.md.coSimulation.modelIdentifier
+                               if fmu.md.coSimulation else "?")
+            folder = target / str(k)
+            folder.mkdir()
+            fmu.extract(folder)
+            packed.unlink()
+            found[name] = (folder, fmu.md)
+    return ssd, found

@@ -290,28 +290,24 @@ def simulate_sequential(ssp, stop_time: float, step_size: float, order: list[str
     point t_1 .. t_n, the ``record`` values (component, variable) after the
     transfers at that point. Parameter bindings are not applied (the FMUs'
     start values are the exported values). For comparison with libcosim's
-    and fmpy's Jacobi masters (docs/ssp.md); fmpy is required.
+    and fmpy's Jacobi masters (docs/ssp.md); fmpy is required. The archive is
+    read through :func:`fmu.archive.extract_ssp` (checked, only the FMUs
+    extracted, into a temporary folder removed on every exit).
     """
     import shutil
 
     import numpy as np
-    from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
-    from fmpy.ssp.ssd import read_ssd
-    ssd = read_ssd(str(ssp))
+
+    from .archive import extract_ssp
     tmp = Path(tempfile.mkdtemp(prefix="dvssp-"))
     fmus, vrs = {}, {}
     try:
-        with zipfile.ZipFile(ssp) as zf:
-            zf.extractall(tmp)
-        for comp in ssd.system.elements:
-            path = str(tmp / comp.source)
-            md = read_model_description(path)
-            f = FMU2Slave(guid=md.guid, unzipDirectory=extract(path, str(tmp / comp.name)),
-                          modelIdentifier=md.coSimulation.modelIdentifier,
-                          instanceName=comp.name)
-            fmus[comp.name], vrs[comp.name] = f, {v.name: v.valueReference
-                                                  for v in md.modelVariables}
+        ssd, found = extract_ssp(ssp, tmp)
+        for name, (folder, md) in found.items():
+            f = FMU2Slave(guid=md.guid, unzipDirectory=str(folder),
+                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+            fmus[name], vrs[name] = f, {v.name: v.valueReference for v in md.modelVariables}
             f.instantiate()
             f.setupExperiment(startTime=0.0)
             f.enterInitializationMode()

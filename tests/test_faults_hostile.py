@@ -11,9 +11,13 @@ import hashlib
 import os
 import subprocess
 import sys
+import tempfile
+import zipfile
 from pathlib import Path
 
 import pytest
+
+from blocks.core.errors import UserError
 
 REPO = Path(__file__).resolve().parents[1]
 SMALL = REPO / "tests" / "data" / "small.yaml"
@@ -81,3 +85,99 @@ def test_a_failed_run_leaves_no_staging_folder(tmp_path, backend):
     assert proc.returncode not in (0, 139) and "Traceback" not in proc.stderr, proc.stderr
     assert beside(tmp_path / "res") == []
     assert sorted(p.name for p in (tmp_path / "res").iterdir()) == before
+
+
+# ---------------------------------------------------------------- SSP archives
+@pytest.fixture(scope="module")
+def small_ssp(tmp_path_factory) -> Path:
+    from blocks import load
+    from fmu.ssp import write_ssp
+    return write_ssp(load(SMALL), tmp_path_factory.mktemp("ssp") / "small.ssp")
+
+
+def rewrite(ssp: Path, out: Path, rename: dict[str, str] | None = None,
+            extra: list[tuple[zipfile.ZipInfo | str, bytes]] = ()) -> Path:
+    """A copy of ``ssp`` with entries renamed (in the SSD too) and ``extra`` entries added."""
+    rename = rename or {}
+    with zipfile.ZipFile(ssp) as src, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
+        for info in src.infolist():
+            data = src.read(info)
+            if info.filename == "SystemStructure.ssd":
+                text = data.decode()
+                for old, new in rename.items():
+                    text = text.replace(old, new)
+                data = text.encode()
+            dst.writestr(rename.get(info.filename, info.filename), data)
+        for info, data in extra:
+            dst.writestr(info, data)
+    return out
+
+
+@pytest.fixture
+def private_tmp(tmp_path, monkeypatch) -> Path:
+    """tempfile's folder, two levels down in tmp_path: a climb of ../../ lands in tmp_path."""
+    folder = tmp_path / "a" / "b"
+    folder.mkdir(parents=True)
+    monkeypatch.setattr(tempfile, "tempdir", str(folder))
+    return folder
+
+
+def test_an_ssp_component_named_to_climb_out_stays_inside(small_ssp, tmp_path, private_tmp):
+    from fmu.ssp import simulate_sequential
+    bad = rewrite(small_ssp, tmp_path / "bad.ssp", {'name="loop"': 'name="../../X"'})
+    want = simulate_sequential(small_ssp, 1.0, 0.01, ["loop"], [("loop", "g.y")])
+    got = simulate_sequential(bad, 1.0, 0.01, ["../../X"], [("../../X", "g.y")])
+    assert (got == want).all()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a", "bad.ssp"]
+    assert list(private_tmp.iterdir()) == [] and list((tmp_path / "a").iterdir()) == [private_tmp]
+
+
+@pytest.mark.parametrize("entry", ["../evil.fmu", "/abs/evil.fmu", "resources/../../evil.fmu"])
+def test_an_ssp_entry_that_climbs_out_is_refused(small_ssp, tmp_path, private_tmp, entry):
+    from fmu.ssp import simulate_sequential
+    bad = rewrite(small_ssp, tmp_path / "bad.ssp", {"resources/loop.fmu": entry})
+    with pytest.raises(UserError, match=r"SSP '.*bad.ssp': entry .* (climbs out|absolute)"):
+        simulate_sequential(bad, 1.0, 0.01, ["loop"], [("loop", "g.y")])
+    assert list(private_tmp.iterdir()) == [] and not (tmp_path / "evil.fmu").exists()
+
+
+def test_an_ssp_source_that_names_no_entry_is_refused(small_ssp, tmp_path, private_tmp):
+    from fmu.ssp import simulate_sequential
+    bad = rewrite(small_ssp, tmp_path / "bad.ssp",
+                  {'source="resources/loop.fmu"': 'source="../../loop.fmu"'})
+    with pytest.raises(UserError, match=r"component 'loop': its source '../../loop.fmu' is no"):
+        simulate_sequential(bad, 1.0, 0.01, ["loop"], [("loop", "g.y")])
+    assert list(private_tmp.iterdir()) == []
+
+
+def test_an_ssp_padding_entry_over_the_size_limit_is_refused(small_ssp, tmp_path, private_tmp,
+                                                            monkeypatch):
+    from fmu.ssp import simulate_sequential
+    pad = zipfile.ZipInfo("resources/padding.bin")
+    pad.compress_type = zipfile.ZIP_STORED  # no ratio to catch: only the size
+    bad = rewrite(small_ssp, tmp_path / "bad.ssp", extra=[(pad, os.urandom(3 << 20))])
+    monkeypatch.setenv("DIVESIM_FMU_MAX_BYTES", str(2 << 20))
+    with pytest.raises(UserError, match=r"unpacks to \d+ bytes, more than the limit of 2097152"):
+        simulate_sequential(bad, 1.0, 0.01, ["loop"], [("loop", "g.y")])
+    assert list(private_tmp.iterdir()) == []
+
+
+def test_an_ssp_zip_bomb_is_refused_before_anything_is_extracted(small_ssp, tmp_path,
+                                                                 private_tmp):
+    from fmu.ssp import simulate_sequential
+    bad = rewrite(small_ssp, tmp_path / "bad.ssp", extra=[("resources/bomb.bin", bytes(64 << 20))])
+    with pytest.raises(UserError, match=r"entry 'resources/bomb.bin' is compressed .* zip bomb"):
+        simulate_sequential(bad, 1.0, 0.01, ["loop"], [("loop", "g.y")])
+    assert list(private_tmp.iterdir()) == []
+
+
+def test_only_the_components_of_an_ssp_are_extracted(small_ssp, tmp_path):
+    from fmu.archive import extract_ssp
+    bad = rewrite(small_ssp, tmp_path / "padded.ssp",
+                  extra=[("resources/padding.bin", os.urandom(1 << 20)), ("notes.txt", b"hi")])
+    target = tmp_path / "x"
+    target.mkdir()
+    ssd, found = extract_ssp(bad, target)
+    assert list(found) == ["loop"] and found["loop"][0] == target / "0"
+    files = sorted(str(p.relative_to(target)) for p in target.rglob("*") if p.is_file())
+    assert files == ["0/binaries/linux64/small_loop.so", "0/modelDescription.xml"]
