@@ -35,6 +35,7 @@ variables, the generated C and the archive.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -50,10 +51,29 @@ def prefix_of(subsystem: str | None) -> str:
     return f"{subsystem}." if subsystem else ""
 
 
+#: Longest FMU model identifier (and so C file stem, FMU file stem) an export writes.
+MAX_IDENTIFIER = 64
+
+
 def model_identifier(name: str) -> str:
-    """``name`` as a C identifier for an FMU's modelIdentifier (other characters become ``_``)."""
-    out = "".join(c if c.isalnum() or c == "_" else "_" for c in name)
-    return out if out and not out[0].isdigit() else f"m_{out}"
+    """``name`` (a diagram, subsystem or ``--name``) mangled into an FMU modelIdentifier.
+
+    The result matches ``[A-Za-z_][A-Za-z0-9_]*`` and has at most
+    :data:`MAX_IDENTIFIER` characters, so it is a C identifier and a file name
+    on every system. A name that already is one is kept. Otherwise every
+    character outside ``[A-Za-z0-9_]`` becomes ``_``, a leading digit (or an
+    empty name) gets ``m_`` in front, the result is cut to 55 characters and
+    ``_`` and the first 8 hex digits of the SHA-256 of the UTF-8 name are
+    appended, so that distinct names stay distinct (``ünï日本`` ->
+    ``_n____0e0f6653``, ``my-diag`` -> ``my_diag_68173eb7``). See fmu/README.md.
+    """
+    out = "".join(c if (c.isascii() and c.isalnum()) or c == "_" else "_" for c in name)
+    if not out or out[0].isdigit():
+        out = f"m_{out}"
+    if out == name and len(out) <= MAX_IDENTIFIER:
+        return out
+    tag = hashlib.sha256(name.encode("utf-8", "surrogatepass")).hexdigest()[:8]
+    return f"{out[:MAX_IDENTIFIER - 9]}_{tag}"
 
 
 @dataclass

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -181,3 +182,43 @@ def test_only_the_components_of_an_ssp_are_extracted(small_ssp, tmp_path):
     assert list(found) == ["loop"] and found["loop"][0] == target / "0"
     files = sorted(str(p.relative_to(target)) for p in target.rglob("*") if p.is_file())
     assert files == ["0/binaries/linux64/small_loop.so", "0/modelDescription.xml"]
+
+
+# ---------------------------------------------------------------- names
+IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]{0,63}")
+
+
+def test_model_identifiers_are_ascii_short_and_distinct():
+    from fmu.export import model_identifier
+    names = ["ünï日本", "unï日本", "a" * 250, "a" * 249 + "b", "1x", "m_1x", "my-loop", "my_loop",
+             "", "x" * 64, "x" * 65]
+    ids = [model_identifier(n) for n in names]
+    assert all(IDENTIFIER.fullmatch(i) for i in ids), ids
+    assert len(set(ids)) == len(ids)
+    assert model_identifier("small") == "small" and model_identifier("x" * 64) == "x" * 64
+
+
+@pytest.mark.parametrize("stem", ["ünï日本", "a" * 250])
+def test_fmu_export_of_any_file_name_writes_a_safe_identifier(tmp_path, stem):
+    from fmpy import read_model_description
+    (tmp_path / f"{stem}.yaml").write_text(SMALL.read_text())
+    proc = divesim("fmu", "export", f"{stem}.yaml", "--out", "build", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert "Traceback" not in proc.stderr and "File name too long" not in proc.stderr
+    (fmu,) = (tmp_path / "build").iterdir()
+    ident = read_model_description(str(fmu)).coSimulation.modelIdentifier
+    assert IDENTIFIER.fullmatch(ident) and fmu.name == f"{ident}.fmu"
+    with zipfile.ZipFile(fmu) as zf:
+        assert f"binaries/linux64/{ident}.so" in zf.namelist()
+
+
+def test_a_dollar_in_names_and_titles_is_drawn_as_typed(tmp_path):
+    (tmp_path / "p$x^$.yaml").write_text(SMALL.read_text() + (
+        "outputs:\n  plot:\n    - {title: 'p$x^$', ylabel: '$a', "
+        "signals: [{signal: g.y, label: 'cost $$ \\frac'}]}\n"))
+    drawn = divesim("draw", "p$x^$.yaml", "-o", "p.png", cwd=tmp_path)
+    assert drawn.returncode == 0 and "Traceback" not in drawn.stderr, drawn.stderr
+    ran = divesim("run", "p$x^$.yaml", "--plot", "--out", "res", "--no-progress", cwd=tmp_path)
+    assert ran.returncode == 0 and "Traceback" not in ran.stderr, ran.stderr
+    assert (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"
+    assert (tmp_path / "res" / "small.png").read_bytes()[:4] == b"\x89PNG"

@@ -19,6 +19,7 @@ import numpy as np
 
 from .commands import add_diagram_args, command, load_diagram, positive_float
 from ..core.errors import UserError
+from ..core.io.plot import plain
 
 DEG = 180.0 / math.pi
 
@@ -126,7 +127,7 @@ def figure(b) -> bytes:
     for a in ax:
         a.grid(True, alpha=0.3)
         a.legend(fontsize=8)
-    fig.suptitle(f"{p.name}: open-loop optimum (a local optimum; the infimum can only be "
+    fig.suptitle(plain(p.name) + ": open-loop optimum (a local optimum; the infimum can only be "
                  "lower)", fontsize=10)
     fig.tight_layout()
     buf = io.BytesIO()

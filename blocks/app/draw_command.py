@@ -14,6 +14,7 @@ from pathlib import Path
 
 from .commands import add_diagram_args, command, load_diagram
 from ..core.errors import UserError
+from ..core.io.plot import plain
 from .layout import Edge, Layout, Node, layout
 
 
@@ -132,10 +133,10 @@ def png(lay: Layout, title: str, boxes: dict | None = None, dpi: int = 100) -> b
     ax.set_ylim(lay.height, -24)
     ax.axis("off")
     pt = 72.0 / dpi  # font sizes in points for pixel sizes
-    ax.text(10, -6, title, fontsize=14 * pt, fontweight="bold")
+    ax.text(10, -6, plain(title), fontsize=14 * pt, fontweight="bold")
     for path, (x, y, w, h) in (boxes or {}).items():
         ax.add_patch(Rectangle((x, y), w, h, fill=False, ec="#777", ls="--"))
-        ax.text(x + 4, y + FONT, path, fontsize=FONT * pt, color="#555")
+        ax.text(x + 4, y + FONT, plain(path), fontsize=FONT * pt, color="#555")
     for e in lay.edges:
         colour = "#b03020" if e.feedback else "#333"
         xs, ys = zip(*e.points)
@@ -147,15 +148,15 @@ def png(lay: Layout, title: str, boxes: dict | None = None, dpi: int = 100) -> b
         ax.add_patch(FancyBboxPatch((n.x, n.y), n.w, n.h, boxstyle="round,pad=0,rounding_size=4",
                                     fc=fill, ec="#335"))
         cx = n.x + n.w / 2
-        ax.text(cx, n.y + 15, n.name, ha="center", fontsize=FONT * pt, fontweight="bold")
-        ax.text(cx, n.y + n.h - 6, n.kind, ha="center", fontsize=FONT * pt, color="#555",
+        ax.text(cx, n.y + 15, plain(n.name), ha="center", fontsize=FONT * pt, fontweight="bold")
+        ax.text(cx, n.y + n.h - 6, plain(n.kind), ha="center", fontsize=FONT * pt, color="#555",
                 style="italic")
         for p in n.inputs:
             x, y = n.in_port(p)
-            ax.text(x + 3, y + 4, p, fontsize=10 * pt)
+            ax.text(x + 3, y + 4, plain(p), fontsize=10 * pt)
         for p in n.outputs:
             x, y = n.out_port(p)
-            ax.text(x - 3, y + 4, p, fontsize=10 * pt, ha="right")
+            ax.text(x - 3, y + 4, plain(p), fontsize=10 * pt, ha="right")
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     plt.close(fig)

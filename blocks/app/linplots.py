@@ -5,6 +5,8 @@ import io
 
 import numpy as np
 
+from ..core.io.plot import plain
+
 
 def _png(fig) -> bytes:
     import matplotlib.pyplot as plt
@@ -33,8 +35,8 @@ def bode_png(sys_, title: str, channel: str, margins: dict | None = None) -> byt
     mag = 20 * np.log10(np.maximum(np.abs(resp), 1e-300))
     phase = np.degrees(np.unwrap(np.angle(resp)))
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7.5, 6), sharex=True)
-    ax1.semilogx(w, mag, label=channel)
-    ax2.semilogx(w, phase, label=channel)
+    ax1.semilogx(w, mag, label=plain(channel))
+    ax2.semilogx(w, phase, label=plain(channel))
     ax1.set_ylabel("gain [dB]")
     ax2.set_ylabel("phase [deg]")
     ax2.set_xlabel("frequency ω [rad/s]")
@@ -59,7 +61,7 @@ def bode_png(sys_, title: str, channel: str, margins: dict | None = None) -> byt
     for ax in (ax1, ax2):
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8, loc="best")
-    fig.suptitle(title, fontsize=11)
+    fig.suptitle(plain(title), fontsize=11)
     fig.tight_layout()
     return _png(fig)
 
@@ -80,8 +82,8 @@ def step_png(sys_, title: str, ylabel: str) -> bytes:
     fig, ax = plt.subplots(figsize=(7.5, 3.8))
     ax.plot(t, np.asarray(y).reshape(-1))
     ax.set_xlabel("t [s]")
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=11)
+    ax.set_ylabel(plain(ylabel))
+    ax.set_title(plain(title), fontsize=11)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
     return _png(fig)

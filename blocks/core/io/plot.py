@@ -5,12 +5,27 @@ A panel is a dict as in a diagram's ``outputs.plot``: ``signals`` (names, or
 ``scale`` (a factor applied to every signal), ``invert`` (the y axis grows
 downwards, e.g. a depth) and ``limits`` (``[lo, hi]`` in the plotted units,
 drawn as dashed lines, e.g. an actuator's range).
+
+Every text handed to matplotlib goes through :func:`plain` first: a ``$``
+in a name or a title would otherwise start mathtext, and an unbalanced or
+malformed one makes matplotlib fail when the figure is drawn.
 """
 from __future__ import annotations
 
 import io
 
-__all__ = ["pyplot", "panel_signals", "default_panels", "draw_panel", "figure_png"]
+__all__ = ["plain", "pyplot", "panel_signals", "default_panels", "draw_panel", "figure_png"]
+
+
+def plain(text) -> str:
+    r"""``text`` escaped so that matplotlib shows it as typed, never as mathtext.
+
+    Examples
+    --------
+    >>> print(plain("p$x^$"))
+    p\$x^\$
+    """
+    return str(text).replace("$", r"\$")
 
 
 def pyplot():
@@ -45,17 +60,17 @@ def draw_panel(ax, t, signals: dict, panel: dict) -> None:
         values = signals[name]
         if values.ndim == 2:  # a batch: mean and a band of one sigma
             mean, std = values.mean(axis=0), values.std(axis=0)
-            ax.plot(t, scale * mean, label=f"{label} (mean)")
+            ax.plot(t, scale * mean, label=plain(f"{label} (mean)"))
             ax.fill_between(t, scale * (mean - std), scale * (mean + std), alpha=0.3)
         else:
-            ax.plot(t, scale * values, label=label)
+            ax.plot(t, scale * values, label=plain(label))
     for i, bound in enumerate(panel.get("limits") or []):
         ax.axhline(bound, color="0.35", linestyle="--", linewidth=1,
                    label="limits" if i == 0 else None)
     if panel.get("invert"):
         ax.invert_yaxis()
-    ax.set_title(panel.get("title", ""), fontsize=10)
-    ax.set_ylabel(panel.get("ylabel", ""))
+    ax.set_title(plain(panel.get("title", "")), fontsize=10)
+    ax.set_ylabel(plain(panel.get("ylabel", "")))
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="best")
 
@@ -69,7 +84,7 @@ def figure_png(t, signals: dict, panels: list[dict], title: str = "") -> bytes:
         draw_panel(ax, t, signals, panel)
     axes[-1, 0].set_xlabel("t [s]")
     if title:
-        fig.suptitle(title)
+        fig.suptitle(plain(title))
     fig.tight_layout()
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=110)
