@@ -222,3 +222,74 @@ def test_a_dollar_in_names_and_titles_is_drawn_as_typed(tmp_path):
     assert ran.returncode == 0 and "Traceback" not in ran.stderr, ran.stderr
     assert (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"
     assert (tmp_path / "res" / "small.png").read_bytes()[:4] == b"\x89PNG"
+
+
+# ---------------------------------------------------------------- output folders
+def test_fmu_build_into_a_device_exits_2(tmp_path):
+    proc = divesim("fmu", "build", "--out", "/dev/full", cwd=tmp_path)
+    assert proc.returncode == 2, proc.stderr
+    assert "--out /dev/full is not a folder" in proc.stderr and "Traceback" not in proc.stderr
+    assert not any(p.name.startswith(".full.") for p in Path("/dev").iterdir())
+
+
+@pytest.mark.parametrize("command", [("fmu", "build"), ("run", SMALL, "--no-progress")],
+                         ids=["fmu-build", "run"])
+@pytest.mark.parametrize("content", [False, True], ids=["empty", "with-a-file"])
+def test_a_write_protected_folder_is_refused_even_as_root(tmp_path, command, content):
+    np_ = tmp_path / "np"
+    np_.mkdir()
+    if content:
+        (np_ / "mine.txt").write_text("keep me")
+    np_.chmod(0o555)
+    try:
+        for out in ("np", "np/sub", "np/sub/deeper"):
+            proc = divesim(*command, "--out", out, cwd=tmp_path)
+            assert proc.returncode == 2, (out, proc.stdout, proc.stderr)
+            assert "write-protected (mode 555" in proc.stderr and "chmod u+w" in proc.stderr
+            assert "Traceback" not in proc.stderr
+            assert sorted(p.name for p in np_.iterdir()) == (["mine.txt"] if content else [])
+            assert sorted(p.name for p in tmp_path.iterdir()) == ["np"]
+    finally:
+        np_.chmod(0o755)
+
+
+def _two_sets_as(uid: int, gid: int, out: str, outcome) -> None:
+    from blocks.core.io.resultset import ResultSet
+    os.setgid(gid)
+    os.setuid(uid)
+    try:
+        for k in range(2):  # the second set swaps out the first one's folder
+            with ResultSet(out, "x.json") as rs:
+                rs.write_bytes("x.txt", b"%d" % k)
+                rs.commit({})
+        outcome.put(beside(Path(out)))
+    except Exception as exc:  # reported to the test
+        outcome.put(repr(exc))
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="writes as another user (needs root)")
+def test_read_only_folders_of_an_old_set_leave_no_staging_folder():
+    """Not as root: a read-only subfolder kept in the output folder (its files linked into
+    the new set) still lets the old folder, swapped out, be removed."""
+    import multiprocessing
+    import pwd
+    import shutil
+    nobody = pwd.getpwnam("nobody")
+    top = Path(tempfile.mkdtemp(prefix="dv-nobody-", dir="/tmp"))  # outside root's 0700 tmp
+    try:
+        keep = top / "res" / "keep"
+        keep.mkdir(parents=True)
+        (keep / "notes.txt").write_text("mine")
+        for p in (top, top / "res", keep, keep / "notes.txt"):
+            os.chown(p, nobody.pw_uid, nobody.pw_gid)
+        keep.chmod(0o555)
+        ctx = multiprocessing.get_context("fork")
+        outcome = ctx.Queue()
+        child = ctx.Process(target=_two_sets_as,
+                            args=(nobody.pw_uid, nobody.pw_gid, str(top / "res"), outcome))
+        child.start()
+        child.join(60)
+        assert outcome.get(timeout=5) == []
+        assert (keep / "notes.txt").read_text() == "mine" and (top / "res" / "x.txt").exists()
+    finally:
+        shutil.rmtree(top, ignore_errors=True)

@@ -384,7 +384,6 @@ def main(argv: list[str] | None = None) -> int:
             path = build_fmu(folder / name, args.fmi_version)
         else:
             # the FMU and its JSON (SHA-256) as a result set: locked, swapped in as a unit
-            folder.mkdir(parents=True, exist_ok=True)
             with ResultSet(folder, f"{Path(name).stem}.json", expected_bytes=2_000_000) as rs:
                 build_fmu(rs.path(name), args.fmi_version)
                 rs.commit({"model": MODEL_IDENTIFIER, "fmi_version": args.fmi_version,
@@ -398,7 +397,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except OSError as exc:
         print(f"divesim fmu build: error: cannot write the FMU: {exc}", file=sys.stderr)
-        return 1
+        return 2  # an output fault, as every one
     print(path)
     return 0
 

@@ -9,10 +9,10 @@
    message naming the folder and the pid. The kernel drops the lock of a
    process that dies, so a lock file left by a killed run is simply reused
    (and the next run cleans up that run's temporary folders);
-2. creates ``P/.OUT.new-*`` (a per-run staging folder beside ``OUT``),
-   writes a probe file into it and checks the free space for the expected
-   size, all before the caller simulates anything; any problem is an
-   :class:`~blocks.core.errors.OutputError` (exit 2) naming the folder;
+2. refuses ``OUT`` or ``P`` if its owner's write bit is off (even as root),
+   creates ``P/.OUT.new-*`` (a staging folder), writes a probe file into it
+   and checks the free space, all before the caller simulates anything; any
+   problem is an :class:`~blocks.core.errors.OutputError` (exit 2);
 3. receives every file of the set in the staging folder (fsynced), then a
    metadata JSON recording the SHA-256 and size of every file of the set;
 4. copies into the staging folder, as hard links, every entry of the old
@@ -43,6 +43,7 @@ import hashlib
 import json
 import os
 import shutil
+import stat
 import sys
 import tempfile
 import time
@@ -181,6 +182,14 @@ def _link_or_copy(src: str, dst: str) -> None:
         shutil.copy2(src, dst, follow_symlinks=False)
 
 
+def _remove(folder: Path) -> None:
+    """Remove our folder tree, also where its folders are read-only (kept from an old set)."""
+    with contextlib.suppress(OSError):
+        for root, _, _ in os.walk(folder):
+            os.chmod(root, stat.S_IRWXU)
+    shutil.rmtree(folder, ignore_errors=True)
+
+
 def _old_set_files(folder: Path, json_name: str) -> set[str]:
     """Names of the files of the set described by ``folder/json_name`` (if any)."""
     try:
@@ -251,8 +260,10 @@ class ResultSet:
     def __enter__(self) -> "ResultSet":
         t = self.target
         if t.exists() and not t.is_dir():
-            raise OutputError(f"--out {self.shown} is a file; name a folder "
+            what = "a file" if t.is_file() else "not a folder"
+            raise OutputError(f"--out {self.shown} is {what}; name a folder "
                               "(it is created if missing)")
+        self._refuse_protected()
         if t.parent == t or inside(t):
             raise OutputError(f"--out {self.shown} is this folder or one above it; results "
                               "replace their folder as a unit, so name a folder of their own "
@@ -290,6 +301,24 @@ class ResultSet:
             raise
         return self
 
+    def _refuse_protected(self) -> None:
+        """Refuse ``OUT``, or the folder its lock and staging go into, if its owner may not
+        write there (root could, but a write-protected folder is not meant to change)."""
+        above = self.target.parent
+        while not os.path.lexists(above) and above.parent != above:
+            above = above.parent  # the folder the missing parents are created in
+        for folder in (self.target, above):
+            try:
+                mode = os.stat(folder).st_mode
+            except OSError:
+                continue  # missing (created later) or unreadable: the probe reports it
+            if not mode & stat.S_IWUSR:
+                where = "is" if folder == self.target else f"is in {folder}, which is"
+                raise OutputError(f"the output folder {self.shown} {where} write-protected "
+                                  f"(mode {stat.S_IMODE(mode):o}: its owner may not write); "
+                                  f"make it writable (chmod u+w {folder}) or choose another "
+                                  "--out")
+
     def _probe(self, folder: Path) -> None:
         probe = folder / f".probe-{os.getpid()}"
         try:
@@ -324,7 +353,7 @@ class ResultSet:
         if olds and not os.path.lexists(self.target):
             os.rename(olds.pop(), self.target)
         for p in olds + [p for p in self._siblings("new") if p != self.staging]:
-            shutil.rmtree(p, ignore_errors=True)
+            _remove(p)
 
     # ------------------------------------------------------------ writing
     def path(self, name: str) -> Path:
@@ -382,8 +411,6 @@ class ResultSet:
         """Hard-link the old folder's entries that no replaced set owns into the staging."""
         if not self.target.is_dir():
             return
-        with contextlib.suppress(OSError):  # keep the folder's own mode
-            os.chmod(self.staging, os.stat(self.target).st_mode & 0o7777)
         drop = set(names) | {self.json_name} | _old_set_files(self.target, self.json_name)
         for entry in os.scandir(self.target):
             if entry.name in drop or (entry.name.startswith(".") and
@@ -396,6 +423,8 @@ class ResultSet:
                 os.symlink(os.readlink(entry.path), dst)
             else:
                 _link_or_copy(entry.path, str(dst))
+        with contextlib.suppress(OSError):  # keep the folder's own mode (once filled)
+            os.chmod(self.staging, os.stat(self.target).st_mode & 0o7777)
 
     def _swap(self) -> None:
         staging, target = self.staging, self.target
@@ -413,13 +442,13 @@ class ResultSet:
             os.rename(old, target)
             raise
         self.staging = None
-        shutil.rmtree(old, ignore_errors=True)
+        _remove(old)
 
     # ------------------------------------------------------------ closing
     def _abandon(self) -> None:
         try:
             if self.staging is not None:
-                shutil.rmtree(self.staging, ignore_errors=True)
+                _remove(self.staging)
                 self.staging = None
             with contextlib.suppress(OSError):
                 self._recover()
