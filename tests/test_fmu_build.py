@@ -665,7 +665,7 @@ def test_cli_builds_and_reports_compiler_failures(tmp_path, capsys, monkeypatch)
     err = capsys.readouterr().err
     assert "error: false failed" in err and "Traceback" not in err
     assert not (tmp_path / "c" / "AUVDiving.fmu").exists()
-    assert list((tmp_path / "c").iterdir()) == []  # nothing half-written
+    assert not (tmp_path / "c").exists()  # nothing half-written, not even the folder
     monkeypatch.setenv("CC", "no-such-compiler-here")
     assert plant_fmu.main(["--out", str(tmp_path / "c")]) == 1
     assert "not found" in capsys.readouterr().err
