@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.io.plot import plain
 from ..core.io.results import package_versions
 from . import sweep_metrics
 from .signals import DOWNWARD_OUTPUTS
@@ -77,13 +78,13 @@ def plots(result: SweepResult, title: str) -> dict[str, bytes]:
     ax.fill_between(b["t"], b["min"], b["max"], color="C0", alpha=0.12, label="min-max")
     ax.fill_between(b["t"], b["mean"] - b["std"], b["mean"] + b["std"], color="C0",
                     alpha=0.35, label="mean ± σ")
-    ax.plot(b["t"], b["mean"], color="C0", label=f"{out_sig} (mean)")
-    ax.plot(b["t"], b["reference"], "k--", lw=1, label=f"{ref_sig} (mean)")
+    ax.plot(b["t"], b["mean"], color="C0", label=plain(f"{out_sig} (mean)"))
+    ax.plot(b["t"], b["reference"], "k--", lw=1, label=plain(f"{ref_sig} (mean)"))
     if out_sig.rsplit(".", 1)[-1] in DOWNWARD_OUTPUTS:
         ax.invert_yaxis()
     ax.set_xlabel("t [s]")
-    ax.set_title(f"{title}: {int(b['count'])} of {result.plan.n} variants"
-                 f" ({int(result.diverged.sum())} diverged)", fontsize=10)
+    ax.set_title(plain(f"{title}: {int(b['count'])} of {result.plan.n} variants"
+                       f" ({int(result.diverged.sum())} diverged)"), fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -107,11 +108,11 @@ def plots(result: SweepResult, title: str) -> dict[str, bytes]:
             unit = result.units.get(name, "")
             v = result.metrics[name]
             sc = ax.scatter(x, v, c=color, s=8, cmap="viridis" if rest else None)
-            ax.set_xlabel(xname, fontsize=8)
+            ax.set_xlabel(plain(xname), fontsize=8)
             ax.set_title(f"{name} [{unit}]", fontsize=9)
             ax.grid(True, alpha=0.3)
         if rest:
-            fig.colorbar(sc, ax=axes, label=rest[0][0], shrink=0.8)
+            fig.colorbar(sc, ax=axes, label=plain(rest[0][0]), shrink=0.8)
         out["scatter"] = _png(fig)
     return out
 
