@@ -4,7 +4,18 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 __all__ = ["Loc", "where", "UserError", "DiagramError", "ParamError", "OutputError",
-           "SimulationError", "did_you_mean"]
+           "SimulationError", "did_you_mean", "shorten", "MAX_SHOWN"]
+
+#: Most characters of user text (a value, an option, an expression) a message echoes.
+MAX_SHOWN = 200
+
+
+def shorten(text, limit: int = MAX_SHOWN) -> str:
+    """``text`` for a message: as it is, or its first ``limit`` characters, "..." and its length."""
+    text = str(text)
+    if len(text) <= limit:
+        return text
+    return f"{text[:limit]}... ({len(text):,} characters)"
 
 
 @dataclass(frozen=True)
@@ -17,7 +28,7 @@ class Loc:
     @classmethod
     def option(cls, text: str) -> "Loc":
         """The place of a value given as ``--set TEXT`` rather than in the file."""
-        return cls(f"--set '{text}'")
+        return cls(f"--set '{shorten(text)}'")
 
     def __str__(self) -> str:
         parts = [self.file]

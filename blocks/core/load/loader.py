@@ -14,7 +14,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..errors import DiagramError, Loc, UserError, where
+from ..errors import DiagramError, Loc, UserError, shorten, where
 from ..model.arithmetic import ExpressionError, evaluate
 from ..model.diagram import Diagram
 from ..util.gcpause import gc_paused
@@ -50,7 +50,7 @@ class DiagramFile:
 
 def _number(value, what: str, loc: Loc) -> float:
     if isinstance(value, bool):
-        raise UserError(f"{what} must be a number, got {value!r}", loc)
+        raise UserError(f"{what} must be a number, got {shorten(repr(value))}", loc)
     if isinstance(value, (int, float)):
         return float(value)
     try:

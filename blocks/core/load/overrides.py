@@ -7,7 +7,7 @@ from typing import Any
 
 import yaml
 
-from ..errors import Loc, UserError, did_you_mean, where
+from ..errors import Loc, UserError, did_you_mean, shorten, where
 from ..model.parameters import PREFIX as PARAMS, check_target
 from .yaml_source import parse_yaml
 
@@ -19,11 +19,11 @@ def parse_override(text: str) -> tuple[list[str], Any]:
     key, eq, value = text.partition("=")
     parts = key.strip().split(".")
     if not eq or len(parts) < 2 or not all(parts):
-        raise UserError(f"--set '{text}': write BLOCK.PARAM=VALUE, params.NAME=VALUE or "
+        raise UserError(f"--set '{shorten(text)}': write BLOCK.PARAM=VALUE, params.NAME=VALUE or "
                         "simulation.KEY=VALUE, e.g. --set plant.u0=1.8")
     try:
         parsed = yaml.safe_load(value) if value.strip() else ""
-    except yaml.YAMLError:
+    except (yaml.YAMLError, ValueError):  # ValueError: an integer of more than 4300 digits
         parsed = value.strip()
     return parts, parsed
 
@@ -37,10 +37,11 @@ def apply_overrides(data: dict, overrides: list[str], file: str, locs: dict | No
     for text in overrides:
         parts, value = parse_override(text)
         head = parts[0]
+        shown = shorten(text)
         if head == PARAMS:
             if len(parts) != 2:
-                raise UserError(f"--set '{text}': write params.NAME=VALUE")
-            check_target(data.get("parameters"), parts[1], f"--set '{text}'")
+                raise UserError(f"--set '{shown}': write params.NAME=VALUE")
+            check_target(data.get("parameters"), parts[1], f"--set '{shown}'")
             data["parameters"][parts[1]] = value
             path = ("parameters", parts[1])
         else:
@@ -50,7 +51,7 @@ def apply_overrides(data: dict, overrides: list[str], file: str, locs: dict | No
             else:
                 blocks = data.get("blocks") or {}
                 if head not in blocks:
-                    raise UserError(f"--set '{text}': no block named '{head}' in {file}"
+                    raise UserError(f"--set '{shown}': no block named '{shorten(head)}' in {file}"
                                     f"{did_you_mean(head, list(blocks) + ['simulation', PARAMS])}")
                 target, path = blocks[head], ("blocks", head)
             for p in parts[1:-1]:
@@ -58,7 +59,7 @@ def apply_overrides(data: dict, overrides: list[str], file: str, locs: dict | No
                     break
                 target = target.setdefault(p, {})
             if not isinstance(target, dict):
-                raise UserError(f"--set '{text}': '{'.'.join(parts[:-1])}' is a value, not a "
+                raise UserError(f"--set '{shown}': '{shorten('.'.join(parts[:-1]))}' is a value, not a "
                                 "section or block; write BLOCK.PARAM=VALUE or simulation.KEY=VALUE")
             target[parts[-1]] = value
             path = path + tuple(parts[1:])

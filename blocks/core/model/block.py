@@ -26,7 +26,7 @@ import numpy as np
 
 from . import expressions
 from . import ops as _ops
-from ..errors import DiagramError, ParamError, did_you_mean
+from ..errors import DiagramError, ParamError, did_you_mean, shorten
 from .arithmetic import ExpressionError, evaluate
 
 __all__ = ["KINDS", "MAX_INT", "Param", "Port", "StateDeclaration", "Block", "Registry",
@@ -148,8 +148,7 @@ class Param:
 
 
 def _show(value: Any) -> str:
-    text = repr(value)
-    return text if len(text) < 60 else text[:57] + "..."
+    return shorten(repr(value), 60)
 
 
 def _number(value: Any, what: str) -> float:
@@ -208,7 +207,7 @@ class Block:
         for key in values:
             if key not in self.params:
                 raise ParamError(f"block '{self.name}' ({self.type_name}) has no parameter "
-                                 f"'{key}'{did_you_mean(key, self.params)}", key)
+                                 f"'{shorten(key)}'{did_you_mean(key, self.params)}", key)
         for key, spec in self.params.items():
             raw = values.get(key, spec.default)
             try:
