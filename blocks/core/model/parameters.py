@@ -37,6 +37,12 @@ def _names(value: Any) -> set[str]:
     return set()
 
 
+def _has_nan(value) -> bool:
+    if isinstance(value, list):
+        return any(_has_nan(v) for v in value)
+    return bool(np.isnan(value).any())
+
+
 def _deps(value: Any, known) -> set[str]:
     return _names(value) & set(known)
 
@@ -98,6 +104,9 @@ def evaluate_section(section: dict | None, where: Callable[[tuple], Loc],
                 env[name] = parameter_value(section[name], env, f"parameter '{name}'")
             except ExpressionError as exc:
                 raise UserError(f"parameter '{name}': {exc}", where((name,))) from None
+            if _has_nan(env[name]):  # here, where it was set, not at the blocks that use it
+                raise UserError(f"parameter '{name}' is NaN; every number must be finite",
+                                where((name,)))
         state[name] = 2
 
     for name in section:
