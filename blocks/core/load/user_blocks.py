@@ -29,7 +29,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from ..model.block import REGISTRY, Block, register
-from ..errors import Loc, UserError, where
+from ..errors import Loc, UserError, shorten, where
 
 __all__ = ["GROUP", "is_user", "source", "origin", "describe", "import_all", "import_one",
            "load_entry_points", "find", "guard"]
@@ -85,7 +85,7 @@ def describe(exc: BaseException, cls=None) -> str:
     """``exc`` as "Type: message (file:line)", the line in ``cls``'s file if it is there."""
     files = {_file_of(cls)} if cls is not None and _file_of(cls) else None
     at = _frame_line(exc.__traceback__, files) or _frame_line(exc.__traceback__)
-    return f"{type(exc).__name__}: {exc}" + (f" ({at})" if at else "")
+    return f"{type(exc).__name__}: {shorten(exc)}" + (f" ({at})" if at else "")
 
 
 # ---------------------------------------------------------------- imports: and entry points

@@ -15,10 +15,10 @@ import traceback
 import numpy as np
 
 from ..compile import loop_names
-from ..errors import SimulationError
+from ..errors import SimulationError, shorten
 
-__all__ = ["Divergence", "show_bad", "check_values", "raise_from_state", "run_failure",
-           "failing_block", "block_of_line"]
+__all__ = ["Divergence", "show_bad", "check_values", "check_types", "raise_from_state",
+           "run_failure", "failing_block", "block_of_line"]
 
 
 class Divergence(SimulationError):
@@ -42,16 +42,52 @@ def check_values(block, k: int, t: float, what: str, values) -> None:
     "derivative" or "state") at step ``k`` is not finite."""
     for i, v in enumerate(values):
         if not np.all(np.isfinite(v)):
-            if what == "output":
-                port, kind = block.outputs[i].name, "output"
-            elif what == "derivative":
-                port, kind = block.continuous.names[i], "derivative of state"
-            else:
-                port, kind = f"state[{i}]", "discrete"
+            port, kind = _port(block, what, i)
             raise Divergence(
                 f"signal blew up: {kind} '{block.name}.{port}' is {show_bad(v)} at "
                 f"t = {t:.6g} s (step {k}). Check the block's parameters and inputs, "
                 "or reduce dt", block.name, port, t)
+
+
+def _port(block, what: str, i: int) -> tuple[str, str]:
+    """The name and kind of the ``i``-th value of a ``block`` call (``what``, as above)."""
+    if what == "output":
+        return block.outputs[i].name, "output"
+    if what == "derivative":
+        return block.continuous.names[i], "derivative of state"
+    return f"state[{i}]", "discrete"
+
+
+def check_types(block, k: int, t: float, what: str, values, lanes: int | None = None) -> None:
+    """Raise :class:`SimulationError` if a value of a ``block`` call (as in
+    :func:`check_values`) is not a number: a float, or in a batch of ``lanes``
+    variants a float or an array of one per variant."""
+    for i, v in enumerate(values):
+        bad = _not_a_number(v, lanes)
+        if bad:
+            from ..load import user_blocks  # only a failed run needs it
+            cls = type(block)
+            source = user_blocks.source(cls)
+            named = f"{cls.type_name}, from {source}" if source else cls.type_name
+            port, kind = _port(block, what, i)
+            expected = "a float" if lanes is None else \
+                f"a float or an array of {lanes} floats (one per variant of the batch)"
+            what = {"output": "an output", "derivative": "a derivative"}.get(what, "a state")
+            raise SimulationError(
+                f"block '{block.name}' ({named}) gave {kind} "
+                f"'{block.name}.{port}' = {bad} at t = {t:.6g} s (step {k}); "
+                f"{what} must be {expected}")
+
+
+def _not_a_number(v, lanes: int | None) -> str | None:
+    """What ``v`` is if it is not a value a block may give ("a str 'abc'"), else None."""
+    if isinstance(v, (float, int, np.floating, np.integer)):
+        return None
+    if isinstance(v, np.ndarray):
+        if v.dtype.kind in "biuf" and (v.shape == () or (lanes is not None and v.shape == (lanes,))):
+            return None
+        return f"an array of shape {v.shape} ({v.dtype})"
+    return f"a {type(v).__name__} {shorten(repr(v), 60)}"
 
 
 def raise_from_state(schedule, t: float, k_bad: int, X, L=()) -> None:
@@ -75,8 +111,9 @@ def raise_from_state(schedule, t: float, k_bad: int, X, L=()) -> None:
                      f"(step {k_bad}); reduce dt or check the parameters", t=t)
 
 
-def run_failure(exc: Exception, schedule) -> SimulationError | None:
-    """A :class:`SimulationError` naming the user block that raised ``exc`` during a run.
+def run_failure(exc: BaseException, schedule) -> SimulationError | None:
+    """A :class:`SimulationError` naming the user block that raised ``exc`` during a run,
+    the method it was in, and the file and line.
 
     None if the exception did not come from a user block (a bug in divesim:
     its traceback is shown).
@@ -90,9 +127,20 @@ def run_failure(exc: Exception, schedule) -> SimulationError | None:
     if not user_blocks.is_user(cls):
         return None
     when = f" at t = {t:.6g} s" if t is not None else ""
+    hint = ("; a block may not end the process (sys.exit, exit): raise an exception instead"
+            if isinstance(exc, SystemExit) else "")
     return SimulationError(f"block '{block.name}' ({cls.type_name}, from "
                            f"{user_blocks.source(cls)}) raised "
-                           f"{user_blocks.describe(exc, cls)}{when}")
+                           f"{user_blocks.describe(exc, cls)} in {_method(exc.__traceback__, block)}"
+                           f"{when}{hint}")
+
+
+def _method(tb, block) -> str:
+    """The method of ``block`` the loop called (its outermost frame), or its expressions."""
+    for frame, _ in traceback.walk_tb(tb):
+        if frame.f_locals.get("self") is block:
+            return f"{frame.f_code.co_name}()"
+    return "its expressions"
 
 
 def failing_block(tb, schedule):

@@ -15,7 +15,8 @@ from ..model import ops as _ops
 from ..model.diagram import Diagram, Schedule
 from ..errors import DiagramError, SimulationError, did_you_mean
 from ..util.gcpause import gc_paused
-from .failures import Divergence, check_values, raise_from_state, run_failure, show_bad
+from .failures import (Divergence, check_types, check_values, raise_from_state, run_failure,
+                       show_bad)
 from .result import Result
 
 __all__ = ["Simulator", "simulate", "RunContext", "steps_per_period", "Result", "Divergence"]
@@ -253,7 +254,7 @@ class Simulator:
             yield
         except (SimulationError, KeyboardInterrupt):
             raise
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:  # SystemExit: a user block's sys.exit()
             failure = run_failure(exc, self.schedule)
             if failure is None:
                 raise
@@ -286,10 +287,14 @@ class Simulator:
             while k <= last:
                 k1 = min(k + step, last + 1)
                 start = (X, D, L, 0)
-                k_bad, X, D, L = self._fast(k, k1, X, D, L, rows.append)
-                if k_bad >= 0:
-                    self._diagnose(start, k, k1, k_bad)
-                log.add(rows)
+                try:
+                    k_bad, X, D, L = self._fast(k, k1, X, D, L, rows.append)
+                    if k_bad >= 0:
+                        self._diagnose(start, k, k1, k_bad)
+                    log.add(rows)
+                except (TypeError, ValueError):  # maybe a block gave something not a number
+                    self._diagnose_types(start, k, k1)
+                    raise
                 rows.clear()
                 k = k1
                 check_interrupted()  # an interrupt some library swallowed
@@ -327,7 +332,12 @@ class Simulator:
             while k <= last:
                 k1 = min(k + cbackend.CHUNK, last + 1)
                 snap = crun.snapshot() if single else None
-                k_bad = crun.chunk(k, k1)
+                try:
+                    k_bad = crun.chunk(k, k1)
+                except (TypeError, ValueError):  # a block called back gave something not a number
+                    X, D, L = self._initial(seed, seeds)
+                    self._diagnose_types((X, D, L, 0), 0, k1)
+                    raise
                 if k_bad >= 0:  # re-run the chunk in Python, checked, to name the culprit
                     self._diagnose((*crun.python_state(snap), 0), k, k1, k_bad)
                 k = k1
@@ -396,6 +406,26 @@ class Simulator:
         checked = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
         _, X, _, L = checked(k0, min(k1, k_bad + 1), X, D, L, [].append)
         self._raise_from_state(k_bad, X, L)
+
+    def _diagnose_types(self, start, k0, k1) -> None:
+        """Re-run a chunk that raised, the values of every block call checked for their type:
+        a block that gave a string (say) is named with its port (else nothing is raised)."""
+        if any(not getattr(b, "rerunnable", True) for b in self.schedule.blocks):
+            return
+        from ..compile import python_loop as codegen
+
+        def chk(k, t, b, what, values):
+            check_types(self.schedule.blocks[b], k, t, what, values, self.lanes)
+
+        X, D, L, _ = start
+        src = codegen.generate(replace(self.spec, checked=True))
+        checked = codegen.build(src, self.schedule, self.ops, chk, self._bad)
+        try:
+            checked(k0, k1, X, D, L, _discard)
+        except SimulationError:
+            raise
+        except Exception:  # the same error again, from a block's own code: reported as it is
+            pass
 
     def _raise_from_state(self, k_bad, X, L=()):
         raise_from_state(self.schedule, k_bad * self.dt, k_bad, X, L)
