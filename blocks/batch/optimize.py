@@ -45,7 +45,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..core.errors import UserError, did_you_mean
+from ..core.errors import UserError, did_you_mean, shorten
 from ..core.io.results import write_bytes
 from ..core.model.parameters import PREFIX as PARAMS
 from .batch import batch_run, dask_client, diagram_digest, execute, resolve_scheduler
@@ -427,7 +427,8 @@ class Cache:
                         continue  # a batch cut short by an interruption
                     for key, vals in entries:
                         self.values[tuple(key)] = vals
-        if not path.exists():
+        self.created = not path.exists()
+        if self.created:
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text(json.dumps({"fingerprint": fingerprint, "columns": columns}) + "\n")
 
@@ -623,12 +624,14 @@ def optimize(prob: Problem, out: str | Path, seed: int = 0, popsize: int = 15,
             raise UserError(f"--{name} must be a whole number >= {lo}, got {v}")
     if not tol >= 0:
         raise UserError(f"--tol must be >= 0, got {tol}")
-    if max_evals is not None and max_evals < 1:
-        raise UserError(f"--max-evals must be >= 1, got {max_evals}")
-    resolve_scheduler(scheduler, 1)
-    started = time.monotonic()
     n = len(prob.params)
     pop = max(5, popsize * n)  # scipy's population size
+    if max_evals is not None and max_evals < pop:
+        raise UserError(f"--max-evals must be at least the first population ({pop} "
+                        f"candidates: --popsize {popsize} x {n} parameters, at least 5), "
+                        f"got {max_evals}")
+    resolve_scheduler(scheduler, 1)
+    started = time.monotonic()
     lanes = pop * prob.lanes_per_candidate
     chunks = sum(math.ceil(lanes / prob.chunk) for _ in prob.scenarios)
     steps = sum(round(s.df.simulation["t_end"] / s.df.simulation["dt"]) + 1
@@ -665,7 +668,12 @@ def optimize(prob: Problem, out: str | Path, seed: int = 0, popsize: int = 15,
                 c = ev(to_x(np.asarray(U).T))
                 if not first["done"]:
                     first["done"] = True
-                    _check_first(ev, prob)
+                    try:
+                        _check_first(ev, prob)
+                    except UserError:
+                        if cache.created:  # evaluations of a cost that means nothing
+                            cache.path.unlink()
+                        raise
                 return _penalised(c)
 
             # scipy >= 1.15 takes rng=, older versions the same Generator as seed=
@@ -685,6 +693,8 @@ def optimize(prob: Problem, out: str | Path, seed: int = 0, popsize: int = 15,
             except StopSearch:
                 status = "stopped"
         best = ev.best()
+        if best is None:  # the first population's check stops this before: no result then
+            raise UserError("no candidate had a finite cost; nothing is written")
         result = OptimizeResult(prob, ev.history, best, status, de_info, polish_info, sched,
                                 ev.computed, ev.cached, ev.batches, time.monotonic() - started,
                                 settings)
@@ -694,17 +704,27 @@ def optimize(prob: Problem, out: str | Path, seed: int = 0, popsize: int = 15,
 
 
 def _check_first(ev: Evaluator, prob: Problem) -> None:
-    """A cost NaN for every candidate of the first population is a user error."""
+    """A cost that is NaN or inf for every candidate of the first population is a user
+    error: the search has nothing to compare (and no result is written)."""
     vals = np.array([h["values"] for h in ev.history])
-    if np.isnan(vals[:, 0]).all():
-        cols = prob.columns()
-        nan_terms = [c for j, c in enumerate(cols) if np.isnan(vals[:, 1 + j]).all()
-                     and not c.endswith(":cost")]
+    cost = vals[:, 0]
+    if np.isfinite(cost).any():
+        return
+    cols = prob.columns()
+    terms = [j for j, c in enumerate(cols) if not c.endswith(":cost")]
+    nan_terms = [cols[j] for j in terms if np.isnan(vals[:, 1 + j]).all()]
+    texts = shorten(" / ".join(dict.fromkeys(s.cost.text for s in prob.scenarios)))
+    what = f"--cost '{texts}' is {{}} for every candidate of the first population"
+    if np.isnan(cost).all():
         hint = (f"; NaN for every candidate: {', '.join(nan_terms)}" if nan_terms else "")
-        texts = " / ".join(dict.fromkeys(s.cost.text for s in prob.scenarios))
-        raise UserError(f"--cost '{texts}' is NaN for every candidate of the first "
-                        f"population{hint} (an overshoot or settling time of a reference "
-                        "that does not step? a log or sqrt of a negative number?)")
+        raise UserError(what.format("NaN") + f"{hint} (an overshoot or settling time of a "
+                        "reference that does not step? a log or sqrt of a negative number?)")
+    if len(nan_terms) == len(terms):  # a diverged run's terms are NaN, its cost inf
+        raise UserError(what.format("inf") + ": every run diverged (a NaN or inf in a "
+                        "signal); narrow the --param ranges, or run the diagram with "
+                        "divesim run to see where it diverges")
+    raise UserError(what.format("NaN or inf" if np.isnan(cost).any() else "inf") +
+                    " (a division by zero? inf in the cost? a metric that overflows?)")
 
 
 def _polish(ev: Evaluator, prob: Problem, to_x, maxiter: int, h: float) -> dict:
