@@ -6,7 +6,7 @@ import os
 from importlib import resources
 from typing import Any
 
-from ..errors import UserError, did_you_mean, where
+from ..errors import UserError, did_you_mean, shorten, where
 from .sections import SECTIONS
 
 __all__ = ["schema", "check_schema"]
@@ -65,17 +65,17 @@ def check_schema(data: Any, locs: dict, file: str) -> None:
         extra = [k for k in (err.instance or {}) if k not in allowed]
         key = extra[0] if extra else "?"
         within = " at the top level" if not path else f" in '{'.'.join(map(str, path))}'"
-        raise UserError(f"unknown key '{key}'{within}{did_you_mean(key, allowed)}",
+        raise UserError(f"unknown key '{shorten(key)}'{within}{did_you_mean(key, allowed)}",
                         where(locs, path + (key, "__key__"), file))
     if err.validator == "required":
         what = "the file" if not path else f"'{'.'.join(map(str, path))}'"
         raise UserError(f"{what} is missing {err.message.split(' is a required')[0]}",
                         where(locs, path, file))
     if err.validator == "pattern" and path and path[0] == "wires":
-        raise UserError(f"wire {err.instance!r} is not of the form "
+        raise UserError(f"wire {shorten(repr(err.instance))} is not of the form "
                         "'BLOCK.PORT -> BLOCK.PORT[, BLOCK.PORT ...]'", where(locs, path, file))
     if err.validator == "pattern" and path and path[0] == "blocks":
-        raise UserError(f"block name {err.instance!r} must be an identifier",
+        raise UserError(f"block name {shorten(repr(err.instance))} must be an identifier",
                         where(locs, path + (err.instance, "__key__"), file))
     what = ".".join(map(str, path)) or "the file"
-    raise UserError(f"{what}: {err.message}", where(locs, path, file))
+    raise UserError(f"{shorten(what)}: {shorten(err.message, 400)}", where(locs, path, file))

@@ -12,7 +12,7 @@ from typing import Any
 
 import yaml
 
-from ..errors import Loc, UserError
+from ..errors import Loc, UserError, shorten
 
 __all__ = ["MAX_DEPTH", "MAX_NODES", "MAX_BLOCKS", "read", "parse_yaml"]
 
@@ -123,7 +123,7 @@ def _to_data(node, path: tuple, locs: dict, file: str, walk: dict | None = None)
                         raise UserError("mapping keys must be plain names", _loc(key_node, file))
                     key = key_node.value  # always a str: no int/None/tagged keys reach the checks
                     if key in out:
-                        raise UserError(f"key '{key}' appears twice", _loc(key_node, file))
+                        raise UserError(f"key '{shorten(key)}' appears twice", _loc(key_node, file))
                     locs[path + (key, "__key__")] = _loc(key_node, file)
                     out[key] = _to_data(value_node, path + (key,), locs, file, walk)
                 return out

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .block import Block
-from ..errors import DiagramError, Loc, did_you_mean
+from ..errors import DiagramError, Loc, did_you_mean, shorten
 
 __all__ = ["Wire", "split_port", "Diagram", "DefaultInput", "Schedule"]
 
@@ -29,7 +29,8 @@ def split_port(ref: str, loc: Loc | None = None) -> tuple[str, str]:
     """``"block.port"`` as ``("block", "port")``."""
     block, dot, port = ref.strip().rpartition(".")
     if not dot or not block or not port:
-        raise DiagramError(f"'{ref}' is not a port reference: write BLOCK.PORT, e.g. plant.z", loc)
+        raise DiagramError(f"'{shorten(ref)}' is not a port reference: write BLOCK.PORT, e.g. "
+                           "plant.z", loc)
     return block, port
 
 
