@@ -182,6 +182,27 @@ def test_sys_exit_in_a_block_method_is_a_failed_run(folder, type_name, method, l
     assert left_behind(folder, before) == {"d.yaml"}
 
 
+@pytest.mark.parametrize("source, words", [
+    ("import sys\nsys.exit(0)\n", ["imports: importing", "failed: SystemExit: 0",
+                                     "exits.py:2"]),
+    ("import sys\nfrom blocks import Block, register\n\n\n@register\nclass E(Block):\n"
+     "    \"\"\"Exits in setup.\"\"\"\n    type_name = 'exits_in_setup'\n\n"
+     "    def setup(self):\n        sys.exit(0)\n",
+     ["block 'b' (exits_in_setup, from", "failed in setup: SystemExit: 0", "exits.py:11"]),
+])
+def test_sys_exit_while_loading_user_code_is_a_user_error(tmp_path, source, words):
+    (tmp_path / "exits.py").write_text(source)
+    block = "exits_in_setup" if "setup" in source else "constant"
+    (tmp_path / "d.yaml").write_text(f"imports: [exits.py]\nblocks:\n  b: {{type: {block}}}\n"
+                                     "wires: []\nsimulation: {t_end: 1.0, dt: 0.01}\n")
+    r = divesim("run", "d.yaml", "--out", "out", "--no-progress", cwd=tmp_path)
+    assert r.returncode == 2, r.stderr
+    assert "Traceback" not in r.stderr
+    for w in words:
+        assert w in r.stderr, r.stderr
+    assert not (tmp_path / "out").exists()
+
+
 def test_a_sweep_whose_block_exits_is_a_failed_run(folder):
     r = divesim("sweep", diagram(folder, "exits_in_output"), "--sweep", "g.k=1:2:3",
                 "--scheduler", "none", "--output", "i.y", "--reference", "src.y",

@@ -111,7 +111,7 @@ def import_one(item: str, folder: Path, loc: Loc | None = None) -> None:
         sys.modules[name] = module
         try:
             spec.loader.exec_module(module)
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:  # SystemExit: sys.exit() at import
             del sys.modules[name]
             for key in set(REGISTRY) - before:
                 del REGISTRY[key]   # a half-imported file leaves nothing behind
@@ -132,7 +132,7 @@ def import_one(item: str, folder: Path, loc: Loc | None = None) -> None:
                                 f"with its suffix: {item.split('.')[-1]}.py)", loc) from None
             raise UserError(f"imports: importing module {item} failed: {_import_problem(exc)}",
                             loc) from None
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:
             raise UserError(f"imports: importing module {item} failed: {_import_problem(exc)}",
                             loc) from None
         what = getattr(module, "__file__", None) or item
@@ -184,7 +184,7 @@ def guard(cls, name: str, loc: Loc | None):
         yield
     except UserError:
         raise
-    except Exception as exc:
+    except (Exception, SystemExit) as exc:  # SystemExit: sys.exit() in setup
         if not is_user(cls):
             raise
         raise UserError(f"block '{name}' ({cls.type_name}, from {source(cls)}) failed in "
