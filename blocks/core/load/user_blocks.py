@@ -29,7 +29,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from ..model.block import REGISTRY, Block, register
-from ..errors import Loc, UserError, where
+from ..errors import Loc, UserError, shorten, where
 
 __all__ = ["GROUP", "is_user", "source", "origin", "describe", "import_all", "import_one",
            "load_entry_points", "find", "guard"]
@@ -85,7 +85,7 @@ def describe(exc: BaseException, cls=None) -> str:
     """``exc`` as "Type: message (file:line)", the line in ``cls``'s file if it is there."""
     files = {_file_of(cls)} if cls is not None and _file_of(cls) else None
     at = _frame_line(exc.__traceback__, files) or _frame_line(exc.__traceback__)
-    return f"{type(exc).__name__}: {exc}" + (f" ({at})" if at else "")
+    return f"{type(exc).__name__}: {shorten(exc)}" + (f" ({at})" if at else "")
 
 
 # ---------------------------------------------------------------- imports: and entry points
@@ -111,7 +111,7 @@ def import_one(item: str, folder: Path, loc: Loc | None = None) -> None:
         sys.modules[name] = module
         try:
             spec.loader.exec_module(module)
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:  # SystemExit: sys.exit() at import
             del sys.modules[name]
             for key in set(REGISTRY) - before:
                 del REGISTRY[key]   # a half-imported file leaves nothing behind
@@ -132,7 +132,7 @@ def import_one(item: str, folder: Path, loc: Loc | None = None) -> None:
                                 f"with its suffix: {item.split('.')[-1]}.py)", loc) from None
             raise UserError(f"imports: importing module {item} failed: {_import_problem(exc)}",
                             loc) from None
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:
             raise UserError(f"imports: importing module {item} failed: {_import_problem(exc)}",
                             loc) from None
         what = getattr(module, "__file__", None) or item
@@ -184,7 +184,7 @@ def guard(cls, name: str, loc: Loc | None):
         yield
     except UserError:
         raise
-    except Exception as exc:
+    except (Exception, SystemExit) as exc:  # SystemExit: sys.exit() in setup
         if not is_user(cls):
             raise
         raise UserError(f"block '{name}' ({cls.type_name}, from {source(cls)}) failed in "
