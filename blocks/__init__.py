@@ -33,7 +33,7 @@ __all__ = ["load", "Simulator", "simulate", "Result", "Divergence", "Diagram", "
            "UserError", "Loc"]
 
 
-def load(path, overrides=None, check_wiring: bool = True):
+def load(path, overrides=None, check_wiring: bool = True, allow_imports: bool = True):
     """Load, check and build a diagram file; see :func:`blocks.core.load.loader.load`.
 
     Parameters
@@ -44,6 +44,10 @@ def load(path, overrides=None, check_wiring: bool = True):
         ``--set`` style overrides, e.g. ``["plant.u0=1.8", "simulation.dt=0.01"]``.
     check_wiring : bool
         False skips compiling the diagram (unconnected inputs allowed).
+    allow_imports : bool
+        Whether the diagram's ``imports:`` (and its subsystem files') may run
+        their Python code. True by default here: a Python caller runs code
+        anyway. The ``divesim`` command refuses them unless told (docs/security.md).
 
     Returns
     -------
@@ -52,4 +56,4 @@ def load(path, overrides=None, check_wiring: bool = True):
         ``.outputs`` and the file's data and locations.
     """
     from .core.load.loader import load as _load  # YAML and user blocks only when used
-    return _load(path, overrides, check_wiring)
+    return _load(path, overrides, check_wiring, allow_imports=allow_imports)

@@ -52,6 +52,12 @@ def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     from .core.util import interrupts as cleanup, phases
     previous = cleanup.install_signal_handlers()  # before the command modules are imported
+    from .app import trust
+    from .core.load import user_blocks
+    # --allow-imports is an option of every command: a diagram's imports: run only with it,
+    # DIVESIM_ALLOW_IMPORTS=1 or a trusted folder (every load of the command uses this policy)
+    policy = user_blocks.set_trust(trust.decide(trust.FLAG in argv))
+    argv = [a for a in argv if a != trust.FLAG]
     try:
         try:
             code = _dispatch(argv)
@@ -62,6 +68,7 @@ def main(argv=None) -> int:
         finally:
             cleanup.remove_all()
             cleanup.restore_signal_handlers(previous)
+            user_blocks.set_trust(policy)
     except UserError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -74,8 +81,8 @@ def main(argv=None) -> int:
         os.dup2(devnull, sys.stdout.fileno())
         return 128 + signal.SIGPIPE
     except KeyboardInterrupt as exc:
-        print(f"interrupted ({cleanup.signal_name(exc)}): nothing was written for the "
-              "unfinished run", file=sys.stderr)
+        print(f"interrupted ({cleanup.signal_name(exc)}){getattr(exc, 'during', '')}: "
+              "nothing was written for the unfinished run", file=sys.stderr)
         return cleanup.exit_code(exc)
     except OSError as exc:  # the file system refused something (full, read-only...)
         where = f" ({exc.filename})" if exc.filename else ""

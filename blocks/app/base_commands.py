@@ -62,7 +62,10 @@ def cmd_blocks(argv) -> int:
     p = argparse.ArgumentParser(prog="divesim blocks", description="List block types.")
     p.add_argument("type", nargs="?", help="show one block type only")
     p.add_argument("--diagram", metavar="FILE",
-                   help="also the block types of this diagram's imports: (user blocks)")
+                   help="also the block types of this diagram's imports: (user blocks; "
+                   "with --allow-imports)")
+    p.add_argument("--allow-imports", action="store_true",  # blocks.cli takes it out
+                   help="let the diagram's imports: run their Python code (docs/security.md)")
     args = p.parse_args(argv)
     import blocks  # noqa: F401
     from ..core.load import user_blocks as plugins

@@ -22,6 +22,7 @@ from .overrides import apply_overrides, fragment_overrides, parse_override
 from .schema import check_schema
 from .sections import SECTIONS
 from .subsystems import embed, flatten
+from .user_blocks import Trust
 from .yaml_source import MAX_BLOCKS, MAX_DEPTH, read
 
 __all__ = ["DiagramFile", "SIMULATION_DEFAULTS", "build", "diagram_name", "load",
@@ -73,11 +74,13 @@ def build(data: dict, locs: dict, file: str) -> Diagram:
 
 @gc_paused
 def load(path: str | Path, overrides: list[str] | None = None,
-         check_wiring: bool = True) -> DiagramFile:
+         check_wiring: bool = True, allow_imports: bool | Trust | None = None) -> DiagramFile:
     """Load, check and build a diagram file (``--set`` style ``overrides`` applied).
 
     ``check_wiring=False`` skips compiling the diagram (``divesim fmu export``
-    turns unconnected inputs into FMU inputs).
+    turns unconnected inputs into FMU inputs). ``allow_imports`` says whether
+    the ``imports:`` of the diagram and its subsystem files may run: a bool, a
+    :class:`Trust`, or None for :func:`current_trust` (the command line's policy).
     """
     file = str(path)
     data, locs = read(file)
@@ -89,7 +92,8 @@ def load(path: str | Path, overrides: list[str] | None = None,
         raise UserError(f"{file} declares {key}: it is a subsystem; use it as a block of "
                         "another diagram (type: subsystem, file: ...)",
                         where(locs, (key, "__key__"), file))
-    embed(data, locs, file)
+    trust = Trust(allow_imports) if isinstance(allow_imports, bool) else allow_imports
+    embed(data, locs, file, trust=trust)
     if len(data["blocks"]) > MAX_BLOCKS:
         raise UserError(f"the diagram has {len(data['blocks'])} blocks; divesim takes at most "
                         f"{MAX_BLOCKS} (loading and compiling grow with the size)",

@@ -32,27 +32,36 @@ from ..model.block import REGISTRY
 from ..model.diagram import Diagram, split_port
 from ..model.parameters import evaluate_section, parameter_value, resolve
 from .schema import check_schema
-from .yaml_source import read
+from .yaml_source import read, real_path
 
-__all__ = ["TYPE", "INPORT", "EMBED", "FILE", "embed", "Ports", "flatten", "build_block"]
+__all__ = ["TYPE", "INPORT", "EMBED", "FILE", "MAX_NESTING", "embed", "Ports", "flatten", "build_block"]
 
 TYPE = "subsystem"
 INPORT = "in"          # the pseudo-block whose ports are a subsystem's inports
 EMBED = "__diagram__"  # where a subsystem block's spec holds its file's data
 FILE = "__file__"      # where that data holds its file name
+MAX_NESTING = 50       # subsystem levels; loading recurses once per level
 
 
 # ---------------------------------------------------------------- loading
-def embed(data: dict, locs: dict, file: str, stack: tuple = ()) -> None:
-    """Read the files of ``data``'s subsystem blocks into their specs (recursively)."""
-    stack = stack or (str(Path(file).resolve()),)
-    plugins.import_all(data.get("imports") or [], locs, file)
+def embed(data: dict, locs: dict, file: str, stack: tuple = (),
+          trust: plugins.Trust | None = None) -> None:
+    """Read the files of ``data``'s subsystem blocks into their specs (recursively).
+
+    Each file's ``imports:`` are imported as it is read, if ``trust`` allows that file.
+    """
+    stack = stack or (str(real_path(file, "diagram file")),)
+    plugins.import_all(data.get("imports") or [], locs, file, trust)
     for name, spec in data["blocks"].items():
         if spec.get("type") != TYPE:
             continue
         at = lambda *p: where(locs, ("blocks", name) + p, file)  # noqa: E731
+        if len(stack) > MAX_NESTING:
+            raise UserError(f"subsystem '{name}': subsystems nested more than {MAX_NESTING} "
+                            f"deep (the outermost is {stack[0]}); divesim takes at most "
+                            f"{MAX_NESTING} levels", at("file"))
         child = str(Path(file).parent / Path(spec["file"]).expanduser())
-        key = str(Path(child).resolve())
+        key = str(real_path(child, f"subsystem '{name}': file", at("file")))
         if key in stack:
             chain = " -> ".join(Path(f).name for f in stack[stack.index(key):] + (key,))
             raise UserError(f"subsystem '{name}': recursive inclusion {chain}; a diagram "
@@ -63,7 +72,7 @@ def embed(data: dict, locs: dict, file: str, stack: tuple = ()) -> None:
                             at("file"))
         cdata, clocs = read(child)
         check_schema(cdata, clocs, child)
-        embed(cdata, clocs, child, stack + (key,))
+        embed(cdata, clocs, child, stack + (key,), trust)
         cdata[FILE] = child
         spec[EMBED] = cdata
         base = ("blocks", name, EMBED)

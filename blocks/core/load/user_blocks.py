@@ -25,14 +25,18 @@ import re
 from importlib import resources
 import sys
 import traceback
+import types
 from contextlib import contextmanager
 from pathlib import Path
 
 from ..model.block import REGISTRY, Block, register
 from ..errors import Loc, UserError, where
+from ..util import interrupts
+from .yaml_source import real_path
 
-__all__ = ["GROUP", "is_user", "source", "origin", "describe", "import_all", "import_one",
-           "load_entry_points", "find", "guard"]
+__all__ = ["GROUP", "is_user", "source", "origin", "describe", "Trust", "set_trust",
+           "current_trust", "refuse", "import_all",
+           "import_one", "load_entry_points", "find", "guard"]
 
 GROUP = "divesim.blocks"
 _PACKAGE_DIRS = tuple(str(resources.files(name)) for name in ("blocks", "fmu"))  # divesim's own code
@@ -88,9 +92,62 @@ def describe(exc: BaseException, cls=None) -> str:
     return f"{type(exc).__name__}: {exc}" + (f" ({at})" if at else "")
 
 
+# ---------------------------------------------------------------- trust
+class Trust:
+    """Which diagram files may run the Python code their ``imports:`` name.
+
+    ``Trust()`` allows every file (what a Python caller gets: it runs code
+    anyway); ``Trust(False, folders, hint)`` only the files under ``folders``.
+    ``hint`` ends the refusal's message: how to allow them (``{folder}``: the file's folder).
+    """
+
+    def __init__(self, allow_imports: bool = True, folders=(),
+                 hint: str = "Load it with allow_imports=True to run them."):
+        self.allow_imports = allow_imports
+        self.folders = tuple(folders)
+        self.hint = hint
+
+    def trusted_folders(self) -> tuple:
+        return self.folders
+
+    def allows(self, file: str) -> bool:
+        if self.allow_imports:
+            return True
+        path = real_path(file, "diagram file")
+        return any(path.is_relative_to(real_path(f, "trusted folder"))
+                   for f in self.trusted_folders())
+
+
+_POLICY = [Trust()]  # the policy of loads that pass none: set_trust (the command line sets it)
+
+
+def set_trust(trust: Trust) -> Trust:
+    """Make ``trust`` the policy of loads that pass none; the previous one is returned."""
+    previous, _POLICY[0] = _POLICY[0], trust
+    return previous
+
+
+def current_trust() -> Trust:
+    return _POLICY[0]
+
+
+def refuse(trust: Trust, item: str, file: str, loc: Loc | None) -> None:
+    """Raise the UserError for ``imports:`` of an untrusted ``file``."""
+    raise UserError(f"imports: '{item}' would run Python code, and {file} is not trusted to "
+                    f"run code; nothing was imported. "
+                    + trust.hint.format(folder=real_path(file, "diagram file").parent), loc)
+
+
 # ---------------------------------------------------------------- imports: and entry points
-def import_all(items, locs: dict, file: str) -> None:
-    """Import a diagram's ``imports:`` (module names, or ``.py`` files relative to ``file``)."""
+def import_all(items, locs: dict, file: str, trust: Trust | None = None) -> None:
+    """Import a diagram's ``imports:`` (module names, or ``.py`` files relative to ``file``).
+
+    An untrusted ``file`` (``trust``, default :func:`current_trust`) imports
+    nothing: its first item is refused with a UserError at its line.
+    """
+    trust = trust or current_trust()
+    if items and not trust.allows(file):
+        refuse(trust, items[0], file, where(locs, ("imports", 0), file))
     for i, item in enumerate(items):
         import_one(item, Path(file).parent, where(locs, ("imports", i), file))
 
@@ -98,51 +155,73 @@ def import_all(items, locs: dict, file: str) -> None:
 def import_one(item: str, folder: Path, loc: Loc | None = None) -> None:
     before = set(REGISTRY)
     if item.endswith(".py"):
-        path = (folder / Path(item).expanduser()).resolve()
+        path = real_path(folder / Path(item).expanduser(), f"imports: '{item}'", loc)
         if str(path) in _IMPORTED:
             return
         if not path.is_file():
             raise UserError(f"imports: no such file '{item}' (looked for {path}; a .py file is "
                             "relative to the diagram's folder)", loc)
-        name = "divesim_user_" + re.sub(r"\W", "_", path.stem) + "_" + \
-            hashlib.sha256(str(path).encode()).hexdigest()[:8]
-        spec = importlib.util.spec_from_file_location(name, path)
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[name] = module
-        try:
-            spec.loader.exec_module(module)
-        except Exception as exc:
-            del sys.modules[name]
-            for key in set(REGISTRY) - before:
-                del REGISTRY[key]   # a half-imported file leaves nothing behind
-            raise UserError(f"imports: importing {path} failed: {_import_problem(exc)}",
-                            loc) from None
-        _IMPORTED[str(path)] = module
         what = str(path)
+        _IMPORTED[what] = _user_import(lambda: _exec_file(path), what, loc, before,
+                                       f"imports: importing {path} failed")
     else:
         if not re.fullmatch(r"[A-Za-z_]\w*(\.[A-Za-z_]\w*)*", item):
             raise UserError(f"imports: '{item}' is neither a module name (my_blocks, pkg.mod) "
                             "nor a .py file", loc)
-        try:
-            module = importlib.import_module(item)
-        except ModuleNotFoundError as exc:
-            if exc.name and item.startswith(exc.name):
-                raise UserError(f"imports: no module named '{item}': install it or put its "
-                                "folder on PYTHONPATH (a file beside the diagram is written "
-                                f"with its suffix: {item.split('.')[-1]}.py)", loc) from None
-            raise UserError(f"imports: importing module {item} failed: {_import_problem(exc)}",
-                            loc) from None
-        except Exception as exc:
-            raise UserError(f"imports: importing module {item} failed: {_import_problem(exc)}",
-                            loc) from None
+        module = _user_import(lambda: importlib.import_module(item), f"module {item}", loc,
+                              before, f"imports: importing module {item} failed", item)
         what = getattr(module, "__file__", None) or item
     for key in set(REGISTRY) - before:
         _SOURCES.setdefault(key, what)
 
 
-def _import_problem(exc: Exception) -> str:
+def _exec_file(path: Path):
+    name = "divesim_user_" + re.sub(r"\W", "_", path.stem) + "_" + \
+        hashlib.sha256(str(path).encode()).hexdigest()[:8]
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    try:
+        spec.loader.exec_module(module)
+    except BaseException:
+        del sys.modules[name]
+        raise
+    return module
+
+
+def _user_import(run, what: str, loc: Loc | None, before: set, failed: str,
+                 name: str | None = None, advice: str = ""):
+    """``run()`` (an import of user code), its failure a UserError ``failed: problem``.
+
+    Whatever the code raises is caught: SystemExit and a KeyboardInterrupt it
+    raised itself too. A signal (:class:`Interrupted`) goes on, told what it stopped.
+    """
+    try:
+        with interrupts.user_code():
+            return run()
+    except BaseException as exc:
+        for key in set(REGISTRY) - before:
+            del REGISTRY[key]   # a half-imported module leaves nothing behind
+        at = _frame_line(exc.__traceback__)
+        if isinstance(exc, interrupts.Interrupted) or (
+                isinstance(exc, KeyboardInterrupt) and not interrupts.handling()):
+            exc.during = f" while importing {what}" + (f" (at {at})" if at else "") + \
+                (f", named by imports: at {loc}" if loc else "")
+            raise
+        if isinstance(exc, ModuleNotFoundError) and name and exc.name and \
+                name.startswith(exc.name):
+            raise UserError(f"imports: no module named '{name}': install it or put its "
+                            "folder on PYTHONPATH (a file beside the diagram is written "
+                            f"with its suffix: {name.split('.')[-1]}.py)", loc) from None
+        raise UserError(f"{failed}: {_import_problem(exc)}{advice}", loc) from None
+
+
+def _import_problem(exc: BaseException) -> str:
     if isinstance(exc, SyntaxError):
         return f"syntax error at {exc.filename}:{exc.lineno}: {exc.msg}"
+    if isinstance(exc, SystemExit):
+        at = _frame_line(exc.__traceback__)
+        return f"it called sys.exit({exc.code!r})" + (f" ({at})" if at else "")
     return describe(exc)
 
 
@@ -157,15 +236,16 @@ def load_entry_points() -> None:
         dist = ep.dist.name if getattr(ep, "dist", None) is not None else "an installed package"
         what = f"entry point '{ep.name} = {ep.value}' of {dist}"
         before = set(REGISTRY)
-        try:
-            obj = ep.load()
-            if isinstance(obj, type) and issubclass(obj, Block) and \
-                    REGISTRY.get(obj.type_name) is not obj:
-                register(obj)
-        except Exception as exc:
-            problem = _import_problem(exc) if isinstance(exc, SyntaxError) else describe(exc)
-            raise UserError(f"the {GROUP} {what} failed to load: {problem}; fix the package or "
-                            f"uninstall it (pip uninstall {dist})") from None
+        failed = f"the {GROUP} {what} failed to load"
+        advice = f"; fix the package or uninstall it (pip uninstall {dist})"
+        obj = _user_import(ep.load, what, None, before, failed, advice=advice)
+        if isinstance(obj, type) and issubclass(obj, Block):
+            if REGISTRY.get(obj.type_name) is not obj:
+                _user_import(lambda: register(obj), what, None, before, failed, advice=advice)
+        elif not isinstance(obj, types.ModuleType):
+            raise UserError(f"the {GROUP} {what} names {obj!r} ({type(obj).__name__}), "
+                            "neither a module nor a Block subclass; fix the package or "
+                            f"uninstall it (pip uninstall {dist})")
         for key in set(REGISTRY) - before:
             _SOURCES[key] = f"{what}, {_file_of(REGISTRY[key]) or REGISTRY[key].__module__}"
 

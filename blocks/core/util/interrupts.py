@@ -24,6 +24,12 @@ the module init of scipy's pybind11 extension ``scipy.optimize._highspy._core``,
 which the checks import through python-control: the run went on to exit 0)
 and to leave that module broken so that the interpreter crashed at exit
 ("Fatal Python error: PyThreadState_Get", status -6).
+
+User code imported inside :func:`user_code` (a diagram's ``imports:``, an
+entry point) is not held that way: a module that loops at import must stop.
+A signal there is raised at once, unless it lands in a library's own code
+(the standard library, site-packages) that the user module is importing; a
+second signal is raised at once in any case.
 """
 from __future__ import annotations
 
@@ -32,19 +38,25 @@ import os
 import shutil
 import signal
 import sys
+import sysconfig
 import threading
 
 __all__ = ["Interrupted", "exit_code", "signal_name", "install_signal_handlers",
            "restore_signal_handlers", "check_interrupted", "deferred_signals", "register",
-           "unregister", "remove_all"]
+           "unregister", "remove_all", "user_code", "handling"]
 
 _PATHS: set[str] = set()
 _RECEIVED: list[int] = []  # signals whose handler ran since install_signal_handlers
 _LOCK = threading.Lock()
+_USER: list[bool] = []     # one item per user_code() block being run
+_LIBRARIES = tuple(sorted({sysconfig.get_path(k) for k in ("stdlib", "platstdlib", "purelib",
+                                                            "platlib")} - {None}))
 
 
 class Interrupted(KeyboardInterrupt):
     """A termination signal (SIGTERM, SIGHUP) raised as an exception."""
+
+    during = ""  # e.g. " while importing FILE": what the signal stopped, for the message
 
     def __init__(self, signum: int):
         super().__init__(signum)
@@ -83,9 +95,15 @@ def _at_the_next_import(event: str, args) -> None:
 _HOOKED: list[bool] = []
 
 
+def _in_library(frame) -> bool:
+    name = frame.f_code.co_filename
+    return name.startswith("<") or name.startswith(_LIBRARIES)
+
+
 def _raise(signum, frame):
     _RECEIVED.append(signum)
-    if _importing(frame):
+    user = _USER and (len(_RECEIVED) > 1 or not _in_library(frame))
+    if _importing(frame) and not user:
         # A module cut off in the middle of its import can be left broken (a
         # pybind11 extension of scipy then crashed the interpreter at exit, status
         # -6): let the import finish; the signal is raised when the next import
@@ -109,6 +127,21 @@ def install_signal_handlers() -> dict:
     if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
         sigs.append(signal.SIGINT)
     return {sig: signal.signal(sig, _raise) for sig in sigs}
+
+
+def handling() -> bool:
+    """Whether :func:`install_signal_handlers` is in force (a signal raises :class:`Interrupted`)."""
+    return signal.getsignal(signal.SIGTERM) is _raise
+
+
+@contextlib.contextmanager
+def user_code():
+    """Run user code (an import of it): a signal stops it even inside an import."""
+    _USER.append(True)
+    try:
+        yield
+    finally:
+        _USER.pop()
 
 
 def restore_signal_handlers(previous: dict) -> None:
