@@ -56,7 +56,8 @@ def test_the_docs_show_the_tested_files_verbatim(path):
 
 # ---------------------------------------------------------------- example 1: imports:
 def test_expression_block_through_imports_from_the_cli(tmp_path, clean_registry):
-    r = sub_cli("run", EXAMPLE / "lagged_step.yaml", "--out", tmp_path, "--no-progress")
+    r = sub_cli("run", EXAMPLE / "lagged_step.yaml", "--out", tmp_path, "--no-progress",
+                "--allow-imports")
     assert r.returncode == 0, r.stderr
     d = csv(tmp_path / "lagged_step.csv")
     t, y = d["t"], d["lagy"]
@@ -64,7 +65,8 @@ def test_expression_block_through_imports_from_the_cli(tmp_path, clean_registry)
     assert np.max(np.abs(y - expected)) < 1e-9
 
 def test_user_blocks_are_listed_with_their_source(cli, clean_registry):
-    code, out, err = cli("blocks", "--diagram", EXAMPLE / "lagged_step.yaml", "sensor_lag")
+    code, out, err = cli("blocks", "--diagram", EXAMPLE / "lagged_step.yaml", "sensor_lag",
+                         "--allow-imports")
     assert code == 0, err
     assert "sensor_lag: First-order sensor lag" in out
     assert f"from: {EXAMPLE / 'sensor_lag.py'}" in out
@@ -77,7 +79,7 @@ def test_user_blocks_are_listed_with_their_source(cli, clean_registry):
 
 def test_the_imports_example_follows_its_parameter(cli, tmp_path, clean_registry):
     code, out, err = cli("run", EXAMPLE / "lagged_step.yaml", "--set", "params.tau=0.25",
-                         "--out", tmp_path)
+                         "--out", tmp_path, "--allow-imports")
     assert code == 0, err
     d = csv(tmp_path / "lagged_step.csv")
     expected = np.where(d["t"] >= 1.0, 1.0 - np.exp(-(d["t"] - 1.0) / 0.25), 0.0)
@@ -183,7 +185,8 @@ def test_errors_in_user_blocks_name_the_block_and_its_file(cli, tmp_path, clean_
     type_name = "thing_" + case.replace("-", "_")
     (tmp_path / "blk.py").write_text(user_block(body, type_name))
     (tmp_path / "d.yaml").write_text(DIAGRAM.format(imports="blk.py", type=type_name))
-    code, out, err = cli("run", tmp_path / "d.yaml", "--out", tmp_path / "out", "--no-progress")
+    code, out, err = cli("run", tmp_path / "d.yaml", "--out", tmp_path / "out", "--no-progress",
+                         "--allow-imports")
     assert code == expected, err   # an unexpected exception would propagate here instead
     for w in words + [str(tmp_path / "blk.py")]:
         assert w in err, err
