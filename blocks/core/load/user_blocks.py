@@ -205,8 +205,8 @@ def _user_import(run, what: str, loc: Loc | None, before: set, failed: str,
         at = _frame_line(exc.__traceback__)
         if isinstance(exc, interrupts.Interrupted) or (
                 isinstance(exc, KeyboardInterrupt) and not interrupts.handling()):
-            exc.during = f" while importing {what}" + (f" (at {at})" if at else "") + \
-                (f", named by imports: at {loc}" if loc else "")
+            notes = [f"at {at}"] * bool(at) + [f"imports: at {loc}"] * bool(loc)
+            exc.during = f" while importing {what}" + (f" ({'; '.join(notes)})" if notes else "")
             raise
         if isinstance(exc, ModuleNotFoundError) and name and exc.name and \
                 name.startswith(exc.name):
