@@ -28,8 +28,9 @@ and to leave that module broken so that the interpreter crashed at exit
 User code imported inside :func:`user_code` (a diagram's ``imports:``, an
 entry point) is not held that way: a module that loops at import must stop.
 A signal there is raised at once, unless it lands in a library's own code
-(the standard library, site-packages) that the user module is importing; a
-second signal is raised at once in any case.
+(the standard library, site-packages) that the user module is importing:
+then it is raised at the user code's next import statement, and a second
+signal is raised at once in any case.
 """
 from __future__ import annotations
 
@@ -88,8 +89,10 @@ def _importing(frame) -> bool:
 def _at_the_next_import(event: str, args) -> None:
     """Audit hook: a held signal is raised as the next top-level import starts
     (before anything of it runs), so it need not wait for the next check."""
-    if event == "import" and _RECEIVED and not _importing(sys._getframe(1)):
-        raise Interrupted(_RECEIVED[0])
+    if event == "import" and _RECEIVED:
+        frame = sys._getframe(1)
+        if not _importing(frame) or (_USER and not _in_library(frame)):
+            raise Interrupted(_RECEIVED[0])
 
 
 _HOOKED: list[bool] = []
