@@ -10,6 +10,7 @@ import pytest
 
 from blocks.core.model.diagram import Diagram
 from blocks.core.load.loader import MAX_BLOCKS, MAX_DEPTH
+from blocks.core.load.subsystems import MAX_NESTING
 from blocks.std.math import Gain
 from blocks.std.sources import Constant
 
@@ -102,3 +103,70 @@ def test_a_closed_pipe_is_not_a_traceback():
     code = proc.wait(60)
     assert first and "Traceback" not in err and "BrokenPipeError" not in err, err
     assert code in (0, 141)
+
+
+# ---------------------------------------------------------------- subsystems from user input
+SUB = """\
+inports: [u]
+outports: {{y: {inner}.y}}
+blocks:
+  {inner}: {{type: {kind}{file}}}
+wires:
+  - in.u -> {inner}.u
+"""
+TOP = """\
+imports: [{imports}]
+blocks:
+  src: {{type: step}}
+  a: {{type: subsystem, file: {file}}}
+wires:
+  - src.y -> a.u
+simulation: {{t_end: 0.1, dt: 0.01}}
+"""
+
+
+def fresh(*args, cwd):
+    """``python -m blocks ARGS`` in a new process (its own recursion limit and stack)."""
+    env = dict(os.environ, PYTHONPATH=str(REPO), DIVESIM_ALLOW_IMPORTS="1")
+    return subprocess.run([sys.executable, "-m", "blocks", *map(str, args)], cwd=cwd, env=env,
+                          capture_output=True, text=True, timeout=120)
+
+
+@pytest.mark.parametrize("depth", [MAX_NESTING + 1, 500])
+def test_subsystems_nested_too_deep_are_refused_at_the_limit(tmp_path, depth):
+    """500 levels ended in a RecursionError and 3,000 lines of traceback."""
+    (tmp_path / "top.yaml").write_text(TOP.format(imports="", file="s1.yaml"))
+    for i in range(1, depth):
+        (tmp_path / f"s{i}.yaml").write_text(SUB.format(inner="s", kind="subsystem",
+                                                        file=f", file: s{i + 1}.yaml"))
+    (tmp_path / f"s{depth}.yaml").write_text(SUB.format(inner="g", kind="gain", file=""))
+    r = fresh("check", "top.yaml", cwd=tmp_path)
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr[-2000:]
+    assert r.stderr.startswith(f"error: s{MAX_NESTING}.yaml:4:30: subsystem 's': subsystems "
+                               f"nested more than {MAX_NESTING} deep"), r.stderr
+    assert r.stderr.strip().count("\n") == 0
+
+
+def test_subsystems_nested_to_the_limit_load(tmp_path):
+    (tmp_path / "top.yaml").write_text(TOP.format(imports="", file="s1.yaml"))
+    for i in range(1, MAX_NESTING):
+        (tmp_path / f"s{i}.yaml").write_text(SUB.format(inner="s", kind="subsystem",
+                                                        file=f", file: s{i + 1}.yaml"))
+    (tmp_path / f"s{MAX_NESTING}.yaml").write_text(SUB.format(inner="g", kind="gain", file=""))
+    r = fresh("check", "top.yaml", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+
+
+@pytest.mark.parametrize("what", ["file", "imports"])
+def test_a_symlink_loop_is_a_clear_error(tmp_path, what):
+    """``Path.resolve`` raised ``RuntimeError: Symlink loop``, a traceback."""
+    link = "loop.yaml" if what == "file" else "loop.py"
+    os.symlink(link, tmp_path / link)
+    (tmp_path / "s.yaml").write_text(SUB.format(inner="g", kind="gain", file=""))
+    (tmp_path / "top.yaml").write_text(TOP.format(
+        imports=link if what == "imports" else "", file=link if what == "file" else "s.yaml"))
+    r = fresh("run", "top.yaml", "--out", "out", cwd=tmp_path)
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    line = 4 if what == "file" else 1
+    assert r.stderr.startswith(f"error: top.yaml:{line}:"), r.stderr
+    assert f"{link} is a symlink loop" in r.stderr and not (tmp_path / "out").exists()

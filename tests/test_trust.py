@@ -204,30 +204,3 @@ def test_an_odd_entry_point_names_itself_and_its_package(tmp_path, module, value
     assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
     for w in words + [f"entry point 'thing = {value}' of odd-pkg", "pip uninstall odd-pkg"]:
         assert w in r.stderr, r.stderr
-
-
-# ---------------------------------------------------------------- subsystems from user input
-def test_subsystems_nested_500_deep_are_refused_at_the_limit(tmp_path):
-    (tmp_path / "top.yaml").write_text(TOP.replace("a.yaml", "s0.yaml"))
-    for i in range(500):
-        (tmp_path / f"s{i}.yaml").write_text(SUB.format(inner="s", imports="", kind="subsystem",
-                                                        file=f", file: s{i + 1}.yaml"))
-    (tmp_path / "s500.yaml").write_text(SUB.format(inner="g", imports="", kind="gain", file=""))
-    r = divesim("check", "top.yaml", cwd=tmp_path)
-    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr[-2000:]
-    assert "subsystems nested more than 50 deep" in r.stderr
-    assert r.stderr.strip().count("\n") == 0 and "error: s49.yaml:4:30: " in r.stderr
-
-
-@pytest.mark.parametrize("what", ["file", "imports"])
-def test_a_symlink_loop_is_a_clear_error(tmp_path, what):
-    if what == "file":
-        (tmp_path / "top.yaml").write_text(TOP.replace("a.yaml", "loop.yaml"))
-        os.symlink("loop.yaml", tmp_path / "loop.yaml")
-    else:
-        (tmp_path / "top.yaml").write_text(D.format(item="loop.py"))
-        os.symlink("loop.py", tmp_path / "loop.py")
-    r = divesim("run", "top.yaml", "--out", "out", "--allow-imports", cwd=tmp_path)
-    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
-    assert "is a symlink loop" in r.stderr and "error: top.yaml:" in r.stderr, r.stderr
-    assert not (tmp_path / "out").exists()
