@@ -53,10 +53,10 @@ def main(argv=None) -> int:
     from .core.util import interrupts as cleanup, phases
     previous = cleanup.install_signal_handlers()  # before the command modules are imported
     from .app import trust
-    from .core.load import user_blocks
+    from .core.load import trust as policies
     # --allow-imports is an option of every command: a diagram's imports: run only with it,
     # DIVESIM_ALLOW_IMPORTS=1 or a trusted folder (every load of the command uses this policy)
-    policy = user_blocks.set_trust(trust.decide(trust.FLAG in argv))
+    policy = policies.set_trust(trust.decide(trust.FLAG in argv))
     argv = [a for a in argv if a != trust.FLAG]
     try:
         try:
@@ -68,7 +68,7 @@ def main(argv=None) -> int:
         finally:
             cleanup.remove_all()
             cleanup.restore_signal_handlers(previous)
-            user_blocks.set_trust(policy)
+            policies.set_trust(policy)
     except UserError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -16,7 +16,7 @@ import os
 from pathlib import Path
 
 from ..core.errors import UserError
-from ..core.load.user_blocks import Trust
+from ..core.load.trust import Trust
 
 FLAG = "--allow-imports"
 ENV = "DIVESIM_ALLOW_IMPORTS"

@@ -22,7 +22,7 @@ from .overrides import apply_overrides, fragment_overrides, parse_override
 from .schema import check_schema
 from .sections import SECTIONS
 from .subsystems import embed, flatten
-from .user_blocks import Trust
+from .trust import Trust
 from .yaml_source import MAX_BLOCKS, MAX_DEPTH, read
 
 __all__ = ["DiagramFile", "SIMULATION_DEFAULTS", "build", "diagram_name", "load",

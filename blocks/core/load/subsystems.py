@@ -32,7 +32,8 @@ from ..model.block import REGISTRY
 from ..model.diagram import Diagram, split_port
 from ..model.parameters import evaluate_section, parameter_value, resolve
 from .schema import check_schema
-from .yaml_source import read, real_path
+from .trust import Trust, real_path
+from .yaml_source import read
 
 __all__ = ["TYPE", "INPORT", "EMBED", "FILE", "MAX_NESTING", "embed", "Ports", "flatten", "build_block"]
 
@@ -45,7 +46,7 @@ MAX_NESTING = 50       # subsystem levels; loading recurses once per level
 
 # ---------------------------------------------------------------- loading
 def embed(data: dict, locs: dict, file: str, stack: tuple = (),
-          trust: plugins.Trust | None = None) -> None:
+          trust: Trust | None = None) -> None:
     """Read the files of ``data``'s subsystem blocks into their specs (recursively).
 
     Each file's ``imports:`` are imported as it is read, if ``trust`` allows that file.

@@ -32,10 +32,9 @@ from pathlib import Path
 from ..model.block import REGISTRY, Block, register
 from ..errors import Loc, UserError, where
 from ..util import interrupts
-from .yaml_source import real_path
+from .trust import Trust, current_trust, real_path, refuse
 
-__all__ = ["GROUP", "is_user", "source", "origin", "describe", "Trust", "set_trust",
-           "current_trust", "refuse", "import_all",
+__all__ = ["GROUP", "is_user", "source", "origin", "describe", "import_all",
            "import_one", "load_entry_points", "find", "guard"]
 
 GROUP = "divesim.blocks"
@@ -90,52 +89,6 @@ def describe(exc: BaseException, cls=None) -> str:
     files = {_file_of(cls)} if cls is not None and _file_of(cls) else None
     at = _frame_line(exc.__traceback__, files) or _frame_line(exc.__traceback__)
     return f"{type(exc).__name__}: {exc}" + (f" ({at})" if at else "")
-
-
-# ---------------------------------------------------------------- trust
-class Trust:
-    """Which diagram files may run the Python code their ``imports:`` name.
-
-    ``Trust()`` allows every file (what a Python caller gets: it runs code
-    anyway); ``Trust(False, folders, hint)`` only the files under ``folders``.
-    ``hint`` ends the refusal's message: how to allow them (``{folder}``: the file's folder).
-    """
-
-    def __init__(self, allow_imports: bool = True, folders=(),
-                 hint: str = "Load it with allow_imports=True to run them."):
-        self.allow_imports = allow_imports
-        self.folders = tuple(folders)
-        self.hint = hint
-
-    def trusted_folders(self) -> tuple:
-        return self.folders
-
-    def allows(self, file: str) -> bool:
-        if self.allow_imports:
-            return True
-        path = real_path(file, "diagram file")
-        return any(path.is_relative_to(real_path(f, "trusted folder"))
-                   for f in self.trusted_folders())
-
-
-_POLICY = [Trust()]  # the policy of loads that pass none: set_trust (the command line sets it)
-
-
-def set_trust(trust: Trust) -> Trust:
-    """Make ``trust`` the policy of loads that pass none; the previous one is returned."""
-    previous, _POLICY[0] = _POLICY[0], trust
-    return previous
-
-
-def current_trust() -> Trust:
-    return _POLICY[0]
-
-
-def refuse(trust: Trust, item: str, file: str, loc: Loc | None) -> None:
-    """Raise the UserError for ``imports:`` of an untrusted ``file``."""
-    raise UserError(f"imports: '{item}' would run Python code, and {file} is not trusted to "
-                    f"run code; nothing was imported. "
-                    + trust.hint.format(folder=real_path(file, "diagram file").parent), loc)
 
 
 # ---------------------------------------------------------------- imports: and entry points

@@ -14,7 +14,7 @@ import yaml
 
 from ..errors import Loc, UserError
 
-__all__ = ["MAX_DEPTH", "MAX_NODES", "MAX_BLOCKS", "read", "parse_yaml", "real_path"]
+__all__ = ["MAX_DEPTH", "MAX_NODES", "MAX_BLOCKS", "read", "parse_yaml"]
 
 MAX_DEPTH = 50  # a diagram nests about 5 levels (blocks > name > matrix > row > value)
 MAX_NODES = 100_000  # a diagram is small; this stops alias bombs ("billion laughs")
@@ -39,15 +39,6 @@ def read(file: str) -> tuple[dict, dict]:
         raise UserError("a diagram is a mapping with 'blocks' and 'wires' at the top level",
                         Loc(file, 1, 1))
     return data, locs
-
-
-def real_path(path, what: str, loc: Loc | None = None) -> Path:
-    """``path`` made absolute with its symlinks followed; a symlink loop is a UserError."""
-    try:
-        return Path(path).resolve()
-    except (RuntimeError, OSError) as exc:  # Python < 3.13 raises RuntimeError("Symlink loop")
-        raise UserError(f"{what}: {path} is a symlink loop ({exc}); point the link at a "
-                        "real file", loc) from None
 
 
 def parse_yaml(text: str, file: str) -> tuple[Any, dict]:
