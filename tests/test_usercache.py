@@ -60,7 +60,7 @@ def test_changed_user_block_code_runs_the_checks_again(cache, tmp_path):
 
     def run():
         proc = subprocess.run([sys.executable, "-m", "blocks", "run", str(src / "lagged_step.yaml"),
-                               "--out", str(tmp_path / "o"), "--no-progress"],
+                               "--out", str(tmp_path / "o"), "--no-progress", "--allow-imports"],
                               capture_output=True, text=True, env=env, cwd=REPO)
         assert proc.returncode == 0, proc.stderr
         return proc.stdout
