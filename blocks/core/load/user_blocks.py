@@ -2,13 +2,19 @@
 
 * ``imports: [my_blocks, sensors.py]`` in a diagram imports Python modules
   (by name, from ``sys.path``) or ``.py`` files (relative to the diagram)
-  before its blocks are built; a module adds block types with
+  before its blocks are built, if the caller's :class:`~.trust.Trust` allows
+  the file that names them; a module adds block types with
   :func:`blocks.core.model.block.register`.
 * An installed package adds block types to every command through the
   entry-point group ``divesim.blocks``: each entry point names a module
   (imported, so that its ``@register`` classes register) or a
   :class:`~blocks.core.model.block.Block` subclass (registered). They are loaded
   once, the first time a block type is not found, or by ``divesim blocks``.
+
+Importing user code is guarded: an exception, ``sys.exit()`` or a
+``KeyboardInterrupt`` it raises is a UserError naming the module and the
+line; a signal (:class:`~blocks.core.util.interrupts.Interrupted`) stops it and
+is told which module it stopped.
 
 A mistake in user code (a bad import, a syntax error, an exception in
 ``setup``, ``initialize``, ``output``, ``derivatives`` or ``update``) is

@@ -105,6 +105,8 @@ def _in_library(frame) -> bool:
 
 def _raise(signum, frame):
     _RECEIVED.append(signum)
+    # in user code (user_code()), at once: a module that loops at import must stop; but
+    # a library it imports is held as below, unless this is the second signal
     user = _USER and (len(_RECEIVED) > 1 or not _in_library(frame))
     if _importing(frame) and not user:
         # A module cut off in the middle of its import can be left broken (a
