@@ -253,6 +253,37 @@ def test_a_signal_during_an_import_lets_the_import_finish(cli, tmp_path, monkeyp
     assert err.strip().count("\n") == 0 and not out.exists() and beside(out) == []
 
 
+@pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: s.name)
+def test_a_signal_while_a_user_import_imports_a_library(cli, tmp_path, monkeypatch, sig):
+    """Inside a diagram's imports: the library the user module imports still finishes; the
+    signal then stops the user module, which loops without importing anything more."""
+    from blocks.core.util import interrupts
+    lib = tmp_path / "lib"
+    lib.mkdir()
+    (lib / "slow_library_mod.py").write_text(
+        "import os, time\n"
+        f"os.kill(os.getpid(), {int(sig)})\n"
+        "for _ in range(1000):\n    time.sleep(0.0001)\n"
+        "COMPLETE = True\n")
+    (tmp_path / "user_mod.py").write_text(
+        "import slow_library_mod\nopen('after_library', 'w').write(str(slow_library_mod.COMPLETE))"
+        "\nwhile True:\n    pass\n")   # no import more: the held signal must still stop it
+    (tmp_path / "d.yaml").write_text(
+        "imports: [user_mod.py]\nblocks:\n  s: {type: step}\nwires: []\n")
+    monkeypatch.syspath_prepend(str(lib))
+    monkeypatch.setattr(interrupts, "_LIBRARIES", interrupts._LIBRARIES + (str(lib),))
+    monkeypatch.chdir(tmp_path)
+    try:
+        code, _, err = cli("check", "d.yaml", "--allow-imports")
+    finally:
+        sys.modules.pop("slow_library_mod", None)
+    assert code == 128 + sig, err
+    assert (tmp_path / "after_library").read_text() == "True"
+    assert f"interrupted ({sig.name}) while importing {tmp_path / 'user_mod.py'} (at " \
+           f"{tmp_path / 'user_mod.py'}:" in err and "; imports: at d.yaml:1:11)" in err, err
+    assert signal.getsignal(signal.SIGALRM) is signal.SIG_DFL   # the poll is gone
+
+
 # ---------------------------------------------------------------- real signals
 def _start_run(tmp_path: Path):
     """``python -m blocks run`` of a long dive, with TMPDIR private; returns once it

@@ -29,8 +29,9 @@ User code imported inside :func:`user_code` (a diagram's ``imports:``, an
 entry point) is not held that way: a module that loops at import must stop.
 A signal there is raised at once, unless it lands in a library's own code
 (the standard library, site-packages) that the user module is importing:
-then it is raised at the user code's next import statement, and a second
-signal is raised at once in any case.
+then it is raised as soon as user code runs again (looked at every 50 ms,
+with SIGALRM, and at its next import statement), and a second signal is
+raised at once in any case.
 """
 from __future__ import annotations
 
@@ -116,8 +117,28 @@ def _raise(signum, frame):
         if not _HOOKED:  # audit hooks stay for the process: added once, when needed
             sys.addaudithook(_at_the_next_import)
             _HOOKED.append(True)
+        if _USER and hasattr(signal, "setitimer"):
+            _poll()  # user code that imports no more must still stop
         return
     raise Interrupted(signum)
+
+
+_POLL = 0.05    # s between looks at where a held signal could be raised in user code
+_ALARM: list = []  # the SIGALRM handler _poll replaced
+
+
+def _poll() -> None:
+    if signal.getsignal(signal.SIGALRM) is not _look:
+        _ALARM.append(signal.signal(signal.SIGALRM, _look))
+    signal.setitimer(signal.ITIMER_REAL, _POLL)
+
+
+def _look(signum, frame):
+    """SIGALRM: raise the held signal once user code runs again (the library's import is done)."""
+    if _RECEIVED and _USER:
+        if not _in_library(frame):
+            raise Interrupted(_RECEIVED[0])
+        signal.setitimer(signal.ITIMER_REAL, _POLL)
 
 
 def install_signal_handlers() -> dict:
@@ -147,6 +168,9 @@ def user_code():
         yield
     finally:
         _USER.pop()
+        if not _USER and _ALARM:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, _ALARM.pop())
 
 
 def restore_signal_handlers(previous: dict) -> None:
