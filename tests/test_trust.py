@@ -204,3 +204,10 @@ def test_an_odd_entry_point_names_itself_and_its_package(tmp_path, module, value
     assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
     for w in words + [f"entry point 'thing = {value}' of odd-pkg", "pip uninstall odd-pkg"]:
         assert w in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize("cmd", ["run", "check", "draw", "blocks", "sweep", "optimize",
+                                 "linearize", "bound", "robustness", "tune", "ssp"])
+def test_every_command_that_loads_a_diagram_shows_the_opt_in(cli, cmd):
+    code, out, _ = cli(cmd, "-h")
+    assert code == 0 and "--allow-imports" in out

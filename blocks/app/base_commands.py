@@ -9,7 +9,7 @@ import argparse
 from pathlib import Path
 
 from ..core.errors import UserError
-from .commands import Progress, add_diagram_args, command, load_diagram
+from .commands import Progress, add_diagram_args, add_trust_arg, command, load_diagram
 
 
 @command("run", "run a diagram and write CSV, NPZ, metadata JSON (and a PNG with --plot)")
@@ -64,8 +64,7 @@ def cmd_blocks(argv) -> int:
     p.add_argument("--diagram", metavar="FILE",
                    help="also the block types of this diagram's imports: (user blocks; "
                    "with --allow-imports)")
-    p.add_argument("--allow-imports", action="store_true",  # blocks.cli takes it out
-                   help="let the diagram's imports: run their Python code (docs/security.md)")
+    add_trust_arg(p)
     args = p.parse_args(argv)
     import blocks  # noqa: F401
     from ..core.load import user_blocks as plugins

@@ -78,10 +78,18 @@ def add_diagram_args(p: argparse.ArgumentParser, required: bool = True) -> None:
     p.add_argument("--set-file", dest="set_files", action="append", default=[], metavar="FILE",
                    help="apply a YAML fragment 'blocks: {B: {P: V}}' (e.g. divesim optimize's "
                    "optimize_best.yaml) as --set options, before the --set options")
-    # blocks.cli takes this option out of every command's arguments (it sets the policy of
-    # every load, blocks.app.trust); it is declared here for the help
+    add_trust_arg(p)
+
+
+def add_trust_arg(p: argparse.ArgumentParser) -> None:
+    """Show ``--allow-imports`` in ``p``'s help.
+
+    :mod:`blocks.cli` takes the option out of every command's arguments and
+    sets the policy of every load from it (:mod:`blocks.app.trust`), so a
+    command need not read it.
+    """
     p.add_argument("--allow-imports", action="store_true",
-                   help="let the diagram's imports: (and its subsystems') run their Python "
+                   help="let the diagrams' imports: (and their subsystems') run their Python "
                    "code; see docs/security.md")
 
 

@@ -5,7 +5,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .commands import Progress, command, overrides
+from .commands import Progress, add_trust_arg, command, overrides
 from ..core.errors import UserError
 
 EPILOG = """\
@@ -94,6 +94,7 @@ def cmd_optimize(argv) -> int:
                    help="discard the evaluation cache of a different problem in --out")
     p.add_argument("--no-plot", action="store_true", help="write no PNG")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_trust_arg(p)
     args = p.parse_args(argv)
     import blocks  # noqa: F401  (registers the block libraries)
     from ..batch.optimize import optimize, parse_corner, parse_define, parse_param, problem

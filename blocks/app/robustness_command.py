@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .commands import Progress, command
+from .commands import Progress, add_trust_arg, command
 from ..core.errors import UserError
 
 #: The five plant variation factors (blocks/auv/plant_table.py).
@@ -197,6 +197,7 @@ def cmd_robustness(argv) -> int:
                    help="where the batches run (as in divesim sweep; default this process)")
     p.add_argument("--plot", action="store_true", help="also write each sweep's plots")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_trust_arg(p)
     args = p.parse_args(argv)
     import blocks  # noqa: F401  (registers the block types)
     from ..core.load.loader import load

@@ -4,7 +4,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .commands import command
+from .commands import add_trust_arg, command
 
 
 @command("ssp", "write a diagram as an SSP archive: one FMU per part, connections, "
@@ -26,6 +26,7 @@ def cmd_ssp(argv) -> int:
                    help="signals to expose as outputs besides those another part reads")
     p.add_argument("--fmi-version", choices=("2.0", "3.0"), default="2.0")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="B.P=V")
+    add_trust_arg(p)
     args = p.parse_args(argv)
     from fmu.package import FmuBuildError
     from fmu.ssp import parse_part, write_ssp

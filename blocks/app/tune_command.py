@@ -7,7 +7,7 @@ import time
 from pathlib import Path
 
 
-from .commands import command
+from .commands import add_trust_arg, command
 from ..core.errors import UserError, did_you_mean
 from .report_tables import csv_table
 
@@ -57,6 +57,7 @@ def cmd_tune(argv) -> int:
     p.add_argument("--d-min", type=float, default=None, help="lower limit of d (default 0.05 a)")
     p.add_argument("--d-max", type=float, default=None, help="upper limit of d (default 0.95 a)")
     p.add_argument("--out", default=None, help="output folder (default results/tune)")
+    add_trust_arg(p)
     args = p.parse_args(argv)
     import blocks  # noqa: F401
     from ..core.load.loader import load
