@@ -55,7 +55,12 @@ def trusted_folders(path: Path) -> tuple[Path, ...]:
 
 
 class CommandTrust(Trust):
-    """The command line's policy; the trusted-folders file is read when a diagram asks."""
+    """The command line's policy; the trusted-folders file is read when a diagram asks
+    (a broken file then fails only a diagram that asks for imports)."""
+
+    def __init__(self, allow_imports: bool, hint: str):
+        super().__init__(allow_imports, (), hint)
+        self.folders = None
 
     def trusted_folders(self) -> tuple:
         if self.folders is None:
@@ -68,6 +73,4 @@ def decide(flag: bool) -> Trust:
     allow = flag or os.environ.get(ENV, "") == "1"
     hint = (f"To run them, pass {FLAG}, set {ENV}=1, or list the folder {{folder}} in "
             f"{config_file()} (see docs/security.md).")
-    trust = CommandTrust(allow, (), hint)
-    trust.folders = None  # read on first use: a broken file fails only a diagram that asks
-    return trust
+    return CommandTrust(allow, hint)

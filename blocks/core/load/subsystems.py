@@ -35,7 +35,8 @@ from .schema import check_schema
 from .trust import Trust, real_path
 from .yaml_source import read
 
-__all__ = ["TYPE", "INPORT", "EMBED", "FILE", "MAX_NESTING", "embed", "Ports", "flatten", "build_block"]
+__all__ = ["TYPE", "INPORT", "EMBED", "FILE", "MAX_NESTING", "embed", "Ports", "flatten",
+           "build_block"]
 
 TYPE = "subsystem"
 INPORT = "in"          # the pseudo-block whose ports are a subsystem's inports
