@@ -9,7 +9,7 @@ import argparse
 from pathlib import Path
 
 from ..core.errors import UserError
-from .commands import Progress, add_diagram_args, command, load_diagram
+from .commands import Progress, add_diagram_args, add_trust_arg, command, load_diagram
 
 
 @command("run", "run a diagram and write CSV, NPZ, metadata JSON (and a PNG with --plot)")
@@ -62,7 +62,9 @@ def cmd_blocks(argv) -> int:
     p = argparse.ArgumentParser(prog="divesim blocks", description="List block types.")
     p.add_argument("type", nargs="?", help="show one block type only")
     p.add_argument("--diagram", metavar="FILE",
-                   help="also the block types of this diagram's imports: (user blocks)")
+                   help="also the block types of this diagram's imports: (user blocks; "
+                   "with --allow-imports)")
+    add_trust_arg(p)
     args = p.parse_args(argv)
     import blocks  # noqa: F401
     from ..core.load import user_blocks as plugins
