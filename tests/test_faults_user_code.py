@@ -183,7 +183,7 @@ def test_sys_exit_in_a_block_method_is_a_failed_run(folder, type_name, method, l
 
 
 @pytest.mark.parametrize("source, words", [
-    ("import sys\nsys.exit(0)\n", ["imports: importing", "failed: SystemExit: 0",
+    ("import sys\nsys.exit(0)\n", ["imports: importing", "failed: it called sys.exit(0)",
                                      "exits.py:2"]),
     ("import sys\nfrom blocks import Block, register\n\n\n@register\nclass E(Block):\n"
      "    \"\"\"Exits in setup.\"\"\"\n    type_name = 'exits_in_setup'\n\n"
