@@ -132,14 +132,19 @@ def fresh(*args, cwd):
                           capture_output=True, text=True, timeout=120)
 
 
+def _nest(folder, depth: int) -> None:
+    """top.yaml holding s1.yaml holding ... s{depth}.yaml, whose block is a gain."""
+    (folder / "top.yaml").write_text(TOP.format(imports="", file="s1.yaml"))
+    for i in range(1, depth):
+        (folder / f"s{i}.yaml").write_text(SUB.format(inner="s", kind="subsystem",
+                                                      file=f", file: s{i + 1}.yaml"))
+    (folder / f"s{depth}.yaml").write_text(SUB.format(inner="g", kind="gain", file=""))
+
+
 @pytest.mark.parametrize("depth", [MAX_NESTING + 1, 500])
 def test_subsystems_nested_too_deep_are_refused_at_the_limit(tmp_path, depth):
     """500 levels ended in a RecursionError and 3,000 lines of traceback."""
-    (tmp_path / "top.yaml").write_text(TOP.format(imports="", file="s1.yaml"))
-    for i in range(1, depth):
-        (tmp_path / f"s{i}.yaml").write_text(SUB.format(inner="s", kind="subsystem",
-                                                        file=f", file: s{i + 1}.yaml"))
-    (tmp_path / f"s{depth}.yaml").write_text(SUB.format(inner="g", kind="gain", file=""))
+    _nest(tmp_path, depth)
     r = fresh("check", "top.yaml", cwd=tmp_path)
     assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr[-2000:]
     assert r.stderr.startswith(f"error: s{MAX_NESTING}.yaml:4:30: subsystem 's': subsystems "
@@ -148,11 +153,7 @@ def test_subsystems_nested_too_deep_are_refused_at_the_limit(tmp_path, depth):
 
 
 def test_subsystems_nested_to_the_limit_load(tmp_path):
-    (tmp_path / "top.yaml").write_text(TOP.format(imports="", file="s1.yaml"))
-    for i in range(1, MAX_NESTING):
-        (tmp_path / f"s{i}.yaml").write_text(SUB.format(inner="s", kind="subsystem",
-                                                        file=f", file: s{i + 1}.yaml"))
-    (tmp_path / f"s{MAX_NESTING}.yaml").write_text(SUB.format(inner="g", kind="gain", file=""))
+    _nest(tmp_path, MAX_NESTING)
     r = fresh("check", "top.yaml", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
 

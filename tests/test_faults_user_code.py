@@ -203,10 +203,14 @@ def test_sys_exit_while_loading_user_code_is_a_user_error(tmp_path, source, word
     assert not (tmp_path / "out").exists()
 
 
+def _sweep(folder, type_name: str, spec: str):
+    return divesim("sweep", diagram(folder, type_name), "--sweep", spec, "--scheduler", "none",
+                   "--output", "i.y", "--reference", "src.y", "--control", "g.y", "--out",
+                   "out", "--no-progress", cwd=folder)
+
+
 def test_a_sweep_whose_block_exits_is_a_failed_run(folder):
-    r = divesim("sweep", diagram(folder, "exits_in_output"), "--sweep", "g.k=1:2:3",
-                "--scheduler", "none", "--output", "i.y", "--reference", "src.y",
-                "--control", "g.y", "--out", "out", "--no-progress", cwd=folder)
+    r = _sweep(folder, "exits_in_output", "g.k=1:2:3")
     assert r.returncode == 1, r.stderr
     assert "Traceback" not in r.stderr and "raised SystemExit" in r.stderr
     assert "in output()" in r.stderr
@@ -238,9 +242,7 @@ def test_an_output_that_is_not_a_number_names_the_block_and_port(folder, type_na
 
 
 def test_an_output_that_is_not_a_number_in_a_batch_says_what_a_batch_takes(folder):
-    r = divesim("sweep", diagram(folder, "gives_a_string"), "--sweep", "g.k=1:2:4",
-                "--scheduler", "none", "--output", "i.y", "--reference", "src.y",
-                "--control", "g.y", "--out", "out", "--no-progress", cwd=folder)
+    r = _sweep(folder, "gives_a_string", "g.k=1:2:4")
     assert r.returncode == 1, r.stderr
     assert "Traceback" not in r.stderr
     for text in ["block 'b' (gives_a_string", "gave output 'b.y' = a str 'abc'",
