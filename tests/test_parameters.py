@@ -126,10 +126,13 @@ def test_sweep_of_a_named_parameter_flows_into_every_use(tmp_path):
     df = load(path)
     spec = SweepSpec(axes=[parse_arg("params.K=[0.5,1,4]"), parse_arg("params.tau=[0.25,1]")])
     plan = make_plan(df, spec)
-    g = load(path, ["g.den=[1, 1]"])  # tau in a list parameter cannot vary between variants
+    g = load(path, ["g.den=[1, 1]"])
     check_buildable(g, make_plan(g, spec), ["x.y", "k.y"])
-    with pytest.raises(UserError, match="sweep"):
-        check_buildable(df, plan, ["x.y", "k.y"])
+    check_buildable(df, plan, ["x.y", "k.y"])  # tau reaches g's den: a list per variant
+    both = batch_run(df.data, df.path, df.simulation, plan.values, plan.seeds, ["g.y"])
+    for i in range(plan.n):
+        sets = [f"params.{k}={float(plan.values['params.' + k][i])!r}" for k in ("K", "tau")]
+        np.testing.assert_array_equal(both["g.y"][i], run(path, sets)["g.y"])
     res = batch_run(g.data, g.path, g.simulation, plan.values, plan.seeds, ["x.y", "k.y"])
     for i in range(plan.n):
         K, tau = float(plan.values["params.K"][i]), float(plan.values["params.tau"][i])
@@ -142,7 +145,6 @@ def test_sweep_of_a_named_parameter_flows_into_every_use(tmp_path):
 @pytest.mark.parametrize("arg,words", [
     ("params.KK=[1,2]", ["no parameter 'KK'", "did you mean 'K'"]),
     ("params.den=[1,2]", ["list parameter"]),
-    ("params.tau=[0.5,1]", ["sweep", "'den' of block 'g'"]),
 ])
 def test_sweep_of_a_named_parameter_is_checked(tmp_path, arg, words):
     df = load(write(tmp_path, LAG))

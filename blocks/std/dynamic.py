@@ -10,25 +10,34 @@ from ..core.errors import DiagramError
 class _Linear(Block):
     """dx/dt = A x + B u, y = C x + D u, with matrices as nested tuples."""
 
+    lane_lists = True
+
     def _set_matrices(self, A, B, C, D):
-        A, B, C, D = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C, D))
-        n = A.shape[0]
+        """Declare the ports of A, B, C, D: 2-D, or (a batch) ``(lanes, rows, cols)`` stacks."""
+        stacked = [_stacked(m) for m in (A, B, C, D)]
+        if any(m.ndim == 3 for m in stacked):
+            lanes = max(m.shape[0] for m in stacked if m.ndim == 3)
+            A, B, C, D = (m if m.ndim == 3 else np.broadcast_to(m, (lanes,) + m.shape)
+                          for m in stacked)
+            rows = _lane_rows
+        else:
+            A, B, C, D = stacked
+            rows = _rows
+        n = A.shape[-2]
         if A.size == 0:
             n = 0
-        self.n_in = B.shape[1] if n else D.shape[1]
-        self.n_out = C.shape[0] if n else D.shape[0]
+        self.n_in = B.shape[-1] if n else D.shape[-1]
+        self.n_out = C.shape[-2] if n else D.shape[-2]
         shapes = {"A": (n, n), "B": (n, self.n_in), "C": (self.n_out, n),
                   "D": (self.n_out, self.n_in)}
         for name, m in zip("ABCD", (A, B, C, D)):
             if n == 0 and name != "D":
                 continue
-            if m.shape != shapes[name]:
+            if m.shape[-2:] != shapes[name]:
                 raise DiagramError(f"block '{self.name}': {name} must be "
                                    f"{shapes[name][0]}x{shapes[name][1]}, got "
-                                   f"{m.shape[0]}x{m.shape[1]}")
+                                   f"{m.shape[-2]}x{m.shape[-1]}")
         self.A, self.B, self.C, self.D = A, B, C, D
-        # sparse rows as (index, coefficient) lists keep the per-step cost small
-        rows = lambda M: tuple(tuple((j, float(v)) for j, v in enumerate(r) if v != 0.0) for r in M)
         self._A, self._B = rows(A) if n else (), rows(B) if n else ()
         self._C = rows(C) if n else tuple(() for _ in range(self.n_out))
         self._D = rows(D)
@@ -49,6 +58,42 @@ class _Linear(Block):
 
     def jacobian(self, t, x, u):
         return self.A, self.B, self.C, self.D
+
+
+def _rows(M):
+    """Sparse rows as (index, coefficient) lists: they keep the per-step cost small."""
+    return tuple(tuple((j, float(v)) for j, v in enumerate(r) if v != 0.0) for r in M)
+
+
+def _lane_rows(M):
+    """:func:`_rows` of a ``(lanes, rows, cols)`` stack: a coefficient that differs
+    between variants is an array of them, kept if it is nonzero in any (adding
+    the exact 0 of the others leaves their sums as in their single runs)."""
+    out = []
+    for i in range(M.shape[1]):
+        row = []
+        for j in range(M.shape[2]):
+            col = M[:, i, j]
+            if np.all(col == col[0]):
+                if col[0] != 0.0:
+                    row.append((j, float(col[0])))
+            else:
+                row.append((j, np.ascontiguousarray(col)))
+        out.append(tuple(row))
+    return tuple(out)
+
+
+def _stacked(value) -> np.ndarray:
+    """A matrix as a 2-D array, or as ``(lanes, rows, cols)`` if an entry is an
+    array of variants (the others are repeated in every lane)."""
+    if isinstance(value, np.ndarray):
+        return value if value.ndim == 3 else np.atleast_2d(value.astype(float))
+    lanes = {np.size(v) for r in value for v in r if isinstance(v, np.ndarray)}
+    if not lanes:
+        return np.atleast_2d(np.asarray(value, dtype=float))
+    n = max(lanes)
+    return np.stack([np.stack([np.broadcast_to(np.asarray(v, dtype=float), (n,)) for v in r],
+                              axis=-1) for r in value], axis=-2)
 
 
 def _dot(row, v, acc):
@@ -98,8 +143,26 @@ class TransferFcn(_Linear):
               "den": Param((1.0, 1.0), "denominator coefficients", kind="floats")}
 
     def setup(self):
-        num = np.trim_zeros(np.asarray(self.num, float), "f")
-        den = np.trim_zeros(np.asarray(self.den, float), "f")
+        lanes = {np.size(v) for v in self.num + self.den if isinstance(v, np.ndarray)}
+        if not lanes:
+            A, B, C, D = self._canonical(self.num, self.den)
+        else:  # each variant's realisation, as in its single run
+            each = [self._canonical(*([v[k] if isinstance(v, np.ndarray) else v for v in p]
+                                      for p in (self.num, self.den)))
+                    for k in range(max(lanes))]
+            if len({m[0].shape for m in each}) > 1:
+                raise DiagramError(f"block '{self.name}': the order of the transfer function "
+                                   "differs between variants (a leading coefficient is 0 in "
+                                   "some); it must be the same in all")
+            A, B, C, D = (np.stack([np.atleast_2d(np.asarray(m[i], dtype=float)) for m in each])
+                          for i in range(4))
+        n = A.shape[-1]
+        self._set_matrices(A, B, C, D)
+        self.declare_continuous_state([f"x{i + 1}" for i in range(n)], (0.0,) * n)
+
+    def _canonical(self, num, den):
+        num = np.trim_zeros(np.asarray(num, float), "f")
+        den = np.trim_zeros(np.asarray(den, float), "f")
         if den.size == 0:
             raise DiagramError(f"block '{self.name}': den must not be all zeros")
         if num.size > den.size:
@@ -117,8 +180,7 @@ class TransferFcn(_Linear):
         if n:
             B[-1, 0] = 1.0
         C = (num[1:] - d * den[1:])[::-1][None, :] if n else np.zeros((1, 0))
-        self._set_matrices(A, B, C, [[d]])
-        self.declare_continuous_state([f"x{i + 1}" for i in range(n)], (0.0,) * n)
+        return A, B, C, [[d]]
 
 
 @register

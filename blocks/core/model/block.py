@@ -103,25 +103,34 @@ class Param:
                 items = list(value)
             except TypeError:
                 raise ValueError(f"{what} must be a list of numbers, got {_show(value)}") from None
-            out = tuple(_number(v, f"{what}[{i}]") for i, v in enumerate(items))
-            for i, v in enumerate(out):
-                self._check_finite(v, f"{what}[{i}]")
-                self._check_range(v, what)
-            return out
+            return tuple(self._entry(v, f"{what}[{i}]", what) for i, v in enumerate(items))
         if kind == "matrix":
             if not isinstance(value, (list, tuple)) or not all(
                     isinstance(r, (list, tuple)) for r in value):
                 raise ValueError(f"{what} must be a matrix: a list of rows, e.g. "
                                  f"[[0, 1], [-2, -3]], got {_show(value)}")
-            rows = tuple(tuple(_number(v, f"{what}[{i}][{j}]") for j, v in enumerate(r))
+            rows = tuple(tuple(self._entry(v, f"{what}[{i}][{j}]") for j, v in enumerate(r))
                          for i, r in enumerate(value))
-            for i, r in enumerate(rows):
-                for j, v in enumerate(r):
-                    self._check_finite(v, f"{what}[{i}][{j}]")
             if len({len(r) for r in rows}) > 1:
                 raise ValueError(f"{what}: rows have different lengths")
             return rows
         raise AssertionError(kind)
+
+    def _entry(self, v: Any, what: str, ranged: str | None = None):
+        """One entry of a list or matrix: a float, or (a batch) a 1-D array of variants."""
+        if isinstance(v, np.ndarray) and v.ndim == 1:
+            v = v.astype(float)
+            for x in v:
+                x = _number(float(x), what)
+                self._check_finite(x, what)
+                if ranged is not None:
+                    self._check_range(x, ranged)
+            return v
+        x = _number(v, what)
+        self._check_finite(x, what)
+        if ranged is not None:
+            self._check_range(x, ranged)
+        return x
 
     def _check_finite(self, v: float, what: str) -> None:
         if math.isinf(v) and not self.allow_inf:
@@ -145,6 +154,12 @@ class Param:
         if self.allow_inf:
             bits.append("inf allowed")
         return f"[{', '.join(bits)}] default {self.default!r}. {self.doc}".strip()
+
+
+def _per_lane(value: Any) -> bool:
+    if isinstance(value, (list, tuple)):
+        return any(_per_lane(v) for v in value)
+    return isinstance(value, np.ndarray)
 
 
 def _show(value: Any) -> str:
@@ -215,6 +230,11 @@ class Block:
                     if (key in values or raw is not None) else None
             except ValueError as exc:
                 raise ParamError(str(exc), key) from None
+            if spec.kind in ("floats", "matrix") and not self.lane_lists and _per_lane(value):
+                raise ParamError(f"parameter '{key}' of block '{self.name}' ({self.type_name}) "
+                                 f"cannot vary between variants: the block takes one {spec.kind} "
+                                 "for all of them (state_space and transfer_fcn take "
+                                 "per-variant matrices and lists)", key)
             setattr(self, key, value)
         self.param_values = {key: getattr(self, key) for key in self.params}
         try:
@@ -306,6 +326,10 @@ class Block:
     #: False for blocks the C backend must call back in Python even if their
     #: code traces (see docs/c-backend.md); True: try to generate their C.
     c_form: ClassVar[bool] = True
+
+    #: True for blocks whose code takes ``floats``/``matrix`` parameters with
+    #: per-variant entries (1-D arrays, in a batch); others refuse them.
+    lane_lists: ClassVar[bool] = False
 
     #: Optional analytic Jacobian: ``jacobian(t, x, u) -> (A, B, C, D)``
     #: as numpy arrays, for linearisation. None means "use finite differences".
