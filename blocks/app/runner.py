@@ -1,6 +1,7 @@
 """Run or check a loaded diagram file: the work behind ``divesim run`` and ``check``."""
 from __future__ import annotations
 
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -51,6 +52,14 @@ def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
     except DiagramError as exc:
         raise UserError(exc.message, exc.loc or _where(df.locs, ("simulation",), df.path)) from None
     return simulator
+
+
+def c_callback_notes(sim: Simulator) -> list[str]:
+    """One line per block that a run on the C backend called back in Python, and why."""
+    types = {blk.name: blk.type_name for blk in sim.schedule.blocks}
+    return [f"backend c: block '{name}' ({types.get(name, '?')}) has no C form ({why}); "
+            "the C loop calls it back in Python at every step (same results, slower; "
+            "docs/c-backend.md)" for name, why in sim.c_python_only.items()]
 
 
 def wanted_signals(df: DiagramFile) -> list[str]:
@@ -201,6 +210,8 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         npz = rs.path(f"{stem}.npz") if stream else None
         with phase("simulate"):
             result = sim.run(seed=int(df.simulation["seed"]), progress=progress, stream=npz)
+        for note in c_callback_notes(sim):
+            print(f"note: {note}", file=sys.stderr)
         t_write = time.perf_counter()
         extra = {}
         if plot:

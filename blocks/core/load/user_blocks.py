@@ -40,7 +40,7 @@ from ..errors import Loc, UserError, shorten, where
 from ..util import interrupts
 from .trust import Trust, current_trust, real_path, refuse
 
-__all__ = ["GROUP", "is_user", "source", "origin", "describe", "import_all",
+__all__ = ["GROUP", "is_user", "source", "origin", "describe", "batch_hint", "import_all",
            "import_one", "load_entry_points", "find", "guard"]
 
 GROUP = "divesim.blocks"
@@ -95,6 +95,21 @@ def describe(exc: BaseException, cls=None) -> str:
     files = {_file_of(cls)} if cls is not None and _file_of(cls) else None
     at = _frame_line(exc.__traceback__, files) or _frame_line(exc.__traceback__)
     return f"{type(exc).__name__}: {shorten(exc)}" + (f" ({at})" if at else "")
+
+
+def batch_hint(exc: BaseException) -> str:
+    """The fix for a block's plain Python on a signal that is an array of variants
+    (a batch), or "" if ``exc`` is not such an error."""
+    text = str(exc)
+    if isinstance(exc, ValueError) and "truth value of an array" in text:
+        return ("; in a batch every signal is an array of variants, and a Python 'if', "
+                "'and', 'or', min() or max() on one is ambiguous: use ops.where / ops.clip "
+                "(self.ops.where(cond, a, b), self.ops.clip(x, lo, hi); docs/writing-blocks.md)")
+    if isinstance(exc, TypeError) and "converted to Python scalars" in text:
+        return ("; in a batch every signal is an array of variants, which math.*, float() "
+                "and int() do not take: use the functions of self.ops (ops.where / ops.clip "
+                "for a choice; docs/writing-blocks.md)")
+    return ""
 
 
 # ---------------------------------------------------------------- imports: and entry points

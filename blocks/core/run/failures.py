@@ -111,9 +111,10 @@ def raise_from_state(schedule, t: float, k_bad: int, X, L=()) -> None:
                      f"(step {k_bad}); reduce dt or check the parameters", t=t)
 
 
-def run_failure(exc: BaseException, schedule) -> SimulationError | None:
+def run_failure(exc: BaseException, schedule, lanes: int | None = None) -> SimulationError | None:
     """A :class:`SimulationError` naming the user block that raised ``exc`` during a run,
-    the method it was in, and the file and line.
+    the method it was in, and the file and line (and in a batch of ``lanes`` the fix
+    for plain Python on a signal).
 
     None if the exception did not come from a user block (a bug in divesim:
     its traceback is shown).
@@ -128,7 +129,7 @@ def run_failure(exc: BaseException, schedule) -> SimulationError | None:
         return None
     when = f" at t = {t:.6g} s" if t is not None else ""
     hint = ("; a block may not end the process (sys.exit, exit): raise an exception instead"
-            if isinstance(exc, SystemExit) else "")
+            if isinstance(exc, SystemExit) else user_blocks.batch_hint(exc) if lanes else "")
     return SimulationError(f"block '{block.name}' ({cls.type_name}, from "
                            f"{user_blocks.source(cls)}) raised "
                            f"{user_blocks.describe(exc, cls)} in {_method(exc.__traceback__, block)}"

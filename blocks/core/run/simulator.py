@@ -255,7 +255,7 @@ class Simulator:
         except (SimulationError, KeyboardInterrupt):
             raise
         except (Exception, SystemExit) as exc:  # SystemExit: a user block's sys.exit()
-            failure = run_failure(exc, self.schedule)
+            failure = run_failure(exc, self.schedule, self.lanes)
             if failure is None:
                 raise
             raise failure from None
