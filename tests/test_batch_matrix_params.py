@@ -115,3 +115,9 @@ def test_cli_monte_carlo_of_a_matrix_parameter(motor, tmp_path):
     assert r.returncode == 0, r.stderr
     rows = (tmp_path / "sw" / "motor_pi_sweep.csv").read_text().splitlines()
     assert "params.J" in rows[0] and len(rows) == 9
+
+
+def test_a_matrix_swept_directly_points_to_a_named_parameter(motor):
+    df = load(motor)
+    with pytest.raises(UserError, match="is a floats parameter.*sweep params.NAME"):
+        make_plan(df, SweepSpec(axes=[parse_arg("motor.x0=[1,2]")]))

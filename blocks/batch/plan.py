@@ -160,9 +160,13 @@ def check_axes(df, axes: list[Axis], locs: dict | None = None, label: str = "swe
                             f"'{axis.param}'{did_you_mean(axis.param, params)}", loc)
         kind = params[axis.param].kind
         if kind != "float":
+            verb = "sweep" if label == "sweep" else "vary"
+            fix = (f"write its entries with a named parameter of parameters: and {verb} "
+                   "params.NAME" if kind in ("floats", "matrix") and block.lane_lists
+                   else "run one diagram per value with --set")
             raise UserError(f"{what}: '{axis.target}' is a {kind} parameter; only float "
                             f"parameters can {'be swept' if label == 'sweep' else 'vary'} "
-                            "(run one diagram per value with --set)", loc)
+                            f"({fix})", loc)
 
 
 def make_plan(df, spec: SweepSpec, chunk: int | None = None) -> Plan:
