@@ -98,17 +98,17 @@ def describe(exc: BaseException, cls=None) -> str:
 
 
 def batch_hint(exc: BaseException) -> str:
-    """The fix for a block's plain Python on a signal that is an array of variants
+    """The fix for a block's plain Python on a value that is an array of variants
     (a batch), or "" if ``exc`` is not such an error."""
     text = str(exc)
+    arrays = "; in a batch every signal and swept parameter is an array of variants"
     if isinstance(exc, ValueError) and "truth value of an array" in text:
-        return ("; in a batch every signal is an array of variants, and a Python 'if', "
-                "'and', 'or', min() or max() on one is ambiguous: use ops.where / ops.clip "
-                "(self.ops.where(cond, a, b), self.ops.clip(x, lo, hi); docs/writing-blocks.md)")
+        return (f"{arrays}, and a Python 'if', 'and', 'or', min() or max() on one is "
+                "ambiguous: use ops.where / ops.clip (self.ops.where(cond, a, b), "
+                "self.ops.clip(x, lo, hi); docs/writing-blocks.md)")
     if isinstance(exc, TypeError) and "converted to Python scalars" in text:
-        return ("; in a batch every signal is an array of variants, which math.*, float() "
-                "and int() do not take: use the functions of self.ops (ops.where / ops.clip "
-                "for a choice; docs/writing-blocks.md)")
+        return (f"{arrays}, which math.*, float() and int() do not take: use the functions "
+                "of self.ops (ops.where / ops.clip for a choice; docs/writing-blocks.md)")
     return ""
 
 

@@ -45,7 +45,8 @@ class Param:
     rows of numbers). Numbers may be written as
     arithmetic (``pi/6``). ``min``/``max`` bound numeric values (inclusive,
     or exclusive with ``open_min``/``open_max``). A ``float`` parameter may
-    hold a numpy array of variants in a batch run. Every number must be
+    hold a numpy array of variants in a batch run, and so may each entry of
+    a ``floats`` or ``matrix`` one (see ``Block.lane_lists``). Every number must be
     finite (NaN is never accepted) unless ``allow_inf`` declares that the
     parameter is a bound that may be absent (``inf``, e.g. a saturation limit).
     """
