@@ -17,7 +17,7 @@ from ..core.io.plot import default_panels, figure_png, panel_signals
 from ..core.io.results import expected_size, write_run
 from ..core.io.resultset import ResultSet
 from ..core.run.simulator import Simulator
-from ..core.analysis.metric_table import METRICS, compute_metrics, summary_lines
+from ..core.analysis.metric_table import METRICS, compute_metrics, metric_units, summary_lines
 
 @dataclass
 class CheckReport:
@@ -206,11 +206,14 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         if plot:
             panels = panels_for(df, result.names)
             extra[f"{stem}.png"] = figure_png(result.t, result.signals, panels, stem)
-        metrics = compute_metrics(df.outputs.get("metrics", []), result.t, result.signals)
+        entries = df.outputs.get("metrics", [])
+        metrics = compute_metrics(entries, result.t, result.signals)
+        units = metric_units(entries, lambda name: _unit(df, name))
         meta = {"diagram": df.path, "diagram_sha256": df.sha256,
                 "t_end": df.simulation["t_end"], "log_every": df.simulation["log_every"],
                 "backend": df.simulation.get("backend", "python"),
-                "overrides": df.overrides, "warnings": warnings, "metrics": metrics}
+                "overrides": df.overrides, "warnings": warnings, "metrics": metrics,
+                "metric_units": units}
         paths = write_run(rs, result, stem, meta, extra, npz_written=stream)
     phases.add("write", time.perf_counter() - t_write)  # the swap into place included
     lines = [f"warning: {w}" for w in warnings]
@@ -218,6 +221,15 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         lines.append("checks: as in an earlier run of this same diagram and code, read from "
                      "the cache (divesim check runs them again)")
     lines.append(f"ran {stem} ({df.path}): {result.t.size} samples to t = {result.t[-1]:g} s")
-    lines += summary_lines(finals_for(df), result.t, result.signals, metrics)
+    lines += summary_lines(finals_for(df), result.t, result.signals, metrics, units)
     lines.append("wrote " + ", ".join(str(p) for p in paths.values()))
     return "\n".join(lines)
+
+
+def _unit(df: DiagramFile, name: str) -> str:
+    """The unit of a signal (of its port, or of the input it feeds), "" if unknown."""
+    from ..batch.signals import signal_unit
+    try:
+        return signal_unit(df, name)
+    except (KeyError, ValueError):
+        return ""

@@ -9,6 +9,7 @@ itself is ``blocks/app/sweep_command.py``).
 """
 import importlib
 
+from . import run_metrics  # noqa: F401  (registers the generic metrics of outputs.metrics)
 from . import sweep_check  # noqa: F401  (registers the sweep: section check)
 
 #: exported name -> its module; imported on first use, so that a library importing

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["trapezoid", "ise", "iae", "itae", "rms", "overshoot", "settling_time",
-           "max_abs", "control_energy", "total_variation", "window"]
+__all__ = ["trapezoid", "ise", "iae", "itae", "rms", "overshoot", "step_time", "settling_time",
+           "rise_time", "max_abs", "control_energy", "total_variation", "window"]
 
 
 def _out(value, x):
@@ -67,15 +67,29 @@ def overshoot(t, y, target, y0=None):
     return _out(np.where(h == 0.0, np.nan, value), y)
 
 
-def settling_time(t, y, target, y0=None, band=0.02):
-    """Time from ``t[0]`` until ``y`` stays within ``band * |target - y0|`` of ``target``.
+def step_time(t, r, until=None):
+    """The time of the step: the last sample at which the reference ``r`` changed.
 
-    The last crossing is interpolated linearly between samples; 0 if always
-    within the band; NaN if outside it at the last sample or for a zero step.
+    Only changes at or before ``until`` (one time, or one per lane) count;
+    ``t[0]`` if ``r`` never changed (a step at the start). For a step at
+    0.5 s logged at 0.5 s this is 0.5.
     """
-    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
-    target = np.asarray(target, dtype=float)
-    y0 = y[..., 0] if y0 is None else np.asarray(y0, dtype=float)
+    t, r = np.asarray(t, dtype=float), np.asarray(r, dtype=float)
+    if t.size < 2:
+        return _out(np.full(r.shape[:-1], t[0] if t.size else np.nan), r)
+    changed = np.diff(r, axis=-1) != 0.0                    # change at t[1:]
+    if until is not None:
+        until = np.asarray(until, dtype=float)
+        tol = 1e-9 * max(1.0, float(np.abs(t).max()))
+        changed = changed & (t[1:] <= np.nan_to_num(until, nan=np.inf)[..., None] + tol)
+    n = changed.shape[-1]
+    last = n - 1 - np.argmax(changed[..., ::-1], axis=-1)
+    return _out(np.where(changed.any(axis=-1), t[1:][last], t[0]), r)
+
+
+def _settle_instant(t, y, target, y0, band):
+    """The absolute time ``y`` enters the band for good (NaN: never or zero step;
+    -inf: always inside)."""
     tol = band * np.abs(target - y0)
     dev = np.abs(y - target[..., None]) - tol[..., None]   # > 0 outside the band
     outside = dev > 0.0
@@ -87,10 +101,71 @@ def settling_time(t, y, target, y0=None, band=0.02):
     d1 = np.take_along_axis(dev, np.minimum(i + 1, n - 1)[..., None], axis=-1)[..., 0]
     with np.errstate(invalid="ignore", divide="ignore"):
         frac = d0 / (d0 - d1)
-        ts = t[i] + frac * (t[np.minimum(i + 1, n - 1)] - t[i]) - t[0]
-    value = np.where(last < 0, 0.0, ts)
-    value = np.where((tol == 0.0) | (last == n - 1), np.nan, value)
+        ts = t[i] + frac * (t[np.minimum(i + 1, n - 1)] - t[i])
+    value = np.where(last < 0, -np.inf, ts)
+    return np.where((tol == 0.0) | (last == n - 1), np.nan, value)
+
+
+def settling_time(t, y, target, y0=None, band=0.02, r=None):
+    """Time from the step until ``y`` stays within ``band * |target - y0|`` of ``target``.
+
+    The step is at ``t[0]``, or, given the reference ``r``, at its last
+    change before ``y`` settles (:func:`step_time`): a step at 0.5 s that
+    settles at 2.19 s gives 1.69 s. The last crossing is interpolated
+    linearly between samples; 0 if always within the band; NaN if outside
+    it at the last sample or for a zero step.
+    """
+    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    target = np.asarray(target, dtype=float)
+    y0 = y[..., 0] if y0 is None else np.asarray(y0, dtype=float)
+    instant = _settle_instant(t, y, target, y0, band)
+    if r is None:
+        start = t[0]
+    else:
+        start = np.asarray(step_time(t, r, np.where(np.isinf(instant), t[0], instant)))
+    with np.errstate(invalid="ignore"):
+        value = np.where(np.isinf(instant), 0.0, np.maximum(instant - start, 0.0))
     return _out(value, y)
+
+
+def _first_reach(t, y, level, after):
+    """The first time after ``after`` that ``y`` reaches ``level`` (interpolated; NaN: never)."""
+    reached = (y >= level[..., None]) & (t >= after[..., None])
+    n = y.shape[-1]
+    k = np.argmax(reached, axis=-1)
+    prev = np.maximum(k - 1, 0)
+    y1 = np.take_along_axis(y, k[..., None], axis=-1)[..., 0]
+    y0 = np.take_along_axis(y, prev[..., None], axis=-1)[..., 0]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        frac = np.where((k > 0) & (t[prev] >= after) & (y1 != y0), (level - y0) / (y1 - y0), 1.0)
+        value = t[prev] + np.clip(frac, 0.0, 1.0) * (t[k] - t[prev])
+    return np.where(reached.any(axis=-1) & (n > 0), value, np.nan)
+
+
+def rise_time(t, y, target, y0=None, limits=(0.1, 0.9), r=None):
+    """The 10 %-90 % rise time: from ``y`` first reaching 10 % of the step to 90 %.
+
+    The step goes from ``y0`` (default ``y[..., 0]``) to ``target``; the
+    crossings are searched from the step on (``t[0]``, or given the reference
+    ``r``, its last change before the 90 % crossing) and interpolated between
+    samples. It is a difference of times, so a later step gives the same
+    value. NaN for a zero step or if ``y`` never reaches 90 %.
+    """
+    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    target = np.asarray(target, dtype=float)
+    y0 = y[..., 0] if y0 is None else np.asarray(y0, dtype=float)
+    h = target - y0
+    sign = np.where(h < 0, -1.0, 1.0)
+    x = (y - y0[..., None]) * sign[..., None]                # the step made upward
+    size = np.abs(h)
+    start = np.full(size.shape, t[0]) if t.size else np.full(size.shape, np.nan)
+    if r is not None:
+        hi0 = _first_reach(t, x, limits[1] * size, start)
+        start = np.asarray(step_time(t, r, np.where(np.isnan(hi0), t[-1], hi0)), dtype=float)
+        start = np.broadcast_to(start, size.shape)
+    lo = _first_reach(t, x, limits[0] * size, start)
+    hi = _first_reach(t, x, limits[1] * size, start)
+    return _out(np.where(size == 0.0, np.nan, hi - lo), y)
 
 
 def max_abs(t, u):

@@ -14,7 +14,7 @@ from typing import Callable
 import numpy as np
 
 __all__ = ["Metric", "METRICS", "register_metric", "metric_keys", "compute_metrics",
-           "summary_lines"]
+           "metric_units", "summary_lines"]
 
 
 @dataclass(frozen=True)
@@ -23,13 +23,14 @@ class Metric:
     fn: Callable
     reference: str  # "required", "optional" or "none"
     doc: str
+    unit: str = ""  # "Y" stands for the signal's unit ("Y^2 s"), "" for none known
 
 
 #: name -> Metric, filled by block libraries.
 METRICS: dict[str, Metric] = {}
 
 
-def register_metric(name: str, fn: Callable, reference: str, doc: str) -> None:
+def register_metric(name: str, fn: Callable, reference: str, doc: str, unit: str = "") -> None:
     """Make ``name`` usable in ``outputs.metrics``.
 
     Parameters
@@ -40,8 +41,23 @@ def register_metric(name: str, fn: Callable, reference: str, doc: str) -> None:
         Whether the entry must, may or must not name a ``reference``.
     doc : str
         One line for the error messages and the docs.
+    unit : str
+        The value's unit, ``Y`` standing for the signal's (``"Y^2 s"``, ``"%"``).
     """
-    METRICS[name] = Metric(fn, reference, doc)
+    METRICS[name] = Metric(fn, reference, doc, unit)
+
+
+def metric_units(entries: list[dict], signal_unit: Callable[[str], str]) -> dict[str, str]:
+    """The unit of every entry by key: its metric's, ``Y`` replaced by ``signal_unit(signal)``
+    ("" where that is unknown)."""
+    out = {}
+    for key, e in zip(metric_keys(entries), entries):
+        unit = METRICS[e["metric"]].unit
+        if "Y" in unit:
+            y = signal_unit(e["signal"])
+            unit = unit.replace("Y", y) if y else ""
+        out[key] = unit
+    return out
 
 
 def metric_keys(entries: list[dict]) -> list[str]:
@@ -64,9 +80,11 @@ def compute_metrics(entries: list[dict], t, signals: dict) -> dict[str, float]:
 
 
 def summary_lines(finals: list[tuple[str, str]], t, signals: dict,
-                  metrics: dict[str, float]) -> list[str]:
-    """``final LABEL = V`` for each ``(name, label)``, then ``KEY = V`` for each metric."""
+                  metrics: dict[str, float], units: dict[str, str] | None = None) -> list[str]:
+    """``final LABEL = V`` for each ``(name, label)``, then ``KEY = V UNIT`` for each metric."""
     lines = [f"  final {label if label == name else f'{label} ({name})'} = "
              f"{float(np.asarray(signals[name])[-1]):.6g}" for name, label in finals]
-    lines += [f"  {key} = {value:.6g}" for key, value in metrics.items()]
+    units = units or {}
+    lines += [f"  {key} = {value:.6g}" + (f" {units[key]}" if units.get(key) else "")
+              for key, value in metrics.items()]
     return lines
