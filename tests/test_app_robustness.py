@@ -62,13 +62,13 @@ def test_corner_metrics_equal_single_runs(tmp_path):
                         log_every=s["log_every"]).run(seed=s["seed"])
         ise = M.ise(res.t, res["ref.y"] - res["plant.z"])
         assert rep.metrics["ise"][i] == pytest.approx(ise, rel=1e-9)
-        assert rep.metrics["max_abs_delta"][i] == pytest.approx(
+        assert rep.metrics["max_abs"][i] == pytest.approx(
             M.max_abs(res.t, res["stern.y"]), rel=1e-9)
     assert seen == {(a, b) for a in (0.8, 1.2) for b in (0.8, 1.2)}
     row = rep.row()
     assert row["ISE_worst"] == pytest.approx(np.max(rep.metrics["ise"]))
     assert row["max_abs_delta_deg_worst"] == pytest.approx(
-        math.degrees(np.max(rep.metrics["max_abs_delta"])))
+        math.degrees(np.max(rep.metrics["max_abs"])))
 
 
 def test_divergence_is_flagged_on_the_command_line(tmp_path, capsys):

@@ -127,7 +127,10 @@ def test_sweep_table_reproduced_by_a_single_run_from_its_seed(noisy, tmp_path, c
     table = read_table(out / "noisy_dive_sweep.csv")
     names = table[0]
     assert names[:4] == ["variant", "seed", "k.k", "plant.k_Mq"]
-    assert names[6:] == list(metrics.NAMES)
+    cols = metrics.columns(("plant.z", "ref.y", "sat.y"))
+    assert names[6:] == [cols[k] for k in metrics.NAMES]
+    assert names[6:] == ["ise(plant.z)", "iae(plant.z)", "overshoot(plant.z)",
+                         "settling_time(plant.z)", "max_abs(sat.y)", "total_variation(sat.y)"]
     assert len(set(col(table, "seed"))) == 4
     with open(out / "noisy_dive_sweep.csv") as fh:  # seeds are exact in the CSV text
         row = fh.read().splitlines()[3].split(",")
@@ -139,7 +142,7 @@ def test_sweep_table_reproduced_by_a_single_run_from_its_seed(noisy, tmp_path, c
     one = read_table(run_out / "noisy_dive.csv")
     m = metrics.one(col(one, "t"), col(one, "plant.z"), col(one, "ref.y"), col(one, "sat.y"))
     for name in metrics.NAMES:
-        want, got = m[name], float(row[names.index(name)])
+        want, got = m[name], float(row[names.index(cols[name])])
         assert got == pytest.approx(want, rel=1e-12, abs=1e-12, nan_ok=True), name
     meta = json.loads((out / "noisy_dive_sweep.json").read_text())
     assert meta["variants"] == 4 and meta["diverged"] == []
@@ -161,16 +164,17 @@ def test_diverging_variants_are_masked_and_the_others_run(tmp_path, cli):
     assert list(col(table, "diverged")) == [0, 1, 0, 1]
     t_bad = col(table, "t_diverged")
     assert np.isnan(t_bad[[0, 2]]).all() and np.all((t_bad[[1, 3]] > 0.5) & (t_bad[[1, 3]] < 2))
+    cols = metrics.columns(("x.y", "ref.y", "g.y"))
     for name in metrics.NAMES:
-        v = col(table, name)
+        v = col(table, cols[name])
         assert np.isnan(v[[1, 3]]).all() and np.isfinite(v[2]), name
     # the healthy variants have their own numbers: x = exp(k t)
     t = np.linspace(0, 5, 501)
     for i, k in ((0, -1.0), (2, -2.0)):
         x = np.exp(k * t)
-        assert col(table, "iae")[i] == pytest.approx(auv_metrics.iae(t, -x), rel=1e-8)
-    assert col(table, "settling_time")[0] == pytest.approx(np.log(50), abs=1e-3)
-    assert col(table, "settling_time")[2] == pytest.approx(np.log(50) / 2, abs=1e-3)
+        assert col(table, "iae(x.y)")[i] == pytest.approx(auv_metrics.iae(t, -x), rel=1e-8)
+    assert col(table, "settling_time(x.y)")[0] == pytest.approx(np.log(50), abs=1e-3)
+    assert col(table, "settling_time(x.y)")[2] == pytest.approx(np.log(50) / 2, abs=1e-3)
     band = np.load(out / "blowup_sweep_band.npz")
     assert int(band["count"]) == 2 and np.isfinite(band["mean"]).all()
 

@@ -77,8 +77,8 @@ class Report:
     def row(self) -> dict:
         ise, _ = self.worst("ise")
         over, _ = self.worst("overshoot") if self.step else (math.nan, None)
-        dmax, _ = self.worst("max_abs_delta")
-        tv, _ = self.worst("tv_delta")
+        dmax, _ = self.worst("max_abs")
+        tv, _ = self.worst("total_variation")
         return {"diagram": self.diagram, "corners": len(self.diverged),
                 "diverged": int(self.diverged.sum()), "unsettled": self.unsettled,
                 "ISE_worst": ise, "ISE_worst_corner": self.where_worst("ise"),
@@ -87,7 +87,7 @@ class Report:
                 "overshoot_pct_worst": over,
                 "overshoot_worst_corner": self.where_worst("overshoot") if self.step else "",
                 "max_abs_delta_deg_worst": dmax * self.delta_scale(),
-                "max_abs_delta_worst_corner": self.where_worst("max_abs_delta"),
+                "max_abs_delta_worst_corner": self.where_worst("max_abs"),
                 "tv_delta_rad_worst": tv}
 
 

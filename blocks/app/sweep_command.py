@@ -50,12 +50,15 @@ def cmd_sweep(argv) -> int:
     p.add_argument("--restart", action="store_true",
                    help="discard finished chunks of a different sweep in --out")
     p.add_argument("--output", default=None, metavar="B.PORT",
-                   help="signal the metrics judge (default: the auv_plant's z)")
+                   help="signal the metrics judge (default: a library's plant output, e.g. "
+                   "the auv_plant's z, else the first outputs.metrics entry with a reference)")
     p.add_argument("--reference", default=None, metavar="B.PORT",
-                   help="its reference (default: the signal wired to z_d)")
+                   help="its reference (default: the signal wired to a library's set point, "
+                   "e.g. z_d, or that entry's reference)")
     p.add_argument("--control", default=None, metavar="B.PORT",
-                   help="the control of max|delta| and its total variation "
-                   "(default: the signal wired to the plant's delta)")
+                   help="the control of max_abs and total_variation (default: the signal "
+                   "wired to the plant's control input, e.g. delta, else the first "
+                   "outputs.metrics entry without a reference)")
     p.add_argument("--no-plot", action="store_true", help="write no PNGs")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = p.parse_args(argv)

@@ -309,7 +309,9 @@ def run_sweep(df, spec: SweepSpec, out: str | Path, scheduler: str = "auto",
         parts = [store.load(t.index) for t in tasks]
         result = _assemble(plan, signals, parts)
         result.ran, result.resumed, result.scheduler = sorted(ran), sorted(finished), sched
-        result.units = sweep_metrics.units(signal_unit(df, signals[0]), signal_unit(df, signals[2]))
+        result.signal_units = {s: signal_unit(df, s) for s in dict.fromkeys(signals)}
+        result.units = sweep_metrics.units(result.signal_units[signals[0]],
+                                           result.signal_units[signals[2]])
         result.paths = write_outputs(df, result, rs, stem, fingerprint, plot)
     return result
 

@@ -24,7 +24,7 @@ def _fmt(v) -> str:
 def table_csv(result: SweepResult) -> str:
     plan = result.plan
     cols = ["variant", "seed"] + list(plan.values) + ["diverged", "t_diverged"] + \
-        list(sweep_metrics.NAMES)
+        [result.columns[k] for k in sweep_metrics.NAMES]
     lines = [",".join(cols)]
     for i in range(plan.n):
         row = [str(i), str(int(result.seeds[i]))]
@@ -36,13 +36,13 @@ def table_csv(result: SweepResult) -> str:
 
 
 def summary(result: SweepResult) -> dict[str, dict]:
-    """Per metric over the non-diverged variants with a finite value: n, mean, std
-    (sample, ddof=1), min, max."""
+    """Per metric, by its column name, over the non-diverged variants with a finite
+    value: unit, n, mean, std (sample, ddof=1), min, max."""
     out = {}
-    for name, unit in sweep_metrics.METRICS:
+    for name in sweep_metrics.NAMES:
         v = result.metrics[name]
         v = v[np.isfinite(v)]
-        out[name] = {"unit": result.units.get(name, unit), "n": int(v.size),
+        out[result.columns[name]] = {"unit": result.units.get(name, ""), "n": int(v.size),
                      "mean": float(v.mean()) if v.size else float("nan"),
                      "std": float(v.std(ddof=1)) if v.size > 1 else float("nan"),
                      "min": float(v.min()) if v.size else float("nan"),
@@ -82,7 +82,9 @@ def plots(result: SweepResult, title: str) -> dict[str, bytes]:
     ax.plot(b["t"], b["reference"], "k--", lw=1, label=plain(f"{ref_sig} (mean)"))
     if out_sig.rsplit(".", 1)[-1] in DOWNWARD_OUTPUTS:
         ax.invert_yaxis()
+    unit = result.signal_units.get(out_sig, "")
     ax.set_xlabel("t [s]")
+    ax.set_ylabel(plain(f"{out_sig} [{unit}]" if unit else out_sig))
     ax.set_title(plain(f"{title}: {int(b['count'])} of {result.plan.n} variants"
                        f" ({int(result.diverged.sum())} diverged)"), fontsize=10)
     ax.grid(True, alpha=0.3)
@@ -91,12 +93,13 @@ def plots(result: SweepResult, title: str) -> dict[str, bytes]:
     out["band"] = _png(fig)
     fig, axes = plt.subplots(2, 3, figsize=(11, 6))
     for ax, name in zip(axes.flat, sweep_metrics.NAMES):
-        unit = result.units.get(name, "")
         v = result.metrics[name]
         v = v[np.isfinite(v)]
         if v.size:
             ax.hist(v, bins=min(30, max(5, int(np.sqrt(v.size)))), color="C1", alpha=0.8)
-        ax.set_title(f"{name} [{unit}]", fontsize=9)
+        ax.set_title(plain(result.label(name)), fontsize=9)
+        ax.set_xlabel(plain(result.label(name)), fontsize=8)
+        ax.set_ylabel("variants", fontsize=8)
         ax.grid(True, alpha=0.3)
     fig.tight_layout()
     out["hist"] = _png(fig)
@@ -105,11 +108,11 @@ def plots(result: SweepResult, title: str) -> dict[str, bytes]:
         color = rest[0][1] if rest else None
         fig, axes = plt.subplots(2, 3, figsize=(11, 6.5), layout="constrained")
         for ax, name in zip(axes.flat, sweep_metrics.NAMES):
-            unit = result.units.get(name, "")
             v = result.metrics[name]
             sc = ax.scatter(x, v, c=color, s=8, cmap="viridis" if rest else None)
             ax.set_xlabel(plain(xname), fontsize=8)
-            ax.set_title(f"{name} [{unit}]", fontsize=9)
+            ax.set_ylabel(plain(result.label(name)), fontsize=8)
+            ax.set_title(plain(result.label(name)), fontsize=9)
             ax.grid(True, alpha=0.3)
         if rest:
             fig.colorbar(sc, ax=axes, label=plain(rest[0][0]), shrink=0.8)
@@ -141,6 +144,8 @@ def write_outputs(df, result, rs, stem: str, fingerprint: str,
             "seeds": "variant i runs with seed SeedSequence(seed).spawn(n)[i]"
                      ".generate_state(1, uint64)[0] >> 1 (column 'seed')",
             "signals": dict(zip(("output", "reference", "control"), result.signals)),
+            "signal_units": result.signal_units,
+            "columns": {result.columns[k]: k for k in sweep_metrics.NAMES},
             "diverged": [int(i) for i in np.flatnonzero(result.diverged)],
             "summary": stats, "fingerprint": fingerprint, "scheduler": result.scheduler,
             "versions": package_versions(), "files": names,
@@ -169,10 +174,11 @@ def describe(result: SweepResult, df) -> str:
         if bad.size > 10:
             lines.append(f"  ... and {bad.size - 10} more")
     stats = summary(result)
-    lines.append(f"  {'metric':16s} {'n':>6s} {'mean':>12s} {'std':>12s} {'min':>12s} "
-                 f"{'max':>12s}")
+    width = max([16] + [len(name) for name in stats])
+    lines.append(f"  {'metric':{width}s} {'n':>6s} {'mean':>12s} {'std':>12s} {'min':>12s} "
+                 f"{'max':>12s}  unit")
     for name, s in stats.items():
-        lines.append(f"  {name:16s} {s['n']:6d} " + " ".join(
-            f"{s[k]:12.6g}" for k in ("mean", "std", "min", "max")))
+        lines.append(f"  {name:{width}s} {s['n']:6d} " + " ".join(
+            f"{s[k]:12.6g}" for k in ("mean", "std", "min", "max")) + f"  {s['unit']}".rstrip())
     lines.append("wrote " + ", ".join(str(p) for p in result.paths.values()))
     return "\n".join(lines)

@@ -6,16 +6,18 @@ With ``y`` the output, ``r`` the reference and ``u`` the control (see
 * ``ise``, ``iae``: of the tracking error ``e = r - y``;
 * ``overshoot``: percent of the step from ``y[0]`` to the final reference
   ``r[-1]`` (NaN for a step of zero height);
-* ``settling_time``: the 2 % settling time to ``r[-1]`` (NaN if not settled
-  at the last sample);
+* ``settling_time``: the 2 % settling time to ``r[-1]``, from the step (the
+  last change of ``r`` before ``y`` settles; NaN if not settled at the last
+  sample);
 * ``max_abs``: ``max |u|``;  ``total_variation``: the total variation of ``u``.
 
-A block library may give a metric its own name in the sweeps' results and
-files (:func:`rename`, e.g. for what its control is). All are computed on the
-logged samples (every ``log_every``-th step) by the functions of
-:mod:`blocks.batch.measures`, which a library's single-run metrics may also
-use, so a sweep's numbers are those of the same functions applied to a
-single run's CSV.
+Results are keyed by these names (:data:`NAMES`); the files name each
+column after the signal it measures (:func:`columns`), e.g. ``ise(plant.z)``
+or ``max_abs(motor.u)``. All are computed on the logged samples (every
+``log_every``-th step) by the functions of :mod:`blocks.batch.measures`,
+which the single-run metrics (:mod:`blocks.batch.run_metrics`) also use, so
+a sweep's numbers are those of the same functions applied to a single run's
+CSV.
 """
 from __future__ import annotations
 
@@ -23,33 +25,33 @@ import numpy as np
 
 from . import measures as _m
 
-#: (metric, unit) of every metric, in CSV column order; Y is the output's unit, U the control's.
-GENERIC: tuple[tuple[str, str], ...] = (
-    ("ise", "Y^2 s"), ("iae", "Y s"), ("overshoot", "%"),
-    ("settling_time", "s"), ("max_abs", "U"), ("total_variation", "U"))
-#: metric -> its name in results and files (itself unless a library renamed it)
-NAME = {metric: metric for metric, _ in GENERIC}
-#: (name, unit) of every metric as named, in CSV column order
-METRICS: tuple[tuple[str, str], ...] = GENERIC
-NAMES = tuple(m for m, _ in METRICS)
+__all__ = ["GENERIC", "NAMES", "SETTLING_BAND", "columns", "units", "one", "compute"]
+
+#: (metric, unit, signal) of every metric, in CSV column order; in the unit, Y is the
+#: output's unit and U the control's; the signal is the one it is named after
+GENERIC: tuple[tuple[str, str, str], ...] = (
+    ("ise", "Y^2 s", "output"), ("iae", "Y s", "output"), ("overshoot", "%", "output"),
+    ("settling_time", "s", "output"), ("max_abs", "U", "control"),
+    ("total_variation", "U", "control"))
+NAMES = tuple(m for m, _, _ in GENERIC)
 SETTLING_BAND = 0.02
 
 
-def rename(metric: str, name: str) -> None:
-    """Call ``metric`` (one of :data:`GENERIC`) ``name`` in every sweep's results and files."""
-    global METRICS, NAMES
-    if metric not in NAME:
-        raise KeyError(f"no sweep metric {metric!r}")
-    NAME[metric] = name
-    METRICS = tuple((NAME[m], unit) for m, unit in GENERIC)
-    NAMES = tuple(n for n, _ in METRICS)
+def columns(signals) -> dict[str, str]:
+    """Each metric's column name in the files, ``METRIC(SIGNAL)``, for the
+    ``(output, reference, control)`` signals."""
+    by_role = dict(zip(("output", "reference", "control"), signals))
+    return {m: f"{m}({by_role[role]})" for m, _, role in GENERIC}
 
 
 def units(y_unit: str = "", u_unit: str = "") -> dict[str, str]:
-    """Each metric's unit for an output in ``y_unit`` and a control in ``u_unit``."""
+    """Each metric's unit for an output in ``y_unit`` and a control in ``u_unit``
+    ("" where it depends on an unknown unit)."""
     def sub(text):
-        return text.replace("Y", y_unit or "1").replace("U", u_unit or "1")
-    return {name: sub(unit) for name, unit in METRICS}
+        if ("Y" in text and not y_unit) or ("U" in text and not u_unit):
+            return ""
+        return text.replace("Y", y_unit).replace("U", u_unit)
+    return {m: sub(unit) for m, unit, _ in GENERIC}
 
 
 def one(t, y, r, u) -> dict[str, float]:
@@ -59,15 +61,14 @@ def one(t, y, r, u) -> dict[str, float]:
     e = r - y
     target = float(r[-1])
     with np.errstate(all="ignore"):
-        values = {"ise": _m.ise(t, e), "iae": _m.iae(t, e),
-                  "overshoot": _m.overshoot(t, y, target),
-                  "settling_time": _m.settling_time(t, y, target, band=SETTLING_BAND),
-                  "max_abs": _m.max_abs(t, u), "total_variation": _m.total_variation(t, u)}
-    return {NAME[m]: v for m, v in values.items()}
+        return {"ise": _m.ise(t, e), "iae": _m.iae(t, e),
+                "overshoot": _m.overshoot(t, y, target),
+                "settling_time": _m.settling_time(t, y, target, band=SETTLING_BAND, r=r),
+                "max_abs": _m.max_abs(t, u), "total_variation": _m.total_variation(t, u)}
 
 
 def compute(t, y, r, u) -> dict[str, np.ndarray]:
-    """Every metric of :data:`METRICS` by name: arrays of one value per variant.
+    """Every metric of :data:`NAMES`: arrays of one value per variant.
 
     ``y``, ``r`` and ``u`` are (T,) for one run or (N, T) for N variants.
     A variant whose signals are not all finite gets NaN everywhere.
