@@ -156,7 +156,10 @@ def test_recovers_the_lqr_gain(lqr, tmp_path, cli):
     assert res.best["values"][0] == pytest.approx(R * k_star / B, rel=1e-3)
     meta = json.loads((tmp_path / "out" / "optimize.json").read_text())
     assert meta["best"]["params"]["ctrl.k"] == k
-    assert meta["best"]["set"] == f"--set ctrl.k={k!r}"
+    from blocks.batch.optimize_report import shortest
+    printed = shortest(k)   # the fewest digits within 1e-9 of k
+    assert meta["best"]["set"] == f"--set ctrl.k={printed!r}"
+    assert abs(printed - k) <= 1e-9 * abs(k) and len(repr(printed)) <= len(repr(k))
     fragment = (tmp_path / "out" / "optimize_best.yaml").read_text()
     import yaml
     assert yaml.safe_load(fragment) == {"blocks": {"ctrl": {"k": k}}}

@@ -13,8 +13,9 @@ syntax tree; nothing is passed to :func:`eval`) of
   ``ise iae itae rms energy tv maxabs mean final`` (``final(x)`` is the
   last sample), and of a response ``y`` and its reference ``r``:
   ``overshoot(y, r)`` (percent of the step from ``y[0]`` to ``r[-1]``) and
-  ``settling(y, r[, band])`` (2 % by default; the run's length if ``y``
-  has not settled at the end, so that a cost stays finite);
+  ``settling(y, r[, band])`` (2 % by default, from the step: the last
+  change of ``r`` before ``y`` settles; the run's length if ``y`` has not
+  settled at the end, so that a cost stays finite);
 * the bare metric names, which apply to the default signals: ``Y`` the
   tracked output, ``R`` its reference (``--track Y:R``) and ``U`` the
   actuator (``--actuator U``): ``ISE IAE ITAE RMS`` of ``R - Y``,
@@ -347,7 +348,7 @@ class _Env:
         if name == "overshoot":
             return np.asarray(_m.overshoot(t, y, target), dtype=float)
         band = self.scalar(args[2], nodes[2], "--cost: settling()") if len(args) > 2 else 0.02
-        ts = np.asarray(_m.settling_time(t, y, target, band=band), dtype=float)
+        ts = np.asarray(_m.settling_time(t, y, target, band=band, r=r), dtype=float)
         # not settled at the end: the run's length (a zero step stays NaN)
         unsettled = np.isnan(ts) & (np.abs(target - y[..., 0]) > 0)
         return np.where(unsettled, t[-1] - t[0], ts)

@@ -19,6 +19,10 @@ from ..core.io.results import package_versions
 
 FILES = {"history": "optimize_history.csv", "convergence_png": "optimize_convergence.png",
          "best": "optimize_best.yaml", "json": "optimize.json"}
+#: a value within this fraction of its range from a bound is at the bound (a warning)
+AT_BOUND = 1e-6
+#: what is printed is the shortest number within this relative distance of the value
+PRINT_REL = 1e-9
 
 
 def _num(v) -> str:
@@ -40,18 +44,89 @@ def history_csv(result) -> str:
     return buf.getvalue()
 
 
+def shortest(v: float, rel: float = PRINT_REL) -> float:
+    """The number of fewest significant digits within ``rel * |v|`` of ``v``
+    (``299.99999999999994`` -> ``300.0``); ``v`` itself if none is shorter."""
+    v = float(v)
+    if not np.isfinite(v) or v == 0.0:
+        return v
+    for digits in range(1, 18):
+        x = float(f"{v:.{digits}g}")
+        if abs(x - v) <= rel * abs(v):
+            return x
+    return v
+
+
+def at_bound(param, v: float) -> str | None:
+    """``"lower"`` or ``"upper"`` if ``v`` is within :data:`AT_BOUND` of ``param``'s
+    range (in its search scale, log or linear) from that bound, else None."""
+    u = float(param.to_unit(float(v)))
+    if u <= AT_BOUND:
+        return "lower"
+    if u >= 1.0 - AT_BOUND:
+        return "upper"
+    return None
+
+
+def snapped(param, v: float) -> float:
+    """``v``, or the bound itself when ``v`` is within :data:`PRINT_REL` of the range
+    from it (``299.99999999999994`` of ``5:300:log`` is 300)."""
+    v = float(v)
+    span = abs(param.high - param.low)
+    for bound in (param.low, param.high):
+        if abs(v - bound) <= PRINT_REL * max(span, abs(bound)):
+            return float(bound)
+    return v
+
+
+def shown(param, v: float) -> float:
+    """``v`` as printed: the bound when :func:`snapped` to it, else :func:`shortest`,
+    kept within the bounds."""
+    v = float(v)
+    if snapped(param, v) != v:
+        return snapped(param, v)
+    return float(min(max(shortest(v), param.low), param.high))
+
+
+def printed_params(result) -> dict[str, float]:
+    """The best parameters as printed (:func:`shown`): short, within 1e-9 of the values."""
+    if result.best is None:
+        return {}
+    return {p.target: shown(p, v) for p, v in zip(result.problem.params, result.best["x"])}
+
+
+def bound_warnings(result) -> list[str]:
+    """One warning per best parameter at a bound of its search range."""
+    if result.best is None:
+        return []
+    out = []
+    for p, v in zip(result.problem.params, result.best["x"]):
+        side = at_bound(p, v)
+        if side:
+            bound = p.low if side == "lower" else p.high
+            out.append(f"{p.target} = {shown(p, v)!r} is at the {side} bound of its range "
+                       f"{p.low:g}:{p.high:g}: the best value may lie beyond it; widen "
+                       f"--param {p.target}=LOW:HIGH past {bound:g}")
+    return out
+
+
 def set_options(result) -> str:
-    return " ".join(f"--set {k}={v!r}" for k, v in result.best_params.items())
+    """``--set B.P=V`` for every best parameter, as printed (:func:`printed_params`)."""
+    return " ".join(f"--set {k}={v!r}" for k, v in printed_params(result).items())
 
 
 def best_yaml(result) -> str:
-    """The best parameters as a diagram fragment (full precision)."""
+    """The best parameters as a diagram fragment (full precision, so that it reproduces
+    the best cost, but a value at a bound is the bound; the comment's ``--set`` options
+    are rounded as printed)."""
     if result.best is None:
         return "# divesim optimize: no candidate had a finite cost\nblocks: {}\n"
     from ..core.model.parameters import PREFIX
     named: dict[str, float] = {}
     by_block: dict[str, dict] = {}
+    params = {p.target: p for p in result.problem.params}
     for target, v in result.best_params.items():
+        v = snapped(params[target], v)
         block, param = target.split(".")
         if block == PREFIX:
             named[param] = v
@@ -111,9 +186,10 @@ def summary(result) -> dict:
         "status": result.status,
         "best": None if best is None else {
             "cost": float(best["values"][0]), "eval": int(best["eval"]),
-            "params": result.best_params,
+            "params": result.best_params, "printed": printed_params(result),
             "parts": {k: float(v) for k, v in zip(cols, best["values"][1:])},
             "set": set_options(result)},
+        "warnings": bound_warnings(result),
         "evaluations": len(result.history), "computed": result.computed,
         "from_cache": result.cached, "batches": result.batches,
         "differential_evolution": result.de, "polish": result.polish,
@@ -164,10 +240,11 @@ def describe(result) -> str:
     else:
         lines.append(f"best cost {result.best['values'][0]:.8g} (evaluation "
                      f"{result.best['eval']})")
-        for k, v in result.best_params.items():
-            lines.append(f"  {k} = {v:.8g}")
+        for k, v in printed_params(result).items():
+            lines.append(f"  {k} = {v!r}")
         for k, v in zip(prob.columns(), result.best["values"][1:]):
             lines.append(f"  {k:32s} {v:.6g}")
         lines.append(f"apply with: {set_options(result)}")
+        lines += [f"warning: {w}" for w in bound_warnings(result)]
     lines.append("wrote " + ", ".join(str(p) for p in result.paths.values()))
     return "\n".join(lines)
