@@ -385,3 +385,53 @@ def test_user_errors_exit_2(lqr, tmp_path, cli, args, expect):
     assert "Traceback" not in err
     for text in expect:
         assert text in err, err
+
+
+# ---------------------------------------------------------------- at a bound
+MOTOR = """
+name: motor
+blocks:
+  ref:   {type: step, t_step: 0.5, initial: 0.0, final: 1.0}
+  err:   {type: sum, signs: "+-"}
+  pid:   {type: pid, kp: 100.0, ki: 200.0, kd: 10.0}
+  sat:   {type: saturation, lower: -24.0, upper: 24.0}
+  motor: {type: state_space, A: [[-10.0, 1.0], [-0.02, -2.0]], B: [[0.0], [2.0]],
+          C: [[1.0, 0.0]], D: [[0.0]]}
+wires:
+  - ref.y -> err.u1
+  - motor.y -> err.u2
+  - err.y -> pid.e
+  - pid.y -> sat.u
+  - sat.y -> motor.u
+simulation: {t_end: 3, dt: 0.001, solver: rk4}
+"""
+
+
+def test_a_best_value_at_a_bound_warns_and_prints_the_bound(tmp_path, cli):
+    """The ISE falls with kp up to 300: the search ends at the bound of 5:300:log, where
+    exp(log 5 + (log 300 - log 5)) is 299.99999999999994; 300.0 is printed."""
+    path = tmp_path / "motor.yaml"
+    path.write_text(MOTOR)
+    code, out, err = cli("optimize", path, "--param", "pid.kp=5:300:log", "--track",
+                         "motor.y:ref.y", "--cost", "ISE", "--popsize", "5", "--maxiter", "5",
+                         "--scheduler", "none", "--out", tmp_path / "o", "--no-progress")
+    assert code == 0, err
+    assert "apply with: --set pid.kp=300.0\n" in out and "299.99" not in out
+    assert "warning: pid.kp = 300.0 is at the upper bound of its range 5:300" in out
+    meta = json.loads((tmp_path / "o" / "optimize.json").read_text())
+    assert meta["best"]["set"] == "--set pid.kp=300.0" and len(meta["warnings"]) == 1
+    assert "kp: 300.0" in (tmp_path / "o" / "optimize_best.yaml").read_text()
+
+
+def test_printed_values_are_short_and_within_1e_9():
+    from blocks.batch.optimize import Tuned
+    from blocks.batch.optimize_report import at_bound, shortest, shown
+    assert shortest(299.99999999999994) == 300.0
+    assert shortest(1.2345678912345) == 1.2345678912345 or \
+        abs(shortest(1.2345678912345) - 1.2345678912345) <= 1e-9 * 1.2345678912345
+    assert shortest(0.1 + 0.2) == 0.3 and shortest(-2.5000000000001) == -2.5
+    p = Tuned("pid", "kp", 5.0, 300.0)
+    assert at_bound(p, 300.0) == "upper" and at_bound(p, 5.0 + 1e-4) == "lower"
+    assert at_bound(p, 299.99) is None and at_bound(p, 150.0) is None
+    assert shown(p, 299.99999999999994) == 300.0 and shown(p, 123.456789012345) == 123.456789
+    assert shown(p, 5.0 - 1e-14) == 5.0
