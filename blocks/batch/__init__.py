@@ -3,7 +3,8 @@
 ``variants`` reads sweep specifications and builds the variants (one array
 value per swept float parameter, one seed per variant), ``batch`` runs them
 in chunks (in-process or on dask.distributed) and writes the results,
-``sweep_metrics`` computes the step-response metrics, and ``sweep_check``
+``sweep_metrics`` computes the step-response metrics, ``run_metrics`` registers the
+generic single-run metrics of ``outputs.metrics`` (any diagram has them), and ``sweep_check``
 registers a diagram's ``sweep:`` section and its check (``divesim sweep``
 itself is ``blocks/app/sweep_command.py``).
 """

@@ -1,5 +1,6 @@
 """Which signals a sweep measures: the output, the reference and the control of
-its metrics, chosen by the user or found from the wiring, and their units."""
+its metrics, chosen by the user, found from the wiring of a library's plant or
+from the diagram's ``outputs.metrics``, and their units."""
 from __future__ import annotations
 
 from ..core.errors import UserError, did_you_mean
