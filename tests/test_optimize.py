@@ -427,8 +427,8 @@ def test_printed_values_are_short_and_within_1e_9():
     from blocks.batch.optimize import Tuned
     from blocks.batch.optimize_report import at_bound, shortest, shown
     assert shortest(299.99999999999994) == 300.0
-    assert shortest(1.2345678912345) == 1.2345678912345 or \
-        abs(shortest(1.2345678912345) - 1.2345678912345) <= 1e-9 * 1.2345678912345
+    assert shortest(1.23456789012) == 1.23456789      # 1.2345679 is 8e-9 away: too far
+    assert shortest(math.pi) == 3.141592654 and shortest(1e-300) == 1e-300
     assert shortest(0.1 + 0.2) == 0.3 and shortest(-2.5000000000001) == -2.5
     p = Tuned("pid", "kp", 5.0, 300.0)
     assert at_bound(p, 300.0) == "upper" and at_bound(p, 5.0 + 1e-4) == "lower"
