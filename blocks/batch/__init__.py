@@ -3,12 +3,14 @@
 ``variants`` reads sweep specifications and builds the variants (one array
 value per swept float parameter, one seed per variant), ``batch`` runs them
 in chunks (in-process or on dask.distributed) and writes the results,
-``sweep_metrics`` computes the step-response metrics, and ``sweep_check``
+``sweep_metrics`` computes the step-response metrics, ``run_metrics`` registers the
+generic single-run metrics of ``outputs.metrics`` (any diagram has them), and ``sweep_check``
 registers a diagram's ``sweep:`` section and its check (``divesim sweep``
 itself is ``blocks/app/sweep_command.py``).
 """
 import importlib
 
+from . import run_metrics  # noqa: F401  (registers the generic metrics of outputs.metrics)
 from . import sweep_check  # noqa: F401  (registers the sweep: section check)
 
 #: exported name -> its module; imported on first use, so that a library importing
