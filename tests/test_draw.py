@@ -99,7 +99,8 @@ def test_a_subsystem_is_one_box_or_expanded_in_a_frame(tmp_path, cli):
     lay, frames = draw(diagram)
     assert set(lay.nodes) == {"ref", "auto", "g"} and frames == {}
     assert lay.nodes["auto"].kind == "subsystem"
-    assert lay.nodes["auto"].inputs == ["e.u1", "e.u2"] and lay.nodes["auto"].outputs == ["k.y"]
+    # the subsystem's ports carry its declared names
+    assert lay.nodes["auto"].inputs == ["r", "y"] and lay.nodes["auto"].outputs == ["u"]
     assert overlaps(lay) == [] and len(lay.edges) == 3
     lay, frames = draw(diagram, expand=True)
     check_geometry(lay, diagram)

@@ -52,14 +52,27 @@ def graph(diagram, expand: bool = False) -> tuple[list[Node], list[Edge], dict[s
         src, dst = owner(w.src[0]), owner(w.dst[0])
         if src == dst and src != w.src[0]:
             continue  # inside a collapsed subsystem
-        sport = w.src[1] if src == w.src[0] else f"{w.src[0][len(src) + 1:]}.{w.src[1]}"
-        dport = w.dst[1] if dst == w.dst[0] else f"{w.dst[0][len(dst) + 1:]}.{w.dst[1]}"
+        sport = w.src[1] if src == w.src[0] else port_label(diagram, src, w.src, "out")
+        dport = w.dst[1] if dst == w.dst[0] else port_label(diagram, dst, w.dst, "in")
         if sport not in nodes[src].outputs:
             nodes[src].outputs.append(sport)
         if dport not in nodes[dst].inputs:
             nodes[dst].inputs.append(dport)
         edges.append(Edge(src, sport, dst, dport))
     return list(nodes.values()), edges, (groups if expand else {})
+
+
+def port_label(diagram, sub: str, leaf: tuple[str, str], kind: str) -> str:
+    """The name a collapsed subsystem ``sub`` declares for the leaf port ``leaf`` (its
+    inport or outport), else the leaf's path inside it."""
+    ports = diagram.subsystems.get(sub)
+    ref = f"{leaf[0]}.{leaf[1]}"
+    if kind == "out":
+        names = [p for p, r in getattr(ports, "outputs", {}).items() if r == ref]
+    else:
+        names = [p for p, ts in getattr(ports, "inputs", {}).items()
+                 if any(t == ref for t, _ in ts)]
+    return names[0] if names else ref[len(sub) + 1:]
 
 
 def frames(lay: Layout, groups: dict[str, list[str]], pad: float = 10.0) -> dict:

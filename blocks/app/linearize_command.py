@@ -156,6 +156,8 @@ def _diagram(df, args, at) -> int:
     from ..core.analysis import stability
     from ..core.analysis.loops import feedback_loops, loop_of
     from ..core.analysis.surrogate import for_analysis
+    args.input, args.output, args.open = (_point(df.diagram, n)
+                                          for n in (args.input, args.output, args.open))
     diagram, swapped = for_analysis(df.diagram)
     for note in swapped:
         print(note)
@@ -251,3 +253,16 @@ def _write(args, data, channel, bode_title, bode_channel, margins, step_title, y
                                         bode_title, bode_channel, margins))
     if args.step:
         write_bytes(args.step, step_png(channel, step_title, ylabel))
+
+
+def _point(diagram, name: str | None) -> str | None:
+    """A linearisation point, a subsystem's port (``speed.r``, ``speed.u``) as the leaf port
+    it stands for: the one leaf input an inport feeds, the leaf output of an outport."""
+    if name is None:
+        return None
+    path, _, port = name.strip().rpartition(".")
+    sub = diagram.subsystems.get(path)
+    targets = getattr(sub, "inputs", {}).get(port, [])
+    if len(targets) == 1:
+        return targets[0][0]
+    return diagram.signal(name)

@@ -16,6 +16,7 @@ from ..core.util.phases import phase
 from ..core.io.plot import default_panels, figure_png, panel_signals
 from ..core.io.results import expected_size, write_run
 from ..core.io.resultset import ResultSet
+from ..core.model.diagram import with_aliases
 from ..core.run.simulator import Simulator
 from ..core.analysis.metric_table import METRICS, compute_metrics, summary_lines
 
@@ -36,14 +37,17 @@ CHECKS = _registry.CHECKS
 
 def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
     sim = df.simulation
-    ports = [f"{name}.{q.name}" for name, blk in df.diagram.blocks.items() for q in blk.outputs]
+    # a subsystem's ports name signals too (aliases, resolved when logging)
+    ports = df.diagram.signal_names()
     # plot panels, finals and metrics are checked before anything runs
     panels_for(df, ports)
     _check_outputs(df, ports)
     log = df.outputs.get("log", "all")
     log = None if log == "all" else list(log)
     if log is not None:
-        log.extend(s for s in wanted_signals(df) if s not in log)
+        log = [df.diagram.signal(s) for s in log]
+        log.extend(df.diagram.signal(s) for s in wanted_signals(df))
+        log = list(dict.fromkeys(log))
     try:
         simulator = Simulator(df.diagram, sim["dt"], sim["t_end"], sim["solver"], log,
                               sim["log_every"], lanes=lanes,
@@ -203,10 +207,12 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
             result = sim.run(seed=int(df.simulation["seed"]), progress=progress, stream=npz)
         t_write = time.perf_counter()
         extra = {}
+        signals = with_aliases(result.signals, df.diagram.aliases)  # no new log columns
         if plot:
-            panels = panels_for(df, result.names)
-            extra[f"{stem}.png"] = figure_png(result.t, result.signals, panels, stem)
-        metrics = compute_metrics(df.outputs.get("metrics", []), result.t, result.signals)
+            panels = (panels_for(df, list(signals)) if df.outputs.get("plot")
+                      else default_panels(result.names))
+            extra[f"{stem}.png"] = figure_png(result.t, signals, panels, stem)
+        metrics = compute_metrics(df.outputs.get("metrics", []), result.t, signals)
         meta = {"diagram": df.path, "diagram_sha256": df.sha256,
                 "t_end": df.simulation["t_end"], "log_every": df.simulation["log_every"],
                 "backend": df.simulation.get("backend", "python"),
@@ -218,6 +224,6 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         lines.append("checks: as in an earlier run of this same diagram and code, read from "
                      "the cache (divesim check runs them again)")
     lines.append(f"ran {stem} ({df.path}): {result.t.size} samples to t = {result.t[-1]:g} s")
-    lines += summary_lines(finals_for(df), result.t, result.signals, metrics)
+    lines += summary_lines(finals_for(df), result.t, signals, metrics)
     lines.append("wrote " + ", ".join(str(p) for p in paths.values()))
     return "\n".join(lines)

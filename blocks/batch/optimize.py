@@ -295,7 +295,9 @@ def problem(dfs, params: list[Tuned], cost, corners: list[Axis] = (), over: str 
         for s in c.signals():
             if s not in names:
                 raise UserError(f"--cost: no signal '{s}' in {df.path}{did_you_mean(s, names)}")
+        # a subsystem's port (an alias) names its leaf signal
         chosen = {"output": ys, "reference": rs, "control": actuator}
+        chosen = {k: v and df.diagram.signal(v) for k, v in chosen.items()}
         for key, opt in (("output", "--track"), ("reference", "--track"),
                          ("control", "--actuator")):
             if chosen[key] and chosen[key] not in names:

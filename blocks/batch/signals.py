@@ -31,8 +31,8 @@ def metric_signals(df, chosen: dict | None = None,
     One that cannot be inferred is an error if it is in ``need`` (``options``
     names the option that gives it, for the message), else None.
     """
-    chosen = {k: v for k, v in (chosen or {}).items() if v}
     diagram = df.diagram
+    chosen = {k: diagram.signal(v) for k, v in (chosen or {}).items() if v}  # aliases too
     names = diagram.compile().signal_names
     src = _wire_sources(diagram)
     plant = next((b for b in diagram.blocks.values() if b.type_name in PLANTS), None)

@@ -135,6 +135,8 @@ def flatten(diagram: Diagram, data: dict, locs: dict, file: str, base: tuple = (
                                     f"({subs[db].file}) has no inport '{dp}'"
                                     f"{did_you_mean(dp, subs[db].inputs)}", loc)
                 wired.add((db, dp))
+                if source is not None:  # the inport names the signal it reads
+                    diagram.aliases[f"{prefix}{db}.{dp}"] = source
                 targets = [t for t, _ in subs[db].inputs[dp]]
             else:
                 targets = [prefix + dst.strip()]
@@ -195,6 +197,8 @@ def _subsystem(diagram, name, spec, env, locs, file, base, prefix) -> Ports:
     ports = flatten(diagram, child, locs, child[FILE], base + ("blocks", name, EMBED),
                     f"{prefix}{name}.", given)
     diagram.subsystems[prefix + name] = ports
+    for port, ref in ports.outputs.items():  # an outport names its leaf signal
+        diagram.aliases[f"{prefix}{name}.{port}"] = ref
     return ports
 
 

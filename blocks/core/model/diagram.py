@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from .block import Block
 from ..errors import DiagramError, Loc, did_you_mean, shorten
 
-__all__ = ["Wire", "split_port", "Diagram", "DefaultInput", "Schedule"]
+__all__ = ["Wire", "split_port", "Diagram", "DefaultInput", "Schedule", "with_aliases"]
 
 
 @dataclass(frozen=True)
@@ -51,6 +51,17 @@ class Diagram:
         self.block_locs: dict[str, Loc] = {}
         #: flattened subsystems by path: their interface (blocks.core.load.subsystems.Ports)
         self.subsystems: dict[str, object] = {}
+        #: other names of signals, e.g. a subsystem's ports: ``speed.u`` -> ``speed.sat.y``
+        self.aliases: dict[str, str] = {}
+
+    def signal(self, name: str) -> str:
+        """The signal ``name`` stands for: an alias's target, else ``name`` itself."""
+        return self.aliases.get(name.strip(), name) if isinstance(name, str) else name
+
+    def signal_names(self) -> list[str]:
+        """Every output port's ``block.port``, then the aliases."""
+        ports = [f"{b.name}.{p.name}" for b in self.blocks.values() for p in b.outputs]
+        return ports + [a for a in self.aliases if a not in ports]
 
     def add(self, block: Block, loc: Loc | None = None) -> Block:
         if block.name in self.blocks:
@@ -70,6 +81,13 @@ class Diagram:
 
     def compile(self) -> "Schedule":
         return Schedule(self)
+
+
+def with_aliases(signals: dict, aliases: dict) -> dict:
+    """``signals`` plus one entry per alias whose target it holds (the same arrays)."""
+    out = dict(signals)
+    out.update({a: signals[t] for a, t in aliases.items() if t in signals and a not in signals})
+    return out
 
 
 class DefaultInput(Block):
