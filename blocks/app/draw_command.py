@@ -1,7 +1,7 @@
 """``divesim draw FILE [-o out.svg|png] [--expand]``: a picture of a block diagram.
 
 Blocks are boxes with their name, type and port names; wires are arrows
-(feedback runs back below the boxes); a subsystem (its leaves are named
+(feedback runs back below its row); a subsystem (its leaves are named
 ``SUB.BLOCK`` once flattened) is one box with the ports its wires cross,
 or, with ``--expand``, its blocks inside a dashed frame. The layout is
 :mod:`blocks.app.layout`; SVG is written directly, PNG through matplotlib.
@@ -15,7 +15,7 @@ from pathlib import Path
 from .commands import add_diagram_args, command, load_diagram
 from ..core.errors import UserError
 from ..core.io.plot import plain
-from .layout import Edge, Layout, Node, layout
+from .layout import CHAR_W, MARGIN, Edge, Layout, Node, layout
 
 
 def escape(text: str) -> str:
@@ -76,27 +76,45 @@ def port_label(diagram, sub: str, leaf: tuple[str, str], kind: str) -> str:
 
 
 def frames(lay: Layout, groups: dict[str, list[str]], pad: float = 10.0) -> dict:
-    """The dashed frame (x, y, w, h) around each expanded subsystem's boxes."""
+    """The dashed frame (x, y, w, h) around each expanded subsystem's boxes, by its label:
+    the path, or ``PATH (1/2)``... when its boxes are in more than one row."""
     out = {}
     for path, members in sorted(groups.items(), key=lambda kv: -kv[0].count(".")):
         boxes = [lay.nodes[m] for m in members if m in lay.nodes]
-        if not boxes:
-            continue
+        rows = sorted({b.row for b in boxes})
         depth = 1 + max(0, 2 - path.count("."))
-        x0 = min(b.x for b in boxes) - pad * depth
-        y0 = min(b.y for b in boxes) - pad * depth - FONT
-        x1 = max(b.x + b.w for b in boxes) + pad * depth
-        y1 = max(b.y + b.h for b in boxes) + pad * depth
-        out[path] = (x0, y0, x1 - x0, y1 - y0)
+        for k, r in enumerate(rows):
+            part = [b for b in boxes if b.row == r]
+            x0 = min(b.x for b in part) - pad * depth
+            y0 = min(b.y for b in part) - pad * depth - FONT
+            x1 = max(b.x + b.w for b in part) + pad * depth
+            y1 = max(b.y + b.h for b in part) + pad * depth
+            label = path if len(rows) == 1 else f"{path} ({k + 1}/{len(rows)})"
+            out[label] = (x0, y0, x1 - x0, y1 - y0)
     return out
+
+
+TITLE_H = 24.0  # the band above the picture that holds the title
+
+
+def title_width(title: str) -> float:
+    """The width the title takes (bold 14 px)."""
+    return 20 + 8.6 * len(title)
+
+
+def label_boxes(lay: Layout, boxes: dict) -> list[tuple[str, tuple]]:
+    """The (text, (x, y, w, h)) of every frame label, as drawn (for tests)."""
+    return [(p, (x + 4, y + 1, 4 + CHAR_W * len(p), FONT + 2)) for p, (x, y, _, _) in
+            boxes.items()]
 
 
 def svg(lay: Layout, title: str, boxes: dict | None = None) -> str:
     """The layout as an SVG document."""
     boxes = boxes or {}
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{lay.width:.0f}" '
-           f'height="{lay.height + 24:.0f}" viewBox="0 -24 {lay.width:.0f} '
-           f'{lay.height + 24:.0f}" font-family="DejaVu Sans, Arial, sans-serif" '
+    width = max(lay.width, title_width(title))
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0f}" '
+           f'height="{lay.height + TITLE_H:.0f}" viewBox="0 -{TITLE_H:.0f} {width:.0f} '
+           f'{lay.height + TITLE_H:.0f}" font-family="DejaVu Sans, Arial, sans-serif" '
            f'font-size="{FONT}">',
            '<defs><marker id="arrow" viewBox="0 0 10 10" refX="10" refY="5" markerWidth="7" '
            'markerHeight="7" orient="auto-start-reverse"><path d="M 0 0 L 10 5 L 0 10 z" '
@@ -140,10 +158,11 @@ def png(lay: Layout, title: str, boxes: dict | None = None, dpi: int = 100) -> b
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.patches import FancyBboxPatch, Rectangle
-    fig = plt.figure(figsize=(lay.width / dpi, (lay.height + 24) / dpi), dpi=dpi)
+    width = max(lay.width, title_width(title))
+    fig = plt.figure(figsize=(width / dpi, (lay.height + TITLE_H) / dpi), dpi=dpi)
     ax = fig.add_axes([0, 0, 1, 1])
-    ax.set_xlim(0, lay.width)
-    ax.set_ylim(lay.height, -24)
+    ax.set_xlim(0, width)
+    ax.set_ylim(lay.height, -TITLE_H)
     ax.axis("off")
     pt = 72.0 / dpi  # font sizes in points for pixel sizes
     ax.text(10, -6, plain(title), fontsize=14 * pt, fontweight="bold")
@@ -177,10 +196,18 @@ def png(lay: Layout, title: str, boxes: dict | None = None, dpi: int = 100) -> b
 
 
 def draw(diagram, expand: bool = False) -> tuple[Layout, dict]:
-    """The layout of ``diagram`` and its subsystem frames."""
+    """The layout of ``diagram`` and its subsystem frames, all inside the picture."""
     nodes, edges, groups = graph(diagram, expand)
     lay = layout(nodes, edges)
-    return lay, frames(lay, groups)
+    boxes = frames(lay, groups)
+    if boxes:
+        x0 = min(x for x, _, _, _ in boxes.values())
+        y0 = min(y for _, y, _, _ in boxes.values())
+        lay.shift(max(0.0, MARGIN / 2 - x0), max(0.0, MARGIN / 2 - y0))
+        boxes = frames(lay, groups)
+        lay.width = max([lay.width] + [x + w + MARGIN / 2 for x, _, w, _ in boxes.values()])
+        lay.height = max([lay.height] + [y + h + MARGIN / 2 for _, y, _, h in boxes.values()])
+    return lay, boxes
 
 
 @command("draw", "draw a diagram as SVG or PNG: blocks, ports and wires (feedback runs back)")

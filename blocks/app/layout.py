@@ -1,25 +1,43 @@
 """A layered (Sugiyama-style) layout of a block diagram, with orthogonal wires.
 
-Steps: feedback edges are the back edges of a depth-first search from the
-sources (so a loop's return wire is the one that goes back); blocks get
-layers by the longest forward path; a few barycentre sweeps order each
-layer; boxes are sized by their text and stacked per layer. A wire between
-neighbouring layers runs in the channel between them; a wire that skips
-layers runs along a lane above the boxes, and a feedback wire along a lane
-below them, back to the left of its target: feedback visibly runs back.
-All lengths are in pixels.
+Steps:
+
+1. feedback edges are the back edges of a depth-first search from the
+   sources (so a loop's return wire is the one that goes back);
+2. blocks get layers by the longest forward path (a source sits just before
+   its first consumer);
+3. barycentre sweeps order each layer, keeping the order with the fewest
+   crossings between neighbouring layers;
+4. the layers (columns) are wrapped into rows when one row would be wider
+   than 3:1, as many as bring the picture nearest 3:2 (a long cascade
+   becomes a few rows, not one strip); the blocks of a subsystem stay next
+   to each other in their column, so that its frame holds only them.
+
+Every wire is routed on its own tracks: each vertical run has its own slot in
+the channel between two columns, each horizontal run its own lane in the gap
+between rows. A wire between neighbouring columns runs in their channel; one
+that skips columns along a lane above its row; a feedback wire along a lane
+below its row, back to the left of its target (feedback visibly runs back);
+a wire to another row leaves along a lane below its row and, unless that row
+is the next one, climbs or descends in a corridor at the side. All lengths
+are in pixels; y grows downwards.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 CHAR_W = 7.2  # width of one character of the 12 px font
 PORT_H = 18.0  # vertical space per port
 MARGIN = 30.0
-LAYER_GAP = 70.0  # horizontal gap between layers (the wire channel)
-ROW_GAP = 30.0  # vertical gap between boxes of one layer
-LANE_GAP = 14.0  # between lanes of long wires
+LAYER_GAP = 70.0  # the least horizontal gap between columns (a wire channel)
+SLOT = 7.0  # between vertical runs in one channel
+ROW_GAP = 30.0  # vertical gap between boxes of one column
+LANE_GAP = 12.0  # between horizontal lanes of a gap (and corridors)
 HEAD, FOOT = 22.0, 20.0  # room for the name above the ports and the type below
+ASPECT = 1.5  # the width:height the row wrapping aims at...
+WIDEST = 3.0  # ...once a picture is wider than this (fewer rows are kept if they fit)
+MIN_ROW = 3  # columns in a row at the least (a short chain stays one row)
 
 
 @dataclass
@@ -30,6 +48,7 @@ class Node:
     inputs: list[str]
     outputs: list[str]
     layer: int = 0
+    row: int = 0
     x: float = 0.0
     y: float = 0.0
     w: float = 0.0
@@ -59,10 +78,20 @@ class Edge:
 
 @dataclass
 class Layout:
+    """Placed boxes and routed wires; ``rows`` is the number of rows of columns."""
     nodes: dict[str, Node]
     edges: list[Edge]
     width: float
     height: float
+    rows: int = 1
+
+    def shift(self, dx: float, dy: float) -> None:
+        """Move everything by (dx, dy) (the size grows to keep the origin's margin)."""
+        for n in self.nodes.values():
+            n.x, n.y = n.x + dx, n.y + dy
+        for e in self.edges:
+            e.points = [(x + dx, y + dy) for x, y in e.points]
+        self.width, self.height = self.width + dx, self.height + dy
 
 
 def _feedback_edges(names: list[str], succ: dict[str, list[str]], sources: list[str]) -> set:
@@ -88,26 +117,60 @@ def _feedback_edges(names: list[str], succ: dict[str, list[str]], sources: list[
     return back
 
 
-def _order(layers: list[list[str]], preds: dict, succs: dict, sweeps: int = 4) -> None:
-    """Barycentre heuristic, alternating downward and upward sweeps (in place)."""
+def crossings(layers: list[list[str]], succs: dict) -> int:
+    """Crossings of the edges between neighbouring layers (edges that skip layers not counted)."""
+    total = 0
+    for upper, lower in zip(layers, layers[1:]):
+        pos = {n: i for i, n in enumerate(lower)}
+        pairs = [(i, pos[m]) for i, n in enumerate(upper) for m in succs[n] if m in pos]
+        total += sum(1 for a, (i, j) in enumerate(pairs) for k, l in pairs[a + 1:]
+                     if (i - k) * (j - l) < 0)
+    return total
+
+
+def _order(layers: list[list[str]], preds: dict, succs: dict, sweeps: int = 12) -> None:
+    """Barycentre sweeps, alternating down and up; keeps the best order found (in place)."""
     def pos_in(layer):
         return {n: i for i, n in enumerate(layer)}
+    best, fewest = [list(c) for c in layers], crossings(layers, succs)
     for k in range(sweeps):
-        rng = range(1, len(layers)) if k % 2 == 0 else range(len(layers) - 2, -1, -1)
-        for li in rng:
-            ref = pos_in(layers[li - 1] if k % 2 == 0 else layers[li + 1])
-            nbrs = preds if k % 2 == 0 else succs
+        if not fewest:
+            break
+        down = k % 2 == 0
+        for li in (range(1, len(layers)) if down else range(len(layers) - 2, -1, -1)):
+            ref = pos_in(layers[li - 1] if down else layers[li + 1])
+            nbrs = preds if down else succs
             current = pos_in(layers[li])
 
             def key(n):
                 near = [ref[m] for m in nbrs[n] if m in ref]
                 return (sum(near) / len(near)) if near else current[n]
             layers[li].sort(key=key)
+        count = crossings(layers, succs)
+        if count < fewest:
+            best, fewest = [list(c) for c in layers], count
+    layers[:] = [_grouped(c) for c in best]
 
 
-def layout(nodes: list[Node], edges: list[Edge]) -> Layout:
-    """Place ``nodes`` and route ``edges`` (see the module docstring)."""
-    by_name = {n.name: n for n in nodes}
+def _grouped(layer: list[str]) -> list[str]:
+    """``layer`` with the blocks of one subsystem (``SUB.BLOCK``) next to each other, at the
+    mean place of its blocks (nested ones likewise), so that its frame holds only them."""
+    place: dict[str, list[int]] = {}
+    for i, n in enumerate(layer):
+        parts = n.split(".")
+        for k in range(1, len(parts)):
+            place.setdefault(".".join(parts[:k]), []).append(i)
+
+    def key(item):
+        i, n = item
+        parts = n.split(".")
+        chain = [".".join(parts[:k]) for k in range(1, len(parts))]
+        return tuple(sum(place[p]) / len(place[p]) for p in chain) + (i,)
+    return [n for _, n in sorted(enumerate(layer), key=key)]
+
+
+def _layers(nodes: list[Node], edges: list[Edge]) -> tuple[list[list[str]], dict]:
+    """Mark feedback edges; the ordered layers and each block's layer."""
     names = [n.name for n in nodes]
     succ: dict[str, list[str]] = {n: [] for n in names}
     for e in edges:
@@ -132,68 +195,169 @@ def layout(nodes: list[Node], edges: list[Edge]) -> Layout:
             indeg[m] -= 1
             if indeg[m] == 0:
                 ready.append(m)
-    # a source sits just before its first consumer, not far to the left
-    for n in sources:
+    for n in sources:  # a source sits just before its first consumer, not far to the left
         if fwd[n]:
             layer[n] = max(layer[n], min(layer[m] for m in fwd[n]) - 1)
-    count = max(layer.values(), default=0) + 1
-    layers: list[list[str]] = [[] for _ in range(count)]
+    layers: list[list[str]] = [[] for _ in range(max(layer.values(), default=0) + 1)]
     for n in names:
         layers[layer[n]].append(n)
     preds = {n: [m for m in names if n in fwd[m]] for n in names}
     _order(layers, preds, fwd)
-    # sizes and positions
+    return layers, layer
+
+
+def _size(node: Node) -> None:
+    text = max([len(node.name), len(node.kind) + 2] +
+               [len(a) + len(b) + 3 for a, b in zip(node.inputs + [""] * 99,
+                                                     node.outputs + [""] * 99)])
+    node.w = max(70.0, CHAR_W * text + 16)
+    node.h = HEAD + FOOT + PORT_H * max(len(node.inputs), len(node.outputs), 1)
+
+
+class _Tracks:
+    """Which slots, lanes and corridors each wire takes, for one wrapping into rows."""
+
+    def __init__(self, edges, row, col):
+        self.slots: dict[tuple[int, int], list] = {}   # (row, channel) -> [(edge, end)]
+        self.upper: dict[int, list] = {}   # gap -> lanes of the row above it (top down)
+        self.lower: dict[int, list] = {}   # gap -> lanes of the row below it (bottom up)
+        self.right: list = []
+        self.left: list = []
+        self.kind = {}
+
+        def span(e):
+            return abs(col[e.dst] - col[e.src]) + abs(row[e.dst] - row[e.src]) * 100
+        for e in sorted(edges, key=span):
+            rs, rd, cs, cd = row[e.src], row[e.dst], col[e.src], col[e.dst]
+            self.slots.setdefault((rs, cs + 1), []).append((id(e), "out"))
+            if rs == rd and not e.feedback and cd - cs == 1:
+                self.kind[id(e)] = "next"
+                continue
+            self.slots.setdefault((rd, cd), []).append((id(e), "in"))
+            if rs == rd and not e.feedback and cd > cs:
+                self.kind[id(e)] = "over"
+                self.lower.setdefault(rs - 1, []).append((id(e), "in"))
+            elif rs == rd:
+                self.kind[id(e)] = "under"
+                self.upper.setdefault(rs, []).append((id(e), "out"))
+            else:
+                self.upper.setdefault(rs, []).append((id(e), "out"))
+                if rd == rs + 1:
+                    self.kind[id(e)] = "down"
+                else:
+                    self.kind[id(e)] = "side"
+                    (self.right if rd > rs else self.left).append((id(e), "side"))
+                    self.lower.setdefault(rd - 1, []).append((id(e), "in"))
+
+    def lanes(self, gap: int) -> int:
+        return len(self.upper.get(gap, [])) + len(self.lower.get(gap, []))
+
+
+def _place(nodes, layers, n_rows: int, edges) -> Layout:
+    """Place the columns in ``n_rows`` rows (of as even lengths as can be) and route the wires."""
+    by_name = {n.name: n for n in nodes}
+    row_of = [li * n_rows // len(layers) for li in range(len(layers))]
+    first = {r: row_of.index(r) for r in reversed(row_of)}
+    rows = [[c for li, c in enumerate(layers) if row_of[li] == r] for r in range(n_rows)]
+    row = {n: row_of[li] for li, c in enumerate(layers) for n in c}
+    col = {n: li - first[row_of[li]] for li, c in enumerate(layers) for n in c}
+    tr = _Tracks(edges, row, col)
+    left = MARGIN + LANE_GAP * len(tr.left)
+    channel: dict[tuple[int, int], tuple[float, float]] = {}
+    gap_y: dict[int, tuple[float, float]] = {}
+    y = MARGIN
+    right = 0.0
+    for r, cols in enumerate(rows):
+        n_lanes = tr.lanes(r - 1)
+        h_gap = max(LANE_GAP * (n_lanes + 1), ROW_GAP * 1.5) if r else LANE_GAP * n_lanes
+        gap_y[r - 1] = (y, y + h_gap)
+        y += h_gap
+        x = left
+        heights = [sum(by_name[n].h for n in c) + ROW_GAP * (len(c) - 1) for c in cols]
+        row_h = max(heights)
+        for c, names in enumerate(cols + [[]]):
+            n_slots = len(tr.slots.get((r, c), []))
+            edge = c == 0 or c == len(cols)
+            width = (SLOT * (n_slots + 1) if edge else
+                     max(LAYER_GAP, SLOT * (n_slots + 1)))
+            channel[(r, c)] = (x, x + width)
+            x += width
+            if not names:
+                continue
+            cy = y + (row_h - heights[c]) / 2
+            for name in names:
+                node = by_name[name]
+                node.x, node.y, node.row = x, cy, r
+                cy += node.h + ROW_GAP
+            x += max(by_name[n].w for n in names)
+        right = max(right, x)
+        y += row_h
+    last = len(rows) - 1
+    gap_y[last] = (y, y + LANE_GAP * (tr.lanes(last) + 1))
+    y = gap_y[last][1]
+    _route(edges, by_name, tr, channel, gap_y, (left, right), row, col)
+    width = right + LANE_GAP * len(tr.right) + MARGIN
+    return Layout(by_name, edges, width, y + MARGIN, len(rows))
+
+
+def _route(edges, nodes, tr: _Tracks, channel, gap_y, sides, row, col) -> None:
+    def slot(r, c, key):
+        # wires leaving the column on the left first; those arriving at the column on the
+        # right in reverse, so that a wire on an inner lane turns nearer its box (nested)
+        taken = [k for k in tr.slots[(r, c)] if k[1] == "out"]
+        taken += [k for k in reversed(tr.slots[(r, c)]) if k[1] == "in"]
+        x0, x1 = channel[(r, c)]
+        return x0 + (x1 - x0) * (taken.index(key) + 1) / (len(taken) + 1)
+
+    def lane(gap, key):
+        upper, lower = tr.upper.get(gap, []), tr.lower.get(gap, [])
+        y0, y1 = gap_y[gap]
+        if key in upper:
+            return y0 + LANE_GAP * (upper.index(key) + 1)
+        return y1 - LANE_GAP * (lower.index(key) + 1)
+
+    for e in edges:
+        k = id(e)
+        s, d = nodes[e.src], nodes[e.dst]
+        (x0, y0), (x1, y1) = s.out_port(e.sport), d.in_port(e.dport)
+        rs, rd = row[e.src], row[e.dst]
+        out_x = slot(rs, col[e.src] + 1, (k, "out"))
+        kind = tr.kind[k]
+        if kind == "next":
+            e.points = [(x0, y0), (out_x, y0), (out_x, y1), (x1, y1)]
+            continue
+        in_x = slot(rd, col[e.dst], (k, "in"))
+        if kind == "over":
+            ly = lane(rs - 1, (k, "in"))
+            mid = [(out_x, ly), (in_x, ly)]
+        elif kind in ("under", "down"):
+            ly = lane(rs, (k, "out"))
+            mid = [(out_x, ly), (in_x, ly)]
+        else:
+            side = tr.right if rd > rs else tr.left
+            i = side.index((k, "side"))
+            sx = sides[1] + LANE_GAP * (i + 1) if rd > rs else sides[0] - LANE_GAP * (i + 1)
+            ly, ay = lane(rs, (k, "out")), lane(rd - 1, (k, "in"))
+            mid = [(out_x, ly), (sx, ly), (sx, ay), (in_x, ay)]
+        e.points = [(x0, y0)] + mid[:1] + mid[1:] + [(in_x, y1), (x1, y1)]
+        e.points.insert(1, (out_x, y0))
+
+
+def layout(nodes: list[Node], edges: list[Edge]) -> Layout:
+    """Place ``nodes`` and route ``edges`` (see the module docstring)."""
+    layers, layer = _layers(nodes, edges)
     for node in nodes:
         node.layer = layer[node.name]
-        text = max([len(node.name), len(node.kind) + 2] +
-                   [len(a) + len(b) + 3 for a, b in zip(node.inputs + [""] * 9,
-                                                         node.outputs + [""] * 9)])
-        node.w = max(70.0, CHAR_W * text + 16)
-        node.h = HEAD + FOOT + PORT_H * max(len(node.inputs), len(node.outputs), 1)
-    x = MARGIN
-    long_fwd = [e for e in edges if not e.feedback and layer[e.dst] - layer[e.src] != 1]
-    top = MARGIN + LANE_GAP * len(long_fwd)
-    bottom = top
-    for col in layers:
-        y = top
-        for name in col:
-            node = by_name[name]
-            node.x, node.y = x, y
-            y += node.h + ROW_GAP
-        bottom = max(bottom, y - ROW_GAP)
-        x += max((by_name[n].w for n in col), default=0.0) + LAYER_GAP
-    width = x - LAYER_GAP + MARGIN
-    _route(edges, by_name, layer, top, bottom)
-    feedback_lanes = sum(e.feedback for e in edges)
-    height = bottom + LANE_GAP * (feedback_lanes + 1) + MARGIN
-    width = max([width] + [p[0] + MARGIN for e in edges for p in e.points])
-    return Layout(by_name, edges, width, height)
-
-
-def _route(edges, nodes, layer, top, bottom) -> None:
-    over = under = 0
-    channel: dict[int, int] = {}
-    for e in edges:
-        s, d = nodes[e.src], nodes[e.dst]
-        x0, y0 = s.out_port(e.sport)
-        x1, y1 = d.in_port(e.dport)
-        if e.feedback:
-            under += 1
-            lane = bottom + LANE_GAP * under
-            out_x = x0 + 10 + 4 * under
-            in_x = x1 - 10 - 4 * under
-            e.points = [(x0, y0), (out_x, y0), (out_x, lane), (in_x, lane), (in_x, y1), (x1, y1)]
-        elif layer[e.dst] - layer[e.src] == 1:
-            k = channel.get(layer[e.src], 0)
-            channel[layer[e.src]] = k + 1
-            mid = x1 - LAYER_GAP / 2 + (k % 5 - 2) * 6
-            e.points = [(x0, y0), (mid, y0), (mid, y1), (x1, y1)]
-        else:
-            over += 1
-            lane = top - LANE_GAP * over
-            out_x = x0 + 10 + 4 * over
-            in_x = x1 - 10 - 4 * over
-            e.points = [(x0, y0), (out_x, y0), (out_x, lane), (in_x, lane), (in_x, y1), (x1, y1)]
+        _size(node)
+    best = None
+    for n_rows in range(1, max(1, len(layers) // MIN_ROW) + 1):
+        lay = _place(nodes, layers, n_rows, edges)
+        miss = abs(math.log(lay.width / lay.height / ASPECT))
+        if best is None or miss < best[0]:
+            best = (miss, n_rows)
+        if lay.width <= WIDEST * lay.height:
+            break  # wide enough: more rows only make it taller
+    return _place(nodes, layers, best[1], edges)
 
 
 def overlaps(lay: Layout) -> list[tuple[str, str]]:
