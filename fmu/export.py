@@ -456,8 +456,13 @@ def main(argv: list[str]) -> int:
                         "inputs and outputs)")
     p.add_argument("--name", default=None, help="model identifier (default: the file name)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="B.P=V")
+    p.add_argument("--set-file", dest="set_files", action="append", default=[], metavar="FILE",
+                   help="apply a YAML fragment 'blocks: {B: {P: V}}' (e.g. divesim optimize's "
+                   "optimize_best.yaml) as --set options, before the --set options")
     args = p.parse_args(argv)
-    df = load(args.diagram, args.overrides, check_wiring=False)
+    from blocks.core.load.loader import fragment_overrides
+    overrides = [o for f in args.set_files for o in fragment_overrides(f)] + args.overrides
+    df = load(args.diagram, overrides, check_wiring=False)
     split = lambda s: [x.strip() for x in s.split(",") if x.strip()]  # noqa: E731
     try:
         ex = Export(df, split(args.inputs) or None, split(args.outputs) or None, args.name,
