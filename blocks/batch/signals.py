@@ -50,8 +50,8 @@ def metric_signals(df, chosen: dict | None = None,
     option to give) if they are in ``need`` (``options`` names the option
     that gives each, for the message), else None.
     """
-    chosen = {k: v for k, v in (chosen or {}).items() if v}
     diagram = df.diagram
+    chosen = {k: diagram.signal(v) for k, v in (chosen or {}).items() if v}  # aliases too
     names = diagram.compile().signal_names
     src = _wire_sources(diagram)
     plant = next((b for b in diagram.blocks.values() if b.type_name in PLANTS), None)
