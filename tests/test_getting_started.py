@@ -52,7 +52,7 @@ def run(line: str, cwd: Path) -> tuple[Path, str]:
 
 def printed(out: str) -> dict[str, float]:
     """The metrics a ``divesim run`` printed (``  NAME = VALUE`` lines)."""
-    return {m: float(v) for m, v in re.findall(r"^  (\w+) = (\S+)$", out, re.M)}
+    return {m: float(v) for m, v in re.findall(r"^  (\w+) = (\S+)(?: \S+)?$", out, re.M)}
 
 
 def test_the_getting_started_guide_runs_as_written(tmp_path):
