@@ -144,11 +144,52 @@ def _block(df, args, at):
                             f"{did_you_mean(key, states | inputs)}")
     fx = {k: v for k, v in at.items() if k in states}
     fu = {k: v for k, v in at.items() if k in inputs}
-    for q in blk.inputs:  # inputs not named are held at 0
-        fu.setdefault(q.name, 0.0)
-    x, u = trim_block(blk, fx, fu)
+    xb, ub, how = _block_operating_point(df, args, blk)
+    fu = {**dict(zip([q.name for q in blk.inputs], ub)), **fu}
+    if fx or at:  # held names: the block trimmed alone, its other inputs at the loop's values
+        x, u = trim_block(blk, fx, fu)
+        how += "; the block trimmed alone with --at held"
+    else:
+        x, u = dict(zip(blk.continuous.names, xb)), fu
+    print(f"operating point: {how}")
+    for kink in _nonsmooth_of(df, args, blk, xb, ub):
+        print(f"non-smooth at this operating point: {kink}")
     sys_ = linearize_block(blk, list(x.values()), list(u.values()))
     return sys_, ", ".join(f"{k} = {v:.6g}" for k, v in {**x, **u}.items())
+
+
+def _block_operating_point(df, args, blk):
+    """(states, inputs, how) of ``blk`` where the diagram operates: its trim (the closed
+    loop's), or its initial state with --no-trim or without continuous states."""
+    from ..core.analysis import linearization as lin
+    from ..core.analysis.surrogate import for_analysis
+    diagram, _ = for_analysis(df.diagram)
+    t = float(df.simulation["t_end"] if args.t is None else args.t)
+    if args.no_trim or not diagram.compile().n_states:
+        xb, ub = lin.block_point(diagram, blk.name, None, t)
+        return xb, ub, f"the diagram's initial state (sources at t = {t:g} s)"
+    x = list(_trim(diagram, df, t, {}).values())
+    xb, ub = lin.block_point(diagram, blk.name, x, t)
+    return xb, ub, f"the diagram's trim (sources at t = {t:g} s)"
+
+
+def _nonsmooth_of(df, args, blk, xb, ub) -> list[str]:
+    """The block's own non-smooth point (see linearization.nonsmooth), if it declares one."""
+    kink = getattr(blk, "kink", None)
+    t = float(df.simulation["t_end"] if args.t is None else args.t)
+    text = kink(t, xb, ub) if callable(kink) else None
+    return [f"block '{blk.name}' {text}"] if text else []
+
+
+def _trim(diagram, df, t, at):
+    """The closed loop's trim, from rest as the sources grow, else from a coarse run's end."""
+    from ..core.analysis import linearization as lin
+    from ..core.analysis import stability
+    try:
+        return lin.trim_diagram(diagram, t, fixed=at, continuation=stability.CONTINUATION)
+    except UserError:
+        guess = stability.settled_state(diagram, t, float(df.simulation["dt"]))
+        return lin.trim_diagram(diagram, t, fixed=at, guess=guess)
 
 
 def _diagram(df, args, at) -> int:
@@ -184,42 +225,23 @@ def _diagram(df, args, at) -> int:
         trim.update(at)
         how = "operating point (not trimmed)"
     else:
-        try:
-            trim = lin.trim_diagram(diagram, t, fixed=at, continuation=stability.CONTINUATION)
-        except UserError:
-            guess = stability.settled_state(diagram, t, float(df.simulation["dt"]))
-            trim = lin.trim_diagram(diagram, t, fixed=at, guess=guess)
+        trim = _trim(diagram, df, t, at)
         how = f"trim (sources at t = {t:g} s)"
     x = list(trim.values())
     print(f"{how}: " + ", ".join(f"{k} = {v:.6g}" for k, v in trim.items()))
+    print("operating point: " + ("the states above (not trimmed)" if args.no_trim else
+                                 "the closed loop's trim above") + "; T and L are linearised there")
     T = lin.linearize_diagram(diagram, [point], [output], x, t)
     print(f"closed loop T from {point} (added) to {output}:")
     print(lin.describe(T))
     data = {"trim": trim, "input": point, "output": output, "closed_loop": _matrices(T)}
-    L = margins = None
-    block_of = opening.rpartition(".")[0]
-    loop = loop_of(diagram, block_of)
-    _, src = lin.resolve_point(sched, opening)
-    if loop is not None and sched.blocks[sched.producer(src)[0]].name in loop:
-        L0 = lin.loop_gain(diagram, opening, x, t)
-        delay, sampled = stability.sampled_delay(diagram, loop)
-        L = stability.with_delay(L0, delay)
-        margins = stability.margins(L)
-        gm = margins["gain_margin_db"]
-        gm_text = ("inf (no -180 deg crossing)" if not np.isfinite(gm) else
-                   f"{gm:.4g} dB at {margins['phase_crossover']:.4g} rad/s")
-        pm = margins["phase_margin_deg"]
-        pm_text = (f"{pm:.4g} deg at {margins['gain_crossover']:.4g} rad/s" if np.isfinite(pm)
-                   else "inf (|L| never crosses 1)")
-        print(f"loop gain L with the loop {', '.join(loop)} opened at {opening}: "
-              f"gain margin {gm_text}, phase margin {pm_text}")
-        if sampled:
-            print(f"  sampled blocks in the loop ({', '.join(sampled)}): L and its margins count "
-                  f"their zero-order hold as a delay of T/2 = {delay:g} s (2nd-order Padé); "
-                  "T above ignores it (frozen-gain picture)")
-        data["loop_gain"] = {"open": opening, "blocks": loop, "delay": delay,
-                             "sampled": sampled, **_matrices(L0), **margins}
-    else:
+    kinks = lin.nonsmooth(diagram, x, t)
+    if kinks:
+        print("non-smooth at this operating point (T above and any L read one side's slope "
+              "there): " + "; ".join(kinks))
+        data["nonsmooth"] = kinks
+    L, margins = _loop_gain(diagram, sched, opening, x, t, data)
+    if L is None and not data.get("loop_gain"):
         print(f"no feedback loop passes through {opening}: no loop gain"
               + ("; the Bode plot is of T" if args.bode else ""))
     name = f"{point} -> {output}"
@@ -231,6 +253,47 @@ def _diagram(df, args, at) -> int:
     _write(args, data, T, bode_title, bode_channel, margins,
            f"Closed-loop step response: {name} ({diagram.name})", output, bode_sys)
     return 0
+
+
+def _loop_gain(diagram, sched, opening, x, t, data):
+    """Print the loop gain at ``opening`` and its margins (or why there are none) and
+    put them in ``data``; (L with the sampling delay, margins), or (None, None)."""
+    from ..core.analysis import linearization as lin
+    from ..core.analysis import stability
+    from ..core.analysis.loops import loop_of
+    loop = loop_of(diagram, opening.rpartition(".")[0])
+    _, src = lin.resolve_point(sched, opening)
+    if loop is None or sched.blocks[sched.producer(src)[0]].name not in loop:
+        return None, None
+    v0 = lin.operating_value(diagram, opening, x, t)
+    print(f"loop {', '.join(loop)} opened at {opening}, the opened signal at its operating "
+          f"value {v0:.6g} (the closed loop's at this operating point)")
+    L0 = lin.loop_gain(diagram, opening, x, t)
+    delay, sampled = stability.sampled_delay(diagram, loop)
+    entry = data["loop_gain"] = {"open": opening, "blocks": loop, "operating_value": v0,
+                                 "delay": delay, "sampled": sampled, **_matrices(L0)}
+    kinks = lin.nonsmooth(diagram, x, t, loop)
+    if kinks:
+        print(f"no margins for the loop opened at {opening}: " + "; ".join(kinks)
+              + " (a margin from that slope would be meaningless)")
+        entry["nonsmooth"] = kinks
+        return None, None
+    L = stability.with_delay(L0, delay)
+    margins = stability.margins(L)
+    gm = margins["gain_margin_db"]
+    gm_text = ("inf (no -180 deg crossing)" if not np.isfinite(gm) else
+               f"{gm:.4g} dB at {margins['phase_crossover']:.4g} rad/s")
+    pm = margins["phase_margin_deg"]
+    pm_text = (f"{pm:.4g} deg at {margins['gain_crossover']:.4g} rad/s" if np.isfinite(pm)
+               else "inf (|L| never crosses 1)")
+    print(f"loop gain L with the loop {', '.join(loop)} opened at {opening}: "
+          f"gain margin {gm_text}, phase margin {pm_text}")
+    if sampled:
+        print(f"  sampled blocks in the loop ({', '.join(sampled)}): L and its margins count "
+              f"their zero-order hold as a delay of T/2 = {delay:g} s (2nd-order Padé); "
+              "T above ignores it (frozen-gain picture)")
+    entry.update(margins)
+    return L, margins
 
 
 def _matrices(sys_) -> dict:

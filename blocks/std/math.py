@@ -66,6 +66,11 @@ class Saturation(Block):
         self.declare_output("y")
         self.output_expr = {"y": "clip(u, lower, upper)"}
 
+    def kink(self, t, x, u):
+        """Where the input sits on a limit (saturated, slope 0), else None."""
+        return _limit_side(u[0], self.lower, self.upper, "is saturated at its {} limit {:g} "
+                           "(input {:.6g}): its slope there is 0")
+
 
 @register
 class DeadZone(Block):
@@ -78,6 +83,17 @@ class DeadZone(Block):
         self.declare_input("u")
         self.declare_output("y")
         self.output_expr = {"y": "u - clip(u, lower, upper)"}
+
+    def kink(self, t, x, u):
+        """Where the input is inside the dead zone (slope 0) or on its edge, else None."""
+        e = float(u[0])
+        if self.lower < e < self.upper and not _near(e, self.lower) and not _near(e, self.upper):
+            return (f"is inside its dead zone [{self.lower:g}, {self.upper:g}] (input {e:.6g}): "
+                    "its slope there is 0")
+        for side, edge in (("lower", self.lower), ("upper", self.upper)):
+            if _near(e, edge):
+                return f"is at the {side} edge {edge:g} of its dead zone (input {e:.6g})"
+        return None
 
 
 @register
@@ -111,3 +127,24 @@ class RateLimiter(Block):
 
     def update(self, t, x, u):
         return self.output(t, x, u)
+
+    def kink(self, t, x, u):
+        """Where the input moves faster than the limit allows (slope 0), else None."""
+        prev, ts = float(x[0]), self._ts or 0.0
+        return _limit_side(u[0], prev + self.falling * ts, prev + self.rising * ts,
+                           "is rate-limited on its {} side (band edge {:g}, input {:.6g}): "
+                           "its slope there is 0")
+
+
+def _near(a: float, b: float) -> bool:
+    return abs(a - b) <= 1e-6 * max(1.0, abs(b))
+
+
+def _limit_side(u, lower, upper, text: str) -> str | None:
+    """``text`` with the side, the limit and ``u`` when ``u`` is at or beyond a limit."""
+    u = float(u)
+    for side, limit in (("upper", float(upper)), ("lower", float(lower))):
+        beyond = u > limit if side == "upper" else u < limit
+        if np.isfinite(limit) and (beyond or _near(u, limit)):
+            return text.format(side, limit, u)
+    return None

@@ -21,7 +21,8 @@ from ..run.simulator import RunContext
 
 __all__ = ["EPS", "block_jacobian", "linearize_block", "trim_block", "resolve_point",
            "diagram_function", "trim_diagram", "linearize_diagram", "loop_gain",
-           "loop_gain_matrices", "closed_loop_poles", "label", "describe"]
+           "loop_gain_matrices", "closed_loop_poles", "operating_value", "block_point",
+           "nonsmooth", "label", "describe"]
 
 EPS = 1e-6  # relative central-difference step
 
@@ -146,14 +147,15 @@ def resolve_point(sched, ref: str) -> tuple[list[tuple[int, int]], int]:
                     f"{did_you_mean(port, ins + outs)}")
 
 
-def diagram_function(diagram: Diagram, inject: Sequence[str] = (), open_at: str | None = None):
+def diagram_function(diagram: Diagram, inject: Sequence[str] = (), open_at: str | None = None,
+                     open_value: float = 0.0):
     """f(x, w) -> (xdot, signals, inputs) of a diagram read as a continuous system.
 
     ``inject`` names points (see :func:`resolve_point`); the values ``w`` are
     added to the signals arriving there (as Simulink's linearisation input
     points). ``open_at`` names one more point where the loop is opened: the
-    ports there read the last entry of ``w`` instead of their signal.
-    ``inputs(b)`` gives the values block ``b``'s inputs saw.
+    ports there read ``open_value`` plus the last entry of ``w`` instead of
+    their signal. ``inputs(b)`` gives the values block ``b``'s inputs saw.
     """
     sched = diagram.compile()
     blocks = sched.blocks
@@ -174,7 +176,7 @@ def diagram_function(diagram: Diagram, inject: Sequence[str] = (), open_at: str 
         u = [sig[j] for j in sched.input_signals[b]]
         for i in range(len(u)):
             if (b, i) in opened:
-                u[i] = w[len(points)]
+                u[i] = open_value + w[len(points)]
             for k in added.get((b, i), ()):
                 u[i] += w[k]
         return tuple(u)
@@ -311,8 +313,14 @@ def loop_gain(diagram: Diagram, point: str, x=None, t: float = 0.0) -> control.S
 
 
 def loop_gain_matrices(diagram: Diagram, point: str, x=None, t: float = 0.0):
-    """``(A, B, C, D, schedule)`` of :func:`loop_gain` (the signs already negated)."""
-    f, sched = diagram_function(diagram, (), open_at=point)
+    """``(A, B, C, D, schedule)`` of :func:`loop_gain` (the signs already negated).
+
+    The opened ports carry the value the closed loop has there at ``x``
+    (:func:`operating_value`), so every block is linearised where the closed
+    loop operates, as Simulink does.
+    """
+    v0 = operating_value(diagram, point, x, t)
+    f, sched = diagram_function(diagram, (), open_at=point, open_value=v0)
     _, sig = resolve_point(sched, point)
     A, B, C, D = _jacobian(f, sched, _x0(sched, x), 1, [lambda s, _i: s[sig]], t)
     return A, B, -C, -D, sched
@@ -325,6 +333,58 @@ def closed_loop_poles(diagram: Diagram, x=None, t: float = 0.0) -> tuple[np.ndar
     if A.size == 0:
         return np.zeros(0), np.zeros((0, 0))
     return np.linalg.eig(A)
+
+
+def operating_value(diagram: Diagram, point: str, x=None, t: float = 0.0) -> float:
+    """The value arriving at ``point`` (an input port's signal, or an output port's)
+    with the loop closed, at the states ``x``."""
+    f, sched = diagram_function(diagram)
+    _, sig = resolve_point(sched, point)
+    return float(f(_x0(sched, x), (), t)[1][sig])
+
+
+def block_point(diagram: Diagram, name: str, x=None, t: float = 0.0):
+    """(states, inputs) of block ``name`` at the diagram's states ``x``: where the
+    block operates in the closed loop (a discrete block's frozen initial state)."""
+    f, sched = diagram_function(diagram)
+    b = next(i for i, blk in enumerate(sched.blocks) if blk.name == name)
+    x = _x0(sched, x)
+    inputs = f(x, (), t)[2]
+    blk = sched.blocks[b]
+    if blk.is_discrete:
+        xb = tuple(blk.discrete.initial)
+    else:
+        off = sched.state_offset[b]
+        xb = tuple(x[off:off + len(blk.continuous.names)])
+    return xb, tuple(inputs(b))
+
+
+def nonsmooth(diagram: Diagram, x=None, t: float = 0.0, names=None) -> list[str]:
+    """Blocks (of ``names``, default all) that sit on a non-smooth point at the states
+    ``x``: "block 'sat' is at its upper limit 24 (input 35)".
+
+    A block tells through an optional method ``kink(t, x, u)`` returning a short
+    text (where it is, which side) or None; its slope read by differences there
+    is one side's, often 0, so a margin computed from it means nothing.
+    """
+    f, sched = diagram_function(diagram)
+    x = _x0(sched, x)
+    inputs = f(x, (), t)[2]
+    wanted = set(diagram.blocks if names is None else names)
+    out = []
+    for b, blk in enumerate(sched.blocks[:sched.n_diagram_blocks]):
+        kink = getattr(blk, "kink", None)
+        if blk.name not in wanted or not callable(kink):
+            continue
+        if blk.is_discrete:
+            xb = tuple(blk.discrete.initial)
+        else:
+            off = sched.state_offset[b]
+            xb = tuple(x[off:off + len(blk.continuous.names)])
+        text = kink(t, xb, tuple(inputs(b)))
+        if text:
+            out.append(f"block '{blk.name}' {text}")
+    return out
 
 
 def label(name: str) -> str:
