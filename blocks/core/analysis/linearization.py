@@ -264,11 +264,11 @@ def _measure(sched, ref: str):
     return lambda signals, inputs: signals[sig]
 
 
-def _jacobian(f, sched, x0, m, measures, t):
+def _jacobian(f, sched, x0, m, measures, t, lam=1.0):
     n = sched.n_states
 
     def full(z):
-        xdot, sig, inputs = f(z[:n], z[n:], t)
+        xdot, sig, inputs = f(z[:n], z[n:], t, lam)
         return np.concatenate([xdot, [g(sig, inputs) for g in measures]])
 
     J = _central(full, np.concatenate([x0, np.zeros(m)]))
@@ -326,10 +326,12 @@ def loop_gain_matrices(diagram: Diagram, point: str, x=None, t: float = 0.0):
     return A, B, -C, -D, sched
 
 
-def closed_loop_poles(diagram: Diagram, x=None, t: float = 0.0) -> tuple[np.ndarray, object]:
-    """Eigenvalues and eigenvectors of the whole diagram's Jacobian d xdot / dx at ``x``."""
+def closed_loop_poles(diagram: Diagram, x=None, t: float = 0.0,
+                      lam: float = 1.0) -> tuple[np.ndarray, object]:
+    """Eigenvalues and eigenvectors of the whole diagram's Jacobian d xdot / dx at ``x``
+    (the sources scaled by ``lam``, as in :func:`trim_diagram`)."""
     f, sched = diagram_function(diagram)
-    A = _jacobian(f, sched, _x0(sched, x), 0, [], t)[0]
+    A = _jacobian(f, sched, _x0(sched, x), 0, [], t, lam)[0]
     if A.size == 0:
         return np.zeros(0), np.zeros((0, 0))
     return np.linalg.eig(A)

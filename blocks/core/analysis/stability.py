@@ -20,7 +20,8 @@ from ..errors import DiagramError, UserError
 from .loops import feedback_loops, loop_path
 
 __all__ = ["UNSTABLE", "PADE_ORDER", "CONTINUATION", "opening_point", "sampled_delay",
-           "with_delay", "margins", "settled_state", "analyse", "check_loops"]
+           "with_delay", "margins", "settled_state", "analyse", "unstable_by_loop",
+           "at_rest", "check_loops"]
 
 UNSTABLE = 1e-7  # a pole with a larger real part is unstable
 PADE_ORDER = 2
@@ -104,24 +105,17 @@ def analyse(diagram, t: float, dt: float, margins_too: bool = True) -> dict:
     except UserError:
         trim = lin.trim_diagram(diagram, t, guess=settled_state(diagram, t, dt))
     x = list(trim.values())
-    poles, vectors = lin.closed_loop_poles(diagram, x, t)
-    sched = diagram.compile()
-    owner = [b.name for b in sched.blocks for _ in b.continuous.names]
+    poles, unstable = unstable_by_loop(diagram, x, t)
     loops = feedback_loops(diagram)
-    unstable: dict[int, list] = {}
-    for k, p in enumerate(poles):
-        if p.real > UNSTABLE:
-            block = owner[int(np.argmax(np.abs(vectors[:, k])))]
-            where = next((i for i, lp in enumerate(loops) if block in lp), -1)
-            unstable.setdefault(where, []).append(p)
     out = {"trim": trim, "poles": poles, "loops": []}
     for i, loop in enumerate(loops):
         point = opening_point(diagram, loop)
         delay, sampled = sampled_delay(diagram, loop)
         entry = {"blocks": loop, "path": loop_path(diagram, loop, point.split(".")[0]),
                  "point": point, "delay": delay, "sampled": sampled,
-                 "unstable": unstable.get(i, [])}
-        if margins_too:
+                 "unstable": unstable.get(i, []),
+                 "nonsmooth": lin.nonsmooth(diagram, x, t, loop)}
+        if margins_too and not entry["nonsmooth"]:
             L = entry["L"] = lin.loop_gain(diagram, point, x, t)
             entry.update(margins(with_delay(L, delay)))
         if delay and not entry["unstable"]:
@@ -136,6 +130,54 @@ def analyse(diagram, t: float, dt: float, margins_too: bool = True) -> dict:
         out["loops"].append(entry)
     out["unstable_outside"] = unstable.get(-1, [])
     return out
+
+
+def unstable_by_loop(diagram, x, t: float, lam: float = 1.0):
+    """The closed-loop poles at the states ``x`` (sources scaled by ``lam``) and the
+    unstable ones by loop: {index in feedback_loops (-1: outside), [poles]}; a pole
+    belongs to the loop of the state its eigenvector moves most."""
+    from . import linearization as lin
+    poles, vectors = lin.closed_loop_poles(diagram, x, t, lam)
+    sched = diagram.compile()
+    owner = [b.name for b in sched.blocks for _ in b.continuous.names]
+    loops = feedback_loops(diagram)
+    unstable: dict[int, list] = {}
+    for k, p in enumerate(poles):
+        if p.real > UNSTABLE:
+            block = owner[int(np.argmax(np.abs(vectors[:, k])))]
+            where = next((i for i, lp in enumerate(loops) if block in lp), -1)
+            unstable.setdefault(where, []).append(p)
+    return poles, unstable
+
+
+def at_rest(diagram, report, reason: str) -> None:
+    """No trim: decide stability about the initial state with the sources at 0 (the
+    loop at rest, where a saturation is still linear), and name any unstable loop."""
+    try:
+        poles, unstable = unstable_by_loop(diagram, None, 0.0, 0.0)
+    except (UserError, ArithmeticError, ValueError, np.linalg.LinAlgError) as exc:
+        report.warnings.append(f"could not linearise the loop at trim ({reason}) nor about "
+                               f"its initial state ({exc})")
+        return
+    loops = feedback_loops(diagram)
+    found = False
+    for i, p in sorted(unstable.items()):
+        found = True
+        if i < 0:
+            report.warnings.append("the diagram is UNSTABLE about its initial state (sources "
+                                   f"at 0) outside its feedback loops: poles {_fmt(p)}")
+            continue
+        path = loop_path(diagram, loops[i], opening_point(diagram, loops[i]).split(".")[0])
+        report.warnings.append(
+            f"the feedback loop {', '.join(loops[i])} (one cycle: {path}) is UNSTABLE about "
+            f"its initial state (sources at 0; no trim: {reason}): closed-loop poles "
+            f"{_fmt(p)}; check the signs and sizes of its gains")
+    if not found:
+        report.warnings.append(f"could not linearise the loop at trim ({reason}); about its "
+                               "initial state (sources at 0) its poles are stable, so the "
+                               "loop may not settle within t_end (a limit reached, say)")
+    report.notes.append("closed-loop poles about the initial state (sources at 0): "
+                        + _fmt(poles))
 
 
 def check_loops(df, report) -> None:
@@ -157,8 +199,7 @@ def check_loops(df, report) -> None:
     try:
         result = analyse(diagram, t, float(df.simulation["dt"]), margins_too=full)
     except UserError as exc:
-        report.warnings.append(f"could not linearise the loop at trim ({exc}); the loop may "
-                               "be unstable or may not settle within t_end")
+        at_rest(diagram, report, str(exc))
         return
     report.notes.append("trim at t_end: " + ", ".join(f"{k} = {v:.4g}"
                                                       for k, v in result["trim"].items()))
@@ -173,6 +214,10 @@ def check_loops(df, report) -> None:
                 f"{name} is UNSTABLE once the sampling delay of {', '.join(loop['sampled'])} "
                 f"(T/2 = {loop['delay']:g} s) is counted: poles "
                 f"{_fmt(loop['unstable_with_delay'])}")
+        if loop["nonsmooth"] and full:
+            report.notes.append(f"loop {', '.join(loop['blocks'])} opened at {loop['point']}: "
+                                "no margins, it sits on a non-smooth point at trim: "
+                                + "; ".join(loop["nonsmooth"]))
         if "gain_margin_db" not in loop:
             continue  # divesim run: no margins (it prints only the warnings)
         gm = loop["gain_margin_db"]
