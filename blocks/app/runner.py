@@ -16,6 +16,7 @@ from ..core.util.phases import phase
 from ..core.io.plot import default_panels, figure_png, panel_signals
 from ..core.io.results import expected_size, write_run
 from ..core.io.resultset import ResultSet
+from ..core.run.failures import MAX_ABS
 from ..core.run.simulator import Simulator
 from ..core.analysis.metric_table import METRICS, compute_metrics, summary_lines
 
@@ -47,7 +48,8 @@ def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
     try:
         simulator = Simulator(df.diagram, sim["dt"], sim["t_end"], sim["solver"], log,
                               sim["log_every"], lanes=lanes,
-                              backend=sim.get("backend", "python"))
+                              backend=sim.get("backend", "python"),
+                              max_abs=sim.get("max_abs", MAX_ABS))
     except DiagramError as exc:
         raise UserError(exc.message, exc.loc or _where(df.locs, ("simulation",), df.path)) from None
     return simulator

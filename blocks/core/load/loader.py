@@ -108,6 +108,12 @@ def load(path: str | Path, overrides: list[str] | None = None,
     if not (sim["t_end"] > 0 and math.isfinite(sim["t_end"])):
         raise UserError(f"simulation.t_end must be > 0 s, got {sim['t_end']:g}",
                         where(locs, ("simulation", "t_end"), file))
+    if "max_abs" in sim:
+        sim["max_abs"] = _number(sim["max_abs"], "simulation.max_abs",
+                                 where(locs, ("simulation", "max_abs"), file))
+        if not sim["max_abs"] > 0:
+            raise UserError(f"simulation.max_abs must be > 0 (inf: no bound), got "
+                            f"{sim['max_abs']:g}", where(locs, ("simulation", "max_abs"), file))
     diagram = build(data, locs, file)
     try:
         if check_wiring:

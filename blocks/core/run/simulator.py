@@ -15,7 +15,8 @@ from ..model import ops as _ops
 from ..model.diagram import Diagram, Schedule
 from ..errors import DiagramError, SimulationError, did_you_mean
 from ..util.gcpause import gc_paused
-from .failures import (Divergence, check_types, check_values, raise_from_state, run_failure,
+from .failures import (MAX_ABS, beyond, first_beyond, raise_beyond,
+                       Divergence, check_types, check_values, raise_from_state, run_failure,
                        show_bad)
 from .result import Result
 
@@ -84,7 +85,7 @@ class Simulator:
     @gc_paused
     def __init__(self, diagram: Diagram, dt: float, t_end: float, solver: str = "rk4",
                  log: Sequence[str] | None = None, log_every: int = 1,
-                 lanes: int | None = None, backend: str = "python"):
+                 lanes: int | None = None, backend: str = "python", max_abs: float = MAX_ABS):
         from ..compile import python_loop as codegen  # here, not at the top: ``import blocks`` need not load it
         from ..compile.loop_spec import SOLVERS, LoopSpec
         if backend not in BACKENDS:
@@ -107,6 +108,9 @@ class Simulator:
         self.diagram, self.dt, self.t_end, self.n_steps = diagram, dt, t_end, n
         self.solver, self.log_every, self.lanes = solver, log_every, lanes
         self.backend = backend
+        if not max_abs > 0:
+            raise DiagramError(f"max_abs must be > 0 (inf: no bound), got {max_abs}")
+        self.max_abs = max_abs  # a single run stops when a state grows past it
         self.c_timing: dict = {}
         self._c_prepared = None
         self.c_python_only: dict[str, str] = {}  # C backend: blocks called back, and why
@@ -291,6 +295,8 @@ class Simulator:
                     k_bad, X, D, L = self._fast(k, k1, X, D, L, rows.append)
                     if k_bad >= 0:
                         self._diagnose(start, k, k1, k_bad)
+                    if self.lanes is None and beyond(self.max_abs, X, L):
+                        self._past_bound(start[:3], (X, L), k, k1)
                     log.add(rows)
                 except (TypeError, ValueError):  # maybe a block gave something not a number
                     self._diagnose_types(start, k, k1)
@@ -340,6 +346,9 @@ class Simulator:
                     raise
                 if k_bad >= 0:  # re-run the chunk in Python, checked, to name the culprit
                     self._diagnose((*crun.python_state(snap), 0), k, k1, k_bad)
+                if single and beyond(self.max_abs, crun.X[0], crun.L[0]):
+                    end = crun.python_state(crun.snapshot())
+                    self._past_bound(crun.python_state(snap), (end[0], end[2]), k, k1)
                 k = k1
                 check_interrupted()  # an interrupt some library swallowed
                 if progress is not None:
@@ -426,6 +435,14 @@ class Simulator:
             raise
         except Exception:  # the same error again, from a block's own code: reported as it is
             pass
+
+    def _past_bound(self, start, end, k0, k1) -> None:
+        """The states grew past ``max_abs`` in the chunk [k0, k1) (from ``start`` =
+        (X, D, L) to ``end`` = (X, L)): re-run it a step at a time to name the first step."""
+        k, X, L = k1 - 1, *end
+        if all(getattr(b, "rerunnable", True) for b in self.schedule.blocks):
+            k, X, L = first_beyond(self._fast, self.max_abs, k0, k1, start)
+        raise_beyond(self.schedule, self.max_abs, (k + 1) * self.dt, k + 1, X, L)
 
     def _raise_from_state(self, k_bad, X, L=()):
         raise_from_state(self.schedule, k_bad * self.dt, k_bad, X, L)
