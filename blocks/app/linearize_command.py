@@ -168,7 +168,11 @@ def _block_operating_point(df, args, blk):
     if args.no_trim or not diagram.compile().n_states:
         xb, ub = lin.block_point(diagram, blk.name, None, t)
         return xb, ub, f"the diagram's initial state (sources at t = {t:g} s)"
-    x = list(_trim(diagram, df, t, {}).values())
+    try:
+        x = list(_trim(diagram, df, t, {}).values())
+    except UserError as exc:
+        xb, ub = lin.block_point(diagram, blk.name, None, t)
+        return xb, ub, f"the diagram's initial state (sources at t = {t:g} s; {exc})"
     xb, ub = lin.block_point(diagram, blk.name, x, t)
     return xb, ub, f"the diagram's trim (sources at t = {t:g} s)"
 
