@@ -9,6 +9,7 @@ even without a trim, and a run that blows up stops.
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import control
 import numpy as np
@@ -197,3 +198,15 @@ def test_unsaturated_wrong_sign_run_stops(tmp_path, cli, backend):
     code, out, err = cli("run", path, "--out", tmp_path / "out2", "--no-progress",
                          "--backend", backend, "--set", "simulation.max_abs=inf")
     assert code == 0, err
+
+
+def test_loop_cut_by_a_unit_delay_gets_no_margins(cli):
+    # the frozen-gain picture holds auto.hold's output: the loop gain is 0, not "inf margins"
+    path = Path(__file__).resolve().parents[1] / "diagrams" / "anfsmc_dive_5m_delay.yaml"
+    code, out, err = cli("check", path)
+    assert code == 0, err
+    assert "auto.hold (discrete, no direct feedthrough) cut every cycle" in out
+    assert "phase margin inf" not in out
+    code, out, err = cli("linearize", path)
+    assert code == 0, err
+    assert "no margins for the loop opened at plant.delta: auto.hold" in out

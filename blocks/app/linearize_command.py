@@ -276,6 +276,14 @@ def _loop_gain(diagram, sched, opening, x, t, data):
     delay, sampled = stability.sampled_delay(diagram, loop)
     entry = data["loop_gain"] = {"open": opening, "blocks": loop, "operating_value": v0,
                                  "delay": delay, "sampled": sampled, **_matrices(L0)}
+    from ..core.analysis.loops import frozen_cut
+    cut = frozen_cut(diagram, loop)
+    if cut:
+        print(f"no margins for the loop opened at {opening}: {', '.join(cut)} (discrete, no "
+              "direct feedthrough) cut every cycle in the frozen-gain picture, which holds "
+              "their output at its initial value (L is 0)")
+        entry["cut"] = cut
+        return None, None
     kinks = lin.nonsmooth(diagram, x, t, loop)
     if kinks:
         print(f"no margins for the loop opened at {opening}: " + "; ".join(kinks)

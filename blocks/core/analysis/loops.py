@@ -9,7 +9,8 @@ from __future__ import annotations
 
 from ..model.diagram import Diagram
 
-__all__ = ["successors", "components", "feedback_loops", "loop_of", "loop_path"]
+__all__ = ["successors", "components", "feedback_loops", "loop_of", "loop_path",
+           "frozen_cut"]
 
 
 def successors(diagram: Diagram) -> dict[str, list[str]]:
@@ -103,3 +104,30 @@ def loop_path(diagram: Diagram, loop: list[str], start: str | None = None) -> st
                     nxt.append(w.dst[0])
         frontier = nxt
     return " -> ".join(loop)
+
+
+def frozen_cut(diagram: Diagram, loop: list[str]) -> list[str]:
+    """The discrete blocks without direct feedthrough (a unit delay) that cut every
+    cycle of ``loop`` in the frozen-gain picture (their output held at its initial
+    value), or [] when a cycle remains without them."""
+    members = set(loop)
+    cut = [b for b in loop if diagram.blocks[b].is_discrete
+           and not any(p.feedthrough for p in diagram.blocks[b].outputs)]
+    if not cut:
+        return []
+    succ: dict[str, set[str]] = {b: set() for b in loop}
+    for w in diagram.wires:
+        if w.src[0] in members and w.dst[0] in members and w.src[0] not in cut:
+            succ[w.src[0]].add(w.dst[0])
+    # a cycle remains iff a depth-first search finds a back edge
+    state: dict[str, int] = {}
+
+    def cyclic(node: str) -> bool:
+        state[node] = 1
+        for nxt in succ[node]:
+            if state.get(nxt) == 1 or (nxt not in state and cyclic(nxt)):
+                return True
+        state[node] = 2
+        return False
+
+    return [] if any(b not in state and cyclic(b) for b in loop) else cut

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import DiagramError, UserError
-from .loops import feedback_loops, loop_path
+from .loops import feedback_loops, frozen_cut, loop_path
 
 __all__ = ["UNSTABLE", "PADE_ORDER", "CONTINUATION", "opening_point", "sampled_delay",
            "with_delay", "margins", "settled_state", "analyse", "unstable_by_loop",
@@ -114,11 +114,13 @@ def analyse(diagram, t: float, dt: float, margins_too: bool = True) -> dict:
         entry = {"blocks": loop, "path": loop_path(diagram, loop, point.split(".")[0]),
                  "point": point, "delay": delay, "sampled": sampled,
                  "unstable": unstable.get(i, []),
-                 "nonsmooth": lin.nonsmooth(diagram, x, t, loop)}
-        if margins_too and not entry["nonsmooth"]:
+                 "nonsmooth": lin.nonsmooth(diagram, x, t, loop),
+                 "cut": frozen_cut(diagram, loop)}
+        if margins_too:
             L = entry["L"] = lin.loop_gain(diagram, point, x, t)
-            entry.update(margins(with_delay(L, delay)))
-        if delay and not entry["unstable"]:
+            if not entry["nonsmooth"] and not entry["cut"]:
+                entry.update(margins(with_delay(L, delay)))
+        if delay and not entry["unstable"] and not entry["cut"]:
             if margins_too:
                 import control
                 closed = control.feedback(with_delay(L, delay), 1).poles()
@@ -214,7 +216,12 @@ def check_loops(df, report) -> None:
                 f"{name} is UNSTABLE once the sampling delay of {', '.join(loop['sampled'])} "
                 f"(T/2 = {loop['delay']:g} s) is counted: poles "
                 f"{_fmt(loop['unstable_with_delay'])}")
-        if loop["nonsmooth"] and full:
+        if loop["cut"] and full:
+            report.notes.append(
+                f"loop {', '.join(loop['blocks'])}: no margins and no poles of its own, "
+                f"{', '.join(loop['cut'])} (discrete, no direct feedthrough) cut every cycle "
+                "in the frozen-gain picture, which holds their output at its initial value")
+        elif loop["nonsmooth"] and full:
             report.notes.append(f"loop {', '.join(loop['blocks'])} opened at {loop['point']}: "
                                 "no margins, it sits on a non-smooth point at trim: "
                                 + "; ".join(loop["nonsmooth"]))
