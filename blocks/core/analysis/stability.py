@@ -11,6 +11,10 @@ value), and the eigenvalues of d xdot/dx are its closed-loop poles. An
 unstable pole is a warning that names its loop. Each loop is also opened at
 one point (:func:`opening_point`) for its gain and phase margins; a sampled
 block in the loop is counted as a delay of half its period (2nd-order Padé).
+A loop through a block on a non-smooth point at trim (``kink``), or cut by a
+discrete block without feedthrough, gets a note naming it instead of margins.
+Without a trim, the poles about the initial state with the sources at 0
+decide (:func:`at_rest`).
 """
 from __future__ import annotations
 

@@ -21,7 +21,7 @@ __all__ = ["MAX_ABS", "Divergence", "show_bad", "check_values", "check_types",
            "raise_from_state", "beyond", "first_beyond", "raise_beyond", "run_failure",
            "failing_block", "block_of_line"]
 
-MAX_ABS = 1e12  # simulation.max_abs: a state past it stops a run as a NaN does
+MAX_ABS = 1e12  # simulation.max_abs: a continuous state past it stops a run as a NaN does
 
 
 class Divergence(SimulationError):
@@ -114,30 +114,29 @@ def raise_from_state(schedule, t: float, k_bad: int, X, L=()) -> None:
                      f"(step {k_bad}); reduce dt or check the parameters", t=t)
 
 
-def beyond(max_abs: float, X, L=()) -> bool:
-    """True if a state or held output of a single run is past ``max_abs`` in magnitude."""
-    return max(map(abs, X), default=0.0) > max_abs or max(map(abs, L), default=0.0) > max_abs
+def beyond(max_abs: float, X) -> bool:
+    """True if a continuous state of a single run is past ``max_abs`` in magnitude."""
+    return max(map(abs, X), default=0.0) > max_abs
 
 
 def first_beyond(step, max_abs: float, k0: int, k1: int, state):
     """Run ``step(k, k + 1, X, D, L, append)`` from ``state`` = (X, D, L) at step ``k0``
-    until the states are past ``max_abs``: (k, X, L) of that step (its end, at k + 1)."""
+    until a state is past ``max_abs``: (k, X) of that step (its end, at k + 1)."""
     X, D, L = state
     for k in range(k0, k1):
         _, X, D, L = step(k, k + 1, X, D, L, lambda row: None)
-        if beyond(max_abs, X, L):
-            return k, X, L
-    return k1 - 1, X, L
+        if beyond(max_abs, X):
+            return k, X
+    return k1 - 1, X
 
 
-def raise_beyond(schedule, max_abs: float, t: float, k: int, X, L=()) -> None:
-    """Raise :class:`Divergence` naming the largest state (or held output) of a run
-    whose states grew past ``max_abs`` by time ``t``."""
-    held = [(b.name, p.name) for b in schedule.blocks if b.is_discrete for p in b.outputs]
-    named = [tuple(n.split(".", 1)) for n in schedule.state_names] + held
-    values = [abs(float(v)) for v in tuple(X) + tuple(L)]
-    (block, port), v = max(zip(named, values), key=lambda p: p[1])
-    raise Divergence(f"the run diverged: state '{block}.{port}' is {v:.3g}, past "
+def raise_beyond(schedule, max_abs: float, t: float, k: int, X) -> None:
+    """Raise :class:`Divergence` naming the largest continuous state of a run whose
+    states grew past ``max_abs`` by time ``t``."""
+    values = [abs(float(v)) for v in X]
+    i = max(range(len(values)), key=values.__getitem__)
+    block, port = schedule.state_names[i].split(".", 1)
+    raise Divergence(f"the run diverged: state '{block}.{port}' is {values[i]:.3g}, past "
                      f"simulation.max_abs = {max_abs:g}, at t = {t:.6g} s (step {k}); check "
                      "the signs and sizes of the gains (divesim check names an unstable loop), "
                      "or raise simulation.max_abs", block, port, t)

@@ -295,8 +295,8 @@ class Simulator:
                     k_bad, X, D, L = self._fast(k, k1, X, D, L, rows.append)
                     if k_bad >= 0:
                         self._diagnose(start, k, k1, k_bad)
-                    if self.lanes is None and beyond(self.max_abs, X, L):
-                        self._past_bound(start[:3], (X, L), k, k1)
+                    if self.lanes is None and beyond(self.max_abs, X):
+                        self._past_bound(start[:3], X, k, k1)
                     log.add(rows)
                 except (TypeError, ValueError):  # maybe a block gave something not a number
                     self._diagnose_types(start, k, k1)
@@ -346,9 +346,8 @@ class Simulator:
                     raise
                 if k_bad >= 0:  # re-run the chunk in Python, checked, to name the culprit
                     self._diagnose((*crun.python_state(snap), 0), k, k1, k_bad)
-                if single and beyond(self.max_abs, crun.X[0], crun.L[0]):
-                    end = crun.python_state(crun.snapshot())
-                    self._past_bound(crun.python_state(snap), (end[0], end[2]), k, k1)
+                if single and beyond(self.max_abs, crun.X[0]):
+                    self._past_bound(crun.python_state(snap), tuple(crun.X[0]), k, k1)
                 k = k1
                 check_interrupted()  # an interrupt some library swallowed
                 if progress is not None:
@@ -437,12 +436,12 @@ class Simulator:
             pass
 
     def _past_bound(self, start, end, k0, k1) -> None:
-        """The states grew past ``max_abs`` in the chunk [k0, k1) (from ``start`` =
-        (X, D, L) to ``end`` = (X, L)): re-run it a step at a time to name the first step."""
-        k, X, L = k1 - 1, *end
+        """A state grew past ``max_abs`` in the chunk [k0, k1) (from ``start`` =
+        (X, D, L) to the states ``end``): re-run it a step at a time to name the first step."""
+        k, X = k1 - 1, end
         if all(getattr(b, "rerunnable", True) for b in self.schedule.blocks):
-            k, X, L = first_beyond(self._fast, self.max_abs, k0, k1, start)
-        raise_beyond(self.schedule, self.max_abs, (k + 1) * self.dt, k + 1, X, L)
+            k, X = first_beyond(self._fast, self.max_abs, k0, k1, start)
+        raise_beyond(self.schedule, self.max_abs, (k + 1) * self.dt, k + 1, X)
 
     def _raise_from_state(self, k_bad, X, L=()):
         raise_from_state(self.schedule, k_bad * self.dt, k_bad, X, L)
