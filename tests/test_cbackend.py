@@ -357,14 +357,14 @@ def test_a_blow_up_in_a_later_chunk_is_diagnosed_from_that_chunk():
     msgs = []
     for backend in ("python", "c"):  # no max_abs: the state runs on to inf
         with pytest.raises(Divergence) as info:
-            Simulator(d, 1e-3, 30.0, log=["i.y"], backend=backend, max_abs=np.inf).run()
+            Simulator(d, 1e-3, 30.0, log=["i.y"], backend=backend).run()
         msgs.append((str(info.value), info.value.t))
     assert msgs[0] == msgs[1]
     assert 20.0 < msgs[1][1] < 30.0  # past the first C chunk of 20000 steps
     bounded = []
-    for backend in ("python", "c"):  # the default bound stops it where it passes 1e12
+    for backend in ("python", "c"):  # a diagram's default bound stops it where it passes 1e12
         with pytest.raises(Divergence) as info:
-            Simulator(d, 1e-3, 30.0, log=["i.y"], backend=backend).run()
+            Simulator(d, 1e-3, 30.0, log=["i.y"], backend=backend, max_abs=1e12).run()
         bounded.append((str(info.value), info.value.t, info.value.block))
     assert bounded[0] == bounded[1] and bounded[0][2] == "i"
     assert bounded[0][1] == pytest.approx(np.log(1e12) / 28.0, abs=2e-3)

@@ -15,7 +15,7 @@ from ..model import ops as _ops
 from ..model.diagram import Diagram, Schedule
 from ..errors import DiagramError, SimulationError, did_you_mean
 from ..util.gcpause import gc_paused
-from .failures import (MAX_ABS, beyond, first_beyond, raise_beyond,
+from .failures import (beyond, first_beyond, raise_beyond,
                        Divergence, check_types, check_values, raise_from_state, run_failure,
                        show_bad)
 from .result import Result
@@ -85,7 +85,7 @@ class Simulator:
     @gc_paused
     def __init__(self, diagram: Diagram, dt: float, t_end: float, solver: str = "rk4",
                  log: Sequence[str] | None = None, log_every: int = 1,
-                 lanes: int | None = None, backend: str = "python", max_abs: float = MAX_ABS):
+                 lanes: int | None = None, backend: str = "python", max_abs: float = math.inf):
         from ..compile import python_loop as codegen  # here, not at the top: ``import blocks`` need not load it
         from ..compile.loop_spec import SOLVERS, LoopSpec
         if backend not in BACKENDS:
@@ -110,7 +110,8 @@ class Simulator:
         self.backend = backend
         if not max_abs > 0:
             raise DiagramError(f"max_abs must be > 0 (inf: no bound), got {max_abs}")
-        self.max_abs = max_abs  # a single run stops when a state grows past it
+        self.max_abs = max_abs  # a single run stops when a state grows past it (diagrams:
+        # simulation.max_abs, default failures.MAX_ABS)
         self.c_timing: dict = {}
         self._c_prepared = None
         self.c_python_only: dict[str, str] = {}  # C backend: blocks called back, and why
