@@ -15,6 +15,9 @@ import control
 import numpy as np
 import pytest
 
+# python-control's margins on the cascade's non-minimal reference loops
+pytestmark = pytest.mark.filterwarnings("ignore:invalid value encountered:RuntimeWarning")
+
 J, B, KT, KE, R, L = 0.01, 0.1, 0.05, 0.05, 1.0, 0.05
 A_M = [[-B / J, KT / J], [-KE / L, -R / L]]
 B_M = [[0.0], [1.0 / L]]
