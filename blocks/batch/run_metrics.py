@@ -32,62 +32,28 @@ def _arrays(t, x):
     return t, x
 
 
-def ise(t, e) -> float:
-    """Integral of the squared error, eq (58).
-
-    Parameters
-    ----------
-    t : array_like
-        Sample times in s, increasing.
-    e : array_like
-        Error samples at ``t``.
-
-    Returns
-    -------
-    float
-        ``int e^2 dt`` (trapezoidal rule), in the error's unit squared times s.
-    """
-    t, e = _arrays(t, e)
-    return _m.ise(t, e)
+def _checked(measure, doc: str):
+    """``measure(t, x)`` of :mod:`blocks.batch.measures`, its arguments checked as 1-D
+    arrays of one length (``t``: sample times in s, increasing; ``x``: the samples)."""
+    def checked(t, x) -> float:
+        t, x = _arrays(t, x)
+        return measure(t, x)
+    checked.__name__ = checked.__qualname__ = measure.__name__
+    checked.__doc__ = doc
+    return checked
 
 
-def iae(t, e) -> float:
-    """Integral of the absolute error, eq (59).
-
-    Parameters
-    ----------
-    t : array_like
-        Sample times in s, increasing.
-    e : array_like
-        Error samples at ``t``.
-
-    Returns
-    -------
-    float
-        ``int |e| dt`` (trapezoidal rule).
-    """
-    t, e = _arrays(t, e)
-    return _m.iae(t, e)
-
-
-def itae(t, e) -> float:
-    """Integral of time times the absolute error.
-
-    Parameters
-    ----------
-    t : array_like
-        Sample times in s, increasing (the weight is ``t`` itself, so start
-        the run at t = 0).
-    e : array_like
-        Error samples at ``t``.
-
-    Returns
-    -------
-    float
-        ``int t |e| dt`` (trapezoidal rule).
-    """
-    t, e = _arrays(t, e)
-    return _m.itae(t, e)
+ise = _checked(_m.ise, "Integral of the squared error ``int e^2 dt`` (trapezoidal rule), "
+               "in the error's unit squared times s.")
+iae = _checked(_m.iae, "Integral of the absolute error ``int |e| dt`` (trapezoidal rule).")
+itae = _checked(_m.itae, "Integral of time times the absolute error ``int t |e| dt`` "
+                "(trapezoidal rule; the weight is ``t`` itself, so start the run at t = 0).")
+max_abs = _checked(_m.max_abs, "Largest magnitude ``max |u|`` of a signal "
+                   "(``t`` only checked for shape).")
+total_variation = _checked(
+    _m.total_variation, "Chattering measure: ``sum_k |u[k+1] - u[k]|``, in the signal's unit "
+    "(log the signal at least as often as it changes). A monotone move from a to b gives "
+    "``|b - a|``; every extra reversal adds to it.")
 
 
 def overshoot(t, y, target, y0=None) -> float:
@@ -187,25 +153,6 @@ def rise_time(t, y, target, y0=None, r=None) -> float:
     return _m.rise_time(t, y, target, y0, r=r)
 
 
-def max_abs(t, u) -> float:
-    """Largest magnitude of a signal.
-
-    Parameters
-    ----------
-    t : array_like
-        Sample times (only checked for shape).
-    u : array_like
-        The signal, e.g. an actuator command.
-
-    Returns
-    -------
-    float
-        ``max |u|``.
-    """
-    t, u = _arrays(t, u)
-    return _m.max_abs(t, u)
-
-
 def control_energy(t, u, hold=True) -> float:
     """Control energy ``int u^2 dt``.
 
@@ -227,27 +174,6 @@ def control_energy(t, u, hold=True) -> float:
     """
     t, u = _arrays(t, u)
     return _m.control_energy(t, u, hold)
-
-
-def total_variation(t, u) -> float:
-    """Chattering measure: the total variation of a signal.
-
-    Parameters
-    ----------
-    t : array_like
-        Sample times (only checked for shape).
-    u : array_like
-        The signal, e.g. an actuator command, logged at least as
-        often as it changes (at every sample hit of a discrete controller).
-
-    Returns
-    -------
-    float
-        ``sum_k |u[k+1] - u[k]|``, in the signal's unit. A monotone
-        move from a to b gives ``|b - a|``; every extra reversal adds to it.
-    """
-    t, u = _arrays(t, u)
-    return _m.total_variation(t, u)
 
 
 def _error(y, r):
