@@ -32,6 +32,12 @@ def _arrays(t, x):
     return t, x
 
 
+def _step_arrays(t, y, r):
+    """``t``, the response ``y`` and the optional reference ``r`` as checked arrays."""
+    t, y = _arrays(t, y)
+    return t, y, None if r is None else _arrays(t, r)[1]
+
+
 def _checked(measure, doc: str):
     """``measure(t, x)`` of :mod:`blocks.batch.measures`, its arguments checked as 1-D
     arrays of one length (``t``: sample times in s, increasing; ``x``: the samples)."""
@@ -113,12 +119,8 @@ def settling_time(t, y, target, y0=None, band=0.02, r=None) -> float:
         is always within the band; NaN if it is outside the band at the last
         sample (not settled) or the step has zero height.
     """
-    t, y = _arrays(t, y)
-    if y.size == 0:
-        return math.nan
-    if r is not None:
-        r = _arrays(t, r)[1]
-    return _m.settling_time(t, y, target, y0, band, r)
+    t, y, r = _step_arrays(t, y, r)
+    return math.nan if y.size == 0 else _m.settling_time(t, y, target, y0, band, r)
 
 
 def rise_time(t, y, target, y0=None, r=None) -> float:
@@ -145,12 +147,8 @@ def rise_time(t, y, target, y0=None, r=None) -> float:
         first reaching 90 % (interpolated between samples); the same for a
         later step. NaN if it never reaches 90 % or the step has zero height.
     """
-    t, y = _arrays(t, y)
-    if y.size == 0:
-        return math.nan
-    if r is not None:
-        r = _arrays(t, r)[1]
-    return _m.rise_time(t, y, target, y0, r=r)
+    t, y, r = _step_arrays(t, y, r)
+    return math.nan if y.size == 0 else _m.rise_time(t, y, target, y0, r=r)
 
 
 def control_energy(t, u, hold=True) -> float:

@@ -405,15 +405,18 @@ class Simulator:
                 raise Divergence(f"signal blew up: '{name}' is {show_bad(values[i])} at "
                                  f"t = {result.t[i]:.6g} s", *name.rsplit(".", 1), result.t[i])
 
+    def _checked_loop(self, chk):
+        """The loop with ``chk(k, t, block, what, values)`` after every block call."""
+        from ..compile import python_loop as codegen
+        src = codegen.generate(replace(self.spec, checked=True))
+        return codegen.build(src, self.schedule, self.ops, chk, self._bad)
+
     def _diagnose(self, start, k0, k1, k_bad) -> None:
         """Re-run the failed chunk with a check after every block call."""
         X, D, L, _ = start
         if any(not getattr(b, "rerunnable", True) for b in self.schedule.blocks):
             self._raise_from_state(k_bad, X, L)
-        from ..compile import python_loop as codegen
-        src = codegen.generate(replace(self.spec, checked=True))
-        checked = codegen.build(src, self.schedule, self.ops, self._chk, self._bad)
-        _, X, _, L = checked(k0, min(k1, k_bad + 1), X, D, L, [].append)
+        _, X, _, L = self._checked_loop(self._chk)(k0, min(k1, k_bad + 1), X, D, L, [].append)
         self._raise_from_state(k_bad, X, L)
 
     def _diagnose_types(self, start, k0, k1) -> None:
@@ -421,14 +424,11 @@ class Simulator:
         a block that gave a string (say) is named with its port (else nothing is raised)."""
         if any(not getattr(b, "rerunnable", True) for b in self.schedule.blocks):
             return
-        from ..compile import python_loop as codegen
-
         def chk(k, t, b, what, values):
             check_types(self.schedule.blocks[b], k, t, what, values, self.lanes)
 
         X, D, L, _ = start
-        src = codegen.generate(replace(self.spec, checked=True))
-        checked = codegen.build(src, self.schedule, self.ops, chk, self._bad)
+        checked = self._checked_loop(chk)
         try:
             checked(k0, k1, X, D, L, _discard)
         except SimulationError:
