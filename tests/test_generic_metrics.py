@@ -19,27 +19,11 @@ from blocks.batch.batch import run_sweep
 from blocks.batch.variants import parse_arg, spec_from_file
 from blocks.core.analysis.metric_table import METRICS
 from blocks.core.load.loader import load
+from dc_motor import motor_yaml
 
 REPO = Path(__file__).resolve().parents[1]
 
-# J w' = K i - b w, L i' = V - R i - K w (J = 0.01, b = 0.1, K = 0.01, R = 1, L = 0.5);
-# a PID on the speed error, the voltage limited to +-24 V, a unit step of the speed at 0.5 s
-MOTOR = """
-name: dc_motor
-blocks:
-  ref:   {type: step, t_step: 0.5, initial: 0.0, final: 1.0}
-  err:   {type: sum, signs: "+-"}
-  pid:   {type: pid, kp: 100.0, ki: 200.0, kd: 10.0}
-  sat:   {type: saturation, lower: -24.0, upper: 24.0}
-  motor: {type: state_space, A: [[-10.0, 1.0], [-0.02, -2.0]], B: [[0.0], [2.0]],
-          C: [[1.0, 0.0]], D: [[0.0]]}
-wires:
-  - ref.y -> err.u1
-  - motor.y -> err.u2
-  - err.y -> pid.e
-  - pid.y -> sat.u
-  - sat.y -> motor.u
-simulation: {t_end: 5, dt: 0.001, solver: rk4, log_every: 1}
+MOTOR = motor_yaml("dc_motor", "{t_end: 5, dt: 0.001, solver: rk4, log_every: 1}", """\
 outputs:
   log: all
   metrics:
@@ -49,7 +33,7 @@ outputs:
     - {metric: rise_time, signal: motor.y, reference: ref.y}
     - {metric: max_abs, signal: sat.y}
     - {metric: total_variation, signal: sat.y}
-"""
+""")
 
 
 @pytest.fixture

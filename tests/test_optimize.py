@@ -17,6 +17,7 @@ from blocks.batch.optimize import (Cache, Evaluator, optimize, parse_corner, par
 from blocks.core.errors import UserError
 from blocks.core.load.loader import load
 from blocks.core.run.simulator import simulate
+from dc_motor import motor_yaml
 
 # x' = -a x + b u, u = -K x (K = ctrl.k), x(0) = 1; "zero" is the reference 0
 A, B, R = 1.0, 2.0, 0.5
@@ -388,23 +389,7 @@ def test_user_errors_exit_2(lqr, tmp_path, cli, args, expect):
 
 
 # ---------------------------------------------------------------- at a bound
-MOTOR = """
-name: motor
-blocks:
-  ref:   {type: step, t_step: 0.5, initial: 0.0, final: 1.0}
-  err:   {type: sum, signs: "+-"}
-  pid:   {type: pid, kp: 100.0, ki: 200.0, kd: 10.0}
-  sat:   {type: saturation, lower: -24.0, upper: 24.0}
-  motor: {type: state_space, A: [[-10.0, 1.0], [-0.02, -2.0]], B: [[0.0], [2.0]],
-          C: [[1.0, 0.0]], D: [[0.0]]}
-wires:
-  - ref.y -> err.u1
-  - motor.y -> err.u2
-  - err.y -> pid.e
-  - pid.y -> sat.u
-  - sat.y -> motor.u
-simulation: {t_end: 3, dt: 0.001, solver: rk4}
-"""
+MOTOR = motor_yaml("motor", "{t_end: 3, dt: 0.001, solver: rk4}")
 
 
 def test_a_best_value_at_a_bound_warns_and_prints_the_bound(tmp_path, cli):
