@@ -56,3 +56,11 @@ def test_ports_in_optimize_track(top, cli, tmp_path):
 def test_draw_labels_a_collapsed_subsystem_with_its_declared_ports(top):
     lay, _ = draw(load(top).diagram)
     assert lay.nodes["speed"].inputs == ["r", "y"] and lay.nodes["speed"].outputs == ["u"]
+
+
+
+def test_a_port_the_subsystem_does_not_declare_names_the_ports_it_has(cli, repo):
+    code, _, err = cli("linearize", repo / "diagrams" / "anfsmc_dive_5m_sub.yaml",
+                       "--output", "auto.u", "--input", "ref.y")
+    assert code == 2 and "Traceback" not in err
+    assert "subsystem 'auto' has no port 'u' (its ports: auto.S, auto.delta" in err

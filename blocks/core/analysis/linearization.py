@@ -131,6 +131,10 @@ def resolve_point(sched, ref: str) -> tuple[list[tuple[int, int]], int]:
     index = {b.name: i for i, b in enumerate(sched.blocks[:sched.n_diagram_blocks])}
     name, _, port = ref.rpartition(".")
     if name not in index:
+        ports = sorted(a for a in sched.diagram.aliases if a.rpartition(".")[0] == name)
+        if ports:  # a subsystem's declared port that it does not have
+            raise UserError(f"point '{ref}': subsystem '{name}' has no port '{port}' "
+                            f"(its ports: {', '.join(ports)})")
         raise UserError(f"point '{ref}': no block '{name}'{did_you_mean(name, index)}")
     b = index[name]
     ins = [p.name for p in sched.blocks[b].inputs]
