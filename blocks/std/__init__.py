@@ -12,6 +12,7 @@ TYPES = {
     "dynamic": ("state_space", "transfer_fcn", "integrator", "pid", "unit_delay", "zoh", "scope"),
     "math": ("sum", "gain", "product", "saturation", "dead_zone", "rate_limiter"),
     "reference": ("reference_model",),
+    "lookup": ("lookup_1d", "lookup_2d"),
     "sources": ("constant", "step", "sine", "ramp", "staircase", "clock", "noise"),
 }
 
