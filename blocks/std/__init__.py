@@ -13,6 +13,8 @@ TYPES = {
     "math": ("sum", "gain", "product", "saturation", "dead_zone", "rate_limiter"),
     "reference": ("reference_model",),
     "lookup": ("lookup_1d", "lookup_2d"),
+    "logic": ("switch", "compare_to_constant", "relational_operator", "logic"),
+    "nonlinear": ("quantizer", "min_max", "backlash"),
     "sources": ("constant", "step", "sine", "ramp", "staircase", "clock", "noise"),
 }
 

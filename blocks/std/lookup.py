@@ -148,6 +148,7 @@ class Lookup1D(_Table):
     along its first or last segment (``linear``).
     """
     type_name = "lookup_1d"
+    ports_note = "input u, output y"
     params = {"breakpoints": Param(None, "input values, strictly increasing", kind="floats"),
               "table": Param(None, "output value at each breakpoint", kind="floats"),
               "file": Param("", "CSV file of breakpoint,value rows instead of breakpoints "
@@ -221,6 +222,7 @@ class Lookup2D(_Table):
     ``fill_value=None``).
     """
     type_name = "lookup_2d"
+    ports_note = "inputs u1 (rows), u2 (columns), output y"
     params = {"breakpoints1": Param(None, "values of input u1 (table rows), strictly "
                                     "increasing", kind="floats"),
               "breakpoints2": Param(None, "values of input u2 (table columns), strictly "
