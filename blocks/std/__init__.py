@@ -15,6 +15,8 @@ TYPES = {
     "lookup": ("lookup_1d", "lookup_2d"),
     "logic": ("switch", "compare_to_constant", "relational_operator", "logic"),
     "nonlinear": ("quantizer", "min_max", "backlash"),
+    "discrete": ("discrete_state_space", "discrete_transfer_fcn", "discrete_pid"),
+    "delays": ("transport_delay",),
     "sources": ("constant", "step", "sine", "ramp", "staircase", "clock", "noise"),
 }
 

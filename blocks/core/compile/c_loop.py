@@ -361,6 +361,12 @@ class _CLoopWriter:
                              self.inputs(b))
                 self.check_poison(b, new)
                 cs = [em.expr(n) for n in new]
+                own = set(self.d_var[b])
+                if any(c in own and c != v for v, c in zip(self.d_var[b], cs)):
+                    # a state moves to another (a shift register): read all before writing
+                    for i, c in enumerate(cs):
+                        em.line(f"const double dnew{b}_{i} = {c};")
+                    cs = [f"dnew{b}_{i}" for i in range(len(cs))]
                 for v, c in zip(self.d_var[b], cs):
                     em.line(f"{v} = {c};")
             self._close()
