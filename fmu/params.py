@@ -99,7 +99,7 @@ def block_params(block, context: RunContext) -> list[BlockParam]:
         if spec.kind not in ("float", "int") or isinstance(value, bool) \
                 or not isinstance(value, (int, float)) or not math.isfinite(value):
             continue
-        tunable = False
+        tunable, initial = False, None
         probe = _probe_value(spec, float(value)) if spec.kind == "float" else None
         if probe is not None:
             try:
@@ -107,7 +107,6 @@ def block_params(block, context: RunContext) -> list[BlockParam]:
                 state = _state(other, context)
             except Exception:  # noqa: BLE001 - a value the block refuses: keep it fixed
                 state = None
-            initial = None
             if state is not None and getattr(other, attr) == probe:
                 state[attr] = base[attr]
                 diff = [k for k in base if not _same(base[k], state.get(k))] \
