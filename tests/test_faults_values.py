@@ -66,7 +66,8 @@ def test_the_bounds_that_may_be_absent_are_the_limits():
     declared = sorted(f"{t}.{k}" for t, cls in REGISTRY.items()
                       for k, spec in cls.params.items() if spec.allow_inf)
     # e_max: the depth-error limit of the sliding surface (inf: the paper's linear surface)
-    assert declared == ["anfsmc.e_max", "anfsmc.phi", "fsmc.e_max",
+    assert declared == ["anfsmc.e_max", "anfsmc.phi", "discrete_pid.lower", "discrete_pid.upper",
+                        "fsmc.e_max",
                         "rate_limiter.falling", "rate_limiter.rising",
                         "reference_model.accel_max", "reference_model.rate_max",
                         "saturation.lower", "saturation.upper"]

@@ -190,3 +190,16 @@ def test_kink_names_a_breakpoint_and_a_held_edge():
     two = Lookup2D("m", breakpoints1=BP, breakpoints2=BP2, table=GRID)
     assert "input u2 = 1 on its breakpoint 1" in two.kink(0.0, (), (0.2, 1.0))
     assert two.kink(0.0, (), (0.2, 0.5)) is None
+
+
+def test_gain_schedule_example_linearises_and_names_a_breakpoint(cli, repo):
+    path = repo / "examples" / "gain_schedule.yaml"
+    code, out, err = cli("linearize", path, "--input", "ref.y", "--output", "s_y.y",
+                         "--at", "s_y.x=6,f_y.x=5", "--no-trim")
+    assert code == 0, err
+    assert "block 's_k' has input u = 6 on its breakpoint 3 (6)" in out
+    assert "block 's_b' has input u = 6 on its breakpoint 3 (6)" in out
+    assert "block 'f_b'" not in out  # f_y = 5 lies inside a segment
+    code, out, err = cli("linearize", path, "--input", "ref.y", "--output", "s_y.y",
+                         "--at", "s_y.x=5,f_y.x=5", "--no-trim")
+    assert code == 0 and "non-smooth" not in out, out
