@@ -235,7 +235,8 @@ wires:
     import blocks.std as std
     from blocks.core.model.block import REGISTRY
     shipped = {n for n, c in REGISTRY.items() if c.__module__.startswith(std.__name__)}
-    assert shipped - types == {"clock", "noise", "step"}  # tested above
+    from test_std_fmu import std_types  # the lookup, logic, discrete ... blocks: tested there
+    assert shipped - types - std_types() == {"clock", "noise", "step"}  # tested above
     for solver in ("rk4", "heun"):
         a, b = both(df.diagram, 0.01, 2.5, solver)
         assert_agree(a, b, rtol=0.0)

@@ -172,3 +172,28 @@ def test_discrete_parameter_errors():
         DiscreteStateSpace("ss", A=[[1, 0], [0, 1]], B=[[1], [0], [1]])
     with pytest.raises(ParamError, match="lower .* must not exceed upper"):
         DiscretePID("p", lower=1.0, upper=0.0)
+
+
+def test_discrete_pid_and_delay_in_a_batch_match_their_single_runs():
+    kp = np.array([0.5, 1.0, 2.0])
+    d = Diagram("b")
+    d.add(Sine("a", amplitude=2.0, frequency=0.3))
+    d.add(DiscretePID("pid", kp=kp, ki=1.5, kd=0.05, n=30.0, upper=1.0, lower=-1.0,
+                      anti_windup="clamping", method="trapezoidal"))
+    d.add(TransportDelay("td", delay=0.155, initial=np.array([-1.0, 0.0, 1.0])))
+    d.connect("a.y", "pid.e")
+    d.connect("a.y", "td.u")
+    for backend in BACKENDS:
+        batch = Simulator(d, DT, 2.0, lanes=3, backend=backend).run()
+        for i in range(3):
+            one = Diagram("one")
+            one.add(Sine("a", amplitude=2.0, frequency=0.3))
+            one.add(DiscretePID("pid", kp=float(kp[i]), ki=1.5, kd=0.05, n=30.0, upper=1.0,
+                                lower=-1.0, anti_windup="clamping", method="trapezoidal"))
+            one.add(TransportDelay("td", delay=0.155, initial=[-1.0, 0.0, 1.0][i]))
+            one.connect("a.y", "pid.e")
+            one.connect("a.y", "td.u")
+            r = Simulator(one, DT, 2.0, backend=backend).run()
+            for name in ("pid.y", "td.y"):
+                np.testing.assert_allclose(np.asarray(batch[name])[i], r[name], rtol=1e-12,
+                                           atol=1e-14, err_msg=f"{backend} {name} {i}")

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import yaml
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
 from blocks.core import Simulator
+from blocks.core.model.block import REGISTRY
 from blocks.core.load.loader import load
 from fmu.export import export_fmu
 
@@ -75,3 +77,25 @@ def test_every_new_block_exports_to_a_valid_fmu_that_matches_native(diagram, ver
     for name in OUTPUTS:
         assert np.ptp(native[name]) > 0, name  # each output moves
         np.testing.assert_allclose(r[name], native[name], rtol=1e-12, atol=1e-14, err_msg=name)
+
+
+def std_types() -> set[str]:
+    """The block types of DIAGRAM (test_cbackend's list of every std block counts them)."""
+    return {spec["type"] for spec in yaml.safe_load(DIAGRAM)["blocks"].values()}
+
+
+def test_the_diagram_holds_every_block_type_of_the_new_modules():
+    modules = {f"blocks.std.{m}" for m in ("lookup", "logic", "nonlinear", "discrete", "delays")}
+    assert std_types() >= {n for n, c in REGISTRY.items() if c.__module__ in modules}
+
+
+@pytest.mark.parametrize("solver", ["rk4", "heun"])
+def test_c_backend_is_bit_identical_to_python(diagram, solver):
+    d = load(diagram / "d.yaml").diagram
+    runs = []
+    for backend in ("python", "c"):
+        sim = Simulator(d, 0.01, 3.0, solver, backend=backend)
+        runs.append(sim.run())
+    assert sim.c_python_only == {}
+    for name in runs[0].names:
+        np.testing.assert_array_equal(runs[1][name], runs[0][name], err_msg=name)

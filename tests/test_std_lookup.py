@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings, strategies as st
 from scipy.interpolate import RegularGridInterpolator
 
 from blocks.core import Diagram, Simulator, UserError
@@ -203,3 +204,21 @@ def test_gain_schedule_example_linearises_and_names_a_breakpoint(cli, repo):
     code, out, err = cli("linearize", path, "--input", "ref.y", "--output", "s_y.y",
                          "--at", "s_y.x=5,f_y.x=5", "--no-trim")
     assert code == 0 and "non-smooth" not in out, out
+
+
+_finite = st.floats(-1e3, 1e3, allow_nan=False)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(0.01, 10.0), min_size=2, max_size=8), st.data())
+def test_lookup_1d_scalar_equals_numpy_on_random_tables(steps, data):
+    bp = list(np.cumsum(steps) - 5.0)
+    tab = data.draw(st.lists(_finite, min_size=len(bp), max_size=len(bp)))
+    xs = np.array(data.draw(st.lists(st.floats(-30.0, 30.0), min_size=1, max_size=10)))
+    clip = Lookup1D("c", breakpoints=bp, table=tab)
+    line = Lookup1D("l", breakpoints=bp, table=tab, extrapolation="linear")
+    scale = 1e-12 * (1.0 + np.max(np.abs(tab)) * (1.0 + np.max(np.abs(xs)) / min(steps)))
+    for x in xs:
+        assert abs(clip.output(0.0, (), (float(x),))[0] - np.interp(x, bp, tab)) <= scale
+        ref = _numpy_linear(np.array([x]), bp, tab)[0]
+        assert abs(line.output(0.0, (), (float(x),))[0] - ref) <= scale
