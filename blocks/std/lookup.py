@@ -124,9 +124,17 @@ class _Table(Block):
 
     file_params = ("file",)
 
-    def _lists(self, *arrays):
-        """The tables as lists for scalar runs, arrays otherwise (``ops.interp``)."""
-        return arrays if self.ops.name == "scalar" else tuple(np.asarray(a) for a in arrays)
+    def _tables(self, *tables) -> None:
+        """Keep ``tables`` (tuples of floats) as tuples, for scalar runs, and as
+        arrays, for batches and the C tracer (one array object per table: the
+        tracer passes each to C once)."""
+        self._as_array = {id(t): np.asarray(t, dtype=float) for t in tables}
+
+    def _lists(self, *tables):
+        """The tables as tuples for scalar runs, arrays otherwise (``ops.interp``)."""
+        if self.ops.name == "scalar":
+            return tables
+        return tuple(self._as_array[id(t)] for t in tables)
 
     def _no_inline(self, keys) -> None:
         given = [k for k in keys if getattr(self, k) is not None]
@@ -175,6 +183,7 @@ class Lookup1D(_Table):
         self.fp = f
         self.linear = self.extrapolation == "linear"
         self.slopes = _edge_slopes(self.bp, f) if self.linear else None
+        self._tables(self.bp, self.fp)
         self.declare_input("u")
         self.declare_output("y")
 
@@ -264,6 +273,7 @@ class Lookup2D(_Table):
                                 for h in self.hats)
         self.row_slopes = tuple(_edge_slopes(self.bp2, r) if self.linear else None
                                 for r in self.grid)
+        self._tables(self.bp1, self.bp2, *self.hats, *self.grid)
         self.declare_input("u1")
         self.declare_input("u2")
         self.declare_output("y")
