@@ -197,3 +197,12 @@ def test_discrete_pid_and_delay_in_a_batch_match_their_single_runs():
             for name in ("pid.y", "td.y"):
                 np.testing.assert_allclose(np.asarray(batch[name])[i], r[name], rtol=1e-12,
                                            atol=1e-14, err_msg=f"{backend} {name} {i}")
+
+
+def test_divesim_blocks_type_shows_the_whole_docstring(cli):
+    code, out, err = cli("blocks", "discrete_pid")
+    assert code == 0, err
+    assert out.startswith("discrete_pid: Discrete PID, parallel form")
+    assert "back_calculation" in out and "Tustin map" in out
+    code, out, err = cli("blocks")
+    assert code == 0 and "Tustin map" not in out  # the list keeps one line per type

@@ -84,14 +84,18 @@ def cmd_blocks(argv) -> int:
             raise UserError(f"unknown block type '{args.type}'{did_you_mean(args.type, names)}")
         names = [args.type]
     for name in names:
-        print(describe_block(REGISTRY[name]))
+        print(describe_block(REGISTRY[name], full=bool(args.type)))
     return 0
 
 
-def describe_block(cls) -> str:
+def describe_block(cls, full: bool = False) -> str:
+    """``divesim blocks``' entry of a block type; ``full``: with its whole docstring."""
+    import inspect
     from ..core.load import user_blocks as plugins
-    doc = (cls.__doc__ or "").strip().splitlines()
+    doc = inspect.cleandoc(cls.__doc__ or "").splitlines()
     lines = [f"{cls.type_name}: {doc[0] if doc else '(no description)'}"]
+    if full and len(doc) > 1:
+        lines.extend([f"  {line}".rstrip() for line in doc[1:]] + [""])
     source = plugins.source(cls)
     if source:
         lines.append(f"  from: {source}")

@@ -48,9 +48,9 @@ class MinMax(Block):
 
 @register
 class Backlash(Block):
-    """Play (mechanical backlash) of total width ``width``: y follows u only once u
-    has crossed the dead band [y - width/2, y + width/2] around it.
+    """Backlash (play) of total width ``width``: y moves only when u pushes it.
 
+    y follows u only once u has crossed the band [y - width/2, y + width/2].
     y[k] = clip(y[k-1], u[k] - width/2, u[k] + width/2), evaluated at every base
     step (or every ``period``) and held in between; y before the first step is
     ``initial``. Simulink's Backlash block does the same in continuous time.
