@@ -140,3 +140,11 @@ def test_parameter_errors_name_the_block():
         Switch("s", criterion="u2 < threshold")
     with pytest.raises(ParamError, match="must be one of =="):
         CompareToConstant("c", operator="=>")
+
+
+def test_kinks_of_backlash_and_quantizer():
+    bl = Backlash("bl", width=1.0, initial=0.0)
+    assert "inside its backlash band" in bl.kink(0.0, (0.0,), (0.2,))
+    assert "on the edge" in bl.kink(0.0, (0.0,), (0.5,))
+    assert bl.kink(0.0, (0.0,), (0.9,)) is None  # pushing: slope 1
+    assert "slope is 0" in Quantizer("q").kink(0.0, (), (0.3,))
