@@ -26,11 +26,13 @@ blocks:
   cmp: {type: compare_to_constant, operator: "<", constant: 0.5}
   rel: {type: relational_operator, operator: ">="}
   lg: {type: logic, operator: xor, n: 2}
+  inv: {type: logic, operator: not}
   bl: {type: backlash, width: 0.6}
   dtf: {type: discrete_transfer_fcn, num: [0.3, 0.1], den: [1, -0.6], period: 0.05}
   dss: {type: discrete_state_space, A: [[0.5, 0.1], [0, 0.8]], B: [[1], [1]], C: [[1, -1]], D: [[0.1]]}
   pid: {type: discrete_pid, kp: 1, ki: 2, kd: 0.1, n: 20, method: trapezoidal, lower: -1, upper: 1, anti_windup: back_calculation, kb: 3}
   td: {type: transport_delay, delay: 0.123, initial: 0.5}
+  tdp: {type: transport_delay, delay: 0.25, period: 0.1, initial: -0.5}
 wires:
   - a.y -> t1.u
   - a.y -> t2.u1
@@ -52,10 +54,12 @@ wires:
   - b.y -> dss.u
   - a.y -> pid.e
   - a.y -> td.u
+  - lg.y -> inv.u
+  - a.y -> tdp.u
 simulation: {t_end: 3.0, dt: 0.01, solver: rk4}
 """
 OUTPUTS = ["t1.y", "t2.y", "q.y", "sw.y", "mm.y", "cmp.y", "rel.y", "lg.y", "bl.y",
-           "dtf.y", "dss.y", "pid.y", "td.y"]
+           "dtf.y", "dss.y", "pid.y", "td.y", "inv.y", "tdp.y"]
 
 
 @pytest.fixture(scope="module")

@@ -8,6 +8,8 @@ from ..core.model.block import Block, Param, register
 
 __all__ = ["TransportDelay"]
 
+DEFAULT_BUFFER = 128
+
 
 @register
 class TransportDelay(Block):
@@ -24,27 +26,23 @@ class TransportDelay(Block):
     type_name = "transport_delay"
     params = {"delay": Param(1.0, "time delay", "s", min=0.0, open_min=True),
               "initial": Param(0.0, "output for t < delay"),
-              "buffer": Param(128, "number of past samples held when period is not "
-                              "given (delay <= buffer * period)", kind="int", min=1,
-                              max=100_000),
+              "buffer": Param(None, "number of past samples held (default: 128, or with "
+                              "period given the samples the delay needs)", kind="int",
+                              min=1, max=100_000),
               "period": Param(None, "sample period of the buffer (default: base step dt)",
                               "s", min=0.0, open_min=True)}
 
     def setup(self):
         self.declare_input("u")
         self.declare_output("y", feedthrough=False)
-        size = self.buffer
+        size = self.buffer if self.buffer is not None else DEFAULT_BUFFER
         if self.period is not None:
             size = self._taps(self.period)[2]
-            if size > self.buffer and "buffer" in self._given:
+            if self.buffer is not None and size > self.buffer:
                 raise DiagramError(self._too_long(self.period, size))
         self.declare_discrete_state((self.initial,) * size, self.period,
                                     names=[f"u_{j + 1}" for j in range(size)])
         self._m, self._f = self._taps(self.period)[:2] if self.period is not None else (1, 0.0)
-
-    def __init__(self, name: str = "", **values):
-        self._given = set(values)
-        super().__init__(name, **values)
 
     def _taps(self, ts: float) -> tuple[int, float, int]:
         """(m, f, samples): u(t - delay) lies f of the way from the input m samples
@@ -61,8 +59,9 @@ class TransportDelay(Block):
         return m, f, m + (1 if f else 0)
 
     def _too_long(self, ts: float, size: int) -> str:
+        held = len(self.discrete.initial) if self.discrete else self.buffer
         return (f"block '{self.name}': delay {self.delay:g} s needs {size} samples of "
-                f"{ts:g} s but buffer holds {self.buffer}; set buffer: {size} or more "
+                f"{ts:g} s but buffer holds {held}; set buffer: {size} or more "
                 "(or a longer period)")
 
     def initialize(self, context):

@@ -81,30 +81,27 @@ class Logic(Block):
     type_name = "logic"
     ports_note = "inputs u1 ... un, one per n (one input u for not); output y"
     params = {"operator": Param("and", "logic operation", kind="str", choices=_GATES),
-              "n": Param(2, "number of inputs (1 for not)", kind="int", min=1)}
+              "n": Param(None, "number of inputs (default 2; not takes 1)", kind="int", min=1)}
 
     def setup(self):
         op = self.operator
+        n = self.n if self.n is not None else (1 if op == "not" else 2)
         if op == "not":
-            if self.n != 1 and "n" in self._given:
+            if n != 1:
                 raise ParamError(f"block '{self.name}': operator not takes one input, "
-                                 f"got n = {self.n}", "n")
+                                 f"got n = {n}", "n")
             self.declare_input("u")
             self.declare_output("y")
             self.output_expr = {"y": "where(u != 0.0, 0.0, 1.0)"}
             return
-        if self.n < 2:
+        if n < 2:
             raise ParamError(f"block '{self.name}': operator {op} needs n >= 2 inputs, "
-                             f"got {self.n}", "n")
-        names = [f"u{i + 1}" for i in range(self.n)]
+                             f"got {n}", "n")
+        names = [f"u{i + 1}" for i in range(n)]
         for name in names:
             self.declare_input(name)
         self.declare_output("y")
         self.output_expr = {"y": _gate(op, names)}
-
-    def __init__(self, name: str = "", **values):
-        self._given = set(values)
-        super().__init__(name, **values)
 
 
 def _gate(op: str, names: list[str]) -> str:
