@@ -103,3 +103,14 @@ def test_c_backend_is_bit_identical_to_python(diagram, solver):
     assert sim.c_python_only == {}
     for name in runs[0].names:
         np.testing.assert_array_equal(runs[1][name], runs[0][name], err_msg=name)
+
+
+def test_every_new_block_runs_in_a_batch_on_both_backends(diagram):
+    d = load(diagram / "d.yaml").diagram
+    one = Simulator(d, 0.01, 3.0, "rk4").run()
+    for backend in ("python", "c"):
+        batch = Simulator(d, 0.01, 3.0, "rk4", lanes=2, backend=backend).run()
+        for name in OUTPUTS:
+            for lane in range(2):
+                np.testing.assert_allclose(np.asarray(batch[name])[lane], one[name], rtol=1e-12,
+                                           atol=1e-14, err_msg=f"{backend} {name}")
