@@ -117,6 +117,7 @@ simulation: {t_end: 4.0, dt: 0.01}
 @pytest.mark.parametrize("text, words", [
     ("x,y\n0,1\n1,oops\n", ["bad.csv line 3, column 2", "'oops' is not a number"]),
     ("0,1\n1\n", ["bad.csv line 2", "expected 2 columns"]),
+    ("0,oops\n1,2\n", ["bad.csv line 1, column 2", "'oops' is not a number"]),
     ("0,1\n2,3\n1,4\n", ["strictly increasing", "column 1 of", "entry 2 (1)"]),
     ("0,1\n", ["at least 2 breakpoints"]),
 ])

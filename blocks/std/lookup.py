@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import csv
 import math
-from pathlib import Path
 
 import numpy as np
 
@@ -63,11 +62,14 @@ def _cell(block: Block, path: str, line: int, col: int, text: str) -> float:
     return v
 
 
-def _numeric(row: list[str]) -> bool:
-    try:
-        [float(c) for c in row if c]
-    except ValueError:
-        return False
+def _is_header(row: list[str]) -> bool:
+    """A row of names: no cell is a number (a row with one is data, checked cell by cell)."""
+    for c in row:
+        try:
+            float(c)
+            return False
+        except ValueError:
+            continue
     return True
 
 
@@ -189,7 +191,7 @@ class Lookup1D(_Table):
 
     def _from_csv(self, path: str):
         rows = _read_csv(self, path)
-        if rows and not _numeric(rows[0][1]):
+        if rows and _is_header(rows[0][1]):
             rows = rows[1:]  # a header
         bp, f = [], []
         for line, row in rows:
