@@ -180,17 +180,20 @@ def test_discrete_pid_and_delay_in_a_batch_match_their_single_runs():
     d.add(Sine("a", amplitude=2.0, frequency=0.3))
     d.add(DiscretePID("pid", kp=kp, ki=1.5, kd=0.05, n=30.0, upper=1.0, lower=-1.0,
                       anti_windup="clamping", method="trapezoidal"))
-    d.add(TransportDelay("td", delay=0.155, initial=np.array([-1.0, 0.0, 1.0])))
+    delays = np.array([0.155, 0.1, 0.3])  # a delay per variant: each its own taps
+    d.add(TransportDelay("td", delay=delays, initial=np.array([-1.0, 0.0, 1.0])))
     d.connect("a.y", "pid.e")
     d.connect("a.y", "td.u")
     for backend in BACKENDS:
-        batch = Simulator(d, DT, 2.0, lanes=3, backend=backend).run()
+        sim = Simulator(d, DT, 2.0, lanes=3, backend=backend)
+        batch = sim.run()
+        assert backend == "python" or sim.c_python_only == {}
         for i in range(3):
             one = Diagram("one")
             one.add(Sine("a", amplitude=2.0, frequency=0.3))
             one.add(DiscretePID("pid", kp=float(kp[i]), ki=1.5, kd=0.05, n=30.0, upper=1.0,
                                 lower=-1.0, anti_windup="clamping", method="trapezoidal"))
-            one.add(TransportDelay("td", delay=0.155, initial=[-1.0, 0.0, 1.0][i]))
+            one.add(TransportDelay("td", delay=float(delays[i]), initial=[-1.0, 0.0, 1.0][i]))
             one.connect("a.y", "pid.e")
             one.connect("a.y", "td.u")
             r = Simulator(one, DT, 2.0, backend=backend).run()
