@@ -5,12 +5,15 @@ import numpy as np
 
 from ..core.model.block import Block, Param, register
 from ..core.errors import DiagramError
+from .elementwise import VectorParam, common_width, per_element
 
 
 class _Linear(Block):
     """dx/dt = A x + B u, y = C x + D u, with matrices as nested tuples."""
 
     lane_lists = True
+    #: u's width is inherited (transfer_fcn: one copy per element)
+    inherit_u = False
 
     def _set_matrices(self, A, B, C, D):
         """Declare the ports of A, B, C, D: 2-D, or (a batch) ``(lanes, rows, cols)`` stacks."""
@@ -41,10 +44,14 @@ class _Linear(Block):
         self._A, self._B = rows(A) if n else (), rows(B) if n else ()
         self._C = rows(C) if n else tuple(() for _ in range(self.n_out))
         self._D = rows(D)
+        feed = bool(np.any(D != 0.0))
+        if getattr(self, "vector_ports", False):
+            self.declare_input("u", width=None if self.inherit_u else self.n_in)
+            self.declare_output("y", feedthrough=feed, width=self.n_out)
+            return n
         names = [f"u{i + 1}" for i in range(self.n_in)] if self.n_in > 1 else ["u"]
         for nm in names:
-            self.declare_input(nm)
-        feed = bool(np.any(D != 0.0))
+            self.declare_input(nm, width=None if self.inherit_u else 1)
         outs = [f"y{i + 1}" for i in range(self.n_out)] if self.n_out > 1 else ["y"]
         for nm in outs:
             self.declare_output(nm, feedthrough=feed)
@@ -117,12 +124,16 @@ class StateSpace(_Linear):
     """dx/dt = A x + B u, y = C x + D u. Matrices are lists of rows."""
     type_name = "state_space"
     ports_note = ("one input u, or u1 ... um for m > 1 columns of B (and D); "
-                  "one output y, or y1 ... yp for p > 1 rows of C (and D)")
+                  "one output y, or y1 ... yp for p > 1 rows of C (and D); with "
+                  "vector_ports: true, one input u of width m and one output y of width p")
     params = {"A": Param(((0.0,),), "state matrix (n x n)", kind="matrix"),
               "B": Param(((1.0,),), "input matrix (n x m)", kind="matrix"),
               "C": Param(((1.0,),), "output matrix (p x n)", kind="matrix"),
               "D": Param(((0.0,),), "feedthrough matrix (p x m)", kind="matrix"),
-              "x0": Param(None, "initial state (default zeros)", kind="floats")}
+              "x0": Param(None, "initial state (default zeros)", kind="floats"),
+              "vector_ports": Param(False, "one vector input u (width m) and one vector "
+                                    "output y (width p) instead of u1 ... um, y1 ... yp",
+                                    kind="bool")}
 
     def setup(self):
         n = self._set_matrices(self.A, self.B, self.C, self.D)
@@ -142,7 +153,13 @@ class TransferFcn(_Linear):
     params = {"num": Param((1.0,), "numerator coefficients", kind="floats"),
               "den": Param((1.0, 1.0), "denominator coefficients", kind="floats")}
 
+    ports_note = ("u and y of inherited width: a vector input is filtered element by "
+                  "element (one copy of the transfer function per element)")
+    inherit_u = True
+
     def setup(self):
+        self.copies = self.input_width("u")
+        self.vector_ports = self.copies > 1
         lanes = {np.size(v) for v in self.num + self.den if isinstance(v, np.ndarray)}
         if not lanes:
             A, B, C, D = self._canonical(self.num, self.den)
@@ -156,6 +173,9 @@ class TransferFcn(_Linear):
                                    "some); it must be the same in all")
             A, B, C, D = (np.stack([np.atleast_2d(np.asarray(m[i], dtype=float)) for m in each])
                           for i in range(4))
+        if self.copies > 1:
+            A, B, C, D = (_block_diagonal(np.asarray(m, dtype=float), self.copies)
+                          for m in (A, B, C, D))
         n = A.shape[-1]
         self._set_matrices(A, B, C, D)
         self.declare_continuous_state([f"x{i + 1}" for i in range(n)], (0.0,) * n)
@@ -183,25 +203,46 @@ class TransferFcn(_Linear):
         return A, B, C, [[d]]
 
 
+def _block_diagonal(M, copies: int):
+    """``copies`` of matrix ``M`` (2-D, or a batch's ``(lanes, rows, cols)`` stack)
+    on the diagonal of a larger one."""
+    r, c = M.shape[-2:]
+    out = np.zeros(M.shape[:-2] + (copies * r, copies * c))
+    for i in range(copies):
+        out[..., i * r:(i + 1) * r, i * c:(i + 1) * c] = M
+    return out
+
+
 @register
 class Integrator(Block):
-    """dy/dt = u, y(0) = initial."""
+    """dy/dt = u, y(0) = initial; element-wise on a vector (a list initial sets its width)."""
     type_name = "integrator"
-    params = {"initial": Param(0.0, "initial output")}
+    ports_note = "u and y of inherited width (or of the length of a list initial)"
+    params = {"initial": VectorParam(0.0, "initial output")}
 
     def setup(self):
-        self.declare_input("u")
-        self.declare_output("y", feedthrough=False)
-        self.declare_continuous_state(("x",), (self.initial,))
+        self.declare_input("u", width=None)
+        init = self.initial
+        self.n = common_width(self, ["u"], len(init) if isinstance(init, tuple) else 1)
+        self.declare_output("y", feedthrough=False, width=self.n)
+        if self.n == 1 and not isinstance(init, tuple):
+            self.declare_continuous_state(("x",), (init,))
+        else:
+            self.declare_continuous_state([f"x{i + 1}" for i in range(self.n)],
+                                          per_element(init, self.n, "initial", self))
 
     def output(self, t, x, u):
-        return (x[0],)
+        return (x[0],) if self.n == 1 else tuple(x[i] for i in range(self.n))
 
     def derivatives(self, t, x, u):
-        return (u[0],)
+        if self.n == 1:
+            return (u[0],)
+        return tuple(u[i] if len(u) > 1 else u[0] for i in range(self.n))
 
     def jacobian(self, t, x, u):
-        return np.zeros((1, 1)), np.ones((1, 1)), np.ones((1, 1)), np.zeros((1, 1))
+        n, m = self.n, len(u)
+        B = np.eye(n) if m == n else np.ones((n, 1))
+        return np.zeros((n, n)), B, np.eye(n), np.zeros((n, m))
 
 
 @register
@@ -280,10 +321,10 @@ class ZeroOrderHold(Block):
 class Scope(Block):
     """A sink: the signals wired to it are always logged (and may be plotted)."""
     type_name = "scope"
-    ports_note = "inputs u1 ... un, one per n"
+    ports_note = "inputs u1 ... un, one per n, each of inherited width"
     is_sink = True
     params = {"n": Param(1, "number of inputs", kind="int", min=1)}
 
     def setup(self):
         for i in range(self.n):
-            self.declare_input(f"u{i + 1}")
+            self.declare_input(f"u{i + 1}", width=None)

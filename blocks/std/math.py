@@ -5,71 +5,142 @@ import numpy as np
 
 from ..core.model.block import Block, Param, register
 from ..core.errors import DiagramError
+from .elementwise import VectorParam, as_array, common_width, per_element, split_inputs
 
 
 @register
 class Sum(Block):
-    """y = sum of the inputs u1, u2, ... each with the sign given in ``signs``."""
+    """y = sum of the inputs u1, u2, ... each with the sign given in ``signs``.
+
+    Element-wise on vectors: each input has the output's width or is a scalar."""
     type_name = "sum"
-    ports_note = "inputs u1 ... un, one per character of signs"
+    ports_note = "inputs u1 ... un, one per character of signs (inherited widths)"
     params = {"signs": Param("+-", "one + or - per input, e.g. '+-'", kind="str")}
 
     def setup(self):
         if not self.signs or set(self.signs) - {"+", "-"}:
             raise DiagramError(f"block '{self.name}': signs must be a string of + and -, "
                                f"e.g. '+-', got '{self.signs}'")
-        for i in range(len(self.signs)):
-            self.declare_input(f"u{i + 1}")
-        self.declare_output("y")
-        terms = "".join(f" {c} u{i + 1}" for i, c in enumerate(self.signs))
-        self.output_expr = {"y": terms.lstrip(" +")}
+        names = [f"u{i + 1}" for i in range(len(self.signs))]
+        for name in names:
+            self.declare_input(name, width=None)
+        self.n = common_width(self, names)
+        self.declare_output("y", width=self.n)
+        if self.n == 1:
+            terms = "".join(f" {c} u{i + 1}" for i, c in enumerate(self.signs))
+            self.output_expr = {"y": terms.lstrip(" +")}
+
+    def output(self, t, x, u):
+        parts = split_inputs(self, u, self.n)
+        out = []
+        for j in range(self.n):
+            acc = parts[0][j] if self.signs[0] == "+" else -parts[0][j]
+            for sign, part in zip(self.signs[1:], parts[1:]):
+                acc = acc + part[j] if sign == "+" else acc - part[j]
+            out.append(acc)
+        return tuple(out)
 
 
 @register
 class Gain(Block):
-    """y = k u."""
+    """y = k u: element-wise for a number or a list k, y = K u for a matrix K."""
     type_name = "gain"
-    params = {"k": Param(1.0, "gain")}
+    ports_note = ("u and y of inherited width (a number k); of k's length (a list k); "
+                  "u of K's columns and y of its rows (a matrix K)")
+    params = {"k": VectorParam(1.0, "gain", matrix=True)}
 
     def setup(self):
-        self.declare_input("u")
-        self.declare_output("y")
-        self.output_expr = {"y": "k * u"}
+        k = self.k
+        if isinstance(k, tuple) and isinstance(k[0], tuple):  # a matrix
+            self._rows = k
+            self.declare_input("u", width=len(k[0]))
+            self.declare_output("y", width=len(k))
+            return
+        self._rows = None
+        self.declare_input("u", width=None)
+        self.n = common_width(self, ["u"], len(k) if isinstance(k, tuple) else 1)
+        self._k = per_element(k, self.n, "k", self)
+        self.declare_output("y", width=self.n)
+        if self.n == 1 and not isinstance(k, tuple):
+            self.output_expr = {"y": "k * u"}
+
+    def output(self, t, x, u):
+        if self._rows is not None:
+            out = []
+            for row in self._rows:
+                acc = 0.0
+                for c, v in zip(row, u):
+                    acc = acc + c * v
+                out.append(acc)
+            return tuple(out)
+        if len(u) == 1:
+            return tuple(k * u[0] for k in self._k)
+        return tuple(k * v for k, v in zip(self._k, u))
 
 
 @register
 class Product(Block):
-    """y = u1 u2 ... (``n`` inputs)."""
+    """y = u1 u2 ... (``n`` inputs), element-wise on vectors."""
     type_name = "product"
-    ports_note = "inputs u1 ... un, one per n"
+    ports_note = "inputs u1 ... un, one per n (inherited widths)"
     params = {"n": Param(2, "number of inputs", kind="int", min=1)}
 
     def setup(self):
-        for i in range(self.n):
-            self.declare_input(f"u{i + 1}")
-        self.declare_output("y")
-        self.output_expr = {"y": " * ".join(f"u{i + 1}" for i in range(self.n))}
+        names = [f"u{i + 1}" for i in range(self.n)]
+        for name in names:
+            self.declare_input(name, width=None)
+        self.width = common_width(self, names)
+        self.declare_output("y", width=self.width)
+        if self.width == 1:
+            self.output_expr = {"y": " * ".join(names)}
+
+    def output(self, t, x, u):
+        parts = split_inputs(self, u, self.width)
+        out = []
+        for j in range(self.width):
+            acc = parts[0][j]
+            for part in parts[1:]:
+                acc = acc * part[j]
+            out.append(acc)
+        return tuple(out)
 
 
 @register
 class Saturation(Block):
-    """y = u limited to [lower, upper]."""
+    """y = u limited to [lower, upper], element-wise (a list gives one limit per element)."""
     type_name = "saturation"
-    params = {"lower": Param(-1.0, "lower limit (-inf: none)", allow_inf=True),
-              "upper": Param(1.0, "upper limit (inf: none)", allow_inf=True)}
+    params = {"lower": VectorParam(-1.0, "lower limit (-inf: none)", allow_inf=True),
+              "upper": VectorParam(1.0, "upper limit (inf: none)", allow_inf=True)}
 
     def setup(self):
-        if np.any(np.asarray(self.lower) > np.asarray(self.upper)):
+        lists = [len(v) for v in (self.lower, self.upper) if isinstance(v, tuple)]
+        self.declare_input("u", width=None)
+        self.n = common_width(self, ["u"], max(lists, default=1))
+        self._lo = per_element(self.lower, self.n, "lower", self)
+        self._hi = per_element(self.upper, self.n, "upper", self)
+        if any(np.any(as_array(lo) > as_array(hi)) for lo, hi in zip(self._lo, self._hi)):
             raise DiagramError(f"block '{self.name}': lower ({self.lower}) must not exceed "
                                f"upper ({self.upper})")
-        self.declare_input("u")
-        self.declare_output("y")
-        self.output_expr = {"y": "clip(u, lower, upper)"}
+        self.declare_output("y", width=self.n)
+        if self.n == 1 and not lists:
+            self.output_expr = {"y": "clip(u, lower, upper)"}
+
+    def output(self, t, x, u):
+        clip = self.ops.clip
+        if len(u) == 1:
+            return tuple(clip(u[0], lo, hi) for lo, hi in zip(self._lo, self._hi))
+        return tuple(clip(v, lo, hi) for v, lo, hi in zip(u, self._lo, self._hi))
 
     def kink(self, t, x, u):
         """Where the input sits on a limit (saturated, slope 0), else None."""
-        return _limit_side(u[0], self.lower, self.upper, "is saturated at its {} limit {:g} "
-                           "(input {:.6g}): its slope there is 0")
+        for j in range(self.n):
+            v = u[0] if len(u) == 1 else u[j]
+            where = "" if self.n == 1 else f"element {j + 1} "
+            note = _limit_side(v, self._lo[j], self._hi[j], where + "is saturated at its {} "
+                               "limit {:g} (input {:.6g}): its slope there is 0")
+            if note:
+                return note
+        return None
 
 
 @register

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.model.block import Block, Param, register
+from .elementwise import VectorParam
 
 
 def switch_time(t_switch):
@@ -38,11 +39,22 @@ class _Reference(_Source):
 
 @register
 class Constant(_Source):
-    """y = value."""
+    """y = value; a list value gives a vector of its length."""
     type_name = "constant"
     is_constant = True
-    params = {"value": Param(0.0, "the constant value")}
+    ports_note = "y of width 1, or of the length of a list value"
+    params = {"value": VectorParam(0.0, "the constant value")}
     output_expr = {"y": "value"}
+
+    def setup(self):
+        if isinstance(self.value, tuple):
+            self.output_expr = None
+            self.declare_output("y", feedthrough=False, width=len(self.value))
+        else:
+            super().setup()
+
+    def output(self, t, x, u):
+        return tuple(self.value)
 
 
 @register

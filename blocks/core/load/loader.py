@@ -17,6 +17,7 @@ from pathlib import Path
 from ..errors import DiagramError, Loc, UserError, shorten, where
 from ..model.arithmetic import ExpressionError, evaluate
 from ..model.diagram import Diagram
+from ..model.vectors import resolve_widths
 from ..util.gcpause import gc_paused
 from .overrides import apply_overrides, fragment_overrides, parse_override
 from .schema import check_schema
@@ -116,6 +117,7 @@ def load(path: str | Path, overrides: list[str] | None = None,
                             f"{sim['max_abs']:g}", where(locs, ("simulation", "max_abs"), file))
     diagram = build(data, locs, file)
     try:
+        resolve_widths(diagram)
         if check_wiring:
             diagram.compile()
     except DiagramError as exc:

@@ -165,7 +165,8 @@ def flatten(diagram: Diagram, data: dict, locs: dict, file: str, base: tuple = (
             names = [n for n, s in data["blocks"].items()]
             raise UserError(f"outport '{port}': no block named '{ob}'{did_you_mean(ob, names)}",
                             loc)
-        outs = [p.name for p in block.outputs]
+        outs = [p.name for p in block.outputs] + [g for g in block.output_groups
+                                                   if g not in block.output_groups[g].names]
         if op not in outs:
             raise UserError(f"outport '{port}': block '{ob}' ({block.type_name}) has no output "
                             f"port '{op}'{did_you_mean(op, outs)}", loc)

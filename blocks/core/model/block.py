@@ -28,9 +28,10 @@ from . import expressions
 from . import ops as _ops
 from ..errors import DiagramError, ParamError, did_you_mean, shorten
 from .arithmetic import ExpressionError, evaluate
+from .ports import Port, PortGroup, element_names
 
-__all__ = ["KINDS", "MAX_INT", "Param", "Port", "StateDeclaration", "Block", "Registry",
-           "REGISTRY", "register"]
+__all__ = ["KINDS", "MAX_INT", "Param", "Port", "PortGroup", "StateDeclaration", "Block",
+           "Registry", "REGISTRY", "register", "element_names"]
 
 KINDS = ("float", "int", "bool", "str", "floats", "matrix")
 MAX_INT = 2 ** 63 - 1  # integer parameters (counts, seeds) fit in an int64
@@ -188,15 +189,6 @@ def _number(value: Any, what: str) -> float:
 
 
 @dataclass
-class Port:
-    name: str
-    unit: str = ""
-    doc: str = ""
-    feedthrough: tuple[str, ...] = ()  # inputs this output depends on directly
-    default: float | None = None  # inputs: the value read when left unwired (None: must be wired)
-
-
-@dataclass
 class StateDeclaration:
     names: tuple[str, ...] = ()
     initial: tuple = ()
@@ -218,6 +210,10 @@ class Block:
         self.ops = _ops.SCALAR
         self.inputs: list[Port] = []
         self.outputs: list[Port] = []
+        #: every declared port as a whole (its width), by name
+        self.input_groups: dict[str, PortGroup] = {}
+        self.output_groups: dict[str, PortGroup] = {}
+        self._given = dict(values)
         self.continuous = StateDeclaration()
         self.discrete: StateDeclaration | None = None
         for key in values:
@@ -260,25 +256,79 @@ class Block:
         """Declare ports and state (override)."""
 
     def declare_input(self, name: str, unit: str = "", doc: str = "",
-                      default: float | None = None) -> None:
-        """Declare an input; with a ``default`` it may be left unwired and then reads it."""
+                      default: float | None = None, width: int | None = 1) -> None:
+        """Declare an input; with a ``default`` it may be left unwired and then reads it.
+
+        ``width`` n > 1 makes it a vector: n scalar inputs ``name[1]`` ...
+        ``name[n]``. ``width=None``: its width is that of the signal wired to it
+        (1 until the diagram is compiled; :meth:`input_width` tells it in ``setup``).
+        """
         if default is not None:
             default = float(default)
             if not math.isfinite(default):
                 raise DiagramError(f"block '{self.name}': the default of input '{name}' "
                                    f"must be a finite number, got {default}")
-        self.inputs.append(Port(name, unit, doc, default=default))
+        group = PortGroup(name, self._width(name, width), width is None)
+        self.input_groups[name] = group
+        self.inputs.extend(Port(n, unit, doc, default=default) for n in group.names)
 
     def declare_output(self, name: str, unit: str = "", doc: str = "",
-                       feedthrough: bool | tuple[str, ...] = True) -> None:
-        """Declare an output; ``feedthrough`` is True (all inputs), False or input names."""
+                       feedthrough: bool | tuple[str, ...] = True, width: int = 1) -> None:
+        """Declare an output; ``feedthrough`` is True (all inputs), False or input names
+        (a vector input's name stands for all its elements). ``width`` n > 1 makes
+        it a vector of n scalar outputs ``name[1]`` ... ``name[n]``."""
         if feedthrough is True:
             deps = tuple(p.name for p in self.inputs)
         elif feedthrough is False:
             deps = ()
         else:
-            deps = tuple(feedthrough)
-        self.outputs.append(Port(name, unit, doc, deps))
+            groups = self.input_groups
+            deps = tuple(e for n in feedthrough
+                         for e in (groups[n].names if n in groups else (n,)))
+        group = PortGroup(name, self._width(name, width), False)
+        self.output_groups[name] = group
+        self.outputs.extend(Port(n, unit, doc, deps) for n in group.names)
+
+    def input_width(self, name: str) -> int:
+        """The width of input ``name``: as declared, or (an inherited one, also before it
+        is declared) the width of the signal wired to it, 1 until that is known."""
+        group = self.input_groups.get(name)
+        return group.width if group is not None else self._inherited.get(name, 1)
+
+    #: inherited input widths the diagram found (set before ``setup`` by :meth:`with_widths`)
+    _inherited: ClassVar[dict[str, int]] = {}
+    #: False while the widths may still change: :meth:`width_error` then waits
+    _final: ClassVar[bool] = False
+    _deferred: ClassVar[str | None] = None
+
+    def width_error(self, message: str) -> None:
+        """Report widths that do not fit (in ``setup``): an error once the diagram's
+        widths are settled; before, recorded (a width may still grow) and setup goes on."""
+        if self._final:
+            raise DiagramError(f"block '{self.name}': {message}")
+        self._deferred = message
+
+    def _width(self, name: str, width: int | None) -> int:
+        if width is None:
+            return self._inherited.get(name, 1)
+        if isinstance(width, bool) or not isinstance(width, (int, np.integer)) or width < 1:
+            raise DiagramError(f"block '{self.name}': port '{name}' must have a width of at "
+                               f"least 1, got {width!r}")
+        return int(width)
+
+    def with_widths(self, widths: dict[str, int], final: bool = True) -> "Block":
+        """This block set up again with its inherited inputs of ``widths`` (a new block;
+        ``final``: the widths are settled, see :meth:`width_error`)."""
+        cls = type(self)
+        if cls.__init__ is not Block.__init__:
+            raise DiagramError(f"block '{self.name}' ({self.type_name}) has an input of "
+                               "inherited width but its own __init__; only blocks built "
+                               "from their parameters can inherit widths")
+        new = cls.__new__(cls)
+        new._inherited = dict(widths)
+        new._final = final
+        Block.__init__(new, self.name, **self._given)
+        return new
 
     def declare_continuous_state(self, names, initial) -> None:
         self.continuous = StateDeclaration(tuple(names), tuple(initial))

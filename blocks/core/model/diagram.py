@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .block import Block
+from .vectors import resolve_widths
 from ..errors import DiagramError, Loc, did_you_mean, shorten
 
 __all__ = ["Wire", "split_port", "Diagram", "DefaultInput", "Schedule", "with_aliases"]
@@ -53,13 +54,16 @@ class Diagram:
         self.subsystems: dict[str, object] = {}
         #: other names of signals, e.g. a subsystem's ports: ``speed.u`` -> ``speed.sat.y``
         self.aliases: dict[str, str] = {}
+        #: the wires as written that carry vectors (blocks.core.model.vectors.VectorWire)
+        self.vector_wires: list = []
 
     def signal(self, name: str) -> str:
         """The signal ``name`` stands for: an alias's target, else ``name`` itself."""
         return self.aliases.get(name.strip(), name) if isinstance(name, str) else name
 
     def signal_names(self) -> list[str]:
-        """Every output port's ``block.port``, then the aliases."""
+        """Every output port's ``block.port`` (a vector's elements ``block.port[i]``),
+        then the aliases."""
         ports = [f"{b.name}.{p.name}" for b in self.blocks.values() for p in b.outputs]
         return ports + [a for a in self.aliases if a not in ports]
 
@@ -80,6 +84,9 @@ class Diagram:
         self.wires.append(Wire(split_port(src, loc), split_port(dst, loc), loc))
 
     def compile(self) -> "Schedule":
+        """The schedule, after the widths of vector ports are settled (see
+        :mod:`blocks.core.model.vectors`: then every wire is scalar)."""
+        resolve_widths(self)
         return Schedule(self)
 
 
