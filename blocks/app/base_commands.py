@@ -98,13 +98,16 @@ def describe_block(cls) -> str:
     try:
         with plugins.guard(cls, "example", None):
             inst = cls("example")
-        ins = ", ".join(p.name if p.default is None else f"{p.name}={p.default:g}"
-                        for p in inst.inputs) or "-"
-        outs = ", ".join(p.name for p in inst.outputs) or "-"
+        ins = _ports(inst, inst.inputs, inst.input_groups)
+        outs = _ports(inst, inst.outputs, inst.output_groups)
         lines.append(f"  inputs: {ins}   outputs: {outs}"
                      + ("  (with the defaults)" if cls.ports_note else ""))
         if any(p.default is not None for p in inst.inputs):
             lines.append("  (NAME=V: an optional input, reads V when left unwired)")
+        groups = [*inst.input_groups.values(), *inst.output_groups.values()]
+        if any(g.inherited or g.width > 1 for g in groups):
+            lines.append("  (NAME[n]: a vector of width n; NAME[*]: its width is that of the "
+                         "signal wired to it)")
     except UserError:  # a block that needs parameters to be built (e.g. an FMU path)
         lines.append("  ports: set by its parameters")
     if cls.ports_note:
@@ -112,6 +115,22 @@ def describe_block(cls) -> str:
     for key, spec in cls.params.items():
         lines.append(f"  {key}: {spec.describe()}")
     return "\n".join(lines)
+
+
+def _ports(inst, ports, groups) -> str:
+    """Ports as ``divesim blocks`` lists them: a vector once, as ``NAME[n]`` (inherited
+    width: ``NAME[*]``); a scalar input with a default as ``NAME=V``."""
+    out, seen = [], set()
+    by_element = {e: g for g in groups.values() for e in g.names}
+    for p in ports:
+        g = by_element.get(p.name)
+        if g is not None and (g.width > 1 or g.inherited):
+            if g.name not in seen:
+                seen.add(g.name)
+                out.append(f"{g.name}[{'*' if g.inherited else g.width}]")
+            continue
+        out.append(p.name if p.default is None else f"{p.name}={p.default:g}")
+    return ", ".join(out) or "-"
 
 
 @command("fmu", "build the AUV plant FMU (divesim fmu build [--out DIR]) or export a "

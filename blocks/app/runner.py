@@ -176,6 +176,10 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
              f"{' -> '.join(sched.blocks[b].name for b in sched.order if b < own)}",
              f"  solver {df.simulation['solver']}, dt {df.simulation['dt']:g} s, "
              f"t_end {df.simulation['t_end']:g} s"]
+    vectors = [f"{b.name}.{g.name} [{g.width}]" for b in sched.blocks[:own]
+               for g in b.output_groups.values() if g.width > 1]
+    if vectors:
+        lines.append("  vector signals (width): " + ", ".join(vectors))
     if sched.defaults:
         lines.append("  unwired inputs at their defaults: " + ", ".join(
             f"{sched.blocks[b].name} = {sched.blocks[b].value:g}"

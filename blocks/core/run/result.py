@@ -22,13 +22,24 @@ class Result:
     meta: dict = field(default_factory=dict)
 
     def __getitem__(self, name: str) -> np.ndarray:
+        """A logged signal; a vector's name (``block.port`` for ``block.port[1]``, ...)
+        gives its elements stacked on a last axis (time x width)."""
         try:
             return self.signals[name]
         except KeyError:
+            elements = self._elements(name)
+            if elements:
+                return np.stack([self.signals[e] for e in elements], axis=-1)
             raise KeyError(f"no logged signal '{name}'{did_you_mean(name, self.signals)}") from None
 
+    def _elements(self, name: str) -> list[str]:
+        out = []
+        while f"{name}[{len(out) + 1}]" in self.signals:
+            out.append(f"{name}[{len(out) + 1}]")
+        return out
+
     def __contains__(self, name: str) -> bool:
-        return name in self.signals
+        return name in self.signals or bool(self._elements(name))
 
     @property
     def names(self) -> list[str]:
