@@ -14,13 +14,28 @@ class Interface:
     outputs: list[tuple[str, str]]             # FMU output -> the signal "block.port"
 
 
+def _elements(block, port: str, kind: str) -> list[str]:
+    """A vector port's element names (``u[1]`` ...); ``[port]`` for anything else. An FMU
+    variable is a scalar, so a port of width n becomes n variables ``port[1]`` ...
+    (FMI 2.0's structured naming, declared in the modelDescription)."""
+    groups = block.input_groups if kind == "input" else block.output_groups
+    group = groups.get(port)
+    return list(group.names) if group is not None and group.width > 1 else [port]
+
+
+def _vector(name: str, port: str, element: str) -> str:
+    """The FMU variable of ``element`` of a port that the FMU calls ``name``."""
+    return name + element[len(port):]
+
+
 def _input_port(src, ref: str, option: str, keep=None) -> tuple[str, str]:
     from blocks.core.model.diagram import split_port
     b, p = split_port(ref)
     names = [n for n in src.blocks if keep is None or n in keep]
     if b not in names:
         raise UserError(f"{option}: no block '{b}'{did_you_mean(b, names)}")
-    ports = [q.name for q in src.blocks[b].inputs]
+    ports = [q.name for q in src.blocks[b].inputs] + [
+        g for g in src.blocks[b].input_groups if g not in src.blocks[b].input_groups[g].names]
     if p not in ports:
         raise UserError(f"{option}: block '{b}' has no input port '{p}'{did_you_mean(p, ports)}")
     return b, p
@@ -56,12 +71,17 @@ def interface(src, inputs=None, outputs=None, subsystem: str | None = None,
     if subsystem is not None:
         for port, targets in ports.inputs.items():
             leaves = [(t.rsplit(".", 1)[0], t.rsplit(".", 1)[1]) for t, _ in targets]
-            if leaves:
-                add(port, leaves)
+            if not leaves:
+                continue
+            b0, p0 = leaves[0]
+            for e in _elements(src.blocks[b0], p0, "input"):
+                add(_vector(port, p0, e), [(b, _vector(p, p0, e)) for b, p in leaves])
     for ref in inputs or []:
         b, p = _input_port(src, ref, "--inputs", kept)
-        if (b, p) not in taken:
-            add(ref[len(prefix):] if ref.startswith(prefix) else ref, [(b, p)])
+        name = ref[len(prefix):] if ref.startswith(prefix) else ref
+        for e in _elements(src.blocks[b], p, "input"):
+            if (b, e) not in taken:
+                add(_vector(name.strip(), p, e), [(b, e)])
     wired = {}
     for w in src.wires:
         wired.setdefault(w.dst, w.src)
@@ -74,19 +94,29 @@ def interface(src, inputs=None, outputs=None, subsystem: str | None = None,
                 add(f"{b[len(prefix):]}.{q.name}", [(b, q.name)])
     signals = [f"{b}.{q.name}" for b in keep for q in src.blocks[b].outputs]
     outs: list[tuple[str, str]] = []
+    groups = {f"{b}.{g}": src.blocks[b].output_groups[g].names for b in keep
+              for g in src.blocks[b].output_groups if src.blocks[b].output_groups[g].width > 1}
+
+    def vector_out(name, full):  # a vector output: one FMU output per element
+        if full not in groups:
+            return [(name, full)]
+        port = full.rsplit(".", 1)[1]
+        block = full.rsplit(".", 1)[0]
+        return [(_vector(name, port, e), f"{block}.{e}") for e in groups[full]]
+
     for ref in outputs or []:
         if subsystem is not None and ref in ports.outputs:
-            outs.append((ref, ports.outputs[ref]))
+            outs += vector_out(ref, ports.outputs[ref])
             continue
-        full = ref if ref in signals else prefix + ref
-        if full not in signals:
+        full = ref if ref in signals or ref in groups else prefix + ref
+        if full not in signals and full not in groups:
             shown = signals if subsystem is None else list(ports.outputs) + [
                 n[len(prefix):] for n in signals]
             raise UserError(f"--outputs: no output port '{ref}'{did_you_mean(ref, shown)}")
-        outs.append((full[len(prefix):], full))
+        outs += vector_out(full[len(prefix):], full)
     if not outputs:
         if subsystem is not None:
-            outs = list(ports.outputs.items())
+            outs = [o for name, ref in ports.outputs.items() for o in vector_out(name, ref)]
         else:
             outs = [(n, n) for n in signals]
     names = [n for n, _ in chosen] + [n for n, _ in outs]

@@ -91,8 +91,7 @@ def _probe_value(spec, value: float) -> float | None:
 def block_params(block, context: RunContext) -> list[BlockParam]:
     """Every numeric parameter of an initialised ``block``, each marked tunable or not."""
     cls = type(block)
-    given = {k: v for k, v in block.param_values.items() if v is not None}
-    base = _state(cls(block.name, **given), context)
+    base = _state(block.rebuilt(), context)  # with the widths the diagram gave it
     out = []
     for attr, spec in cls.params.items():
         value = getattr(block, attr, None)
@@ -103,7 +102,7 @@ def block_params(block, context: RunContext) -> list[BlockParam]:
         probe = _probe_value(spec, float(value)) if spec.kind == "float" else None
         if probe is not None:
             try:
-                other = cls(block.name, **{**given, attr: probe})
+                other = block.rebuilt({attr: probe})
                 state = _state(other, context)
             except Exception:  # noqa: BLE001 - a value the block refuses: keep it fixed
                 state = None

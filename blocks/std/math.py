@@ -59,10 +59,11 @@ class Gain(Block):
         self._rows = None
         self.declare_input("u", width=None)
         self.n = common_width(self, ["u"], len(k) if isinstance(k, tuple) else 1)
-        self._k = per_element(k, self.n, "k", self)
         self.declare_output("y", width=self.n)
         if self.n == 1 and not isinstance(k, tuple):
-            self.output_expr = {"y": "k * u"}
+            self.output_expr = {"y": "k * u"}  # as before vectors (k stays tunable in an FMU)
+        else:
+            self._k = per_element(k, self.n, "k", self)
 
     def output(self, t, x, u):
         if self._rows is not None:
@@ -116,14 +117,16 @@ class Saturation(Block):
         lists = [len(v) for v in (self.lower, self.upper) if isinstance(v, tuple)]
         self.declare_input("u", width=None)
         self.n = common_width(self, ["u"], max(lists, default=1))
-        self._lo = per_element(self.lower, self.n, "lower", self)
-        self._hi = per_element(self.upper, self.n, "upper", self)
-        if any(np.any(as_array(lo) > as_array(hi)) for lo, hi in zip(self._lo, self._hi)):
+        lo = per_element(self.lower, self.n, "lower", self)
+        hi = per_element(self.upper, self.n, "upper", self)
+        if any(np.any(as_array(a) > as_array(b)) for a, b in zip(lo, hi)):
             raise DiagramError(f"block '{self.name}': lower ({self.lower}) must not exceed "
                                f"upper ({self.upper})")
         self.declare_output("y", width=self.n)
-        if self.n == 1 and not lists:
+        if self.n == 1 and not lists:  # as before vectors (the limits stay tunable in an FMU)
             self.output_expr = {"y": "clip(u, lower, upper)"}
+        else:
+            self._lo, self._hi = lo, hi
 
     def output(self, t, x, u):
         clip = self.ops.clip
@@ -133,10 +136,12 @@ class Saturation(Block):
 
     def kink(self, t, x, u):
         """Where the input sits on a limit (saturated, slope 0), else None."""
+        lo = per_element(self.lower, self.n, "lower", self)
+        hi = per_element(self.upper, self.n, "upper", self)
         for j in range(self.n):
             v = u[0] if len(u) == 1 else u[j]
             where = "" if self.n == 1 else f"element {j + 1} "
-            note = _limit_side(v, self._lo[j], self._hi[j], where + "is saturated at its {} "
+            note = _limit_side(v, lo[j], hi[j], where + "is saturated at its {} "
                                "limit {:g} (input {:.6g}): its slope there is 0")
             if note:
                 return note

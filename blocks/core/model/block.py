@@ -213,7 +213,6 @@ class Block:
         #: every declared port as a whole (its width), by name
         self.input_groups: dict[str, PortGroup] = {}
         self.output_groups: dict[str, PortGroup] = {}
-        self._given = dict(values)
         self.continuous = StateDeclaration()
         self.discrete: StateDeclaration | None = None
         for key in values:
@@ -319,15 +318,25 @@ class Block:
     def with_widths(self, widths: dict[str, int], final: bool = True) -> "Block":
         """This block set up again with its inherited inputs of ``widths`` (a new block;
         ``final``: the widths are settled, see :meth:`width_error`)."""
+        return self.rebuilt(None, widths, final)
+
+    def rebuilt(self, values: dict | None = None, widths: dict[str, int] | None = None,
+                final: bool | None = None) -> "Block":
+        """A new block of this type and name, with this block's parameters updated by
+        ``values`` and its inherited input widths (or ``widths``)."""
         cls = type(self)
+        given = {k: v for k, v in self.param_values.items() if v is not None}
+        given.update(values or {})
         if cls.__init__ is not Block.__init__:
+            if widths is None:
+                return cls(self.name, **given)
             raise DiagramError(f"block '{self.name}' ({self.type_name}) has an input of "
                                "inherited width but its own __init__; only blocks built "
                                "from their parameters can inherit widths")
         new = cls.__new__(cls)
-        new._inherited = dict(widths)
-        new._final = final
-        Block.__init__(new, self.name, **self._given)
+        new._inherited = dict(self._inherited if widths is None else widths)
+        new._final = self._final if final is None else final
+        Block.__init__(new, self.name, **given)
         return new
 
     def declare_continuous_state(self, names, initial) -> None:

@@ -1,0 +1,43 @@
+"""FMU export of vector ports: a port of width n is n variables port[1] ... port[n]."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+from blocks.core.load.loader import load
+from fmu.export import export_fmu
+
+PLANT = """
+name: vplant
+blocks:
+  plant: {type: state_space, vector_ports: true, A: [[-1, 0.5], [0, -2]],
+          B: [[1, 0], [0, 1]], C: [[1, 0], [0, 1], [1, 1]], D: [[0, 0], [0, 0], [0, 0]]}
+  K: {type: gain, k: [[2, 0, 1], [0, 3, 0]]}
+wires:
+  - plant.y -> K.u
+simulation: {t_end: 5, dt: 0.01, solver: rk4}
+"""
+
+
+def test_vector_ports_export_as_structured_scalar_variables(tmp_path: Path):
+    (tmp_path / "vplant.yaml").write_text(PLANT)
+    df = load(tmp_path / "vplant.yaml", check_wiring=False)
+    fmu = export_fmu(df, tmp_path, inputs=["plant.u"], outputs=["K.y", "plant.y[3]"])
+    assert validate_fmu(str(fmu)) == []
+    md = read_model_description(str(fmu))
+    assert md.variableNamingConvention == "structured"
+    assert [v.name for v in md.modelVariables if v.causality in ("input", "output")] == [
+        "plant.u[1]", "plant.u[2]", "K.y[1]", "K.y[2]", "plant.y[3]"]
+    u = np.array([(0.0, 1.0, -2.0), (5.0, 1.0, -2.0)],
+                 dtype=[("time", float), ("plant.u[1]", float), ("plant.u[2]", float)])
+    r = simulate_fmu(str(fmu), stop_time=5.0, output_interval=0.01, input=u)
+    # closed form: x2 = -(1 - e^-2t), x1' = -x1 + 0.5 x2 + 1
+    t = r["time"]
+    x2 = -(1 - np.exp(-2 * t))
+    x1 = 0.5 * (1 - np.exp(-2 * t))  # solves x1' = -x1 + 0.5 x2 + 1, x1(0) = 0
+    np.testing.assert_allclose(r["plant.y[3]"], x1 + x2, atol=1e-8)
+    np.testing.assert_allclose(r["K.y[1]"], 2 * x1 + x1 + x2, atol=1e-8)
+    np.testing.assert_allclose(r["K.y[2]"], 3 * x2, atol=1e-8)
