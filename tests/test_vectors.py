@@ -176,3 +176,28 @@ def test_matrix_gain_checks_its_input_width():
     d = _diagram([Constant("c", value=[1.0, 2.0]), Gain("K", k=[[1, 2, 3]])], ["c.y -> K.u"])
     with pytest.raises(DiagramError, match=r"width 2 but input 'K.u' has width 3"):
         d.compile()
+
+
+def test_mimo_linearisation_at_vector_elements_equals_the_closed_loop():
+    """Points at single elements (N.u[1], N.u[2] -> pos.y[1], pos.y[2]) give the MIMO
+    closed loop (A - B K, B N, C_pos, 0) of the example, built here from its matrices."""
+    from pathlib import Path
+    from blocks.core.analysis.linearization import linearize_diagram
+    df = load(Path(__file__).resolve().parents[1] / "examples" / "mimo_state_feedback.yaml")
+    b = df.data["blocks"]
+    A, B = np.array(b["plant"]["A"], float), np.array(b["plant"]["B"], float)
+    K, N = np.array(b["K"]["k"], float), np.array(b["N"]["k"], float)
+    T = linearize_diagram(df.diagram, ["N.u[1]", "N.u[2]"], ["pos.y[1]", "pos.y[2]"],
+                          [0.0] * 4, 0.0)
+    np.testing.assert_allclose(T.A, A - B @ K, atol=1e-6)
+    np.testing.assert_allclose(T.B, B @ N, atol=1e-6)
+    np.testing.assert_allclose(T.C, [[1, 0, 0, 0], [0, 0, 1, 0]], atol=1e-6)
+    np.testing.assert_allclose(T.D, np.zeros((2, 2)), atol=1e-6)
+
+
+def test_linearize_names_a_vector_point_as_needing_one_element(cli):
+    from pathlib import Path
+    example = Path(__file__).resolve().parents[1] / "examples" / "mimo_state_feedback.yaml"
+    code, out, err = cli("linearize", str(example), "--open", "plant.u")
+    assert code != 0
+    assert "is a vector of width 2" in err + out and "plant.u[1]" in err + out

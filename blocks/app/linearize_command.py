@@ -340,4 +340,11 @@ def _point(diagram, name: str | None) -> str | None:
     targets = getattr(sub, "inputs", {}).get(port, [])
     if len(targets) == 1:
         return targets[0][0]
+    block = diagram.blocks.get(path)
+    for groups in ((block.input_groups, block.output_groups) if block is not None else ()):
+        group = groups.get(port)
+        if group is not None and group.width > 1:
+            raise UserError(f"point '{name.strip()}' is a vector of width {group.width}; a "
+                            f"linearisation point is one element: {path}.{group.names[0]} ... "
+                            f"{path}.{group.names[-1]}")
     return diagram.signal(name)
