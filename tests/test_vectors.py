@@ -201,3 +201,33 @@ def test_linearize_names_a_vector_point_as_needing_one_element(cli):
     code, out, err = cli("linearize", str(example), "--open", "plant.u")
     assert code != 0
     assert "is a vector of width 2" in err + out and "plant.u[1]" in err + out
+
+
+def test_vectors_through_a_subsystem_and_named_outputs(tmp_path, cli):
+    (tmp_path / "sub.yaml").write_text("inports: [r]\noutports: {y: g.y}\nblocks:\n"
+                                       "  g: {type: gain, k: 3}\nwires:\n  - in.r -> g.u\n")
+    top = ("blocks:\n  c: {type: constant, value: [1, 2]}\n"
+           "  s: {type: subsystem, file: sub.yaml}\n  sc: {type: scope}\n"
+           "wires:\n  - c.y -> s.r\n  - s.y -> sc.u1\nsimulation: {t_end: 0.1, dt: 0.1}\n"
+           "outputs:\n  final: [FINAL]\n")
+    (tmp_path / "top.yaml").write_text(top.replace("FINAL", '"s.y[2]"'))
+    code, out, err = cli("run", str(tmp_path / "top.yaml"), "--out", str(tmp_path / "r"),
+                         "--no-progress")
+    assert code == 0, err
+    assert "final s.y[2] = 6" in out
+    (tmp_path / "top.yaml").write_text(top.replace("FINAL", "s.y"))
+    code, out, err = cli("run", str(tmp_path / "top.yaml"), "--out", str(tmp_path / "r"),
+                         "--no-progress")
+    assert code != 0 and "'s.y' is a vector of width 2" in err + out
+
+
+def test_check_and_blocks_print_widths(cli):
+    from pathlib import Path
+    example = Path(__file__).resolve().parents[1] / "examples" / "mimo_state_feedback.yaml"
+    code, out, err = cli("check", str(example))
+    assert code == 0, err
+    assert "vector signals (width): ref.y [2], N.y [2], K.y [2], ctrl.y [2], plant.y [4]" in out
+    code, out, err = cli("blocks", "gain")
+    assert code == 0 and "inputs: u[*]   outputs: y " in out
+    code, out, err = cli("blocks", "demux")
+    assert code == 0 and "inputs: u[2]   outputs: y1, y2" in out

@@ -79,6 +79,12 @@ def wanted_signals(df: DiagramFile) -> list[str]:
 
 def _unknown_signal(what: str, name: str, names, where):
     from ..core.errors import did_you_mean
+    width = 0
+    while f"{name}[{width + 1}]" in names:
+        width += 1
+    if width:
+        return UserError(f"{what}: '{name}' is a vector of width {width}; name its elements, "
+                         f"{name}[1] ... {name}[{width}]", where)
     return UserError(f"{what}: no signal '{name}'{did_you_mean(name, names)}", where)
 
 

@@ -73,7 +73,8 @@ def check_schema(data: Any, locs: dict, file: str) -> None:
                         where(locs, path, file))
     if err.validator == "pattern" and path and path[0] == "wires":
         raise UserError(f"wire {shorten(repr(err.instance))} is not of the form "
-                        "'BLOCK.PORT -> BLOCK.PORT[, BLOCK.PORT ...]'", where(locs, path, file))
+                        "'BLOCK.PORT -> BLOCK.PORT[, BLOCK.PORT ...]' (one element of a vector port: "
+                        "BLOCK.PORT[i], i from 1)", where(locs, path, file))
     if err.validator == "pattern" and path and path[0] == "blocks":
         raise UserError(f"block name {shorten(repr(err.instance))} must be an identifier",
                         where(locs, path + (err.instance, "__key__"), file))

@@ -94,6 +94,19 @@ def resolve_widths(diagram) -> None:
                       for s, d in pairs)
     diagram.wires = scalar
     diagram.vector_wires = getattr(diagram, "vector_wires", []) + vectors
+    _alias_elements(diagram)
+
+
+def _alias_elements(diagram) -> None:
+    """An alias of a vector (a subsystem's port) becomes one alias per element."""
+    for alias, target in list(diagram.aliases.items()):
+        block, _, port = target.rpartition(".")
+        group = diagram.blocks[block].output_groups.get(port) \
+            if block in diagram.blocks else None
+        if group is not None and group.width > 1:
+            del diagram.aliases[alias]
+            for e in group.names:
+                diagram.aliases[alias + e[len(port):]] = f"{block}.{e}"
 
 
 def _feeds(diagram):
