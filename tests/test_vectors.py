@@ -231,3 +231,27 @@ def test_check_and_blocks_print_widths(cli):
     assert code == 0 and "inputs: u[*]   outputs: y " in out
     code, out, err = cli("blocks", "demux")
     assert code == 0 and "inputs: u[2]   outputs: y1, y2" in out
+
+
+def test_matrix_gain_and_limits_with_per_variant_entries():
+    """A batch: K[0][0] and upper[0] differ between 3 variants, as numpy computes them."""
+    k11, up = np.array([1.0, 2.0, 3.0]), np.array([1.0, 3.0, 5.0])
+
+    def make():
+        return _diagram([Constant("c", value=[1.0, 2.0]), Gain("K", k=[[k11, 1.0], [0.0, 2.0]]),
+                         Saturation("s", lower=-1.0, upper=[up, 3.0])],
+                        ["c.y -> K.u", "K.y -> s.u"])
+    for r in _both(make, t_end=0.2, dt=0.1, lanes=3):
+        np.testing.assert_array_equal(r["K.y[1]"][:, -1], k11 * 1.0 + 2.0)
+        np.testing.assert_array_equal(r["s.y[1]"][:, -1], np.clip(k11 + 2.0, -1.0, up))
+        np.testing.assert_array_equal(r["s.y[2]"][:, -1], np.clip(4.0, -1.0, 3.0) * np.ones(3))
+
+
+def test_list_parameters_use_named_parameters(tmp_path):
+    path = tmp_path / "p.yaml"
+    path.write_text("parameters: {a: 2.0}\nblocks:\n  c: {type: constant, value: [1, a]}\n"
+                    "  K: {type: gain, k: [[a, 1], [0, 2*a]]}\nwires:\n  - c.y -> K.u\n"
+                    "simulation: {t_end: 0.1, dt: 0.1}\n")
+    df = load(path, ["params.a=3"])
+    r = simulate(df.diagram, 0.1, 0.1)
+    np.testing.assert_array_equal(r["K.y"][-1], np.array([[3, 1], [0, 6]]) @ [1, 3])

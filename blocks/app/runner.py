@@ -174,7 +174,10 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
     sched = sim.schedule
     rates = sorted({b.discrete.period or df.simulation["dt"] for b in sched.blocks if b.is_discrete})
     own = sched.n_diagram_blocks
-    lines = [f"{df.path}: ok — {own} blocks, {len(df.diagram.wires)} wires, "
+    vector_wires = df.diagram.vector_wires
+    written = len(df.diagram.wires) - sum(v.width - 1 for v in vector_wires)
+    lines = [f"{df.path}: ok — {own} blocks, {written} wires"
+             + (f" ({len(vector_wires)} carrying vectors)" if vector_wires else "") + ", "
              f"{sched.n_states} continuous states, "
              f"{sum(b.is_discrete for b in sched.blocks)} discrete blocks"
              + (f" (sample periods {', '.join(f'{r:g}' for r in rates)} s)" if rates else ""),

@@ -123,6 +123,8 @@ def resolve(value: Any, kind: str, env: dict):
     :class:`ExpressionError`.
     """
     if kind in ("float", "int"):
+        if isinstance(value, list):  # a vector parameter (e.g. gain k): resolve its entries
+            return resolve(value, "matrix", env)
         return evaluate(value, env) if isinstance(value, str) else value
     if kind in ("floats", "matrix"):
         if isinstance(value, str) and value.strip() in env:
