@@ -1,3 +1,4 @@
+# Figure: divesim run examples/mimo_state_feedback.yaml --plot (docs/img/mimo_state_feedback.png)
 name: mimo_state_feedback
 description: >
   Two masses coupled by a spring, each pushed by its own force: a 2-input,

@@ -207,6 +207,9 @@ blocks:
   g:     {type: gain, k: -1.5}
   sc:    {type: scope, n: 2}
   rm:    {type: reference_model, wn: 3.0, zeta: 0.7, rate_max: 0.8, accel_max: 2.0}
+  mx:    {type: mux, n: 3}
+  dm:    {type: demux, widths: [1, 2]}
+  sel:   {type: selector, indices: [3, 1]}
 wires:
   - sine.y -> prod.u1
   - ramp.y -> prod.u2
@@ -227,6 +230,11 @@ wires:
   - int.y -> sc.u1
   - sat.y -> sc.u2
   - sine.y -> rm.u
+  - sine.y -> mx.u1
+  - c.y -> mx.u2
+  - ramp.y -> mx.u3
+  - mx.y -> dm.u
+  - mx.y -> sel.u
 """
     path = tmp_path / "allstd.yaml"
     path.write_text(text)
