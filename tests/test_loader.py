@@ -31,7 +31,8 @@ CASES = [
     ("unknown-block", mutate("k.y -> sat.u", "kay.y -> sat.u"), 14, ["'kay'", "did you mean 'k'"]),
     ("string-for-float", mutate("k: 2.0}", "k: hello}"), 5, ["'k'", "hello"]),
     ("bad-expression", mutate("k: 2.0}", 'k: "pi/"}'), 5, ["'k'", "pi/"]),
-    ("list-for-float", mutate("k: 2.0}", "k: [1, 2]}"), 5, ["must be a number"]),
+    # (a gain's k may be a list now: one gain per element of a vector)
+    ("list-for-float", mutate("final: 1.0}", "final: [1, 2]}"), 3, ["must be a number"]),
     ("bool-for-float", mutate("k: 2.0}", "k: true}"), 5, ["must be a number"]),
     ("nan", mutate("k: 2.0}", "k: .nan}"), 5, ["NaN"]),
     ("saturation-order", mutate("lower: -1, upper: 1", "lower: 1, upper: -1"), 6,
