@@ -215,6 +215,10 @@ def test_vectors_through_a_subsystem_and_named_outputs(tmp_path, cli):
                          "--no-progress")
     assert code == 0, err
     assert "final s.y[2] = 6" in out
+    header = (tmp_path / "r" / "top.csv").read_text().splitlines()[0]
+    assert header == "t,c.y[1],c.y[2],s.g.y[1],s.g.y[2]"
+    with np.load(tmp_path / "r" / "top.npz") as npz:
+        np.testing.assert_array_equal(npz["s.g.y[2]"], [6.0, 6.0])
     (tmp_path / "top.yaml").write_text(top.replace("FINAL", "s.y"))
     code, out, err = cli("run", str(tmp_path / "top.yaml"), "--out", str(tmp_path / "r"),
                          "--no-progress")
