@@ -294,7 +294,7 @@ class Block:
         group = self.input_groups.get(name)
         return group.width if group is not None else self._inherited.get(name, 1)
 
-    #: inherited input widths the diagram found (set before ``setup`` by :meth:`with_widths`)
+    #: inherited input widths the diagram found (set before ``setup`` by :meth:`rebuilt`)
     _inherited: ClassVar[dict[str, int]] = {}
     #: False while the widths may still change: :meth:`width_error` then waits
     _final: ClassVar[bool] = False
@@ -315,15 +315,11 @@ class Block:
                                f"least 1, got {width!r}")
         return int(width)
 
-    def with_widths(self, widths: dict[str, int], final: bool = True) -> "Block":
-        """This block set up again with its inherited inputs of ``widths`` (a new block;
-        ``final``: the widths are settled, see :meth:`width_error`)."""
-        return self.rebuilt(None, widths, final)
-
     def rebuilt(self, values: dict | None = None, widths: dict[str, int] | None = None,
                 final: bool | None = None) -> "Block":
         """A new block of this type and name, with this block's parameters updated by
-        ``values`` and its inherited input widths (or ``widths``)."""
+        ``values`` and its inherited input widths (or ``widths``; ``final``: they are
+        settled, see :meth:`width_error`)."""
         cls = type(self)
         given = {k: v for k, v in self.param_values.items() if v is not None}
         given.update(values or {})

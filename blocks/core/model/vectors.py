@@ -159,7 +159,7 @@ def _settle(diagram) -> None:
 def _again(diagram, block, widths, final=True):
     shown = ", ".join(f"{p} of width {w}" for p, w in widths.items())
     try:
-        return block.with_widths(widths, final)
+        return block.rebuilt(None, widths, final)
     except DiagramError as exc:
         raise DiagramError(f"{exc.message} (inputs {shown})",
                            exc.loc or diagram.block_locs.get(block.name)) from None
