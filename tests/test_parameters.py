@@ -107,7 +107,7 @@ def test_parameter_mistakes_are_file_line_errors(tmp_path, text_change, line, wo
     ("params.K=KK", ["--set 'params.K=KK'", "unknown name 'KK'"]),
     ("params.K=gain", ["--set 'params.K=gain'", "cycle"]),
     ("g.numm=[1]", ["--set 'g.numm=[1]'", "did you mean 'num'"]),
-    ("k.k=[1, 2]", ["--set 'k.k=[1, 2]'", "must be a number"]),
+    ("ref.final=[1, 2]", ["--set 'ref.final=[1, 2]'", "must be a number"]),
     ("simulation.dtt=0.1", ["--set 'simulation.dtt=0.1'", "did you mean 'dt'"]),
     ("k.k=pi/", ["--set 'k.k=pi/'", "pi/"]),
 ])

@@ -43,7 +43,10 @@ class Sum(Block):
 
 @register
 class Gain(Block):
-    """y = k u: element-wise for a number or a list k, y = K u for a matrix K."""
+    """y = k u.
+
+    Element-wise for a number or a list k (one gain per element); y = K u for a
+    matrix K (a list of rows)."""
     type_name = "gain"
     ports_note = ("u and y of inherited width (a number k); of k's length (a list k); "
                   "u of K's columns and y of its rows (a matrix K)")
