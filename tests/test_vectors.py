@@ -234,7 +234,7 @@ def test_check_and_blocks_print_widths(cli):
     code, out, err = cli("blocks", "gain")
     assert code == 0 and "inputs: u[*]   outputs: y " in out
     code, out, err = cli("blocks", "demux")
-    assert code == 0 and "inputs: u[2]   outputs: y1, y2" in out
+    assert code == 0 and "inputs: u[1..2]   outputs: y1, y2" in out
 
 
 def test_matrix_gain_and_limits_with_per_variant_entries():
@@ -259,3 +259,15 @@ def test_list_parameters_use_named_parameters(tmp_path):
     df = load(path, ["params.a=3"])
     r = simulate(df.diagram, 0.1, 0.1)
     np.testing.assert_array_equal(r["K.y"][-1], np.array([[3, 1], [0, 6]]) @ [1, 3])
+
+
+def test_draw_shows_a_vector_wire_once_and_an_element_wire_as_an_element():
+    from blocks.app.draw_command import graph
+    d = _diagram([Constant("c", value=[1.0, 2.0, 3.0]), Gain("g", k=2.0), Gain("e", k=1.0)],
+                 ["c.y -> g.u", "c.y[2] -> e.u"])
+    d.compile()
+    nodes, edges, _ = graph(d)
+    got = sorted((e.src, e.sport, e.dst, e.dport) for e in edges)
+    assert got == [("c", "y[1..3]", "g", "u[1..3]"), ("c", "y[2]", "e", "u")]
+    boxes = {n.name: (n.inputs, n.outputs) for n in nodes}
+    assert boxes["c"] == ([], ["y[1..3]", "y[2]"]) and boxes["g"] == (["u[1..3]"], ["y[1..3]"])

@@ -106,8 +106,8 @@ def describe_block(cls) -> str:
             lines.append("  (NAME=V: an optional input, reads V when left unwired)")
         groups = [*inst.input_groups.values(), *inst.output_groups.values()]
         if any(g.inherited or g.width > 1 for g in groups):
-            lines.append("  (NAME[n]: a vector of width n; NAME[*]: its width is that of the "
-                         "signal wired to it)")
+            lines.append("  (NAME[1..n]: a vector of width n; NAME[*]: its width is that of "
+                         "the signal wired to it)")
     except UserError:  # a block that needs parameters to be built (e.g. an FMU path)
         lines.append("  ports: set by its parameters")
     if cls.ports_note:
@@ -118,7 +118,7 @@ def describe_block(cls) -> str:
 
 
 def _ports(inst, ports, groups) -> str:
-    """Ports as ``divesim blocks`` lists them: a vector once, as ``NAME[n]`` (inherited
+    """Ports as ``divesim blocks`` lists them: a vector once, as ``NAME[1..n]`` (inherited
     width: ``NAME[*]``); a scalar input with a default as ``NAME=V``."""
     out, seen = [], set()
     by_element = {e: g for g in groups.values() for e in g.names}
@@ -127,7 +127,7 @@ def _ports(inst, ports, groups) -> str:
         if g is not None and (g.width > 1 or g.inherited):
             if g.name not in seen:
                 seen.add(g.name)
-                out.append(f"{g.name}[{'*' if g.inherited else g.width}]")
+                out.append(f"{g.name}[{'*' if g.inherited else f'1..{g.width}'}]")
             continue
         out.append(p.name if p.default is None else f"{p.name}={p.default:g}")
     return ", ".join(out) or "-"

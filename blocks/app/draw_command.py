@@ -39,16 +39,17 @@ def graph(diagram, expand: bool = False) -> tuple[list[Node], list[Edge], dict[s
         parts = name.split(".")
         for k in range(1, len(parts)):
             groups.setdefault(".".join(parts[:k]), []).append(name)
+    wires = vector_edges(diagram)
     nodes: dict[str, Node] = {}
     for name, blk in diagram.blocks.items():
         o = owner(name)
         if o == name:
-            nodes[name] = Node(name, blk.type_name, [p.name for p in blk.inputs],
-                               [p.name for p in blk.outputs])
+            nodes[name] = Node(name, blk.type_name, ports(blk.inputs, blk.input_groups),
+                               ports(blk.outputs, blk.output_groups))
         elif o not in nodes:
             nodes[o] = Node(o, "subsystem", [], [])
     edges = []
-    for w in diagram.wires:
+    for w in wires:
         src, dst = owner(w.src[0]), owner(w.dst[0])
         if src == dst and src != w.src[0]:
             continue  # inside a collapsed subsystem
@@ -60,6 +61,41 @@ def graph(diagram, expand: bool = False) -> tuple[list[Node], list[Edge], dict[s
             nodes[dst].inputs.append(dport)
         edges.append(Edge(src, sport, dst, dport))
     return list(nodes.values()), edges, (groups if expand else {})
+
+
+def _group_of(groups) -> dict:
+    """Element port name -> (vector port label ``NAME[1..n]``, its element names)."""
+    return {e: (f"{g.name}[1..{g.width}]", g.names) for g in groups.values() if g.width > 1
+            for e in g.names}
+
+
+def ports(scalars, groups) -> list[str]:
+    """A box's port labels: a vector once, as ``NAME[1..n]``."""
+    by = _group_of(groups)
+    return list(dict.fromkeys(by[p.name][0] if p.name in by else p.name for p in scalars))
+
+
+def vector_edges(diagram):
+    """The wires to draw: the element wires of a whole vector (every element of an
+    output to the same element of an input) as one wire between ``NAME[1..n]`` labels;
+    wires of single elements as they are (then the box lists that element too)."""
+    sets: dict[tuple, list] = {}
+    for w in diagram.wires:
+        sg = _group_of(diagram.blocks[w.src[0]].output_groups).get(w.src[1]) \
+            if w.src[0] in diagram.blocks else None
+        dg = _group_of(diagram.blocks[w.dst[0]].input_groups).get(w.dst[1]) \
+            if w.dst[0] in diagram.blocks else None
+        key = (w.src[0], sg and sg[0], w.dst[0], dg and dg[0])
+        sets.setdefault(key, []).append((w, sg, dg))
+    out = []
+    for (sb, sl, db, dl), items in sets.items():
+        sg, dg = items[0][1], items[0][2]
+        pairs = [(w.src[1], w.dst[1]) for w, _, _ in items]
+        if sg and dg and pairs == list(zip(sg[1], dg[1])):
+            out.append(type(items[0][0])((sb, sl), (db, dl), items[0][0].loc))
+        else:
+            out.extend(w for w, _, _ in items)
+    return out
 
 
 def port_label(diagram, sub: str, leaf: tuple[str, str], kind: str) -> str:
