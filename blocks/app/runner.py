@@ -79,6 +79,12 @@ def wanted_signals(df: DiagramFile) -> list[str]:
 
 def _unknown_signal(what: str, name: str, names, where):
     from ..core.errors import did_you_mean
+    width = 0
+    while f"{name}[{width + 1}]" in names:
+        width += 1
+    if width:
+        return UserError(f"{what}: '{name}' is a vector of width {width}; name its elements, "
+                         f"{name}[1] ... {name}[{width}]", where)
     return UserError(f"{what}: no signal '{name}'{did_you_mean(name, names)}", where)
 
 
@@ -168,7 +174,10 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
     sched = sim.schedule
     rates = sorted({b.discrete.period or df.simulation["dt"] for b in sched.blocks if b.is_discrete})
     own = sched.n_diagram_blocks
-    lines = [f"{df.path}: ok — {own} blocks, {len(df.diagram.wires)} wires, "
+    vector_wires = df.diagram.vector_wires
+    written = len(df.diagram.wires) - sum(v.width - 1 for v in vector_wires)
+    lines = [f"{df.path}: ok — {own} blocks, {written} wires"
+             + (f" ({len(vector_wires)} carrying vectors)" if vector_wires else "") + ", "
              f"{sched.n_states} continuous states, "
              f"{sum(b.is_discrete for b in sched.blocks)} discrete blocks"
              + (f" (sample periods {', '.join(f'{r:g}' for r in rates)} s)" if rates else ""),
@@ -176,6 +185,10 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
              f"{' -> '.join(sched.blocks[b].name for b in sched.order if b < own)}",
              f"  solver {df.simulation['solver']}, dt {df.simulation['dt']:g} s, "
              f"t_end {df.simulation['t_end']:g} s"]
+    vectors = [f"{b.name}.{g.name} [{g.width}]" for b in sched.blocks[:own]
+               for g in b.output_groups.values() if g.width > 1]
+    if vectors:
+        lines.append("  vector signals (width): " + ", ".join(vectors))
     if sched.defaults:
         lines.append("  unwired inputs at their defaults: " + ", ".join(
             f"{sched.blocks[b].name} = {sched.blocks[b].value:g}"

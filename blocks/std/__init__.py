@@ -18,6 +18,7 @@ TYPES = {
     "discrete": ("discrete_state_space", "discrete_transfer_fcn", "discrete_pid"),
     "delays": ("transport_delay",),
     "sources": ("constant", "step", "sine", "ramp", "staircase", "clock", "noise"),
+    "vector": ("mux", "demux", "selector"),
 }
 
 for _module, _names in TYPES.items():
