@@ -23,7 +23,7 @@ COMMAND_MODULES = ("blocks.app.compare_command", "blocks.app.tune_command",
                    "blocks.app.linearize_command", "blocks.app.draw_command",
                    "blocks.app.robustness_command", "blocks.app.ablation_command",
                    "blocks.app.bound_command", "blocks.app.verify_command",
-                   "blocks.app.ssp_command")
+                   "blocks.app.ssp_command", "blocks.app.serve_command")
 
 
 def command(name: str, help: str):

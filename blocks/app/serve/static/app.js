@@ -1,0 +1,346 @@
+// divesim serve: the page. Plain JavaScript; plots with plotly.js (served by divesim).
+"use strict";
+const S = { info: null, changes: {}, runJob: null, linJob: null, bandJob: null,
+            last: null, previous: null, lin: null, runs: 0, linTimer: null, runTimer: null };
+window.divesim = S;  // read by the browser tests
+const $ = (id) => document.getElementById(id);
+
+async function api(path, body) {
+  const opts = body === undefined ? {} :
+    { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) };
+  const r = await fetch(path, opts);
+  return r.json();
+}
+
+function changeList() {
+  return Object.entries(S.changes).map(([k, v]) => `${k}=${v}`);
+}
+
+function showError(text) {
+  const e = $("error");
+  if (text) { e.textContent = text; e.hidden = false; } else { e.textContent = ""; e.hidden = true; }
+}
+
+function setStatus(text, cls) { const s = $("status"); s.textContent = text; s.className = cls; }
+
+// ------------------------------------------------------------------ jobs
+async function follow(kind, answer, onDone, t0 = performance.now()) {
+  // answer: a job's status; poll it until it is no longer running (progress after 0.5 s)
+  S[kind + "Job"] = answer.job;
+  while (answer.state === "running") {
+    if (S[kind + "Job"] !== answer.job) return;  // a newer job took over
+    if (kind === "run" && performance.now() - t0 >= 500) {
+      $("progress").hidden = false; $("cancel").hidden = false;
+      $("progress").value = answer.progress || 0;
+      setStatus(`running… ${Math.round(100 * (answer.progress || 0))} %`, "busy");
+    }
+    answer = await api(`/api/job?id=${answer.job}&wait=0.1`);
+  }
+  if (answer.job !== undefined && S[kind + "Job"] !== answer.job) return;
+  if (kind === "run") { $("progress").hidden = true; $("cancel").hidden = true; }
+  onDone(answer);
+}
+
+function run() {
+  clearTimeout(S.runTimer);
+  S.runTimer = setTimeout(runNow, 30);
+}
+
+async function runNow() {
+  setStatus("running…", "busy");
+  const changes = changeList();
+  const t0 = performance.now();
+  const answer = await api("/api/run", { changes });
+  follow("run", answer, (a) => {
+    if (a.state === "done") {
+      showError("");
+      S.previous = S.last; S.last = a.result; S.runs += 1;
+      drawPlots(); drawMetrics();
+      S.lastRoundTrip = performance.now() - t0;
+      setStatus(`ran (${S.runs})`, "idle");
+      document.body.dataset.runs = String(S.runs);
+      scheduleLinearize();
+    } else if (a.state === "error") {
+      showError(a.error); setStatus("failed", "failed");
+      document.body.dataset.errors = String((+document.body.dataset.errors || 0) + 1);
+    } else if (a.state === "cancelled") {
+      setStatus("cancelled", "idle");
+    }
+  }, t0);
+}
+
+// ------------------------------------------------------------------ plots
+function panelSignals(panel) {
+  return panel.signals.map((s) => (typeof s === "string" ? { signal: s, label: s } :
+    { signal: s.signal, label: s.label || s.signal }));
+}
+
+function drawPlots() {
+  const box = $("plots");
+  S.info.panels.forEach((panel, i) => {
+    let div = $("plot" + i);
+    if (!div) {
+      div = document.createElement("div"); div.id = "plot" + i; div.className = "plot panel";
+      box.appendChild(div);
+    }
+    const scale = panel.scale || 1;
+    const traces = [];
+    const sc = (ys) => ys.map((y) => (y === null ? null : scale * y));
+    if (S.previous) {
+      for (const s of panelSignals(panel)) {
+        traces.push({ x: S.previous.t, y: sc(S.previous.signals[s.signal]), name: `${s.label} (previous)`,
+                      mode: "lines", line: { color: "#bbb", width: 1 }, opacity: 0.6,
+                      legendgroup: "previous", meta: "previous" });
+      }
+    }
+    for (const s of panelSignals(panel)) {
+      traces.push({ x: S.last.t, y: sc(S.last.signals[s.signal]), name: s.label, mode: "lines",
+                    meta: s.signal });
+    }
+    const layout = { title: { text: panel.title || "", font: { size: 13 } },
+                     margin: { l: 55, r: 10, t: 30, b: 35 }, height: 250,
+                     xaxis: { title: { text: "t (s)" } },
+                     yaxis: { title: { text: panel.ylabel || "" },
+                              autorange: panel.invert ? "reversed" : true },
+                     uirevision: "keep", hovermode: "x unified", legend: { orientation: "h" } };
+    if (panel.limits) {
+      layout.shapes = panel.limits.map((v) => ({ type: "line", xref: "paper", x0: 0, x1: 1,
+                                                 y0: v, y1: v, line: { dash: "dot", color: "#c33" } }));
+    }
+    Plotly.react(div, traces, layout, { displaylogo: false, responsive: true });
+  });
+}
+
+function fmt(v) { return v === null || v === undefined ? "—" : Number(v).toPrecision(6); }
+
+function drawMetrics() {
+  const tbl = $("metrics");
+  tbl.innerHTML = "<tr><th>metric</th><th>value</th><th>previous</th><th>unit</th></tr>";
+  for (const [k, v] of Object.entries(S.last.metrics)) {
+    const tr = document.createElement("tr");
+    const prev = S.previous ? S.previous.metrics[k] : undefined;
+    tr.innerHTML = `<td>${k}</td><td class="v" data-metric="${k}" data-value="${v}">${fmt(v)}</td>` +
+      `<td class="prev">${prev === undefined ? "" : fmt(prev)}</td><td>${S.last.units[k] || ""}</td>`;
+    tbl.appendChild(tr);
+  }
+}
+
+// ------------------------------------------------------------------ parameters
+function paramRow(key, p, onChange) {
+  const row = document.createElement("div"); row.className = "param"; row.dataset.key = key;
+  const label = document.createElement("label"); label.textContent = p.name;
+  label.title = (p.doc || "") + (p.unit ? ` [${p.unit}]` : "");
+  row.appendChild(label);
+  const current = S.changes[key];
+  if (p.kind === "float" && p.value !== undefined) {
+    const mid = document.createElement("div");
+    const slider = document.createElement("input");
+    slider.type = "range"; slider.className = "slider"; slider.dataset.key = key;
+    const lo = document.createElement("input"), hi = document.createElement("input");
+    lo.type = hi.type = "number"; lo.step = hi.step = "any";
+    lo.value = p.lo; hi.value = p.hi; lo.title = "slider minimum"; hi.title = "slider maximum";
+    const setRange = () => {
+      slider.min = lo.value; slider.max = hi.value;
+      slider.step = String((Number(hi.value) - Number(lo.value)) / 200 || "any");
+    };
+    setRange();
+    slider.value = current !== undefined && isFinite(Number(current)) ? current : p.value;
+    lo.onchange = hi.onchange = setRange;
+    const field = document.createElement("input");
+    field.type = "text"; field.className = "value"; field.dataset.key = key;
+    field.value = current !== undefined ? current : String(p.value);
+    slider.oninput = () => { field.value = slider.value; onChange(slider.value); };
+    field.onchange = () => { if (isFinite(Number(field.value))) slider.value = field.value; onChange(field.value); };
+    const range = document.createElement("div"); range.className = "range";
+    range.append(lo, document.createTextNode("…"), hi);
+    mid.append(slider, range); row.append(mid, field);
+  } else {
+    const field = document.createElement("input");
+    field.type = "text"; field.className = "value"; field.dataset.key = key;
+    field.value = current !== undefined ? current : p.text;
+    field.onchange = () => onChange(field.value);
+    row.append(field, document.createElement("span"));
+    if (p.choices) field.title = "one of " + p.choices.join(", ");
+  }
+  if (current !== undefined) row.classList.add("changed");
+  return row;
+}
+
+function change(key, value, row) {
+  S.changes[key] = value;
+  if (row) row.classList.add("changed");
+  listChanges(); run();
+}
+
+function listChanges() {
+  const ul = $("changes"); ul.innerHTML = "";
+  const items = changeList();
+  if (!items.length) ul.innerHTML = '<li class="hint">nothing yet</li>';
+  for (const c of items) { const li = document.createElement("li"); li.textContent = c; ul.appendChild(li); }
+}
+
+function showBlock(name) {
+  const b = S.info.blocks[name];
+  const panel = $("block-panel");
+  panel.innerHTML = `<h2>${name} <span class="hint">(${b.type})</span></h2>`;
+  panel.dataset.block = name;
+  document.querySelectorAll("#diagram .hit").forEach((r) =>
+    r.classList.toggle("selected", r.dataset.block === name));
+  if (!b.editable) { panel.insertAdjacentHTML("beforeend", `<p class="hint">${b.note}</p>`); }
+  for (const p of b.params) {
+    const key = `${name}.${p.name}`;
+    const row = paramRow(key, p, (v) => change(key, v, row));
+    if (!b.editable) row.querySelectorAll("input").forEach((i) => (i.disabled = true));
+    panel.appendChild(row);
+  }
+  if (!b.params.length) panel.insertAdjacentHTML("beforeend", '<p class="hint">no parameters</p>');
+}
+
+function showNamed() {
+  const box = $("named"); box.innerHTML = "";
+  if (!S.info.parameters.length) return;
+  $("named-panel").hidden = false;
+  for (const p of S.info.parameters) {
+    const key = `params.${p.name}`;
+    const row = paramRow(key, p, (v) => change(key, v, row));
+    box.appendChild(row);
+  }
+}
+
+function drawDiagram() {
+  const box = $("diagram");
+  box.innerHTML = S.info.svg;
+  const svg = box.querySelector("svg");
+  const ns = "http://www.w3.org/2000/svg";
+  for (const [name, [x, y, w, h]] of Object.entries(S.info.boxes)) {
+    const r = document.createElementNS(ns, "rect");
+    r.setAttribute("x", x); r.setAttribute("y", y); r.setAttribute("width", w);
+    r.setAttribute("height", h); r.setAttribute("rx", 4);
+    r.setAttribute("class", "hit"); r.dataset.block = name;
+    const title = document.createElementNS(ns, "title"); title.textContent = name; r.appendChild(title);
+    r.addEventListener("click", () => showBlock(S.info.blocks[name] ? name : expandName(name)));
+    svg.appendChild(r);
+  }
+}
+
+function expandName(box) {  // a collapsed subsystem: its first block
+  return Object.keys(S.info.blocks).find((b) => b.startsWith(box + ".")) || box;
+}
+
+// ------------------------------------------------------------------ loop margins
+function scheduleLinearize() {
+  if (!S.info.points.length) return;
+  clearTimeout(S.linTimer);
+  S.linTimer = setTimeout(linearize, 50);
+}
+
+async function linearize() {
+  $("margins").textContent = "linearising…";
+  const answer = await api("/api/linearize", { changes: changeList(), open: $("open").value });
+  follow("lin", answer, (a) => {
+    if (a.state === "error") { $("margins").textContent = a.error; return; }
+    if (a.state !== "done") return;
+    S.lin = a.result;
+    const m = a.result.margins, el = $("margins");
+    el.dataset.gm = m.gain_margin_db; el.dataset.pm = m.phase_margin_deg;
+    el.dataset.open = a.result.open || "";
+    el.innerHTML = m.gain_margin_db === undefined ? "no margins at this point (see the output below)" :
+      `gain margin <b>${m.gain_margin_db === null ? "inf" : fmt(m.gain_margin_db) + " dB"}</b>` +
+      (m.phase_crossover ? ` at ${fmt(m.phase_crossover)} rad/s` : "") +
+      `, phase margin <b>${m.phase_margin_deg === null ? "inf" : fmt(m.phase_margin_deg) + " deg"}</b>` +
+      (m.gain_crossover ? ` at ${fmt(m.gain_crossover)} rad/s` : "");
+    $("lin-text").textContent = a.result.text;
+    drawBode(a.result);
+  });
+}
+
+function drawBode(res) {
+  const div = $("bode");
+  if (!res.bode) { Plotly.purge(div); return; }
+  const b = res.bode;
+  const traces = [{ x: b.w, y: b.mag_db, name: "|L| (dB)", xaxis: "x", yaxis: "y" },
+                  { x: b.w, y: b.phase_deg, name: "arg L (deg)", xaxis: "x2", yaxis: "y2" }];
+  const layout = { height: 380, margin: { l: 55, r: 10, t: 20, b: 40 }, showlegend: false,
+                   grid: { rows: 2, columns: 1, pattern: "independent" },
+                   xaxis: { type: "log" }, xaxis2: { type: "log", title: { text: "ω (rad/s)" }, matches: "x" },
+                   yaxis: { title: { text: "gain (dB)" } }, yaxis2: { title: { text: "phase (deg)" } },
+                   shapes: [{ type: "line", xref: "paper", x0: 0, x1: 1, yref: "y", y0: 0, y1: 0, line: { dash: "dot" } }],
+                   uirevision: "keep" };
+  Plotly.react(div, traces, layout, { displaylogo: false, responsive: true });
+}
+
+// ------------------------------------------------------------------ band
+function fillBandControls() {
+  const sel = $("band-target");
+  for (const [name, b] of Object.entries(S.info.blocks)) {
+    if (!b.editable) continue;
+    for (const p of b.params) if (p.kind === "float" && p.value) sel.add(new Option(`${name}.${p.name}`));
+  }
+  for (const p of S.info.parameters) if (p.kind === "float" && p.value) sel.add(new Option(`params.${p.name}`));
+  const ps = $("band-panel-select");
+  S.info.panels.forEach((p, i) => ps.add(new Option(p.title || `panel ${i + 1}`, String(i))));
+}
+
+async function runBand() {
+  $("band-note").textContent = "running the variants…";
+  const body = { changes: changeList(), target: $("band-target").value,
+                 spread: Number($("band-spread").value) / 100, samples: Math.round(Number($("band-samples").value)) };
+  const answer = await api("/api/band", body);
+  follow("band", answer, (a) => {
+    if (a.state === "error") { $("band-note").textContent = a.error; return; }
+    if (a.state !== "done") return;
+    S.band = a.result; drawBand();
+  });
+}
+
+function drawBand() {
+  const r = S.band, panel = S.info.panels[Number($("band-panel-select").value)];
+  const scale = panel.scale || 1, traces = [];
+  const sc = (ys) => ys.map((y) => (y === null ? null : scale * y));
+  for (const s of panelSignals(panel)) {
+    const b = r.bands[s.signal]; if (!b) continue;
+    traces.push({ x: r.t, y: sc(b.max), mode: "lines", line: { width: 0 }, showlegend: false, hoverinfo: "skip" });
+    traces.push({ x: r.t, y: sc(b.min), mode: "lines", line: { width: 0 }, fill: "tonexty",
+                  fillcolor: "rgba(31,119,180,0.25)", name: `${s.label} (min–max)` });
+    traces.push({ x: r.t, y: sc(b.mean), mode: "lines", name: `${s.label} (mean)` });
+  }
+  Plotly.react($("band"), traces, { height: 260, margin: { l: 55, r: 10, t: 30, b: 35 },
+    title: { text: panel.title || "", font: { size: 13 } },
+    yaxis: { autorange: panel.invert ? "reversed" : true, title: { text: panel.ylabel || "" } },
+    xaxis: { title: { text: "t (s)" } } }, { displaylogo: false, responsive: true });
+  $("band-note").textContent = `${r.samples} variants, ${r.target} ~ normal(${fmt(r.value)}, ${fmt(r.sd)})` +
+    (r.diverged ? `; ${r.diverged} diverged (left out)` : "") + `. The same plan: ${r.command}`;
+}
+
+// ------------------------------------------------------------------ save
+async function save() {
+  const a = await api("/api/save", { changes: changeList() });
+  if (a.error) { showError(a.error); return; }
+  showError("");
+  $("saved").hidden = false; $("saved-path").textContent = a.path;
+  $("saved-command").textContent = a.command; $("saved-yaml").textContent = a.yaml;
+}
+
+// ------------------------------------------------------------------ start
+async function start() {
+  S.info = await api("/api/info");
+  document.title = `divesim serve: ${S.info.name}`;
+  $("title").textContent = `${S.info.name}`;
+  $("backend").textContent = `backend ${S.info.backend}`;
+  drawDiagram(); showNamed(); fillBandControls();
+  if (S.info.points.length) {
+    $("loop-panel").hidden = false;
+    for (const p of S.info.points) $("open").add(new Option(p));
+    $("open").onchange = linearize;
+  }
+  $("cancel").onclick = () => { if (S.runJob) api("/api/cancel", { job: S.runJob }); };
+  $("save").onclick = save;
+  $("reset").onclick = () => { S.changes = {}; listChanges(); const b = $("block-panel").dataset.block;
+                               if (b) showBlock(b); showNamed(); run(); };
+  $("band-run").onclick = runBand;
+  $("band-panel-select").onchange = () => { if (S.band) drawBand(); };
+  const first = Object.keys(S.info.blocks).find((b) => S.info.blocks[b].params.length);
+  if (first) showBlock(first);
+  runNow();
+}
+start();
