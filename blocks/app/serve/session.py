@@ -258,6 +258,7 @@ def band(session: Session, changes: list[str], target: str, spread: float, sampl
                   "max": _finite(y.max(axis=0))}
     return {"t": _finite(res.t), "bands": out, "target": target, "value": value, "sd": sd,
             "samples": samples, "diverged": int(bad.sum()),
+            "values": _finite(plan.values[target]),
             "command": f"divesim sweep {session.path} --sweep '{target}=normal({value:g},"
                        f"{sd:g})' --samples {samples}"}
 

@@ -1,0 +1,113 @@
+"""divesim serve (issue 25) without a browser: the command line (port taken, trust gate),
+the token, and the server surviving bad requests. The page itself: test_serve_browser.py."""
+from __future__ import annotations
+
+import json
+import os
+import socket
+import subprocess
+import sys
+import threading
+import urllib.error
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("plotly", reason="divesim serve needs plotly (pip install 'divesim[serve]')")
+
+from blocks.app.serve.server import App, make_server  # noqa: E402
+from blocks.app.serve.session import Session  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"
+
+
+def divesim(*args, cwd):
+    env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "PYTHONPATH": str(REPO),
+           "HOME": str(cwd), "XDG_CONFIG_HOME": str(Path(cwd) / "cfg"), "DIVESIM_CACHE": "off"}
+    return subprocess.run([sys.executable, "-m", "blocks", *map(str, args)], cwd=cwd, env=env,
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_a_taken_port_is_a_clear_error_with_exit_2(tmp_path):
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen()
+        port = s.getsockname()[1]
+        r = divesim("serve", DIVE, "--port", port, "--no-browser", cwd=tmp_path)
+    assert r.returncode == 2, r.stderr
+    assert f"port {port} on 127.0.0.1 is already in use" in r.stderr and "--port" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_imports_need_the_same_opt_in_as_run(tmp_path):
+    (tmp_path / "mark.py").write_text("open(__file__ + '.ran', 'w').close()\n")
+    (tmp_path / "d.yaml").write_text("imports: [mark.py]\nblocks:\n  s: {type: step}\n"
+                                     "wires: []\nsimulation: {t_end: 0.1, dt: 0.01}\n")
+    run = divesim("run", "d.yaml", cwd=tmp_path)
+    serve = divesim("serve", "d.yaml", "--no-browser", "--port", "0", cwd=tmp_path)
+    assert run.returncode == serve.returncode == 2
+    assert serve.stderr == run.stderr and "--allow-imports" in serve.stderr
+    assert not (tmp_path / "mark.py.ran").exists()
+
+
+@pytest.fixture
+def server(tmp_path):
+    app = App(Session(str(DIVE)), tmp_path / "saved")
+    srv = make_server(app, "127.0.0.1", 0)
+    threading.Thread(target=srv.serve_forever, daemon=True).start()
+    yield app, f"http://127.0.0.1:{srv.server_address[1]}"
+    srv.shutdown()
+    srv.server_close()
+
+
+def _get(url):
+    try:
+        with urllib.request.urlopen(url, timeout=30) as r:
+            return r.status, r.read()
+    except urllib.error.HTTPError as exc:
+        return exc.code, exc.read()
+
+
+def _post(url, body: bytes):
+    req = urllib.request.Request(url, data=body, method="POST")
+    try:
+        with urllib.request.urlopen(req, timeout=60) as r:
+            return json.loads(r.read())
+    except urllib.error.HTTPError as exc:
+        assert exc.code == 400
+        return json.loads(exc.read())
+
+
+def test_every_address_needs_the_token(server):
+    app, base = server
+    for path in ("/", "/api/info", "/static/app.js", "/static/plotly.min.js"):
+        assert _get(base + path)[0] == 403
+        assert _get(base + path + "?token=wrong")[0] == 403
+        assert _get(f"{base}{path}?token={app.token}")[0] == 200
+    assert _get(f"{base}/static/..%2fserver.py?token={app.token}")[0] == 404
+
+
+def test_bad_requests_are_answered_and_the_server_goes_on(server):
+    app, base = server
+    tok = f"?token={app.token}"
+    assert "error" in _post(f"{base}/api/run{tok}", b"not json")
+    assert "changes" in _post(f"{base}/api/run{tok}", b'{"changes": 5}')["error"]
+    bad = _post(f"{base}/api/run{tok}", b'{"changes": ["nosuch.k=1"]}')
+    assert bad["state"] == "error" and "no block named 'nosuch'" in bad["error"]
+    assert "nothing to save" in _post(f"{base}/api/save{tok}", b'{"changes": []}')["error"]
+    ok = _post(f"{base}/api/run{tok}", b'{"changes": []}')
+    while ok["state"] == "running":
+        ok = json.loads(_get(f"{base}/api/job{tok}&id={ok['job']}&wait=1")[1])
+    assert ok["state"] == "done" and len(ok["result"]["t"]) == 3001
+
+
+def test_a_newer_run_cancels_the_older_one(server):
+    app, _ = server
+    first = app.submit("run", {"changes": ["ctrl.Kp=10"]})
+    second = app.submit("run", {"changes": ["ctrl.Kp=11"]})
+    first.done.wait(60)
+    second.done.wait(60)
+    assert first.cancel.is_set() and first.state in ("cancelled", "done")
+    assert second.state == "done" and not second.cancel.is_set()
