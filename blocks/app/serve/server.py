@@ -65,7 +65,7 @@ class Job:
             self.state = "done"
         except work.Cancelled:
             self.state = "cancelled"
-        except Exception as exc:  # the server never dies of a user mistake (nor of a bug)
+        except (Exception, SystemExit) as exc:  # the server never dies of a user mistake
             self.state, self.error = "error", error_text(exc)
             if not isinstance(exc, (UserError, SimulationError)):
                 print(self.error, file=sys.stderr)

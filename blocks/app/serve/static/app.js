@@ -236,14 +236,19 @@ function scheduleLinearize() {
 
 async function linearize() {
   $("margins").textContent = "linearising…";
-  const answer = await api("/api/linearize", { changes: changeList(), open: $("open").value });
+  const opening = $("open").value, changes = changeList();
+  const answer = await api("/api/linearize", { changes, open: opening });
   follow("lin", answer, (a) => {
-    if (a.state === "error") { $("margins").textContent = a.error; return; }
+    const el = $("margins");
+    if (a.state === "error") {
+      el.textContent = a.error; el.dataset.error = a.error; el.dataset.open = opening;
+      delete el.dataset.gm; delete el.dataset.pm; Plotly.purge($("bode")); return;
+    }
     if (a.state !== "done") return;
-    S.lin = a.result;
-    const m = a.result.margins, el = $("margins");
+    S.lin = a.result; delete el.dataset.error; el.dataset.changes = changes.join(" ");
+    const m = a.result.margins;
     el.dataset.gm = m.gain_margin_db; el.dataset.pm = m.phase_margin_deg;
-    el.dataset.open = a.result.open || "";
+    el.dataset.open = opening;
     el.innerHTML = m.gain_margin_db === undefined ? "no margins at this point (see the output below)" :
       `gain margin <b>${m.gain_margin_db === null ? "inf" : fmt(m.gain_margin_db) + " dB"}</b>` +
       (m.phase_crossover ? ` at ${fmt(m.phase_crossover)} rad/s` : "") +
