@@ -14,10 +14,8 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("plotly", reason="divesim serve needs plotly (pip install 'divesim[serve]')")
-
-from blocks.app.serve.server import App, make_server  # noqa: E402
-from blocks.app.serve.session import Session  # noqa: E402
+from blocks.app.serve.server import App, make_server
+from blocks.app.serve.session import Session
 
 REPO = Path(__file__).resolve().parents[1]
 DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"
@@ -82,7 +80,7 @@ def _post(url, body: bytes):
 
 def test_every_address_needs_the_token(server):
     app, base = server
-    for path in ("/", "/api/info", "/static/app.js", "/static/plotly.min.js"):
+    for path in ("/", "/api/info", "/static/app.js", "/static/uPlot.iife.min.js"):
         assert _get(base + path)[0] == 403
         assert _get(base + path + "?token=wrong")[0] == 403
         assert _get(f"{base}{path}?token={app.token}")[0] == 200

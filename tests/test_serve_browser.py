@@ -16,11 +16,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-pytest.importorskip("plotly", reason="divesim serve needs plotly (pip install 'divesim[serve]')")
-
-from blocks.app.serve.server import App, make_server  # noqa: E402
-from blocks.app.serve.session import Session  # noqa: E402
-from blocks.cli import main as cli  # noqa: E402
+from blocks.app.serve.server import App, make_server
+from blocks.app.serve.session import Session
+from blocks.cli import main as cli
 
 REPO = Path(__file__).resolve().parents[1]
 DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"
@@ -95,8 +93,8 @@ class Served:
 
     def plotted(self, panel: int, signal: str):
         """(x, y) of the current trace of ``signal`` in plot panel ``panel``, as drawn."""
-        xy = self.page.evaluate(f"""() => {{ const tr = document.getElementById('plot{panel}')
-            .data.find(d => d.meta === {json.dumps(signal)}); return [tr.x, tr.y]; }}""")
+        xy = self.page.evaluate(f"""() => {{ const u = window.divesim.plots['p{panel}'];
+            const k = u._meta.indexOf({json.dumps(signal)}); return [u.data[0], u.data[k + 1]]; }}""")
         return np.array(xy[0], dtype=float), np.array(xy[1], dtype=float)
 
     def set_slider(self, key: str, value: str) -> str:
@@ -170,8 +168,7 @@ def test_a_slider_move_gives_the_signal_and_metrics_of_run_set(dive, tmp_path):
     assert got == pytest.approx(metrics, rel=1e-12, abs=0) and got != before
     _, z = dive.plotted(0, "plant.z")
     np.testing.assert_array_equal(z, log["plant.z"])
-    prev = page.evaluate("document.getElementById('plot0').data.filter(d => d.meta === "
-                         "'previous').length")
+    prev = page.evaluate("window.divesim.plots.p0._meta.filter(m => m === 'previous').length")
     assert prev == 2  # the run before, as faint traces
     shoot(page, "serve_slider", tmp_path)
 
@@ -208,7 +205,7 @@ def test_the_margins_are_those_of_divesim_linearize(dive, tmp_path, capsys):
                                                                       rel=1e-9)
     else:
         assert shown.get_attribute("data-gm") in (None, "undefined") or old != ""
-    assert page.evaluate("document.getElementById('bode').data.length") == 2
+    assert page.evaluate("window.divesim.plots.bm.data[0].length") > 100
     shoot(page, "serve_margins", tmp_path, "#loop-panel")
 
 

@@ -31,11 +31,8 @@ def cmd_serve(argv) -> int:
     args = p.parse_args(argv)
     if not 0 <= args.port <= 65535:
         raise UserError(f"--port must be between 0 and 65535, got {args.port}")
-    from .serve.server import App, make_server, plotly_js
+    from .serve.server import App, make_server
     from .serve.session import Session
-    if plotly_js() is None:
-        raise UserError("divesim serve needs the plotly package (its plotting library is "
-                        "served to the page from it): pip install 'divesim[serve]'")
     sess = Session(args.diagram, overrides(args), args.backend)
     out = Path(args.out) if args.out else Path("results") / f"{sess.df.name}_serve"
     app = App(sess, out)

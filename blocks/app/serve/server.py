@@ -1,5 +1,6 @@
 """The HTTP server of ``divesim serve``: the standard library's threading server, a
-one-time token, the page's static files, and JSON endpoints that run jobs.
+one-time token, the page's static files (``static/``: the page, its script, and the
+plotting library uPlot, MIT licence, vendored), and JSON endpoints that run jobs.
 
 A job (a run, a linearisation, a band of variants) runs in a thread of its own; a
 newer job of the same kind cancels the older one (at its next progress report).
@@ -24,18 +25,10 @@ from urllib.parse import parse_qs, urlsplit
 from ...core.errors import SimulationError, UserError
 from . import session as work
 
-__all__ = ["WAIT", "App", "Job", "make_server", "plotly_js"]
+__all__ = ["WAIT", "App", "Job", "make_server"]
 
 WAIT = 0.4  # s a request waits for its job before answering with the job's id
 COOKIE = "divesim_token"
-
-
-def plotly_js() -> bytes | None:
-    """plotly.js as shipped in the ``plotly`` Python package (None if not installed)."""
-    try:
-        return resources.files("plotly").joinpath("package_data/plotly.min.js").read_bytes()
-    except (ModuleNotFoundError, FileNotFoundError):
-        return None
 
 
 def error_text(exc: BaseException) -> str:
@@ -205,12 +198,6 @@ class Handler(BaseHTTPRequestHandler):
                 page = resources.files(__package__).joinpath("static/index.html").read_bytes()
                 cookie = f"{COOKIE}={self.app.token}; HttpOnly; SameSite=Strict; Path=/"
                 return self._send(200, page, "text/html; charset=utf-8", {"Set-Cookie": cookie})
-            if url.path == "/static/plotly.min.js":
-                js = plotly_js()
-                if js is None:
-                    return self._send(404, b"plotly is not installed: pip install "
-                                      b"'divesim[serve]'", "text/plain")
-                return self._send(200, js, "text/javascript")
             if url.path.startswith("/static/"):
                 return self._static(url.path[len("/static/"):])
             if url.path == "/api/info":

@@ -41,14 +41,14 @@ class Session:
         self.path = str(path)
         self.base = list(base or [])
         self.backend = backend
-        self.lock = threading.Lock()  # loads share the block libraries' registries
+        # linearize prints (redirect_stdout is process-wide): one at a time; runs need no lock
+        self.lin_lock = threading.Lock()
         self.df = self.load([])       # a broken diagram stops ``serve`` before it listens
 
     def load(self, changes: list[str]):
         import blocks  # noqa: F401  (registers the block libraries)
         from ...core.load.loader import load
-        with self.lock:
-            df = load(self.path, self.base + list(changes))
+        df = load(self.path, self.base + list(changes))
         if self.backend:
             df.simulation["backend"] = self.backend
         return df
@@ -189,7 +189,7 @@ def linearize(session: Session, changes: list[str], opening: str | None = None) 
     with tempfile.TemporaryDirectory(prefix="divesim-serve-") as tmp:
         out = Path(tmp) / "lin.json"
         text = io.StringIO()
-        with session.lock, contextlib.redirect_stdout(text):
+        with session.lin_lock, contextlib.redirect_stdout(text):
             cmd_linearize(argv + ["--json", str(out)])
         data = json.loads(out.read_text())
     lg = data.get("loop_gain") or {}

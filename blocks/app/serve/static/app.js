@@ -1,6 +1,6 @@
-// divesim serve: the page. Plain JavaScript; plots with plotly.js (served by divesim).
+// divesim serve: the page. Plain JavaScript; plots with uPlot (vendored, static/uPlot.LICENSE).
 "use strict";
-const S = { info: null, changes: {}, runJob: null, linJob: null, bandJob: null,
+const S = { plots: {}, info: null, changes: {}, runJob: null, linJob: null, bandJob: null,
             last: null, previous: null, lin: null, runs: 0, linTimer: null, runTimer: null };
 window.divesim = S;  // read by the browser tests
 const $ = (id) => document.getElementById(id);
@@ -56,6 +56,7 @@ async function runNow() {
       showError("");
       S.previous = S.last; S.last = a.result; S.runs += 1;
       drawPlots(); drawMetrics();
+      if (S.changedAt !== undefined) S.latency = performance.now() - S.changedAt;
       S.lastRoundTrip = performance.now() - t0;
       setStatus(`ran (${S.runs})`, "idle");
       document.body.dataset.runs = String(S.runs);
@@ -75,6 +76,30 @@ function panelSignals(panel) {
     { signal: s.signal, label: s.label || s.signal }));
 }
 
+const COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf"];
+
+function plotWidth(div) { return Math.max(300, div.clientWidth - 20); }
+
+function plot(div, key, title, series, data, extra = {}) {
+  // a uPlot chart in div (made again when its series change): drag to zoom, double-click
+  // to reset, hover for values, click a legend entry to hide its signal
+  const sig = JSON.stringify(series.map((s) => s.label)) + JSON.stringify(extra.scales || {});
+  let u = S.plots[key];
+  if (u && u._sig === sig) { u.setData(data); return u; }
+  if (u) u.destroy();
+  div.innerHTML = "";
+  const opts = { title, width: plotWidth(div), height: extra.height || 230,
+                 scales: extra.scales || { x: { time: false } },
+                 series: [{ label: extra.xlabel || "t (s)" }, ...series],
+                 axes: extra.axes || [{ label: extra.xlabel || "t (s)" }, { label: extra.ylabel || "" }],
+                 bands: extra.bands, cursor: { drag: { x: true, y: true }, sync: extra.sync },
+                 legend: { live: true } };
+  u = new uPlot(opts, data, div);
+  u._sig = sig; u._meta = series.map((s) => s.meta);
+  S.plots[key] = u;
+  return u;
+}
+
 function drawPlots() {
   const box = $("plots");
   S.info.panels.forEach((panel, i) => {
@@ -84,30 +109,25 @@ function drawPlots() {
       box.appendChild(div);
     }
     const scale = panel.scale || 1;
-    const traces = [];
     const sc = (ys) => ys.map((y) => (y === null ? null : scale * y));
-    if (S.previous) {
-      for (const s of panelSignals(panel)) {
-        traces.push({ x: S.previous.t, y: sc(S.previous.signals[s.signal]), name: `${s.label} (previous)`,
-                      mode: "lines", line: { color: "#bbb", width: 1 }, opacity: 0.6,
-                      legendgroup: "previous", meta: "previous" });
+    const series = [], data = [S.last.t];
+    const sigs = panelSignals(panel);
+    if (S.previous && S.previous.t.length === S.last.t.length) {
+      for (const s of sigs) {
+        series.push({ label: `${s.label} (previous)`, stroke: "#bbb", width: 1, meta: "previous" });
+        data.push(sc(S.previous.signals[s.signal]));
       }
     }
-    for (const s of panelSignals(panel)) {
-      traces.push({ x: S.last.t, y: sc(S.last.signals[s.signal]), name: s.label, mode: "lines",
-                    meta: s.signal });
+    sigs.forEach((s, k) => {
+      series.push({ label: s.label, stroke: COLOURS[k % COLOURS.length], width: 1.5, meta: s.signal });
+      data.push(sc(S.last.signals[s.signal]));
+    });
+    for (const v of panel.limits || []) {
+      series.push({ label: `limit ${v}`, stroke: "#c33", dash: [4, 4], width: 1, meta: "limit" });
+      data.push(S.last.t.map(() => v));
     }
-    const layout = { title: { text: panel.title || "", font: { size: 13 } },
-                     margin: { l: 55, r: 10, t: 30, b: 35 }, height: 250,
-                     xaxis: { title: { text: "t (s)" } },
-                     yaxis: { title: { text: panel.ylabel || "" },
-                              autorange: panel.invert ? "reversed" : true },
-                     uirevision: "keep", hovermode: "x unified", legend: { orientation: "h" } };
-    if (panel.limits) {
-      layout.shapes = panel.limits.map((v) => ({ type: "line", xref: "paper", x0: 0, x1: 1,
-                                                 y0: v, y1: v, line: { dash: "dot", color: "#c33" } }));
-    }
-    Plotly.react(div, traces, layout, { displaylogo: false, responsive: true });
+    plot(div, "p" + i, panel.title || "", series, data,
+         { ylabel: panel.ylabel || "", scales: { x: { time: false }, y: { dir: panel.invert ? -1 : 1 } } });
   });
 }
 
@@ -167,6 +187,7 @@ function paramRow(key, p, onChange) {
 }
 
 function change(key, value, row) {
+  S.changedAt = performance.now();  // the change to plot latency (benchmarks/bench_serve.py)
   S.changes[key] = value;
   if (row) row.classList.add("changed");
   listChanges(); run();
@@ -242,7 +263,7 @@ async function linearize() {
     const el = $("margins");
     if (a.state === "error") {
       el.textContent = a.error; el.dataset.error = a.error; el.dataset.open = opening;
-      delete el.dataset.gm; delete el.dataset.pm; Plotly.purge($("bode")); return;
+      delete el.dataset.gm; delete el.dataset.pm; drawBode({}); return;
     }
     if (a.state !== "done") return;
     S.lin = a.result; delete el.dataset.error; el.dataset.changes = changes.join(" ");
@@ -261,17 +282,19 @@ async function linearize() {
 
 function drawBode(res) {
   const div = $("bode");
-  if (!res.bode) { Plotly.purge(div); return; }
-  const b = res.bode;
-  const traces = [{ x: b.w, y: b.mag_db, name: "|L| (dB)", xaxis: "x", yaxis: "y" },
-                  { x: b.w, y: b.phase_deg, name: "arg L (deg)", xaxis: "x2", yaxis: "y2" }];
-  const layout = { height: 380, margin: { l: 55, r: 10, t: 20, b: 40 }, showlegend: false,
-                   grid: { rows: 2, columns: 1, pattern: "independent" },
-                   xaxis: { type: "log" }, xaxis2: { type: "log", title: { text: "ω (rad/s)" }, matches: "x" },
-                   yaxis: { title: { text: "gain (dB)" } }, yaxis2: { title: { text: "phase (deg)" } },
-                   shapes: [{ type: "line", xref: "paper", x0: 0, x1: 1, yref: "y", y0: 0, y1: 0, line: { dash: "dot" } }],
-                   uirevision: "keep" };
-  Plotly.react(div, traces, layout, { displaylogo: false, responsive: true });
+  if (!res.bode) { div.textContent = ""; for (const k of ["bm", "bp"]) { if (S.plots[k]) S.plots[k].destroy(); delete S.plots[k]; } return; }
+  const b = res.bode, m = res.margins;
+  let mag = $("bode-mag"), ph = $("bode-phase");
+  if (!mag) {
+    div.innerHTML = '<div id="bode-mag"></div><div id="bode-phase"></div>';
+    mag = $("bode-mag"); ph = $("bode-phase");
+  }
+  const x = { scales: { x: { time: false, distr: 3 } }, xlabel: "ω (rad/s)", sync: { key: "bode" } };
+  plot(mag, "bm", "|L| (dB)", [{ label: "|L| (dB)", stroke: COLOURS[0], width: 1.5, meta: "mag" },
+                             { label: "0 dB", stroke: "#999", dash: [3, 3], width: 1, meta: "ref" }],
+       [b.w, b.mag_db, b.w.map(() => 0)], { ...x, ylabel: "gain (dB)", height: 200 });
+  plot(ph, "bp", "arg L (deg)", [{ label: "arg L (deg)", stroke: COLOURS[1], width: 1.5, meta: "phase" }],
+       [b.w, b.phase_deg], { ...x, ylabel: "phase (deg)", height: 200 });
 }
 
 // ------------------------------------------------------------------ band
@@ -300,19 +323,19 @@ async function runBand() {
 
 function drawBand() {
   const r = S.band, panel = S.info.panels[Number($("band-panel-select").value)];
-  const scale = panel.scale || 1, traces = [];
+  const scale = panel.scale || 1;
   const sc = (ys) => ys.map((y) => (y === null ? null : scale * y));
-  for (const s of panelSignals(panel)) {
-    const b = r.bands[s.signal]; if (!b) continue;
-    traces.push({ x: r.t, y: sc(b.max), mode: "lines", line: { width: 0 }, showlegend: false, hoverinfo: "skip" });
-    traces.push({ x: r.t, y: sc(b.min), mode: "lines", line: { width: 0 }, fill: "tonexty",
-                  fillcolor: "rgba(31,119,180,0.25)", name: `${s.label} (min–max)` });
-    traces.push({ x: r.t, y: sc(b.mean), mode: "lines", name: `${s.label} (mean)` });
-  }
-  Plotly.react($("band"), traces, { height: 260, margin: { l: 55, r: 10, t: 30, b: 35 },
-    title: { text: panel.title || "", font: { size: 13 } },
-    yaxis: { autorange: panel.invert ? "reversed" : true, title: { text: panel.ylabel || "" } },
-    xaxis: { title: { text: "t (s)" } } }, { displaylogo: false, responsive: true });
+  const series = [], data = [r.t], bands = [];
+  panelSignals(panel).forEach((s, k) => {
+    const b = r.bands[s.signal]; if (!b) return;
+    const c = COLOURS[k % COLOURS.length];
+    series.push({ label: `${s.label} (max)`, stroke: c, width: 0.5, meta: "max" }); data.push(sc(b.max));
+    series.push({ label: `${s.label} (min)`, stroke: c, width: 0.5, meta: "min" }); data.push(sc(b.min));
+    series.push({ label: `${s.label} (mean)`, stroke: c, width: 1.5, meta: "mean" }); data.push(sc(b.mean));
+    bands.push({ series: [series.length - 2, series.length - 1], fill: "rgba(31,119,180,0.2)" });
+  });
+  plot($("band"), "band", panel.title || "", series, data,
+       { ylabel: panel.ylabel || "", bands, scales: { x: { time: false }, y: { dir: panel.invert ? -1 : 1 } } });
   $("band-note").textContent = `${r.samples} variants, ${r.target} ~ normal(${fmt(r.value)}, ${fmt(r.sd)})` +
     (r.diverged ? `; ${r.diverged} diverged (left out)` : "") + `. The same plan: ${r.command}`;
 }
@@ -344,6 +367,9 @@ async function start() {
                                if (b) showBlock(b); showNamed(); run(); };
   $("band-run").onclick = runBand;
   $("band-panel-select").onchange = () => { if (S.band) drawBand(); };
+  window.addEventListener("resize", () => {
+    for (const u of Object.values(S.plots)) u.setSize({ width: plotWidth(u.root.parentNode), height: u.height });
+  });
   const first = Object.keys(S.info.blocks).find((b) => S.info.blocks[b].params.length);
   if (first) showBlock(first);
   runNow();
