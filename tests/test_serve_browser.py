@@ -70,8 +70,8 @@ def browser():
 class Served:
     """A server of one diagram in this process, and a page of it."""
 
-    def __init__(self, browser, path, tmp, backend=None):
-        self.app = App(Session(str(path), backend=backend), Path(tmp) / "saved")
+    def __init__(self, browser, path, tmp, backend=None, wait=True, out=None):
+        self.app = App(Session(str(path), backend=backend), out or Path(tmp) / "saved")
         self.srv = make_server(self.app, "127.0.0.1", 0)
         threading.Thread(target=self.srv.serve_forever, daemon=True).start()
         self.url = f"http://127.0.0.1:{self.srv.server_address[1]}/?token={self.app.token}"
@@ -79,7 +79,8 @@ class Served:
         self.errors = []
         self.page.on("pageerror", lambda e: self.errors.append(str(e)))
         self.page.goto(self.url)
-        self.wait_runs(1)
+        if wait:
+            self.wait_runs(1)
 
     def runs(self) -> int:
         return int(self.page.evaluate("document.body.dataset.runs || 0"))
@@ -135,9 +136,20 @@ def cli_run(tmp: Path, path, *args) -> tuple[dict, dict]:
 
 @pytest.fixture(scope="module")
 def dive(browser, tmp_path_factory):
-    s = Served(browser, DIVE, tmp_path_factory.mktemp("dive"))
-    yield s
-    s.close()
+    """The 5 m dive served as ``divesim serve diagrams/anfsmc_dive_5m.yaml`` would serve it
+    from a folder holding a copy (relative paths, as the screenshots show them)."""
+    here = tmp_path_factory.mktemp("dive")
+    (here / "diagrams").mkdir()
+    shutil.copy(DIVE, here / "diagrams")
+    old = os.getcwd()
+    os.chdir(here)
+    try:
+        s = Served(browser, "diagrams/anfsmc_dive_5m.yaml", here,
+                   out=Path("results") / "anfsmc_dive_5m_serve")
+        yield s
+        s.close()
+    finally:
+        os.chdir(old)
 
 
 def test_the_page_shows_the_diagram_plots_and_the_metrics_of_divesim_run(dive, tmp_path):
@@ -236,12 +248,29 @@ def test_the_saved_yaml_reproduces_the_run(dive, tmp_path):
     page.wait_for_function("!document.getElementById('saved').hidden", timeout=30000)
     saved = page.locator("#saved-path").inner_text()
     command = page.locator("#saved-command").inner_text()
-    assert command == f"divesim run {DIVE} --set-file {saved}"
-    assert DIVE.read_text() == (REPO / "diagrams" / "anfsmc_dive_5m.yaml").read_text()
+    assert saved == "results/anfsmc_dive_5m_serve/anfsmc_dive_5m_serve_1.yaml"
+    assert command == f"divesim run diagrams/anfsmc_dive_5m.yaml --set-file {saved}"
+    assert Path("diagrams/anfsmc_dive_5m.yaml").read_text() == DIVE.read_text()  # unchanged
     metrics, log = cli_run(tmp_path, DIVE, "--set-file", saved)
     assert dive.metrics() == pytest.approx(metrics, rel=1e-12, abs=0)
     np.testing.assert_array_equal(dive.plotted(0, "plant.z")[1], log["plant.z"])
     shoot(page, "serve_save", tmp_path, "#changes-panel")
+
+
+def test_the_band_of_the_dive(dive, tmp_path):
+    page = dive.page
+    page.select_option("#band-target", "plant.u0")
+    page.fill("#band-spread", "10")
+    page.fill("#band-samples", "8")
+    page.evaluate("delete window.divesim.band")
+    page.locator("#band-run").click()
+    page.wait_for_function("window.divesim.band !== undefined", timeout=90000)
+    band = page.evaluate("window.divesim.band")
+    assert band["target"] == "plant.u0" and band["value"] == 1.5 and len(band["values"]) == 8
+    b = {k: np.array(v, dtype=float) for k, v in band["bands"]["plant.z"].items()}
+    assert np.all(b["min"] <= b["mean"] + 1e-12) and np.all(b["mean"] <= b["max"] + 1e-12)
+    assert np.ptp(b["max"] - b["min"]) > 0.01  # the speed changes the dive
+    shoot(page, "serve_band", tmp_path, "#band-panel")
 
 
 def test_a_failing_run_names_the_port_and_time_and_the_band_follows_the_closed_form(
@@ -285,7 +314,25 @@ def test_a_failing_run_names_the_port_and_time_and_the_band_follows_the_closed_f
         np.testing.assert_allclose(b["min"], exact.min(axis=0), rtol=1e-8)
         np.testing.assert_allclose(b["max"], exact.max(axis=0), rtol=1e-8)
         np.testing.assert_allclose(b["mean"], exact.mean(axis=0), rtol=1e-8)
-        shoot(page, "serve_band", tmp_path, "#band-panel")
         assert not s.errors
+    finally:
+        s.close()
+
+
+def test_a_long_run_shows_its_progress_and_can_be_cancelled(browser, tmp_path):
+    path = tmp_path / "long.yaml"  # 2e6 steps: seconds on the Python backend
+    path.write_text(GROW.replace("t_end: 4, dt: 0.01", "t_end: 200, dt: 0.0001, log_every: 100"))
+    s = Served(browser, path, tmp_path, wait=False)
+    try:
+        page = s.page
+        page.wait_for_selector("#progress", state="visible", timeout=30000)
+        page.wait_for_function("document.getElementById('progress').value > 0", timeout=30000)
+        assert page.locator("#status").inner_text().startswith("running")
+        page.locator("#cancel").click()
+        page.wait_for_function("document.getElementById('status').textContent === 'cancelled'",
+                               timeout=30000)
+        job = s.app.latest["run"]
+        assert job.state == "cancelled" and 0 < job.progress < 1
+        assert page.locator("#progress").is_hidden() and not s.errors
     finally:
         s.close()
