@@ -109,3 +109,13 @@ def test_a_newer_run_cancels_the_older_one(server):
     second.done.wait(60)
     assert first.cancel.is_set() and first.state in ("cancelled", "done")
     assert second.state == "done" and not second.cancel.is_set()
+
+
+def test_the_c_backend_gives_the_metrics_of_run_backend_c(tmp_path, capsys):
+    from blocks.app.serve.session import rerun
+    from blocks.cli import main as cli
+    got = rerun(Session(str(DIVE), backend="c"), ["ctrl.Kp=9.5"])
+    assert cli(["run", str(DIVE), "--backend", "c", "--set", "ctrl.Kp=9.5", "--out",
+                str(tmp_path), "--no-progress"]) == 0
+    expected = json.loads((tmp_path / "anfsmc_dive_5m.json").read_text())["metrics"]
+    assert got["metrics"] == pytest.approx(expected, rel=1e-12, abs=0)

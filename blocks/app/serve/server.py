@@ -37,6 +37,8 @@ def error_text(exc: BaseException) -> str:
         return f"error: {exc}"
     if isinstance(exc, SimulationError):
         return f"run failed: {exc}"
+    if isinstance(exc, OSError):  # the file system refused something (as blocks.cli says it)
+        return f"error: {exc.strerror or exc}" + (f" ({exc.filename})" if exc.filename else "")
     return "internal error (a bug in divesim; please report it):\n" + "".join(
         traceback.format_exception(type(exc), exc, exc.__traceback__))
 
@@ -60,7 +62,7 @@ class Job:
             self.state = "cancelled"
         except (Exception, SystemExit) as exc:  # the server never dies of a user mistake
             self.state, self.error = "error", error_text(exc)
-            if not isinstance(exc, (UserError, SimulationError)):
+            if not isinstance(exc, (UserError, SimulationError, OSError)):
                 print(self.error, file=sys.stderr)
         finally:
             self.done.set()
@@ -171,8 +173,12 @@ class Handler(BaseHTTPRequestHandler):
         if given and secrets.compare_digest(given, token):
             return True
         cookie = http.cookies.SimpleCookie(self.headers.get("Cookie", ""))
-        c = cookie.get(COOKIE)
+        c = cookie.get(self._cookie())
         return c is not None and secrets.compare_digest(c.value, token)
+
+    def _cookie(self) -> str:
+        """The cookie's name: one per port (a browser shares cookies across ports)."""
+        return f"{COOKIE}_{self.server.server_address[1]}"
 
     def _send(self, code: int, body: bytes, ctype: str, extra: dict | None = None):
         self.send_response(code)
@@ -196,7 +202,7 @@ class Handler(BaseHTTPRequestHandler):
         try:
             if url.path == "/":
                 page = resources.files(__package__).joinpath("static/index.html").read_bytes()
-                cookie = f"{COOKIE}={self.app.token}; HttpOnly; SameSite=Strict; Path=/"
+                cookie = f"{self._cookie()}={self.app.token}; HttpOnly; SameSite=Strict; Path=/"
                 return self._send(200, page, "text/html; charset=utf-8", {"Set-Cookie": cookie})
             if url.path.startswith("/static/"):
                 return self._static(url.path[len("/static/"):])
