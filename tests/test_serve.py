@@ -119,3 +119,21 @@ def test_the_c_backend_gives_the_metrics_of_run_backend_c(tmp_path, capsys):
                 str(tmp_path), "--no-progress"]) == 0
     expected = json.loads((tmp_path / "anfsmc_dive_5m.json").read_text())["metrics"]
     assert got["metrics"] == pytest.approx(expected, rel=1e-12, abs=0)
+
+
+def test_the_printed_address_opens_the_page(tmp_path):
+    env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "PYTHONPATH": str(REPO),
+           "HOME": str(tmp_path), "XDG_CONFIG_HOME": str(tmp_path / "cfg")}
+    proc = subprocess.Popen([sys.executable, "-m", "blocks", "serve", str(DIVE), "--port", "0",
+                             "--no-browser"], cwd=tmp_path, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        lines = [proc.stdout.readline() for _ in range(2)]
+        url = lines[1].strip()
+        assert url.startswith("http://127.0.0.1:") and "/?token=" in url, lines
+        status, page = _get(url)
+        assert status == 200 and b"/static/app.js" in page
+        assert _get(url.split("?")[0])[0] == 403
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)

@@ -85,7 +85,7 @@ function plot(div, key, title, series, data, extra = {}) {
   // to reset, hover for values, click a legend entry to hide its signal
   const sig = JSON.stringify(series.map((s) => s.label)) + JSON.stringify(extra.scales || {});
   let u = S.plots[key];
-  if (u && u._sig === sig) { u.setData(data); return u; }
+  if (u && u._sig === sig) { u.setData(data, !u._zoomed); return u; }  // a zoom is kept
   if (u) u.destroy();
   div.innerHTML = "";
   const opts = { title, width: plotWidth(div), height: extra.height || 230,
@@ -93,8 +93,10 @@ function plot(div, key, title, series, data, extra = {}) {
                  series: [{ label: extra.xlabel || "t (s)" }, ...series],
                  axes: extra.axes || [{ label: extra.xlabel || "t (s)" }, { label: extra.ylabel || "" }],
                  bands: extra.bands, cursor: { drag: { x: true, y: true }, sync: extra.sync },
-                 legend: { live: true } };
+                 legend: { live: true },
+                 hooks: { setSelect: [(self) => { if (self.select.width > 0) self._zoomed = true; }] } };
   u = new uPlot(opts, data, div);
+  u.over.addEventListener("dblclick", () => { u._zoomed = false; });
   u._sig = sig; u._meta = series.map((s) => s.meta);
   S.plots[key] = u;
   return u;
@@ -332,7 +334,7 @@ function drawBand() {
     series.push({ label: `${s.label} (max)`, stroke: c, width: 0.5, meta: "max" }); data.push(sc(b.max));
     series.push({ label: `${s.label} (min)`, stroke: c, width: 0.5, meta: "min" }); data.push(sc(b.min));
     series.push({ label: `${s.label} (mean)`, stroke: c, width: 1.5, meta: "mean" }); data.push(sc(b.mean));
-    bands.push({ series: [series.length - 2, series.length - 1], fill: "rgba(31,119,180,0.2)" });
+    bands.push({ series: [series.length - 2, series.length - 1], fill: c + "33" });
   });
   plot($("band"), "band", panel.title || "", series, data,
        { ylabel: panel.ylabel || "", bands, scales: { x: { time: false }, y: { dir: panel.invert ? -1 : 1 } } });
