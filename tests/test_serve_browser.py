@@ -320,8 +320,8 @@ def test_a_failing_run_names_the_port_and_time_and_the_band_follows_the_closed_f
 
 
 def test_a_long_run_shows_its_progress_and_can_be_cancelled(browser, tmp_path):
-    path = tmp_path / "long.yaml"  # 2e6 steps: seconds on the Python backend
-    path.write_text(GROW.replace("t_end: 4, dt: 0.01", "t_end: 200, dt: 0.0001, log_every: 100"))
+    path = tmp_path / "long.yaml"  # 6e6 steps: many seconds on the Python backend
+    path.write_text(GROW.replace("t_end: 4, dt: 0.01", "t_end: 600, dt: 0.0001, log_every: 100"))
     s = Served(browser, path, tmp_path, wait=False)
     try:
         page = s.page
