@@ -185,6 +185,27 @@ def test_a_slider_move_gives_the_signal_and_metrics_of_run_set(dive, tmp_path):
     shoot(page, "serve_slider", tmp_path)
 
 
+def test_a_zoom_is_kept_across_runs(dive):
+    page = dive.page
+    over = page.locator("#plot0 .u-over")
+    box = over.bounding_box()
+    y = box["y"] + box["height"] / 2
+    page.mouse.move(box["x"] + 0.1 * box["width"], y)
+    page.mouse.down()
+    page.mouse.move(box["x"] + 0.4 * box["width"], y + 20, steps=5)
+    page.mouse.up()
+    x_scale = "[window.divesim.plots.p0.scales.x.min, window.divesim.plots.p0.scales.x.max]"
+    lo, hi = page.evaluate(x_scale)
+    assert 1 < lo < hi < 15  # of 0...30 s
+    value = page.locator("input.value[data-key='ctrl.Kp']").input_value()
+    dive.set_slider("ctrl.Kp", str(float(value) + 0.5))
+    assert page.evaluate(x_scale) == [lo, hi]
+    over.dblclick()
+    dive.set_slider("ctrl.Kp", value)
+    lo2, hi2 = page.evaluate(x_scale)
+    assert lo2 <= 0.01 and hi2 >= 29.99
+
+
 def test_the_margins_are_those_of_divesim_linearize(dive, tmp_path, capsys):
     page = dive.page
     changes = page.evaluate("window.divesim ? Object.entries(window.divesim.changes)"

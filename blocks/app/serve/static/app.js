@@ -1,6 +1,7 @@
 // divesim serve: the page. Plain JavaScript; plots with uPlot (vendored, static/uPlot.LICENSE).
 "use strict";
 const S = { plots: {}, info: null, changes: {}, runJob: null, linJob: null, bandJob: null,
+            seq: { run: 0, lin: 0, band: 0 },
             last: null, previous: null, lin: null, runs: 0, linTimer: null, runTimer: null };
 window.divesim = S;  // read by the browser tests
 const $ = (id) => document.getElementById(id);
@@ -24,19 +25,22 @@ function showError(text) {
 function setStatus(text, cls) { const s = $("status"); s.textContent = text; s.className = cls; }
 
 // ------------------------------------------------------------------ jobs
-async function follow(kind, answer, onDone, t0 = performance.now()) {
-  // answer: a job's status; poll it until it is no longer running (progress after 0.5 s)
+async function request(kind, path, body, onDone, t0 = performance.now()) {
+  // POST a job and follow it until it is no longer running (progress after 0.5 s); a
+  // newer request of the same kind makes this one's answer stale: it is not shown
+  const seq = ++S.seq[kind];
+  let answer = await api(path, body);
+  if (seq !== S.seq[kind]) return;
   S[kind + "Job"] = answer.job;
   while (answer.state === "running") {
-    if (S[kind + "Job"] !== answer.job) return;  // a newer job took over
     if (kind === "run" && performance.now() - t0 >= 500) {
       $("progress").hidden = false; $("cancel").hidden = false;
       $("progress").value = answer.progress || 0;
       setStatus(`running… ${Math.round(100 * (answer.progress || 0))} %`, "busy");
     }
     answer = await api(`/api/job?id=${answer.job}&wait=0.1`);
+    if (seq !== S.seq[kind]) return;
   }
-  if (answer.job !== undefined && S[kind + "Job"] !== answer.job) return;
   if (kind === "run") { $("progress").hidden = true; $("cancel").hidden = true; }
   onDone(answer);
 }
@@ -50,8 +54,7 @@ async function runNow() {
   setStatus("running…", "busy");
   const changes = changeList();
   const t0 = performance.now();
-  const answer = await api("/api/run", { changes });
-  follow("run", answer, (a) => {
+  request("run", "/api/run", { changes }, (a) => {
     if (a.state === "done") {
       showError("");
       S.previous = S.last; S.last = a.result; S.runs += 1;
@@ -260,8 +263,7 @@ function scheduleLinearize() {
 async function linearize() {
   $("margins").textContent = "linearising…";
   const opening = $("open").value, changes = changeList();
-  const answer = await api("/api/linearize", { changes, open: opening });
-  follow("lin", answer, (a) => {
+  request("lin", "/api/linearize", { changes, open: opening }, (a) => {
     const el = $("margins");
     if (a.state === "error") {
       el.textContent = a.error; el.dataset.error = a.error; el.dataset.open = opening;
@@ -315,8 +317,7 @@ async function runBand() {
   $("band-note").textContent = "running the variants…";
   const body = { changes: changeList(), target: $("band-target").value,
                  spread: Number($("band-spread").value) / 100, samples: Math.round(Number($("band-samples").value)) };
-  const answer = await api("/api/band", body);
-  follow("band", answer, (a) => {
+  request("band", "/api/band", body, (a) => {
     if (a.state === "error") { $("band-note").textContent = a.error; return; }
     if (a.state !== "done") return;
     S.band = a.result; drawBand();
