@@ -191,7 +191,11 @@ class Handler(BaseHTTPRequestHandler):
         self.wfile.write(body)
 
     def _json(self, code: int, data) -> None:
-        self._send(code, json.dumps(_clean(data), allow_nan=False).encode(), "application/json")
+        try:  # the signals come without NaN and inf (session._finite): the fast way first
+            body = json.dumps(data, allow_nan=False)
+        except ValueError:
+            body = json.dumps(_clean(data), allow_nan=False)
+        self._send(code, body.encode(), "application/json")
 
     def do_GET(self):
         url = urlsplit(self.path)
@@ -257,9 +261,18 @@ class Handler(BaseHTTPRequestHandler):
             return self._json(200, {"state": "error", "error": error_text(exc)})
 
 
+class _Server(ThreadingHTTPServer):
+    daemon_threads = True
+
+    def handle_error(self, request, client_address):
+        if isinstance(sys.exc_info()[1], (BrokenPipeError, ConnectionResetError)):
+            return  # the page went away (reloaded, closed) while it was answered
+        super().handle_error(request, client_address)
+
+
 def make_server(app: App, host: str, port: int) -> ThreadingHTTPServer:
     """The server bound to ``host:port`` (an OSError if the port is taken)."""
     handler = type("AppHandler", (Handler,), {"app": app})
-    server = ThreadingHTTPServer((host, port), handler)
+    server = _Server((host, port), handler)
     server.daemon_threads = True
     return server
