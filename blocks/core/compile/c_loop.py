@@ -35,8 +35,9 @@ import gc
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 
+from . import c_split
 from .c_emit import PRELUDE, CEmitter, literal
-from .loop_spec import LoopSpec, stage_blocks
+from .loop_spec import LoopSpec, finite_sum, stage_blocks
 from ..errors import DiagramError
 from .trace import BoundTrace, Graph, TraceError, trace_block
 
@@ -345,7 +346,7 @@ class _CLoopWriter:
         """The test of the states and held outputs: a single run returns, a batch marks."""
         watch = [f"x{n}" for n in range(self.nx)] + [self.held_var[j] for j in self.held]
         if watch:
-            self.em.line(f"if (!isfinite({' + '.join(watch)})) {{")
+            self.em.line(f"if (!isfinite({finite_sum(watch)})) {{")
             self.em.line("  if (KBAD[lane] < 0) KBAD[lane] = k;" if self.spec.batch
                          else "  return k;")
             self.em.line("}")
@@ -409,8 +410,14 @@ class _CLoopWriter:
                 em.line(f"{derivatives}[{off + m}] = k0_{off + m};")
 
     def _function(self, nd: int, nl: int) -> str:
-        """``dv_run``: per-variant loads and stores around the step loop."""
+        """``dv_run``: per-variant loads and stores around the step loop (a large step in
+        parts: :mod:`blocks.core.compile.c_split`)."""
         nx = self.nx
+        if (len(self.em.lines) > c_split.SPLIT_LINES and not self.python_only
+                and self.ports == _Ports({}, [], "(double)k * H", None)):
+            return c_split.split_function(
+                [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
+                self.em.lines, (nx, nd, nl), len(self.g.lane_consts))
         L = [PRELUDE, RUN_TYPES + "int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)\n{",
              "  " + _ARGS,
              f"  const double H = {literal(self.spec.dt)};",

@@ -8,7 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
-__all__ = ["Tableau", "SOLVERS", "LoopSpec", "stage_blocks"]
+__all__ = ["Tableau", "SOLVERS", "LoopSpec", "stage_blocks", "FINITE_GROUP", "finite_sum"]
 
 
 @dataclass(frozen=True)
@@ -86,3 +86,23 @@ def stage_blocks(s, blocks, continuous: list[int]) -> tuple[list[int], set[int]]
     constant = {b for b in range(len(blocks)) if blocks[b].is_constant}
     minor = [b for b in s.order if b in needed and blocks[b].outputs and b not in constant]
     return minor, constant
+
+
+#: most terms of one sum a finiteness test adds: Python's compiler (and gcc) nest a
+#: sum one level per term, so a large diagram's test is split into sums of this size
+FINITE_GROUP = 64
+
+
+def finite_sum(names: list[str], group: int = FINITE_GROUP) -> str:
+    """An expression (Python or C) that is not finite where one of ``names`` is not.
+
+    Up to ``group`` names it is their sum (a NaN or inf in a term makes it NaN or
+    inf), as the loop always wrote it. Beyond, sums of ``group`` terms are each
+    multiplied by 0.0 (0 if finite, NaN if not) and those summed the same way, so
+    the nesting grows with the logarithm of the count, not the count. (A sum can
+    also overflow: that too reads as not finite, as it always did.)
+    """
+    terms = list(names)
+    while len(terms) > group:
+        terms = [f"0.0 * ({' + '.join(terms[i:i + group])})" for i in range(0, len(terms), group)]
+    return " + ".join(terms)

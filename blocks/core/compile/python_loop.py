@@ -29,7 +29,7 @@ from typing import NamedTuple
 from ..model import expressions, ops
 from . import loop_names as names
 from .loop_spec import SOLVERS, Tableau  # noqa: F401 (re-exported)
-from .loop_spec import LoopSpec, stage_blocks
+from .loop_spec import LoopSpec, finite_sum, stage_blocks
 
 __all__ = ["GeneratedLoop", "generate", "MAX_OPTIMIZED_LINES", "MAX_NESTING", "build"]
 
@@ -276,11 +276,11 @@ class _LoopWriter:
                 ind += "    "
             L.extend(self.call_output(b, "x", "t", ind))
             if self.lean and blocks[b].is_discrete:  # held outputs change only here
-                L.append(f"{ind}fin = isfinite({' + '.join(self.outputs(b))})")
+                L.append(f"{ind}fin = isfinite({finite_sum(self.outputs(b))})")
                 L.append(f"{ind}if not fin.all():")
                 L.append(f"{ind}    bad(k, fin)")
             if self.check_chunks and blocks[b].is_discrete and blocks[b].outputs:
-                L.append(f"{ind}if not isfinite({' + '.join(self.outputs(b))}):")
+                L.append(f"{ind}if not isfinite({finite_sum(self.outputs(b))}):")
                 L.append(f"{ind}    bad = True")
 
     def _log(self) -> None:
@@ -296,7 +296,7 @@ class _LoopWriter:
         watch = self.xs + ([] if self.lean else [self.sig[j] for j in self.held])
         if not watch or self.spec.checked or self.check_chunks or self.lane_chunks:
             return
-        expr = " + ".join(watch)
+        expr = finite_sum(watch)
         if self.spec.batch:
             self.L.append(f"            fin = isfinite({expr})")
             self.L.append("            if not fin.all():")
@@ -362,11 +362,11 @@ class _LoopWriter:
             L.append(f"            t = k * {self.spec.dt!r}")
             L.extend(last_pass)
         if self.check_chunks and (xs or held):
-            tests = (["bad"] if held else []) + ([f"not isfinite({' + '.join(xs)})"] if xs else [])
+            tests = (["bad"] if held else []) + ([f"not isfinite({finite_sum(xs)})"] if xs else [])
             L.append(f"        if {' or '.join(tests)}:")
             L.append(f"            return k1 - 1, {ret}")
         if self.lane_chunks and xs:
-            L.append(f"        if not isfinite({' + '.join(xs)}).all():")
+            L.append(f"        if not isfinite({finite_sum(xs)}).all():")
             L.append(f"            return k1 - 1, {ret}")
         L.append(f"        return -1, {ret}")
         L.append("    return run_chunk")

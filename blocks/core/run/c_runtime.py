@@ -145,6 +145,8 @@ class CRun:
         if k == -2:
             err, self.error = self.error, None
             raise err
+        if k == -3:
+            raise MemoryError("the C loop could not allocate its work array")
         return int(k)
 
 

@@ -1,0 +1,135 @@
+"""A large loop's step split into C functions of bounded size.
+
+A C compiler's optimiser takes time that grows faster than the size of a
+function (register allocation over thousands of values live across the
+step), so one ``dv_run`` for a diagram of thousands of states compiles for
+minutes. Above :data:`SPLIT_LINES` lines of step, :func:`split_function`
+writes the same statements into functions of at most :data:`PART_LINES`
+lines each, called in order from the step loop: every value the step
+computes at its top level (the temporaries, the states, the discrete states
+and held outputs) lives in one work array ``W`` instead of a local, so a
+part reads what an earlier one wrote. The operations, their order and the
+doubles are the same (storing a double and loading it back is exact), only
+where the values live changes; the compiler's time is then linear in the
+number of parts.
+
+A loop with Python callbacks (``cb``) or an FMU's interface is not split:
+their C names (``cbo0``, ``U``, ``Y``, a derivative array) are tied to one
+function.
+"""
+from __future__ import annotations
+
+import re
+
+__all__ = ["SPLIT_LINES", "PART_LINES", "split_function"]
+
+#: longest step (lines) kept as one function
+SPLIT_LINES = 1200
+#: longest part function (lines): a compound statement (``if (...) { ... }``) is never cut
+PART_LINES = 60
+
+_TOP = "      "  # the indent of the step body's top level (c_loop's emitter)
+_DECL = re.compile(r"const (?:double|int) (\w+) = ")
+_NAME = re.compile(r"\b(?:t|ts\d+|v\d+|k\d+_\d+|xs\d+_\d+|x\d+|d\d+|L\d+)\b")
+_LANE_CONST = re.compile(r"\bc(\d+)\b")
+_BREAK = "if (k == klast) break;"
+
+
+def _statements(lines: list[str]) -> list[list[str]]:
+    """The step's top-level statements, each a list of lines (a compound one whole)."""
+    out: list[list[str]] = []
+    depth = 0
+    for line in lines:
+        if depth == 0:
+            out.append([])
+        out[-1].append(line)
+        depth += line.count("{") - line.count("}")
+    return out
+
+
+def _slots(statements: list[list[str]], nx: int, nd: int, nl: int) -> dict[str, str]:
+    """Each top-level value's place in ``W``: states, discrete states, held outputs, then
+    the temporaries in the order they are declared."""
+    names = [f"x{n}" for n in range(nx)] + [f"d{i}" for i in range(nd)]
+    names += [f"L{i}" for i in range(nl)]
+    for st in statements:
+        m = _DECL.match(st[0], len(_TOP)) if st[0].startswith(_TOP) else None
+        if m and len(st) == 1:
+            names.append(m.group(1))
+    return {name: f"W[{i}]" for i, name in enumerate(names)}
+
+
+def _rewrite(line: str, slot: dict[str, str]) -> str:
+    """``line`` with the top-level values read from (and a declaration stored into) ``W``."""
+    m = _DECL.match(line, len(_TOP)) if line.startswith(_TOP) else None
+    if m and m.group(1) in slot:
+        line = f"{_TOP}{m.group(1)} = {line[m.end():]}"
+    return _NAME.sub(lambda n: slot.get(n.group(0), n.group(0)), line)
+
+
+def _parts(statements: list[list[str]]) -> list[list[str] | str]:
+    """Statements grouped into parts of at most PART_LINES lines; the loop's ``break``
+    stays between them (a string), as it leaves the step loop."""
+    parts: list[list[str] | str] = []
+    current: list[str] = []
+    for st in statements:
+        if len(st) == 1 and st[0].strip() == _BREAK:
+            if current:
+                parts.append(current)
+            parts.append(_BREAK)
+            current = []
+            continue
+        if current and len(current) + len(st) > PART_LINES:
+            parts.append(current)
+            current = []
+        current.extend(st)
+    if current:
+        parts.append(current)
+    return parts
+
+
+def split_function(head: list[str], args: str, dt_literal: str, body: list[str],
+                   sizes: tuple[int, int, int], n_lane_consts: int) -> str:
+    """``dv_run`` (as :mod:`blocks.core.compile.c_loop` writes it) with its step ``body`` in parts.
+
+    ``head`` is the prelude and the types up to the function, ``args`` the unpacking
+    of ``dv_args`` into locals, ``sizes`` the numbers of states, discrete states and
+    held outputs. Returns -3 if the work array cannot be allocated.
+    """
+    nx, nd, nl = sizes
+    statements = _statements(body)
+    slot = _slots(statements, nx, nd, nl)
+    unused = ("(void)lanes; (void)X; (void)D; (void)Lh; (void)T; (void)TN; (void)LC; "
+              "(void)KBAD; (void)cb; (void)rows; (void)LOG; (void)U; (void)Y; (void)klast; "
+              "(void)H;")
+    out = list(head)
+    calls: list[str] = []
+    for i, part in enumerate(_parts(statements)):
+        if isinstance(part, str):
+            calls.append(f"      {part}")
+            continue
+        lines = [_rewrite(line, slot) for line in part]
+        consts = sorted({int(c) for line in lines for c in _LANE_CONST.findall(line)
+                         if int(c) < n_lane_consts})
+        out += [f"__attribute__((noinline)) static int64_t dv_p{i}(double *restrict W, "
+                "const int64_t k, const int64_t lane, const dv_args *a)\n{",
+                "  " + args, f"  const double H = {dt_literal};", "  " + unused]
+        out += [f"  const double c{c} = LC[{c} * lanes + lane];" for c in consts]
+        out += lines + ["  return -1;", "}"]
+        calls.append(f"      s = dv_p{i}(W, k, lane, a); if (s != -1) {{ free(W); return s; }}")
+    n_w = max(1, len(slot))
+    out += ["int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)\n{", "  " + args,
+            "  " + unused.replace("(void)H;", ""),
+            f"  double *W = malloc({n_w} * sizeof(double));", "  if (!W) return -3;",
+            "  for (int64_t lane = 0; lane < lanes; lane++) {",
+            f"    for (int64_t i = 0; i < {nx}; i++) W[i] = X[lane * {nx} + i];",
+            f"    for (int64_t i = 0; i < {nd}; i++) W[{nx} + i] = D[lane * {nd} + i];",
+            f"    for (int64_t i = 0; i < {nl}; i++) W[{nx + nd} + i] = Lh[lane * {nl} + i];",
+            "    int64_t k, s;", "    (void)s;", "    for (k = k0; k < k1; k++) {"]
+    out += calls
+    out += ["    }",
+            f"    for (int64_t i = 0; i < {nx}; i++) X[lane * {nx} + i] = W[i];",
+            f"    for (int64_t i = 0; i < {nd}; i++) D[lane * {nd} + i] = W[{nx} + i];",
+            f"    for (int64_t i = 0; i < {nl}; i++) Lh[lane * {nl} + i] = W[{nx + nd} + i];",
+            "  }", "  free(W);", "  return -1;", "}"]
+    return "\n".join(out) + "\n"
