@@ -23,6 +23,9 @@ def cmd_run(argv) -> int:
     p.add_argument("--stream", action="store_true",
                    help="write the log to the NPZ chunk by chunk while the run goes on "
                         "(memory stays small for long runs; the same files)")
+    p.add_argument("--no-csv", action="store_true",
+                   help="write the log as NPZ only, no CSV (the same arrays; formatting "
+                        "the CSV text is most of the writing time of a long run)")
     p.add_argument("--backend", choices=("python", "c"), default=None,
                    help="python (default) or c: compile the loop to C (needs a C compiler; "
                         "same results, see docs/c-backend.md); overrides simulation.backend")
@@ -37,7 +40,7 @@ def cmd_run(argv) -> int:
     progress = Progress(not args.no_progress)
     try:
         summary = run_file(df, out, plot=args.plot, progress=progress, strict=args.strict,
-                           stream=args.stream)
+                           stream=args.stream, csv=not args.no_csv)
     finally:
         progress.close()
     print(summary)

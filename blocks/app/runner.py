@@ -192,14 +192,14 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
 
 
 def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
-             strict: bool = False, stream: bool = False) -> str:
+             strict: bool = False, stream: bool = False, csv: bool = True) -> str:
     """Run a diagram file and write its results into ``out``; a summary for the user.
 
     The output folder is locked and checked (writable, room for the expected
     size) before anything runs; the results replace the previous ones as a
     unit (see :class:`~blocks.core.io.resultset.ResultSet`). ``stream`` (or
     ``simulation.stream: true``): the log goes to the set's NPZ chunk by chunk
-    while the run goes on (same files).
+    while the run goes on (same files). ``csv=False``: no CSV (the NPZ and JSON only).
     """
     stream = stream or bool(df.simulation.get("stream", False))
     with phase("compile"):
@@ -233,7 +233,7 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
                 "backend": df.simulation.get("backend", "python"),
                 "overrides": df.overrides, "warnings": warnings, "metrics": metrics,
                 "metric_units": units}
-        paths = write_run(rs, result, stem, meta, extra, npz_written=stream)
+        paths = write_run(rs, result, stem, meta, extra, npz_written=stream, csv=csv)
     phases.add("write", time.perf_counter() - t_write)  # the swap into place included
     lines = [f"warning: {w}" for w in warnings]
     if cached:

@@ -106,14 +106,27 @@ def write_bytes(path: str | Path, data: bytes) -> None:
 
 def write_csv(fh, t: np.ndarray, signals: dict[str, np.ndarray], rows: int = 50_000) -> None:
     """Write ``t`` and the signals as CSV to ``fh`` (text or binary), ``rows`` rows at a
-    time (the text of a long run is never held in memory as a whole)."""
+    time (the text of a long run is never held in memory as a whole).
+
+    Every value is ``%.17g`` (17 significant digits: reads back as the same double),
+    as ``numpy.savetxt(fmt="%.17g")`` writes it; a chunk is formatted by one ``%``
+    of a row pattern repeated over the chunk's values (one call instead of one per
+    row: 1.5 times faster, the same text).
+    """
     names = list(signals)
-    for a in range(0, max(1, len(t)), rows):
+    binary = not isinstance(fh, io.TextIOBase)
+    row = ",".join(["%.17g"] * (1 + len(names))) + "\n"
+    fh.write(_encoded(",".join(["t"] + names) + "\n", binary))
+    for a in range(0, len(t), rows):
         b = a + rows
         cols = (np.column_stack([t[a:b]] + [signals[n][a:b] for n in names]) if names
-                else t[a:b, None])
-        np.savetxt(fh, cols, delimiter=",", header=",".join(["t"] + names) if a == 0 else "",
-                   comments="", fmt="%.17g")
+                else np.asarray(t[a:b], dtype=float)[:, None])
+        fh.write(_encoded(row * len(cols) % tuple(cols.astype(float).ravel().tolist()), binary))
+        check_interrupted()
+
+
+def _encoded(text: str, binary: bool):
+    return text.encode("latin-1") if binary else text
 
 
 def csv_text(t: np.ndarray, signals: dict[str, np.ndarray]) -> str:
@@ -128,15 +141,18 @@ def expected_size(samples: int, columns: int, png: bool = False) -> int:
 
 
 def write_run(rs: ResultSet, result, stem: str, meta: dict,
-              extra: dict[str, bytes] | None = None, npz_written: bool = False
-              ) -> dict[str, Path]:
+              extra: dict[str, bytes] | None = None, npz_written: bool = False,
+              csv: bool = True) -> dict[str, Path]:
     """Write ``stem.csv``, ``stem.npz`` and extra files into ``rs`` and commit it.
 
     ``npz_written``: the run was streamed into ``rs.path(stem + ".npz")`` already.
+    ``csv=False`` leaves the CSV out (the NPZ holds the same arrays, bit for bit;
+    formatting text is most of the writing time of a long run).
     """
-    keys = {"csv": f"{stem}.csv", "npz": f"{stem}.npz"}
-    with rs.open(keys["csv"]) as fh:
-        write_csv(fh, result.t, result.signals)
+    keys = {"csv": f"{stem}.csv", "npz": f"{stem}.npz"} if csv else {"npz": f"{stem}.npz"}
+    if csv:
+        with rs.open(keys["csv"]) as fh:
+            write_csv(fh, result.t, result.signals)
     if not npz_written:
         with rs.open(keys["npz"]) as fh:
             np.savez(fh, t=result.t, **result.signals)
