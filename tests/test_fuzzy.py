@@ -169,3 +169,26 @@ def test_cached_table_is_bit_identical_to_a_fresh_build(tmp_path, monkeypatch):
     fuzzy._table.cache_clear()
     assert fuzzy._table(*args) == fresh
     fuzzy._table.cache_clear()
+
+
+@pytest.mark.parametrize("geometry", fuzzy.SHIPPED_GEOMETRIES)
+def test_the_shipped_tables_are_the_built_ones(geometry):
+    # stale after a change of the inference: python -m blocks.auv.fuzzy writes them again
+    with np.load(fuzzy.SHIPPED_TABLES) as z:
+        shipped = z[fuzzy.shipped_name(*geometry)]
+    xs, fs = fuzzy._build_table(*geometry)
+    assert np.array_equal(shipped[0], xs) and np.array_equal(shipped[1], fs)
+    # and against the exact centroid at the nodes
+    for i in range(0, len(xs), 97):
+        assert fs[i] == pytest.approx(fuzzy.centroid_of(
+            fuzzy.rule_heights(xs[i], geometry[0]), geometry[1]), abs=1e-15)
+
+
+def test_the_anfsmc_default_geometry_is_read_not_built(monkeypatch):
+    from blocks.auv.controllers import ANFSMC
+    fuzzy._table.cache_clear()
+    monkeypatch.setattr(fuzzy, "_build_table", lambda *a: pytest.fail(f"built {a}"))
+    block = ANFSMC("c")
+    assert (block.switch.table.peaks, block.switch.table.sets, 1025, 1e-06) \
+        == fuzzy.SHIPPED_GEOMETRIES[0]
+    fuzzy._table.cache_clear()

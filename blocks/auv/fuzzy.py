@@ -47,7 +47,9 @@ accurate to O(h^2) everywhere. Tables are cached per geometry.
 """
 from __future__ import annotations
 
+import hashlib
 from functools import lru_cache
+from pathlib import Path
 from typing import Sequence
 
 import numpy as np
@@ -233,12 +235,45 @@ def _kinks(peaks: tuple[float, ...], sets: tuple[Triangle, ...]) -> list[float]:
     return out
 
 
+#: tables shipped with the package (the shipped diagrams' geometries, written by
+#: ``python -m blocks.auv.fuzzy``): a first run on a machine reads the table instead of
+#: building it; tests/test_fuzzy.py checks they are what :func:`_build_table` gives
+SHIPPED_TABLES = Path(__file__).with_name("fuzzy_tables.npz")
+#: the geometries shipped: (peaks, output sets, points, tol) as :class:`FuzzyTable` uses them
+SHIPPED_GEOMETRIES = ((DEFAULT_PEAKS, ((-1.0, -1.0, -0.63632), (-0.63632, 0.0, 0.63632),
+                                       (0.63632, 1.0, 1.0)), 1025, 1e-06),)
+
+
+def shipped_name(peaks, sets, points, tol) -> str:
+    """The member of :data:`SHIPPED_TABLES` holding the table of one geometry."""
+    return "t" + hashlib.sha256(repr((tuple(peaks), tuple(sets), int(points),
+                                      float(tol))).encode()).hexdigest()[:32]
+
+
+def _shipped(peaks, sets, points, tol):
+    try:
+        with np.load(SHIPPED_TABLES) as z:
+            name = shipped_name(peaks, sets, points, tol)
+            if name not in z.files:
+                return None
+            v = np.asarray(z[name], dtype=float)
+    except (OSError, ValueError):
+        return None
+    if v.ndim == 2 and v.shape[0] == 2 and v[0, 0] == peaks[0] and v[0, -1] == peaks[4]:
+        return tuple(v[0].tolist()), tuple(v[1].tolist())
+    return None
+
+
 @lru_cache(maxsize=64)
 def _table(peaks: tuple[float, ...], sets: tuple[Triangle, ...],
            points: int, tol: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
-    """:func:`_build_table`, kept in the user cache (``fuzzy`` folder) keyed by its
-    arguments and this module's source: the same bits, without the 0.3 s of
-    building it again in each new process."""
+    """:func:`_build_table`, read from :data:`SHIPPED_TABLES` for the shipped geometries,
+    else kept in the user cache (``fuzzy`` folder) keyed by its arguments and this
+    module's source: the same bits, without the 0.3 s of building it again in each
+    new process."""
+    got = _shipped(peaks, sets, points, tol)
+    if got is not None:
+        return got
     from blocks.core.util import usercache
     name = usercache.key(peaks, sets, points, tol, usercache.source_stamp(__file__)) + ".f64"
     raw = usercache.read("fuzzy", name)
@@ -250,6 +285,13 @@ def _table(peaks: tuple[float, ...], sets: tuple[Triangle, ...],
     xs, fs = _build_table(peaks, sets, points, tol)
     usercache.write("fuzzy", name, np.asarray(xs + fs, dtype="<f8").tobytes())
     return xs, fs
+
+
+def write_shipped_tables(path: Path = SHIPPED_TABLES) -> None:
+    """Build the tables of :data:`SHIPPED_GEOMETRIES` and write them to ``path``."""
+    tables = {shipped_name(*g): np.array(_build_table(*g), dtype="<f8")
+              for g in SHIPPED_GEOMETRIES}
+    np.savez(path, **tables)
 
 
 def _build_table(peaks: tuple[float, ...], sets: tuple[Triangle, ...],
@@ -356,3 +398,8 @@ class DeadbandSwitch:
         w = (sc - xp[i]) / (xp[i + 1] - xp[i])
         f = self.fp[self._rows, i] * (1.0 - w) + self.fp[self._rows, i + 1] * w
         return self.a * np.where(np.isnan(s), s, f)
+
+
+if __name__ == "__main__":
+    write_shipped_tables()
+    print(f"wrote {SHIPPED_TABLES}")

@@ -11,7 +11,6 @@ from __future__ import annotations
 from typing import Sequence
 
 import numpy as np
-from scipy import optimize
 
 from ..model import ops as _ops
 from ..model.block import Block
@@ -107,6 +106,7 @@ def trim_block(block: Block, fixed_x: dict[str, float] | None = None,
         return np.asarray(block.derivatives(t, tuple(x), tuple(u)), dtype=float) - target
 
     if free:
+        from scipy import optimize  # 0.2-0.5 s to import: only when a trim is solved
         sol = optimize.least_squares(residual, np.zeros(len(free)), xtol=1e-15, ftol=1e-15,
                                      gtol=1e-15)
         z = sol.x
@@ -245,6 +245,7 @@ def trim_diagram(diagram: Diagram, t: float = 0.0, fixed: dict[str, float] | Non
         return dict(zip(names, x0))
 
     z = x0[free]
+    from scipy import optimize  # only when a trim is solved
     for lam in (np.linspace(0.0, 1.0, continuation + 1) if continuation else [1.0]):
         z = optimize.least_squares(residual, z, xtol=1e-15, ftol=1e-15, gtol=1e-15,
                                    args=(lam,)).x
