@@ -38,6 +38,7 @@ from dataclasses import dataclass, field
 from . import c_split
 from .c_emit import PRELUDE, CEmitter, literal
 from .loop_spec import LoopSpec, finite_sum, stage_blocks
+from .run_params import run_time_params
 from ..errors import DiagramError
 from .trace import BoundTrace, Graph, TraceError, trace_block
 
@@ -56,6 +57,8 @@ class Generated:
     log_width: int
     notes: list[str] = field(default_factory=list)
     params: dict[int, dict[str, str]] = field(default_factory=dict)  # run-time parameters used
+    # (block, attribute) of each P[j]; attribute None: not read (the block's values folded)
+    run_params: list[tuple[int, str | None]] = field(default_factory=list)
 
 
 def _trace(b, call, bound, *args, tk=None):
@@ -78,7 +81,7 @@ const double *u, double *out);
 typedef struct dv_args {
   int64_t lanes; double *X; double *D; double *Lh; double *LOG; int64_t rows;
   const double *const *T; const int64_t *TN; const double *LC; int64_t *KBAD; dv_cb cb;
-  const double *U; double *Y; int64_t klast;
+  const double *U; double *Y; int64_t klast; const double *P;
 } dv_args;
 """
 #: ``dv_args``' members, unpacked into locals of the same names at the top of ``dv_run``
@@ -86,13 +89,14 @@ _ARGS = ("const int64_t lanes = a->lanes; double *X = a->X; double *D = a->D; "
          "double *Lh = a->Lh; double *LOG = a->LOG; const int64_t rows = a->rows;\n  "
          "const double *const *T = a->T; const int64_t *TN = a->TN; const double *LC = a->LC; "
          "int64_t *KBAD = a->KBAD; dv_cb cb = a->cb;\n  "
-         "const double *U = a->U; double *Y = a->Y; const int64_t klast = a->klast;")
+         "const double *U = a->U; double *Y = a->Y; const int64_t klast = a->klast; "
+         "const double *P = a->P;")
 
 
 def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
              outputs: list[int] | None = None, refuse_python_only: str | None = None,
              params: dict[int, dict[str, str]] | None = None, time: str | None = None,
-             derivatives: str | None = None) -> Generated:
+             derivatives: str | None = None, run_params: bool = False) -> Generated:
     """C source of the loop of ``spec`` (see the module docstring); blocks must be initialized.
 
     ``inputs`` maps signals to C expressions read instead of their producing
@@ -109,12 +113,24 @@ def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
     Model Exchange interface reads it from its variables), ``derivatives``
     a C array the first Runge-Kutta stage's state derivatives are written to
     (the derivatives at the major step, for Model Exchange).
+
+    ``run_params``: every float attribute of a block is read from ``P`` at run time
+    (:mod:`blocks.core.compile.run_params`; ``Generated.run_params`` lists them), so
+    new values reuse the compiled loop.
     """
     schedule = spec.schedule
     inputs = inputs or {}
     params = dict(params or {})
     notes: list[str] = []
     python_only = _python_only(schedule, spec.lanes, inputs)
+    order: list[tuple[int, str]] = []
+    if run_params:
+        skip = set(python_only) | set(params) | {schedule.producer(j)[0] for j in inputs}
+        extra, order = run_time_params(schedule.blocks, skip, spec.lanes)
+        quiet = set(extra)
+        params.update(extra)
+    else:
+        quiet = set()
     refuse = refuse_python_only or ("batch runs on the C backend" if spec.batch else None)
     if refuse and python_only:
         b, why = next(iter(python_only.items()))
@@ -130,8 +146,14 @@ def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
                 gen = _generate(spec, python_only, ports, params)
             gen.notes += notes
             gen.params = params
+            # a block whose values were folded after all keeps its places in P, unread
+            gen.run_params = [(b, a if b in quiet else None) for b, a in order]
             return gen
         except _Untraceable as exc:  # traced alone but not in place: call it back
+            if exc.b in quiet:  # traced alone with symbols, not in place: fold its values
+                quiet.discard(exc.b)
+                params.pop(exc.b)
+                continue
             if exc.b in params:  # its run-time parameters are the reason: fold them
                 blk = schedule.blocks[exc.b]
                 notes.append(f"block '{blk.name}': parameters {', '.join(params.pop(exc.b))} "
@@ -422,7 +444,7 @@ class _CLoopWriter:
              "  " + _ARGS,
              f"  const double H = {literal(self.spec.dt)};",
              "  (void)X; (void)D; (void)Lh; (void)T; (void)TN; (void)LC; (void)KBAD; (void)cb; "
-             "(void)rows; (void)LOG; (void)U; (void)Y;",
+             "(void)rows; (void)LOG; (void)U; (void)Y; (void)P;",
              "  for (int64_t lane = 0; lane < lanes; lane++) {"]
         L += [f"    double x{n} = X[lane * {nx} + {n}];" for n in range(nx)]
         L += [f"    double d{i} = D[lane * {nd} + {i}];" for i in range(nd)]

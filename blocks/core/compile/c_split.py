@@ -100,7 +100,7 @@ def split_function(head: list[str], args: str, dt_literal: str, body: list[str],
     statements = _statements(body)
     slot = _slots(statements, nx, nd, nl)
     unused = ("(void)lanes; (void)X; (void)D; (void)Lh; (void)T; (void)TN; (void)LC; "
-              "(void)KBAD; (void)cb; (void)rows; (void)LOG; (void)U; (void)Y; (void)klast; "
+              "(void)KBAD; (void)cb; (void)rows; (void)LOG; (void)U; (void)Y; (void)klast; (void)P; "
               "(void)H;")
     out = list(head)
     calls: list[str] = []

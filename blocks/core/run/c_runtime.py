@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from ..compile import c_loop as cgen
+from ..compile import c_loop as cgen, run_params as cparams
 
 __all__ = ["CHUNK", "CALLBACK", "RunArgs", "CRun", "Prepared"]
 
@@ -32,7 +32,7 @@ class RunArgs(ctypes.Structure):
                 ("Lh", ctypes.c_void_p), ("LOG", ctypes.c_void_p), ("rows", ctypes.c_int64),
                 ("T", ctypes.c_void_p), ("TN", ctypes.c_void_p), ("LC", ctypes.c_void_p),
                 ("KBAD", ctypes.c_void_p), ("cb", CALLBACK), ("U", ctypes.c_void_p),
-                ("Y", ctypes.c_void_p), ("klast", ctypes.c_int64)]
+                ("Y", ctypes.c_void_p), ("klast", ctypes.c_int64), ("P", ctypes.c_void_p)]
 
 
 _ARGS = [ctypes.c_int64, ctypes.c_int64, ctypes.POINTER(RunArgs)]
@@ -98,13 +98,14 @@ class CRun:
         self.LC = np.ascontiguousarray(np.stack(g.lane_consts) if g.lane_consts
                                        else np.zeros((1, lanes)), dtype=float)
         self.KBAD = np.full(lanes, -1, dtype=np.int64)
+        self.P = cparams.values_of(blocks, gen.run_params)  # this run's parameter values
         self.error = None
         self.cb = CALLBACK(self._callback)
         self.args = RunArgs(lanes=lanes, X=_ptr(self.X), D=_ptr(self.D), Lh=_ptr(self.L),
                             LOG=_ptr(self.log), rows=self.rows,
                             T=ctypes.cast(self.T, ctypes.c_void_p), TN=_ptr(self.TN),
                             LC=_ptr(self.LC), KBAD=_ptr(self.KBAD), cb=self.cb,
-                            klast=sim.n_steps)
+                            klast=sim.n_steps, P=_ptr(self.P))
 
     def _callback(self, b, kind, t, xp, up, outp):
         try:
@@ -156,13 +157,15 @@ class Prepared:
     Tracing happens after ``initialize``; a later run reuses the C when every
     block's attributes (numbers and strings by value, other objects by
     identity) are as they were, and re-reads the run-time tables that are
-    block attributes (e.g. the noise block's pre-drawn sequence).
+    block attributes (e.g. the noise block's pre-drawn sequence). The float
+    attributes read from ``P`` (:mod:`blocks.core.compile.run_params`) may change:
+    each run passes their current values.
     """
 
     def __init__(self, sim):
         from ..compile import c_compiler as ccompile
         t0 = time.perf_counter()
-        self.gen = cgen.generate(sim.spec)
+        self.gen = cgen.generate(sim.spec, run_params=True)
         t1 = time.perf_counter()
         lib, self.compiled = ccompile.load(self.gen.source)
         self.compile_cpu = ccompile.last_compile_cpu if self.compiled else 0.0
@@ -182,10 +185,14 @@ class Prepared:
 
     def _fingerprint(self, sim):
         refreshed = set(self.paths.values())
+        run_time = {p for p in self.gen.run_params if p[1] is not None}  # read from P: type only
         items = []
         for b, blk in enumerate(sim.schedule.blocks):
             for k, v in vars(blk).items():
-                if (b, k) in refreshed:
+                if (b, k) in run_time:
+                    items.append((b, k, isinstance(v, (float, np.floating))
+                                  and not isinstance(v, bool)))
+                elif (b, k) in refreshed:
                     items.append((b, k, np.shape(v)))
                 elif v is None or isinstance(v, (bool, int, float, str)):
                     items.append((b, k, v))
