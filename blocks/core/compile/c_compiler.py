@@ -54,9 +54,33 @@ def compiler() -> str:
                     "(e.g. apt-get install gcc) or use backend python")
 
 
+def source_flags(source: str) -> list[str]:
+    """The options a source asks for on its first line (``/* divesim-cflags: ... */``, written
+    by :func:`blocks.core.compile.c_split.lane_kernel`), after :data:`FLAGS`."""
+    from .c_split import FLAGS_MARK, KERNEL_FLAGS
+    first = source.split("\n", 1)[0]
+    if not first.startswith(FLAGS_MARK):
+        return []
+    asked = first[len(FLAGS_MARK):].replace("*/", "").split()
+    return [f for f in asked if f in KERNEL_FLAGS]  # only the generator's own options
+
+
+def _cpu() -> str:
+    """This machine's CPU features (``-march=native`` builds for them)."""
+    try:
+        with open("/proc/cpuinfo") as fh:
+            return next((line for line in fh if line.startswith("flags")), "")
+    except OSError:
+        import platform
+        return platform.processor() or platform.machine()
+
+
 def key_of(source: str) -> str:
     cc = compiler()
-    return hashlib.sha256("\0".join((cc, *FLAGS, sys.platform, source)).encode()).hexdigest()
+    extra = source_flags(source)
+    cpu = _cpu() if "-march=native" in extra else ""
+    return hashlib.sha256("\0".join((cc, *FLAGS, *extra, cpu, sys.platform, source)).encode()
+                          ).hexdigest()
 
 
 def library_path(source: str) -> Path:
@@ -103,7 +127,7 @@ def compile_to(source: str, path: Path) -> None:
         src = Path(tmp) / "model.c"
         out = Path(tmp) / "model.so"
         src.write_text(source)
-        cmd = [compiler(), *FLAGS, str(src), "-o", str(out), "-lm"]
+        cmd = [compiler(), *FLAGS, *source_flags(source), str(src), "-o", str(out), "-lm"]
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         proc = subprocess.run(cmd, capture_output=True, text=True)
         after = resource.getrusage(resource.RUSAGE_CHILDREN)

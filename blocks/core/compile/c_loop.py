@@ -435,8 +435,12 @@ class _CLoopWriter:
         """``dv_run``: per-variant loads and stores around the step loop (a large step in
         parts: :mod:`blocks.core.compile.c_split`)."""
         nx = self.nx
-        if (len(self.em.lines) > c_split.SPLIT_LINES and not self.python_only
-                and self.ports == _Ports({}, [], "(double)k * H", None)):
+        plain = not self.python_only and self.ports == _Ports({}, [], "(double)k * H", None)
+        if self.spec.batch and plain and c_split.vector_libm():
+            return c_split.lane_kernel(
+                [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
+                self.em.lines, (nx, nd, nl), len(self.g.lane_consts), True)
+        if len(self.em.lines) > c_split.SPLIT_LINES and plain:
             return c_split.split_function(
                 [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
                 self.em.lines, (nx, nd, nl), len(self.g.lane_consts))

@@ -21,7 +21,8 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["SPLIT_LINES", "PART_LINES", "split_function"]
+__all__ = ["SPLIT_LINES", "PART_LINES", "split_function", "KERNEL_FLAGS", "FLAGS_MARK", "SIMD_LIBM",
+           "lane_kernel", "vector_libm"]
 
 #: longest step (lines) kept as one function
 SPLIT_LINES = 1200
@@ -32,7 +33,10 @@ _TOP = "      "  # the indent of the step body's top level (c_loop's emitter)
 _DECL = re.compile(r"const (?:double|int) (\w+) = ")
 _NAME = re.compile(r"\b(?:t|ts\d+|v\d+|k\d+_\d+|xs\d+_\d+|x\d+|d\d+|L\d+)\b")
 _LANE_CONST = re.compile(r"\bc(\d+)\b")
+_PARAM = re.compile(r"\bP\[(\d+)\]")
 _BREAK = "if (k == klast) break;"
+#: a compound statement opened the same way for every lane (a sample hit, the log, a scope)
+_UNIFORM = re.compile(r"(?:if \((?:LOG && )?k % \d+ == 0\)|if \(LOG\))? ?\{$")
 
 
 def _statements(lines: list[str]) -> list[list[str]]:
@@ -104,10 +108,13 @@ def split_function(head: list[str], args: str, dt_literal: str, body: list[str],
               "(void)H;")
     out = list(head)
     calls: list[str] = []
-    for i, part in enumerate(_parts(statements)):
+    for i, part in enumerate(_lane_parts(statements)):
         if isinstance(part, str):
             calls.append(f"      {part}")
             continue
+        uniform = None
+        if len(part) > 1 and _UNIFORM.fullmatch(part[0].strip()) and part[-1].strip() == "}":
+            uniform, part = part[0].strip(), part[1:-1]  # opened outside the lanes' loop
         lines = [_rewrite(line, slot) for line in part]
         consts = sorted({int(c) for line in lines for c in _LANE_CONST.findall(line)
                          if int(c) < n_lane_consts})
@@ -131,5 +138,118 @@ def split_function(head: list[str], args: str, dt_literal: str, body: list[str],
             f"    for (int64_t i = 0; i < {nx}; i++) X[lane * {nx} + i] = W[i];",
             f"    for (int64_t i = 0; i < {nd}; i++) D[lane * {nd} + i] = W[{nx} + i];",
             f"    for (int64_t i = 0; i < {nl}; i++) Lh[lane * {nl} + i] = W[{nx + nd} + i];",
+            "  }", "  free(W);", "  return -1;", "}"]
+    return "\n".join(out) + "\n"
+
+
+def _lane_parts(statements: list[list[str]]) -> list[list[str] | str]:
+    """:func:`_parts`, with each compound statement opened the same way for every lane
+    (``if (k % 10 == 0) {``) a part of its own: the kernel opens it outside the loop
+    over the lanes, so that loop has no branch (which would stop the vectoriser)."""
+    out: list[list[str] | str] = []
+    run: list[list[str]] = []
+    for st in statements:
+        if len(st) > 1 and _UNIFORM.fullmatch(st[0].strip()):
+            out += _parts(run)
+            out.append(st)
+            run = []
+        else:
+            run.append(st)
+    return out + _parts(run)
+
+
+#: the first line of a lane kernel's source: the compiler options it is built with
+#: (blocks.core.compile.c_compiler reads it); IEEE arithmetic kept (no fast-math,
+#: no contraction), the lanes' loops vectorised for this machine
+KERNEL_FLAGS = ("-O3", "-march=native", "-fopenmp-simd")
+FLAGS_MARK = "/* divesim-cflags:"
+
+#: libm functions glibc's libmvec has vector forms of (x86-64; glibc >= 2.35 for tanh, asin, tan)
+SIMD_LIBM = ("sin", "cos", "exp", "tanh", "asin", "tan")
+_SIMD_DECLS = "\n".join(["#if defined(__x86_64__) && defined(__GLIBC__) && \\",
+                         "    (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))"]
+                        + [f"#pragma omp declare simd notinbranch\nextern double {f}(double);"
+                           for f in SIMD_LIBM] + ["#endif"])
+
+
+def vector_libm() -> bool:
+    """True where batches use :func:`lane_kernel`: x86-64 Linux with glibc >= 2.35 (libmvec
+    with every function of :data:`SIMD_LIBM`), unless ``DIVESIM_SIMD_LIBM=0`` asks for the
+    lane-by-lane loop (glibc's scalar functions: the single run's bits in every lane)."""
+    import os
+    import platform
+    if os.environ.get("DIVESIM_SIMD_LIBM", "1") == "0" or platform.machine() != "x86_64":
+        return False
+    lib, version = platform.libc_ver()
+    try:
+        major, minor = (int(v) for v in version.split(".")[:2])
+    except ValueError:
+        return False
+    return lib == "glibc" and (major, minor) >= (2, 35)
+
+
+def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
+                sizes: tuple[int, int, int], n_lane_consts: int, simd_libm: bool) -> str:
+    """``dv_run`` of a batch with the variants innermost: at each step, each part of the
+    step runs over all the lanes (a loop the compiler vectorises), every value in
+    ``W[slot * lanes + lane]`` (structure of arrays). The same operations per lane in
+    the same order as the lane-by-lane loop; ``simd_libm`` declares :data:`SIMD_LIBM`
+    for libmvec's vector forms (not the same bits as glibc's scalar ones: within a few
+    ulp)."""
+    nx, nd, nl = sizes
+    statements = _statements(body)
+    slot = {name: w.replace("]", " * lanes + lane]") for name, w in
+            _slots(statements, nx, nd, nl).items()}
+    unused = ("(void)lanes; (void)X; (void)D; (void)Lh; (void)T; (void)TN; (void)LC; "
+              "(void)KBAD; (void)cb; (void)rows; (void)LOG; (void)U; (void)Y; (void)klast; "
+              "(void)P; (void)H;")
+    out = [f"{FLAGS_MARK} {' '.join(KERNEL_FLAGS)} */", *head]
+    if simd_libm:
+        out.append(_SIMD_DECLS)
+    calls: list[str] = []
+    for i, part in enumerate(_lane_parts(statements)):
+        if isinstance(part, str):
+            calls.append(f"      {part}")
+            continue
+        uniform = None
+        if len(part) > 1 and _UNIFORM.fullmatch(part[0].strip()) and part[-1].strip() == "}":
+            uniform, part = part[0].strip(), part[1:-1]  # opened outside the lanes' loop
+        lines = [_rewrite(line, slot) for line in part]
+        consts = sorted({int(c) for line in lines for c in _LANE_CONST.findall(line)
+                         if int(c) < n_lane_consts})
+        # parameters read once, before the lanes: a read inside a branch (a clip's
+        # bound) would be a conditional load, which stops the vectoriser
+        params = sorted({int(j) for line in lines for j in _PARAM.findall(line)})
+        lines = [_PARAM.sub(r"p\1", line) for line in lines]
+        out += [f"__attribute__((noinline)) static void dv_p{i}(double *restrict W, "
+                "const int64_t k, const dv_args *a)\n{",
+                "  " + args, f"  const double H = {dt_literal};", "  " + unused]
+        out += [f"  const double p{j} = P[{j}];" for j in params]
+        if uniform:
+            out.append(f"  {uniform}")
+        out += ["  #pragma omp simd", "  for (int64_t lane = 0; lane < lanes; lane++) {"]
+        out += [f"    const double c{c} = LC[{c} * lanes + lane];" for c in consts]
+        out += lines + ["  }"] + (["  }"] if uniform else []) + ["}"]
+        calls.append(f"      dv_p{i}(W, k, a);")
+    n_w = max(1, len(slot))
+    out += ["int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)\n{", "  " + args,
+            "  " + unused.replace("(void)H;", ""),
+            f"  double *W = malloc((size_t){n_w} * (size_t)lanes * sizeof(double));",
+            "  if (!W) return -3;",
+            "  for (int64_t lane = 0; lane < lanes; lane++) {",
+            f"    for (int64_t i = 0; i < {nx}; i++) W[i * lanes + lane] = X[lane * {nx} + i];",
+            f"    for (int64_t i = 0; i < {nd}; i++) W[({nx} + i) * lanes + lane] = "
+            f"D[lane * {nd} + i];",
+            f"    for (int64_t i = 0; i < {nl}; i++) W[({nx + nd} + i) * lanes + lane] = "
+            f"Lh[lane * {nl} + i];",
+            "  }", "  int64_t k;", "  for (k = k0; k < k1; k++) {"]
+    out += calls
+    out += ["  }",
+            "  for (int64_t lane = 0; lane < lanes; lane++) {",
+            f"    for (int64_t i = 0; i < {nx}; i++) X[lane * {nx} + i] = W[i * lanes + lane];",
+            f"    for (int64_t i = 0; i < {nd}; i++) D[lane * {nd} + i] = "
+            f"W[({nx} + i) * lanes + lane];",
+            f"    for (int64_t i = 0; i < {nl}; i++) Lh[lane * {nl} + i] = "
+            f"W[({nx + nd} + i) * lanes + lane];",
             "  }", "  free(W);", "  return -1;", "}"]
     return "\n".join(out) + "\n"

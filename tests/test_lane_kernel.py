@@ -1,0 +1,76 @@
+"""C batches with the variants innermost (c_split.lane_kernel) against the lane-by-lane loop.
+
+Where no vector libm function is involved the bits are the same; with libmvec's
+``sin`` etc. (a few ulp from glibc's scalar ones) a 5 s dive stays within 1e-14
+relative. DIVESIM_SIMD_LIBM=0 gives the lane-by-lane loop.
+"""
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from blocks.batch.variants import build_chunk
+from blocks.core import Diagram, Simulator
+from blocks.core.compile import c_split
+from blocks.core.load.loader import load
+from blocks.std.dynamic import Integrator
+from blocks.std.math import Gain, Sum
+from blocks.std.sources import Step
+
+pytestmark = pytest.mark.skipif(
+    not (shutil.which("cc") or shutil.which("gcc")) or not c_split.vector_libm(),
+    reason="needs a C compiler and glibc's libmvec (x86-64, glibc >= 2.35)")
+REPO = Path(__file__).resolve().parents[1]
+
+
+def both(monkeypatch, make):
+    """(kernel result, lane-by-lane result, kernel simulator)."""
+    out = []
+    for flag in ("1", "0"):
+        monkeypatch.setenv("DIVESIM_SIMD_LIBM", flag)
+        sim = make()
+        out.append((sim.run(seeds=list(range(sim.lanes))), sim))
+    assert out[0][1]._c_prepared.gen.source.startswith(c_split.FLAGS_MARK)
+    assert not out[1][1]._c_prepared.gen.source.startswith(c_split.FLAGS_MARK)
+    return out[0][0], out[1][0]
+
+
+def test_first_order_lags_are_the_lane_by_lane_bits_and_the_closed_form(monkeypatch):
+    a = np.linspace(0.5, 3.0, 37)  # x' = a (1 - x): x = 1 - exp(-a t)
+
+    def make():
+        d = Diagram("lags")
+        d.add(Step("src", final=1.0))
+        d.add(Sum("e", signs="+-"))
+        d.add(Gain("g", k=a))
+        d.add(Integrator("x"))
+        d.connect("src.y", "e.u1")
+        d.connect("x.y", "e.u2")
+        d.connect("e.y", "g.u")
+        d.connect("g.y", "x.u")
+        return Simulator(d, 0.01, 2.0, "rk4", log=["x.y"], lanes=len(a), backend="c")
+
+    kern, lane = both(monkeypatch, make)
+    assert np.array_equal(kern["x.y"], lane["x.y"])
+    t = np.asarray(kern.t)
+    np.testing.assert_allclose(kern["x.y"], 1 - np.exp(-np.outer(a, t)), rtol=1e-8, atol=1e-12)
+
+
+def test_the_anfsmc_dive_batch_is_within_1e_14_of_the_lane_by_lane_loop(monkeypatch):
+    df = load(str(REPO / "diagrams" / "anfsmc_dive_5m.yaml"))
+    u0 = np.linspace(1.2, 1.8, 24)
+
+    def make():
+        d = build_chunk(df.data, df.path, {"plant.u0": u0})
+        return Simulator(d, 0.001, 5.0, "rk4", ["plant.z", "plant.theta", "ctrl.u"], 10,
+                         lanes=len(u0), backend="c")
+
+    kern, lane = both(monkeypatch, make)
+    # the states within 1e-14 of their range; the sliding-mode command (its switching
+    # and adaptive terms amplify the last bits of S) within 1e-13 (measured 1.2e-14)
+    for name, tol in (("plant.z", 1e-14), ("plant.theta", 1e-14), ("ctrl.u", 1e-13)):
+        scale = np.max(np.abs(lane[name]))
+        assert np.max(np.abs(kern[name] - lane[name])) <= tol * scale, name
