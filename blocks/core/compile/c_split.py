@@ -104,17 +104,14 @@ def split_function(head: list[str], args: str, dt_literal: str, body: list[str],
     statements = _statements(body)
     slot = _slots(statements, nx, nd, nl)
     unused = ("(void)lanes; (void)X; (void)D; (void)Lh; (void)T; (void)TN; (void)LC; "
-              "(void)KBAD; (void)cb; (void)rows; (void)LOG; (void)U; (void)Y; (void)klast; (void)P; "
-              "(void)H;")
+              "(void)KBAD; (void)cb; (void)rows; (void)LOG; (void)U; (void)Y; (void)klast; "
+              "(void)P; (void)H;")
     out = list(head)
     calls: list[str] = []
-    for i, part in enumerate(_lane_parts(statements)):
+    for i, part in enumerate(_parts(statements)):
         if isinstance(part, str):
             calls.append(f"      {part}")
             continue
-        uniform = None
-        if len(part) > 1 and _UNIFORM.fullmatch(part[0].strip()) and part[-1].strip() == "}":
-            uniform, part = part[0].strip(), part[1:-1]  # opened outside the lanes' loop
         lines = [_rewrite(line, slot) for line in part]
         consts = sorted({int(c) for line in lines for c in _LANE_CONST.findall(line)
                          if int(c) < n_lane_consts})
@@ -142,6 +139,28 @@ def split_function(head: list[str], args: str, dt_literal: str, body: list[str],
     return "\n".join(out) + "\n"
 
 
+def _part_locals(parts, temporaries: set[str]) -> list[set[str]]:
+    """For each part, the temporaries it declares that no other part reads: they stay
+    local variables (registers) instead of places in the work array."""
+    used: dict[str, set[int]] = {}
+    for i, part in enumerate(parts):
+        if not isinstance(part, str):
+            for line in part:
+                for name in _NAME.findall(line):
+                    if name in temporaries:
+                        used.setdefault(name, set()).add(i)
+    out = []
+    for i, part in enumerate(parts):
+        mine = set()
+        if not isinstance(part, str):
+            for line in part:
+                m = _DECL.match(line, len(_TOP)) if line.startswith(_TOP) else None
+                if m and used.get(m.group(1)) == {i}:
+                    mine.add(m.group(1))
+        out.append(mine)
+    return out
+
+
 def _lane_parts(statements: list[list[str]]) -> list[list[str] | str]:
     """:func:`_parts`, with each compound statement opened the same way for every lane
     (``if (k % 10 == 0) {``) a part of its own: the kernel opens it outside the loop
@@ -157,6 +176,9 @@ def _lane_parts(statements: list[list[str]]) -> list[list[str] | str]:
             run.append(st)
     return out + _parts(run)
 
+
+#: lanes stepped together (the work array of a tile stays in the caches)
+TILE = 64
 
 #: the first line of a lane kernel's source: the compiler options it is built with
 #: (blocks.core.compile.c_compiler reads it); IEEE arithmetic kept (no fast-math,
@@ -192,13 +214,14 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
                 sizes: tuple[int, int, int], n_lane_consts: int, simd_libm: bool) -> str:
     """``dv_run`` of a batch with the variants innermost: at each step, each part of the
     step runs over all the lanes (a loop the compiler vectorises), every value in
-    ``W[slot * lanes + lane]`` (structure of arrays). The same operations per lane in
+    a work array (structure of arrays). The same operations per lane in
     the same order as the lane-by-lane loop; ``simd_libm`` declares :data:`SIMD_LIBM`
     for libmvec's vector forms (not the same bits as glibc's scalar ones: within a few
-    ulp)."""
+    ulp). The lanes go in tiles of :data:`TILE`, each stepped over the chunk before the
+    next, so the work array ``W[slot * TILE + j]`` of a tile stays in the caches."""
     nx, nd, nl = sizes
     statements = _statements(body)
-    slot = {name: w.replace("]", " * lanes + lane]") for name, w in
+    slot = {name: w.replace("]", f" * {TILE} + j]") for name, w in
             _slots(statements, nx, nd, nl).items()}
     unused = ("(void)lanes; (void)X; (void)D; (void)Lh; (void)T; (void)TN; (void)LC; "
               "(void)KBAD; (void)cb; (void)rows; (void)LOG; (void)U; (void)Y; (void)klast; "
@@ -207,14 +230,17 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
     if simd_libm:
         out.append(_SIMD_DECLS)
     calls: list[str] = []
-    for i, part in enumerate(_lane_parts(statements)):
+    parts = _lane_parts(statements)
+    own = _part_locals(parts, set(slot) - set(list(slot)[:nx + nd + nl]))
+    for i, part in enumerate(parts):
         if isinstance(part, str):
             calls.append(f"      {part}")
             continue
         uniform = None
         if len(part) > 1 and _UNIFORM.fullmatch(part[0].strip()) and part[-1].strip() == "}":
             uniform, part = part[0].strip(), part[1:-1]  # opened outside the lanes' loop
-        lines = [_rewrite(line, slot) for line in part]
+        here = {name: w for name, w in slot.items() if name not in own[i]}
+        lines = [_rewrite(line, here) for line in part]
         consts = sorted({int(c) for line in lines for c in _LANE_CONST.findall(line)
                          if int(c) < n_lane_consts})
         # parameters read once, before the lanes: a read inside a branch (a clip's
@@ -222,34 +248,38 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
         params = sorted({int(j) for line in lines for j in _PARAM.findall(line)})
         lines = [_PARAM.sub(r"p\1", line) for line in lines]
         out += [f"__attribute__((noinline)) static void dv_p{i}(double *restrict W, "
-                "const int64_t k, const dv_args *a)\n{",
+                "const int64_t k, const int64_t l0, const int64_t n, const dv_args *a)\n{",
                 "  " + args, f"  const double H = {dt_literal};", "  " + unused]
         out += [f"  const double p{j} = P[{j}];" for j in params]
         if uniform:
             out.append(f"  {uniform}")
-        out += ["  #pragma omp simd", "  for (int64_t lane = 0; lane < lanes; lane++) {"]
+        out += ["  #pragma omp simd", "  for (int64_t j = 0; j < n; j++) {",
+                "    const int64_t lane = l0 + j;"]
         out += [f"    const double c{c} = LC[{c} * lanes + lane];" for c in consts]
         out += lines + ["  }"] + (["  }"] if uniform else []) + ["}"]
-        calls.append(f"      dv_p{i}(W, k, a);")
+        calls.append(f"      dv_p{i}(W, k, l0, n, a);")
     n_w = max(1, len(slot))
+    w = f"W[(i) * {TILE} + j]"
     out += ["int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)\n{", "  " + args,
             "  " + unused.replace("(void)H;", ""),
-            f"  double *W = malloc((size_t){n_w} * (size_t)lanes * sizeof(double));",
+            f"  double *W = malloc((size_t){n_w * TILE} * sizeof(double));",
             "  if (!W) return -3;",
-            "  for (int64_t lane = 0; lane < lanes; lane++) {",
-            f"    for (int64_t i = 0; i < {nx}; i++) W[i * lanes + lane] = X[lane * {nx} + i];",
-            f"    for (int64_t i = 0; i < {nd}; i++) W[({nx} + i) * lanes + lane] = "
+            f"  for (int64_t l0 = 0; l0 < lanes; l0 += {TILE}) {{",
+            f"    const int64_t n = lanes - l0 < {TILE} ? lanes - l0 : {TILE};",
+            "    for (int64_t j = 0; j < n; j++) {", "      const int64_t lane = l0 + j;",
+            f"      for (int64_t i = 0; i < {nx}; i++) {w} = X[lane * {nx} + i];",
+            f"      for (int64_t i = 0; i < {nd}; i++) {w.replace('(i)', f'({nx} + i)')} = "
             f"D[lane * {nd} + i];",
-            f"    for (int64_t i = 0; i < {nl}; i++) W[({nx + nd} + i) * lanes + lane] = "
+            f"      for (int64_t i = 0; i < {nl}; i++) {w.replace('(i)', f'({nx + nd} + i)')} = "
             f"Lh[lane * {nl} + i];",
-            "  }", "  int64_t k;", "  for (k = k0; k < k1; k++) {"]
-    out += calls
-    out += ["  }",
-            "  for (int64_t lane = 0; lane < lanes; lane++) {",
-            f"    for (int64_t i = 0; i < {nx}; i++) X[lane * {nx} + i] = W[i * lanes + lane];",
-            f"    for (int64_t i = 0; i < {nd}; i++) D[lane * {nd} + i] = "
-            f"W[({nx} + i) * lanes + lane];",
-            f"    for (int64_t i = 0; i < {nl}; i++) Lh[lane * {nl} + i] = "
-            f"W[({nx + nd} + i) * lanes + lane];",
-            "  }", "  free(W);", "  return -1;", "}"]
+            "    }", "    int64_t k;", "    for (k = k0; k < k1; k++) {"]
+    out += ["  " + c for c in calls]
+    out += ["    }",
+            "    for (int64_t j = 0; j < n; j++) {", "      const int64_t lane = l0 + j;",
+            f"      for (int64_t i = 0; i < {nx}; i++) X[lane * {nx} + i] = {w};",
+            f"      for (int64_t i = 0; i < {nd}; i++) D[lane * {nd} + i] = "
+            f"{w.replace('(i)', f'({nx} + i)')};",
+            f"      for (int64_t i = 0; i < {nl}; i++) Lh[lane * {nl} + i] = "
+            f"{w.replace('(i)', f'({nx + nd} + i)')};",
+            "    }", "  }", "  free(W);", "  return -1;", "}"]
     return "\n".join(out) + "\n"
