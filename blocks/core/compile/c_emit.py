@@ -174,9 +174,9 @@ class CEmitter:
         if op in ("minimum", "maximum"):
             x, y = a
             cmp = "<" if op == "minimum" else ">"
-            if self.batch:  # numpy: NaN wins
+            if self.batch:  # numpy: NaN wins; | (not ||): no branch, which a vectoriser needs
                 eq = "<=" if op == "minimum" else ">="
-                return f"(({x} {eq} {y} || {x} != {x}) ? {x} : {y})"
+                return f"((({x} {eq} {y}) | ({x} != {x})) ? {x} : {y})"
             return f"({y} {cmp} {x} ? {y} : {x})"  # Python's min/max(x, y)
         if op == "interp":
             ix, ifp, _ = n.data

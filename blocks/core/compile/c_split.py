@@ -34,6 +34,7 @@ _DECL = re.compile(r"const (?:double|int) (\w+) = ")
 _NAME = re.compile(r"\b(?:t|ts\d+|v\d+|k\d+_\d+|xs\d+_\d+|x\d+|d\d+|L\d+)\b")
 _LANE_CONST = re.compile(r"\bc(\d+)\b")
 _PARAM = re.compile(r"\bP\[(\d+)\]")
+_ASSIGN = re.compile(r"\s*(x\d+|d\d+|L\d+) = ")
 _BREAK = "if (k == klast) break;"
 #: a compound statement opened the same way for every lane (a sample hit, the log, a scope)
 _UNIFORM = re.compile(r"(?:if \((?:LOG && )?k % \d+ == 0\)|if \(LOG\))? ?\{$")
@@ -240,6 +241,13 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
         if len(part) > 1 and _UNIFORM.fullmatch(part[0].strip()) and part[-1].strip() == "}":
             uniform, part = part[0].strip(), part[1:-1]  # opened outside the lanes' loop
         here = {name: w for name, w in slot.items() if name not in own[i]}
+        # what the part reads and does not write is loaded once, unconditionally, at
+        # the top of the lanes' loop: a load in a branch (a where's arm) stops the vectoriser
+        written = {m.group(1) for line in part for m in (_DECL.match(line, len(_TOP)),
+                                                         _ASSIGN.match(line)) if m}
+        preload = sorted({n for line in part for n in _NAME.findall(line)
+                          if n in here and n not in written}, key=lambda n: here[n])
+        loads = [f"    const double {n} = {here.pop(n)};" for n in preload]
         lines = [_rewrite(line, here) for line in part]
         consts = sorted({int(c) for line in lines for c in _LANE_CONST.findall(line)
                          if int(c) < n_lane_consts})
@@ -256,7 +264,7 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
         out += ["  #pragma omp simd", "  for (int64_t j = 0; j < n; j++) {",
                 "    const int64_t lane = l0 + j;"]
         out += [f"    const double c{c} = LC[{c} * lanes + lane];" for c in consts]
-        out += lines + ["  }"] + (["  }"] if uniform else []) + ["}"]
+        out += loads + lines + ["  }"] + (["  }"] if uniform else []) + ["}"]
         calls.append(f"      dv_p{i}(W, k, l0, n, a);")
     n_w = max(1, len(slot))
     w = f"W[(i) * {TILE} + j]"
