@@ -89,8 +89,14 @@ class CEmitter:
 
     def __init__(self, batch: bool = False, table=lambda i: f"T[{i}]",
                  rows=lambda i: f"TN[{i}]", lanes: str = "lanes", lane: str = "lane",
-                 prefix: str = "v"):
+                 prefix: str = "v", hoist: str | None = None):
         self.batch = batch
+        # leaves named ``hoist...`` (run-time parameters, ``P[``) are the same for the
+        # whole run: an operation on them and constants only goes into ``hoisted``,
+        # computed once before the loop (the same operation, once instead of each step)
+        self.hoist = hoist
+        self.hoisted: list[str] = []
+        self._invariant: dict[int, bool] = {}
         self.table, self.rows, self.lanes, self.lane = table, rows, lanes, lane
         self.prefix = prefix
         self.lines: list[str] = []
@@ -138,9 +144,29 @@ class CEmitter:
             name = f"{self.prefix}{self._count}"
             self._count += 1
             ctype = "int" if n.kind == "b" else "double"
+            if self.hoist is not None and self.invariant(n):
+                self.hoisted.append(f"  const {ctype} {name} = {text};")
+                self._layers[0][n] = name
+                continue
             self.line(f"const {ctype} {name} = {text};")
             self._layers[-1][n] = name
         return self._known(node)
+
+    def invariant(self, n: Sym) -> bool:
+        """True if ``n`` depends on constants and ``hoist`` leaves only (not on a lane or
+        a table row: a lookup reads a lane's column)."""
+        done = self._invariant.get(id(n))
+        if done is None:
+            if n.op == "leaf":
+                done = n.data.startswith(self.hoist)
+            elif n.op == "const":
+                done = True
+            elif n.op in ("lane", "lookup"):
+                done = False
+            else:
+                done = all(self.invariant(a) for a in n.args)
+            self._invariant[id(n)] = done
+        return done
 
     def _atom(self, n: Sym) -> str:
         if n.op == "leaf":

@@ -222,7 +222,7 @@ class _CLoopWriter:
         self.python_only, self.bound = python_only, bound
         self.s = s = spec.schedule
         self.blocks = blocks = s.blocks
-        self.em = CEmitter(batch=spec.batch)
+        self.em = CEmitter(batch=spec.batch, hoist="P[")
         self.discrete = [b for b in range(len(blocks)) if blocks[b].is_discrete]
         self.continuous = [b for b in range(len(blocks)) if blocks[b].continuous.names]
         self.held = [s.signal_of[(b, o)] for b in self.discrete
@@ -439,16 +439,17 @@ class _CLoopWriter:
         if self.spec.batch and plain and c_split.vector_libm():
             return c_split.lane_kernel(
                 [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
-                self.em.lines, (nx, nd, nl), len(self.g.lane_consts), True)
+                self.em.lines, (nx, nd, nl), len(self.g.lane_consts), True, self.em.hoisted)
         if len(self.em.lines) > c_split.SPLIT_LINES and plain:
             return c_split.split_function(
                 [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
-                self.em.lines, (nx, nd, nl), len(self.g.lane_consts))
+                self.em.lines, (nx, nd, nl), len(self.g.lane_consts), self.em.hoisted)
         L = [PRELUDE, RUN_TYPES + "int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)\n{",
              "  " + _ARGS,
              f"  const double H = {literal(self.spec.dt)};",
              "  (void)X; (void)D; (void)Lh; (void)T; (void)TN; (void)LC; (void)KBAD; (void)cb; "
              "(void)rows; (void)LOG; (void)U; (void)Y; (void)P;",
+             *self.em.hoisted,
              "  for (int64_t lane = 0; lane < lanes; lane++) {"]
         L += [f"    double x{n} = X[lane * {nx} + {n}];" for n in range(nx)]
         L += [f"    double d{i} = D[lane * {nd} + {i}];" for i in range(nd)]

@@ -94,12 +94,14 @@ def _parts(statements: list[list[str]]) -> list[list[str] | str]:
 
 
 def split_function(head: list[str], args: str, dt_literal: str, body: list[str],
-                   sizes: tuple[int, int, int], n_lane_consts: int) -> str:
+                   sizes: tuple[int, int, int], n_lane_consts: int,
+                   hoisted: list[str] = ()) -> str:
     """``dv_run`` (as :mod:`blocks.core.compile.c_loop` writes it) with its step ``body`` in parts.
 
     ``head`` is the prelude and the types up to the function, ``args`` the unpacking
     of ``dv_args`` into locals, ``sizes`` the numbers of states, discrete states and
-    held outputs. Returns -3 if the work array cannot be allocated.
+    held outputs, ``hoisted`` the run-constant lines (each part computes those it reads).
+    Returns -3 if the work array cannot be allocated.
     """
     nx, nd, nl = sizes
     statements = _statements(body)
@@ -120,7 +122,7 @@ def split_function(head: list[str], args: str, dt_literal: str, body: list[str],
                 "const int64_t k, const int64_t lane, const dv_args *a)\n{",
                 "  " + args, f"  const double H = {dt_literal};", "  " + unused]
         out += [f"  const double c{c} = LC[{c} * lanes + lane];" for c in consts]
-        out += lines + ["  return -1;", "}"]
+        out += _needed(hoisted, lines) + lines + ["  return -1;", "}"]
         calls.append(f"      s = dv_p{i}(W, k, lane, a); if (s != -1) {{ free(W); return s; }}")
     n_w = max(1, len(slot))
     out += ["int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)\n{", "  " + args,
@@ -138,6 +140,23 @@ def split_function(head: list[str], args: str, dt_literal: str, body: list[str],
             f"    for (int64_t i = 0; i < {nl}; i++) Lh[lane * {nl} + i] = W[{nx + nd} + i];",
             "  }", "  free(W);", "  return -1;", "}"]
     return "\n".join(out) + "\n"
+
+
+def _needed(hoisted, lines: list[str]) -> list[str]:
+    """The run-constant lines (``const double vN = ...`` on parameters) that ``lines`` read,
+    with those they read in turn, in their order."""
+    decl = {}
+    for i, h in enumerate(hoisted):
+        m = _DECL.match(h.strip())
+        if m:
+            decl[m.group(1)] = i
+    want = {n for line in lines for n in _NAME.findall(line) if n in decl}
+    for i in range(len(hoisted) - 1, -1, -1):
+        text = hoisted[i].strip()
+        m = _DECL.match(text)
+        if m and m.group(1) in want:
+            want.update(n for n in _NAME.findall(text[m.end():]) if n in decl)
+    return [h for h in hoisted if (m := _DECL.match(h.strip())) and m.group(1) in want]
 
 
 def _part_locals(parts, temporaries: set[str]) -> list[set[str]]:
@@ -212,7 +231,8 @@ def vector_libm() -> bool:
 
 
 def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
-                sizes: tuple[int, int, int], n_lane_consts: int, simd_libm: bool) -> str:
+                sizes: tuple[int, int, int], n_lane_consts: int, simd_libm: bool,
+                hoisted: list[str] = ()) -> str:
     """``dv_run`` of a batch with the variants innermost: at each step, each part of the
     step runs over all the lanes (a loop the compiler vectorises), every value in
     a work array (structure of arrays). The same operations per lane in
@@ -259,6 +279,7 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
                 "const int64_t k, const int64_t l0, const int64_t n, const dv_args *a)\n{",
                 "  " + args, f"  const double H = {dt_literal};", "  " + unused]
         out += [f"  const double p{j} = P[{j}];" for j in params]
+        out += _needed(hoisted, lines)
         if uniform:
             out.append(f"  {uniform}")
         out += ["  #pragma omp simd", "  for (int64_t j = 0; j < n; j++) {",
