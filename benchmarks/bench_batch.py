@@ -28,11 +28,14 @@
      highest ratio a numpy batch could reach; the generated loop's own
      array calls (counted) are printed too;
    * C: a batch shares only a run's fixed cost (a run of t_end = 0: block
-     initialisation, the C set-up, the result); each variant's stepping
-     could at best be vectorised 4 doubles wide except libm's scalar calls.
-     The ratio is in CPU time, which more threads do not reduce.
+     initialisation, the C set-up, the result); the lane-by-lane loop's
+     stepping vectorised 4 doubles wide with glibc's scalar libm calls kept.
+     That is a bound of that loop only: the lane kernel (variants innermost,
+     libmvec's vector sin etc.; the default on glibc >= 2.35) is measured by
+     benchmarks/bench_lanes.py. The ratio is in CPU time, which more threads
+     do not reduce.
 
-   Each bound says plainly whether 50x is reachable on that backend.
+   Each bound says whether 50x is reachable by that kind of loop.
 2. The same single-run loop in divesim, bdsim and pydrake (when installed:
    ``pip install bdsim drake``). The controller is the same Python code in all
    three (divesim's ANFSMC block's ``output``/``update``, called by each
@@ -215,7 +218,8 @@ def ceiling_python(lanes, values, seeds, step_single, step_batch, arith, t_add, 
               f"<= {step_single / 50 * 1e9:.0f} ns per variant and step, i.e. at most "
               f"{max(need, 0):.0f} array calls per step besides the transcendental ones, "
               f"against the {arith:.0f} operations the step is made of (numpy does one "
-              "operation per call; fusing them would change the arithmetic)")
+              "operation per call; a compiled kernel fusing them does the same IEEE "
+              "operations: see the C backend's lane kernel, benchmarks/bench_lanes.py)")
     else:
         print("  => 50x is not excluded by these bounds; the gap to the measured ratio is "
               "the loop's Python overhead and temporaries")
@@ -254,11 +258,11 @@ def ceiling_c(ts, te, step_batch, lanes, ops, steps, per_value):
     print(f"  a batch shares a run's fixed part only: {te * 1e3:.3f} ms of {ts * 1e3:.3f} ms "
           f"(all of it shared: {ts / (ts - te):.2f}x); the rest is each variant's own "
           f"stepping, measured {step_batch * 1e9:.0f} ns per variant and step in the batch")
-    print(f"  bound, the batch's stepping vectorised 4 wide (AVX2 doubles) except libm's "
-          f"scalar calls: >= {floor * 1e9:.1f} ns per variant and step: ratio <= "
+    print(f"  the lane-by-lane loop's stepping vectorised 4 wide (AVX2 doubles) with libm's "
+          f"scalar calls kept: >= {floor * 1e9:.1f} ns per variant and step: ratio <= "
           f"{ts / (steps * floor):.1f}x; more threads do not change the CPU time per run")
-    print("  => 50x is NOT reachable on the c backend: a variant's arithmetic costs what it "
-          "costs in a single run, which has almost no fixed cost to share")
+    print("  (this assumes glibc's scalar sin etc.; the lane kernel, variants innermost with "
+          "libmvec's vector forms, is not bound by it: benchmarks/bench_lanes.py)")
 
 
 def traced_ops(df, lanes: int, values: dict) -> dict[str, float]:
