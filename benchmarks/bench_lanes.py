@@ -12,7 +12,8 @@ compile is timed):
 * ``C batch, lane by lane``: the same batch with ``DIVESIM_SIMD_LIBM=0`` (the
   loop before issue 23: each variant's steps one after another, scalar libm).
 
-Printed: each batch's cost per run and the ratios single / (batch / lanes).
+Printed: each one's CPU time (medians; a shared machine's waiting left out),
+each batch's cost per run and the ratios single / (batch / lanes).
 Targets (issue 23): C single / kernel per run >= 4, Python single / kernel per
 run >= 100. Also the largest difference of the logged depth between the two
 batches, relative to its range.
@@ -38,12 +39,13 @@ LOG = ["plant.z", "plant.theta"]
 
 
 def timed(sim, repeat, **kw):
+    """The median CPU time of ``repeat`` runs (CPU: a shared machine's waiting left out)."""
     sim.run(**kw)  # warm-up: compiles or reads the cache
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         res = sim.run(**kw)
-        times.append(time.perf_counter() - t0)
+        times.append(time.process_time() - t0)
     return statistics.median(times), res
 
 
@@ -64,7 +66,7 @@ def main() -> None:
           f"{os.cpu_count()} cores")
     py, _ = timed(Simulator(df.diagram, 0.001, 20.0, "rk4", LOG, 10), max(1, args.repeat // 2))
     c1, _ = timed(Simulator(df.diagram, 0.001, 20.0, "rk4", LOG, 10, backend="c"),
-                  4 * args.repeat)
+                  20 * args.repeat)
     kern, rk = batch(df, args.lanes, "1", args.repeat)
     old, ro = batch(df, args.lanes, "0", args.repeat)
     n = args.lanes

@@ -74,3 +74,20 @@ def test_the_anfsmc_dive_batch_is_within_1e_14_of_the_lane_by_lane_loop(monkeypa
     for name, tol in (("plant.z", 1e-14), ("plant.theta", 1e-14), ("ctrl.u", 1e-13)):
         scale = np.max(np.abs(lane[name]))
         assert np.max(np.abs(kern[name] - lane[name])) <= tol * scale, name
+
+
+def test_without_vector_libm_the_kernel_gives_the_lane_by_lane_bits(monkeypatch):
+    # the kernel's own arithmetic (tiles, work array, -O3 -march=native
+    # -fno-trapping-math) changes no bit: only libmvec's functions differ
+    monkeypatch.setattr(c_split, "SIMD_LIBM", ())
+    df = load(str(REPO / "diagrams" / "anfsmc_dive_5m.yaml"))
+    u0 = np.linspace(1.2, 1.8, 70)  # more than one tile of 64
+
+    def make():
+        d = build_chunk(df.data, df.path, {"plant.u0": u0})
+        return Simulator(d, 0.001, 3.0, "rk4", ["plant.z", "ctrl.u", "stern.y"], 10,
+                         lanes=len(u0), backend="c")
+
+    kern, lane = both(monkeypatch, make)
+    for name in ("plant.z", "ctrl.u", "stern.y"):
+        assert np.array_equal(kern[name], lane[name]), name

@@ -202,16 +202,20 @@ TILE = 64
 
 #: the first line of a lane kernel's source: the compiler options it is built with
 #: (blocks.core.compile.c_compiler reads it); IEEE arithmetic kept (no fast-math,
-#: no contraction), the lanes' loops vectorised for this machine
-KERNEL_FLAGS = ("-O3", "-march=native", "-fopenmp-simd")
+#: no contraction), the lanes' loops vectorised for this machine; -fno-trapping-math
+#: only lets the compiler compute both arms of a where (nothing reads the FP flags)
+KERNEL_FLAGS = ("-O3", "-march=native", "-fopenmp-simd", "-fno-trapping-math")
 FLAGS_MARK = "/* divesim-cflags:"
 
 #: libm functions glibc's libmvec has vector forms of (x86-64; glibc >= 2.35 for tanh, asin, tan)
 SIMD_LIBM = ("sin", "cos", "exp", "tanh", "asin", "tan")
-_SIMD_DECLS = "\n".join(["#if defined(__x86_64__) && defined(__GLIBC__) && \\",
-                         "    (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))"]
-                        + [f"#pragma omp declare simd notinbranch\nextern double {f}(double);"
-                           for f in SIMD_LIBM] + ["#endif"])
+
+
+def _simd_decls() -> str:
+    return "\n".join(["#if defined(__x86_64__) && defined(__GLIBC__) && \\",
+                      "    (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))"]
+                     + [f"#pragma omp declare simd notinbranch\nextern double {f}(double);"
+                        for f in SIMD_LIBM] + ["#endif"])
 
 
 def vector_libm() -> bool:
@@ -248,8 +252,8 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
               "(void)KBAD; (void)cb; (void)rows; (void)LOG; (void)U; (void)Y; (void)klast; "
               "(void)P; (void)H;")
     out = [f"{FLAGS_MARK} {' '.join(KERNEL_FLAGS)} */", *head]
-    if simd_libm:
-        out.append(_SIMD_DECLS)
+    if simd_libm and SIMD_LIBM:
+        out.append(_simd_decls())
     calls: list[str] = []
     parts = _lane_parts(statements)
     own = _part_locals(parts, set(slot) - set(list(slot)[:nx + nd + nl]))
