@@ -13,8 +13,8 @@ from blocks.std.dynamic import Integrator
 from blocks.std.math import Gain
 from blocks.std.sources import Step
 
-pytestmark = pytest.mark.skipif(not (shutil.which("cc") or shutil.which("gcc")),
-                                reason="no C compiler")
+needs_cc = pytest.mark.skipif(not (shutil.which("cc") or shutil.which("gcc")),
+                              reason="no C compiler")
 REPO = Path(__file__).resolve().parents[1]
 
 
@@ -45,6 +45,7 @@ def ramp_diagram(block) -> Diagram:
     return d
 
 
+@needs_cc
 def test_a_new_gain_reuses_the_compiled_loop_and_is_used():
     g = Gain("g", k=2.0)
     sim = Simulator(ramp_diagram(g), 0.01, 1.0, "rk4", log=["i.y"], backend="c")
@@ -58,6 +59,7 @@ def test_a_new_gain_reuses_the_compiled_loop_and_is_used():
     np.testing.assert_allclose(first["i.y"], 2.0 * np.asarray(first.t), rtol=1e-12)
 
 
+@needs_cc
 def test_a_parameter_python_branches_on_is_folded_and_a_change_retraces():
     blk = SignByParam("s", 1.0)
     sim = Simulator(ramp_diagram(blk), 0.01, 0.5, "rk4", log=["i.y"], backend="c")
@@ -69,6 +71,7 @@ def test_a_parameter_python_branches_on_is_folded_and_a_change_retraces():
     np.testing.assert_allclose(down["i.y"], -np.asarray(down.t), rtol=1e-12)
 
 
+@needs_cc
 def test_a_controller_parameter_changed_between_c_runs_gives_the_python_runs_bits():
     df = load(str(REPO / "diagrams" / "pid_dive_5m.yaml"))
     sim = Simulator(df.diagram, 0.01, 5.0, "rk4", log=["plant.z"], backend="c")
@@ -83,3 +86,26 @@ def test_a_controller_parameter_changed_between_c_runs_gives_the_python_runs_bit
     assert np.array_equal(c["plant.z"], ref["plant.z"])
     blk.k = -0.25
     assert not np.array_equal(sim.run()["plant.z"], ref["plant.z"])
+
+
+def test_the_python_loop_reads_an_inlined_parameter_at_each_run():
+    # a gain's y = k * u is inlined into the loop: k is read from the block per chunk
+    g = Gain("g", k=2.0)
+    sim = Simulator(ramp_diagram(g), 0.01, 1.0, "rk4", log=["i.y"])
+    source = sim.generated.source
+    for k in (2.0, -3.5, 0.125):
+        g.k = k
+        res = sim.run()
+        np.testing.assert_allclose(res["i.y"], k * np.asarray(res.t), rtol=1e-12, atol=1e-15)
+    assert sim.generated.source is source  # the same loop throughout
+
+
+def test_a_python_run_after_a_change_diverges_where_the_new_value_says():
+    from blocks.core.run.simulator import Divergence
+    g = Gain("g", k=1.0)
+    sim = Simulator(ramp_diagram(g), 0.01, 0.1, "rk4", log=["i.y"])
+    sim.run()
+    g.k = float("inf")
+    with pytest.raises(Divergence) as info:
+        sim.run()
+    assert info.value.block in ("g", "i"), str(info.value)

@@ -105,6 +105,9 @@ class _LoopWriter:
         self.used = {self.sig[j] for j in spec.log_signals} | {
             self.sig[j] for b in range(len(blocks)) for j in s.input_signals[b]}
         self.values: dict = {}
+        # a single run reads the blocks' float attributes of its inlined expressions at
+        # the start of each chunk (``Q_i = BK_j.name``): a new value needs no new loop
+        self.live: dict | None = None if spec.batch else {}
         self.traced: dict = {}
         self.minor, self.constant = stage_blocks(s, blocks, self.continuous)
         self.hits: dict = {}  # traced discrete blocks: batch_trace.Traced
@@ -182,7 +185,7 @@ class _LoopWriter:
                      else (blk.derivative_expr, names.derivatives_call(b)))
         if exprs:
             m = self.expression_names(b, prefix, tvar)
-            lines = [f"{ind}{v} = {expressions.inline(blk, e, m, self.values)}"
+            lines = [f"{ind}{v} = {expressions.inline(blk, e, m, self.values, self.live)}"
                      for v, e in zip(targets, exprs.values())
                      if not (self.lean and kind == "output" and v not in self.used)]
         else:
@@ -214,6 +217,7 @@ class _LoopWriter:
         self._discrete_updates()
         L.extend("    " + line for line in self._stages(major_at))
         self._tail(last_pass)
+        L[self.chunk_at:self.chunk_at] = self._live_reads()
         L[values_at:values_at] = [f"    {key} = V['{key}']" for key in self.values]
         source = "\n".join(L) + "\n"
         values = self.values
@@ -239,6 +243,7 @@ class _LoopWriter:
         values_at = len(L)
         L.append(f"    H = {h!r}")
         L.append("    def run_chunk(k0, k1, X, D, L, append):")
+        self.chunk_at = len(L)
         if self.xs:
             L.append(f"        {_targets(self.xs)} = X")
         if self.discrete:
@@ -259,6 +264,17 @@ class _LoopWriter:
             L.append("        for k in range(k0, k1):")
         L.append(f"            t = k * {h!r}")
         return values_at
+
+    def _live_reads(self) -> list[str]:
+        """``Q_i = BK_j.name``: the float attributes inlined expressions read, per chunk."""
+        lines, bound = [], {}
+        for var, block, name in (self.live or {}).values():
+            key = bound.get(id(block))
+            if key is None:
+                key = bound[id(block)] = f"BK_{len(bound)}"
+                self.values[key] = block
+            lines.append(f"        {var} = {key}.{name}")
+        return lines
 
     def _returned(self) -> str:
         return (f"{_tuple(self.xs)}, {_tuple([f'd{b}' for b in self.discrete])}, "

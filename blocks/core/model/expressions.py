@@ -105,11 +105,18 @@ class _Rename(ast.NodeTransformer):
         return ast.copy_location(ast.parse(new, mode="eval").body, node)
 
 
-def _value_name(block, name: str, values: dict) -> str:
-    """A literal for a scalar attribute, else a name bound in ``values``."""
+def _value_name(block, name: str, values: dict, live: dict | None = None) -> str:
+    """A literal for a scalar attribute, else a name bound in ``values``; with ``live``
+    a float attribute is a name the caller reads from the block at run time
+    (``live[(id(block), name)] = (variable, block, name)``)."""
     value = getattr(block, name)
     if isinstance(value, (bool, np.bool_)):
         return repr(bool(value))
+    if live is not None and isinstance(value, (float, np.floating)):
+        key = (id(block), name)
+        if key not in live:
+            live[key] = (f"Q_{len(live)}", block, name)
+        return live[key][0]
     if isinstance(value, Number) and np.isfinite(float(value)):
         return repr(float(value))
     key = f"P_{len(values)}"
@@ -117,11 +124,13 @@ def _value_name(block, name: str, values: dict) -> str:
     return key
 
 
-def inline(block, expr: str, signals: dict[str, str], values: dict) -> str:
+def inline(block, expr: str, signals: dict[str, str], values: dict,
+           live: dict | None = None) -> str:
     """``expr`` with block names replaced by loop variables and constants.
 
     ``signals`` maps input, state and time names to variables of the loop;
-    non-literal attribute values are added to ``values`` under fresh names.
+    non-literal attribute values are added to ``values`` under fresh names;
+    with ``live``, float attributes are names read at run time (see ``_value_name``).
     """
     names, spans = _names(block, expr)
     mapping: dict[str, str] = {}
@@ -131,7 +140,7 @@ def inline(block, expr: str, signals: dict[str, str], values: dict) -> str:
         elif n in FUNCTIONS:
             mapping[n] = f"F_{n}"
         else:
-            mapping[n] = _value_name(block, n, values)
+            mapping[n] = _value_name(block, n, values, live)
     if spans is None:
         tree = _Rename(mapping).visit(_parse(block, expr))
         return "(" + ast.unparse(tree) + ")"
