@@ -245,16 +245,46 @@ def trim_diagram(diagram: Diagram, t: float = 0.0, fixed: dict[str, float] | Non
         return dict(zip(names, x0))
 
     z = x0[free]
-    from scipy import optimize  # only when a trim is solved
     for lam in (np.linspace(0.0, 1.0, continuation + 1) if continuation else [1.0]):
-        z = optimize.least_squares(residual, z, xtol=1e-15, ftol=1e-15, gtol=1e-15,
-                                   args=(lam,)).x
+        z = _root(residual, z, lam)
     x = x0.copy()
     x[free] = z
     res = float(np.max(np.abs(residual(z)))) if names else 0.0
     if res > 1e-8:
         raise UserError(f"no trim of diagram '{diagram.name}' (residual {res:.3g})")
     return dict(zip(names, x))
+
+
+def _root(residual, z0: np.ndarray, lam: float) -> np.ndarray:
+    """A zero of ``residual(z, lam)`` near ``z0``: damped Newton steps on a forward-difference
+    Jacobian while they converge (no scipy import: a first run's checks start faster),
+    else scipy's ``least_squares`` from ``z0`` as before."""
+    z = np.array(z0, dtype=float)
+    r = np.asarray(residual(z, lam), dtype=float)
+    for _ in range(60):
+        size = float(np.max(np.abs(r))) if r.size else 0.0
+        if not np.isfinite(size):
+            break
+        if size <= 1e-14:
+            return z
+        h = np.sqrt(np.finfo(float).eps) * np.maximum(1.0, np.abs(z))
+        J = np.empty((r.size, z.size))
+        for i in range(z.size):
+            zi = z.copy()
+            zi[i] += h[i]
+            J[:, i] = (np.asarray(residual(zi, lam), dtype=float) - r) / h[i]
+        step = np.linalg.lstsq(J, -r, rcond=None)[0]
+        for scale in 0.5 ** np.arange(12):  # halve the step until the residual shrinks
+            zn = z + scale * step
+            rn = np.asarray(residual(zn, lam), dtype=float)
+            if np.max(np.abs(rn)) < size:
+                break
+        else:
+            break
+        z, r = zn, rn
+    from scipy import optimize  # 0.2-0.5 s to import: only when Newton does not converge
+    return optimize.least_squares(residual, z0, xtol=1e-15, ftol=1e-15, gtol=1e-15,
+                                  args=(lam,)).x
 
 
 def _measure(sched, ref: str):
