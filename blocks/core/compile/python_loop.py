@@ -217,7 +217,7 @@ class _LoopWriter:
         self._discrete_updates()
         L.extend("    " + line for line in self._stages(major_at))
         self._tail(last_pass)
-        L[self.chunk_at:self.chunk_at] = self._live_reads()
+        L[self.chunk_at:self.chunk_at] = expressions.live_reads(self.live, self.values, " " * 8)
         L[values_at:values_at] = [f"    {key} = V['{key}']" for key in self.values]
         source = "\n".join(L) + "\n"
         values = self.values
@@ -264,17 +264,6 @@ class _LoopWriter:
             L.append("        for k in range(k0, k1):")
         L.append(f"            t = k * {h!r}")
         return values_at
-
-    def _live_reads(self) -> list[str]:
-        """``Q_i = BK_j.name``: the float attributes inlined expressions read, per chunk."""
-        lines, bound = [], {}
-        for var, block, name in (self.live or {}).values():
-            key = bound.get(id(block))
-            if key is None:
-                key = bound[id(block)] = f"BK_{len(bound)}"
-                self.values[key] = block
-            lines.append(f"        {var} = {key}.{name}")
-        return lines
 
     def _returned(self) -> str:
         return (f"{_tuple(self.xs)}, {_tuple([f'd{b}' for b in self.discrete])}, "

@@ -28,7 +28,7 @@ import numpy as np
 
 from ..errors import DiagramError
 
-__all__ = ["FUNCTIONS", "names_in", "check", "inline", "method"]
+__all__ = ["FUNCTIONS", "names_in", "check", "inline", "live_reads", "method"]
 
 FUNCTIONS = ("sin", "cos", "tan", "tanh", "exp", "sqrt", "abs", "sign", "clip", "where",
              "minimum", "maximum", "floor", "bipolar_sigmoid")
@@ -155,6 +155,19 @@ def inline(block, expr: str, signals: dict[str, str], values: dict,
         at = end
     out.append(text[at:].decode())
     return "(" + "".join(out).strip() + ")"
+
+
+def live_reads(live: dict | None, values: dict, indent: str) -> list[str]:
+    """Lines ``Q_i = BK_j.name`` reading the attributes :func:`inline` named in ``live``
+    from their blocks (each block bound in ``values`` as ``BK_j``)."""
+    lines, bound = [], {}
+    for var, block, name in (live or {}).values():
+        key = bound.get(id(block))
+        if key is None:
+            key = bound[id(block)] = f"BK_{len(bound)}"
+            values[key] = block
+        lines.append(f"{indent}{var} = {key}.{name}")
+    return lines
 
 
 def method(block, kind: str, major_time: bool = False):
