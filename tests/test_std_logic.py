@@ -148,3 +148,25 @@ def test_kinks_of_backlash_and_quantizer():
     assert "on the edge" in bl.kink(0.0, (0.0,), (0.5,))
     assert bl.kink(0.0, (0.0,), (0.9,)) is None  # pushing: slope 1
     assert "slope is 0" in Quantizer("q").kink(0.0, (), (0.3,))
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_equality_of_two_signals_is_computed_not_assumed(backend):
+    """``u1 == u2`` on two traced signals is a node of the C loop (it once compared the
+    symbols by identity, so it was constant in C); the reference is numpy's."""
+    from blocks.core.model.block import Block
+
+    class Equal(Block):
+        type_name = "test_equal"
+
+        def setup(self):
+            self.declare_input("u1")
+            self.declare_input("u2")
+            self.declare_output("y")
+
+        def output(self, t, x, u):
+            return (self.ops.where(u[0] == u[1], 1.0, 0.0),)
+
+    r = run([Constant("c", value=0.625), Equal("eq")], ["s.y -> eq.u1", "c.y -> eq.u2"], backend)
+    np.testing.assert_array_equal(r["eq.y"], (r["s.y"] == 0.625).astype(float))
+    assert r["eq.y"].max() == 1.0

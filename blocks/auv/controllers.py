@@ -182,7 +182,7 @@ class _SlidingBase(Block):
 
     def _cache_hit(self, t, x, u):
         c = self._cache
-        if c is not None and c[0] == t and c[1] is x and len(c[2]) == len(u) \
+        if c is not None and (c[0] is t or (isinstance(t, float) and c[0] == t)) and c[1] is x and len(c[2]) == len(u) \
                 and all(a is b for a, b in zip(c[2], u)):
             return c[3]
         return None

@@ -255,7 +255,7 @@ class _CLoopWriter:
         return tuple(self.sig.get(j, self.poison) for j in self.s.input_signals[b])
 
     def check_poison(self, b, nodes):
-        if self.poison not in self.inputs(b):
+        if not any(v is self.poison for v in self.inputs(b)):
             return
         stack, seen = list(nodes), set()
         while stack:

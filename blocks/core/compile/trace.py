@@ -83,15 +83,10 @@ class Sym:
     def __gt__(self, o): return self._bin("gt", o)
     def __ge__(self, o): return self._bin("ge", o)
 
-    def __eq__(self, o):
-        if isinstance(o, Sym):
-            return self is o
-        return self._bin("eq", o)
-
-    def __ne__(self, o):
-        if isinstance(o, Sym):
-            return self is not o
-        return self._bin("ne", o)
+    # ``==`` between two signals is a node too (it once compared the symbols by
+    # identity, so ``u1 == u2`` was silently constant in C)
+    def __eq__(self, o): return self._bin("eq", o)
+    def __ne__(self, o): return self._bin("ne", o)
 
     __hash__ = object.__hash__
 
