@@ -277,3 +277,76 @@ def test_a_tie_prefers_the_converged_run():
     assert _better(converged, abnormal) and not _better(abnormal, converged)
     assert _better(R(value=6.9, status=2), converged)          # a lower optimum still wins
     assert not _better(R(value=7.1, status=0), abnormal)
+
+
+# ------------------------------------------------------- the pitch limit of the envelope
+def brute_pitch(deltas, cell, h=5e-3):
+    """Largest |theta| of every candidate history (rows), by the fine RK4 here."""
+    n_lanes, n_cells = deltas.shape
+    x = np.zeros((3, n_lanes))
+    top = np.zeros(n_lanes)
+    for i in range(n_cells):
+        u = deltas[:, i]
+        for _ in range(round(cell / h)):
+            k1 = f_plant(x, u, 0.0)
+            k2 = f_plant(x + h / 2 * k1, u, 0.0)
+            k3 = f_plant(x + h / 2 * k2, u, 0.0)
+            k4 = f_plant(x + h * k3, u, 0.0)
+            x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+            top = np.maximum(top, np.abs(x[1]))
+    return top
+
+
+def test_pitch_limit_agrees_with_a_brute_force_search_among_feasible_histories():
+    from blocks.auv.envelope import Envelope
+    cell, ref, limit, th_max = 1.0, 1.5, 25 * DEG, 8 * DEG
+    p = B.problem_from(small_diagram(ref), t_end=3.0, dt=0.005, cell=cell, substeps=20,
+                       reference="ref.y", envelope=Envelope(theta_max=th_max))
+    res = B.bound(p, costs=("ise",), starts=("zero", "bangbang"))
+    grid = np.linspace(-limit, limit, 25)
+    cands = np.array(list(itertools.product(grid, repeat=3)))
+    ise, _ = brute_costs(cands, cell, ref, (0.0, 0.0, 0.0))
+    top = brute_pitch(cands, cell)
+    best_free, best_feasible = ise.min(), ise[top <= th_max].min()
+    assert best_feasible > 1.05 * best_free  # the limit is active
+    found = res.figures["ise"]["ISE"]
+    assert found <= best_feasible * (1 + 1e-6) and found >= 0.97 * best_feasible
+    # its largest pitch is on the limit, by the brute-force integrator too
+    theta = brute_pitch(res.best["ise"].delta[None, :], cell)[0]
+    assert abs(theta - th_max) <= B.LIMIT_TOL
+    assert abs(res.figures["ise"]["max_abs_theta"] - th_max) <= B.LIMIT_TOL
+    assert res.best["ise"].penalty  # the penalty stages are recorded
+
+
+def test_pitch_limit_binds_on_a_deep_step_and_leaves_a_shallow_one_unchanged(repo):
+    from blocks.auv.envelope import UNCONSTRAINED, VEHICLE
+    out = {}
+    for h in (2.0, 6.0):
+        df = load(repo / "diagrams" / "fsmc_dive_5m.yaml",
+                  [f"ref.final={h}", "simulation.t_end=12", "simulation.dt=0.01"])
+        for name, env in (("free", UNCONSTRAINED), ("vehicle", VEHICLE)):
+            p = B.problem_from_file(df, cell=0.25, substeps=5, envelope=env)
+            out[h, name] = B.bound(p, costs=("ise",), starts=("bangbang",))
+    free, lim = out[6.0, "free"], out[6.0, "vehicle"]
+    assert free.figures["ise"]["max_abs_theta"] > VEHICLE.theta_max + 0.05
+    assert abs(lim.figures["ise"]["max_abs_theta"] - VEHICLE.theta_max) <= B.LIMIT_TOL
+    assert lim.figures["ise"]["ISE"] > free.figures["ise"]["ISE"]
+    # at 2 m the free optimum stays inside the limit: the same history, bit for bit
+    assert out[2.0, "free"].figures["ise"]["max_abs_theta"] < VEHICLE.theta_max
+    assert np.array_equal(out[2.0, "free"].best["ise"].delta, out[2.0, "vehicle"].best["ise"].delta)
+    assert out[2.0, "vehicle"].best["ise"].penalty == []
+
+
+def test_adjoint_gradient_with_the_state_penalty_matches_finite_differences():
+    rng = np.random.default_rng(3)
+    n, ns = 25, 3
+    hz = A.Horizon(MODEL, (0.0, 0.3, 0.2), 0.1 / ns, ns, n,
+                   tuple(np.linspace(0.2, 1.0, n * ns + 1)), (0.1,) * (2 * n * ns + 1))
+    delta = rng.uniform(-0.4, 0.4, n)
+    lim = (0.25, 0.15)
+    J, g = A.cost_and_gradient(hz, delta, "ise", 0.0, lim, 50.0)
+    assert J > A.cost_and_gradient(hz, delta, "ise")[0]  # the limits are violated
+    fd = np.array([(A.cost_and_gradient(hz, delta + 1e-6 * e, "ise", 0.0, lim, 50.0)[0]
+                    - A.cost_and_gradient(hz, delta - 1e-6 * e, "ise", 0.0, lim, 50.0)[0])
+                   / 2e-6 for e in np.eye(n)])
+    assert np.allclose(g, fd, rtol=1e-5, atol=1e-8 * np.abs(fd).max())

@@ -44,6 +44,30 @@ def add_bound_args(p: argparse.ArgumentParser) -> None:
                    help="the depth reference (default: what the controller's z_d reads)")
     p.add_argument("--maxiter", type=int, default=3000,
                    help="L-BFGS-B iterations per run (per eps stage for the IAE)")
+    p.add_argument("--theta-max", type=_limit, default=None, metavar="DEG",
+                   help="pitch limit |theta| <= DEG of the optimum (default: the vehicle's "
+                        "envelope, 50; inf for none); met by penalty continuation")
+    p.add_argument("--q-max", type=_limit, default=None, metavar="DEG_S",
+                   help="pitch-rate limit |q| <= DEG_S deg/s (default: the envelope's, none)")
+
+
+def _limit(text: str) -> float:
+    if text.strip().lower() in ("inf", "none"):
+        return math.inf
+    v = positive_float(text, "deg")
+    return v / DEG
+
+
+def envelope_of(args):
+    """The :class:`~blocks.auv.envelope.Envelope` of ``--theta-max`` and ``--q-max``."""
+    from dataclasses import replace
+    from ..auv.envelope import VEHICLE
+    env = VEHICLE
+    if args.theta_max is not None:
+        env = replace(env, theta_max=args.theta_max)
+    if args.q_max is not None:
+        env = replace(env, q_max=None if math.isinf(args.q_max) else args.q_max)
+    return env
 
 
 def costs_of(text: str) -> tuple[str, ...]:
@@ -70,7 +94,9 @@ def report_text(b) -> str:
              f"[{p.lower * DEG:.4g}, {p.upper * DEG:.4g}] deg (saturation '{p.saturation}'), "
              f"reference {p.reference}, d_q from {p.disturbance}, t_end {p.t_end:g} s",
              f"  optimised with RK4 at {p.h:g} s ({p.substeps} per cell) and its exact adjoint, "
-             f"L-BFGS-B; figures re-simulated at dt = {p.dt:g} s ({p.solver})"]
+             f"L-BFGS-B; figures re-simulated at dt = {p.dt:g} s ({p.solver})",
+             f"  envelope: {p.envelope.text()}"
+             + (" (state limits by penalty continuation)" if p.envelope.constrained else "")]
     if b.controller:
         lines.append(f"  the diagram's controller: ISE {b.controller['ISE']:.6g}, "
                      f"IAE {b.controller['IAE']:.6g}")
@@ -87,6 +113,10 @@ def report_text(b) -> str:
                      f"{e['iterations']} iterations, {e['evaluations']} evaluations, "
                      f"projected-gradient inf-norm {e['projected_gradient_inf_norm']:.3g} "
                      f"per rad, {100 * e['share_at_limit']:.1f} % of the time at a limit")
+        if e.get("max_abs_theta") is not None:
+            lines.append(f"  largest |theta| {e['max_abs_theta'] * DEG:.4g} deg, |q| "
+                         f"{e['max_abs_q'] * DEG:.4g} deg/s"
+                         + (f"; penalty stages {len(e['penalty'])}" if e["penalty"] else ""))
         for st in e["stages"]:
             lines.append(f"    eps {st['eps']:g} m: smoothed {st['smoothed']:.6g}, true IAE "
                          f"{st['iae']:.6g}, {st['iterations']} iterations, status "
@@ -194,7 +224,8 @@ def cmd_bound(argv) -> int:
     df = load_diagram(args)
     stem = f"{Path(args.diagram).stem}_bound"
     out = Path(args.out) if args.out else Path("results") / stem
-    prob = problem_from_file(df, cell=args.cell, substeps=args.substeps, reference=args.ref)
+    prob = problem_from_file(df, cell=args.cell, substeps=args.substeps, reference=args.ref,
+                             envelope=envelope_of(args))
     from ..core.io.resultset import ResultSet
     with ResultSet(out, f"{stem}.json", expected_bytes=2_000_000) as rs:  # checked first
         res = bound(prob, costs_of(args.cost), starts, maxiter=args.maxiter,
@@ -213,7 +244,7 @@ COMPARE_SETTINGS = {
     "full": {"cell": 0.02, "substeps": None, "maxiter": 3000, "eps": None},
     "quick": {"cell": 0.25, "substeps": 5, "maxiter": 150, "eps": (0.1, 0.01)},
 }
-CACHE_VERSION = 1  # bump when the method changes, so that old cache entries are not read
+CACHE_VERSION = 2  # bump when the method changes, so that old cache entries are not read
 
 
 def _digest(*arrays) -> str:
@@ -229,7 +260,8 @@ def problem_key(prob, hz, settings: dict, starts: dict) -> str:
     import hashlib
     m = hz.model
     data = {"version": CACHE_VERSION, "model": [m.u0, m.a, m.b, m.c, m.e], "x0": hz.x0,
-            "box": [prob.lower, prob.upper], "t_end": prob.t_end, "dt": prob.dt,
+            "box": [prob.lower, prob.upper], "envelope": repr(prob.envelope.limits),
+            "t_end": prob.t_end, "dt": prob.dt,
             "solver": prob.solver, "cell": prob.cell, "substeps": prob.substeps,
             "signals": _digest(hz.ref, hz.dq), "settings": repr(sorted(settings.items())),
             "starts": {k: _digest(v) for k, v in sorted(starts.items())}}

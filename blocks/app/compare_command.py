@@ -76,7 +76,9 @@ def _compare(rs, out, keys, dt, diagrams, with_figures, command_line, seed, boun
     if bound:
         from .bound_command import COMPARE_SETTINGS
         cs = COMPARE_SETTINGS[bound]
-        settings["bound"] = {"text": f"stern plane constant on {cs['cell']:g} s cells"
+        from ..auv.envelope import VEHICLE
+        settings["bound"] = {"text": f"stern plane constant on {cs['cell']:g} s cells, "
+                             f"inside the envelope {VEHICLE.text()}"
                              + (", coarse --quick settings" if bound == "quick" else "")}
     files = {"table2.md": markdown_table(rows, settings).encode(),
              "table2.csv": csv_table(rows, COLUMNS).encode(),

@@ -169,7 +169,30 @@ def simulate(hz: Horizon, delta) -> np.ndarray:
     return np.array(out)
 
 
-def cost_and_gradient(hz: Horizon, delta, kind: str = "ise", eps: float = 0.0):
+def state_penalty(limits=(math.inf, math.inf), mu: float = 0.0):
+    """``(psi, dpsi_th, dpsi_q)`` of the running state penalty
+    ``mu (max(0, |theta| - theta_max)^2 + max(0, |q| - q_max)^2)``, or None if
+    ``mu`` is 0 or both limits are infinite."""
+    th_max, q_max = (float(v) for v in limits)
+    if mu <= 0.0 or not (math.isfinite(th_max) or math.isfinite(q_max)):
+        return None
+
+    def over(v, lim):
+        x = abs(v) - lim
+        return x if x > 0.0 else 0.0
+
+    def psi(th, q):
+        a, b = over(th, th_max), over(q, q_max)
+        return mu * (a * a + b * b)
+
+    def dpsi(th, q):
+        return (2.0 * mu * math.copysign(over(th, th_max), th),
+                2.0 * mu * math.copysign(over(q, q_max), q))
+    return psi, dpsi
+
+
+def cost_and_gradient(hz: Horizon, delta, kind: str = "ise", eps: float = 0.0,
+                      limits=(math.inf, math.inf), mu: float = 0.0):
     """Quadrature of phi(z - ref) over the nodes and its exact gradient per cell.
 
     Parameters
@@ -178,6 +201,8 @@ def cost_and_gradient(hz: Horizon, delta, kind: str = "ise", eps: float = 0.0):
     delta : array_like, shape (n_cells,)
         Stern-plane angle (rad) held over each cell.
     kind, eps : see :func:`penalty`.
+    limits, mu : ``(theta_max, q_max)`` and the weight of the quadratic penalty on
+        their violation (:func:`state_penalty`), added to the running cost.
 
     Returns
     -------
@@ -186,12 +211,17 @@ def cost_and_gradient(hz: Horizon, delta, kind: str = "ise", eps: float = 0.0):
     """
     m, h, ns, dq, ref = hz.model, hz.h, hz.substeps, hz.dq, hz.ref
     phi, dphi = penalty(kind, eps)
+    pen = state_penalty(limits, mu)
     w = hz.weights.tolist()
     z, th, q = hz.x0
-    stages, dcost = [], []
+    stages, dcost, dstate = [], [], []
     e = z - ref[0]
     J = w[0] * phi(e)
     dcost.append(w[0] * dphi(e))
+    if pen:
+        J += w[0] * pen[0](th, q)
+        gt, gq = pen[1](th, q)
+        dstate.append((w[0] * gt, w[0] * gq))
     k = 0
     cells = np.asarray(delta, dtype=float).tolist()
     for u in cells:
@@ -204,8 +234,14 @@ def cost_and_gradient(hz: Horizon, delta, kind: str = "ise", eps: float = 0.0):
             e = z - ref[k]
             J += w[k] * phi(e)
             dcost.append(w[k] * dphi(e))
+            if pen:
+                J += w[k] * pen[0](th, q)
+                gt, gq = pen[1](th, q)
+                dstate.append((w[k] * gt, w[k] * gq))
     grad = [0.0] * len(cells)
     lz, lt, lq = dcost[k], 0.0, 0.0
+    if pen:
+        lt, lq = dstate[k]
     for i in range(len(cells) - 1, -1, -1):
         g = 0.0
         for _ in range(ns):
@@ -213,5 +249,19 @@ def cost_and_gradient(hz: Horizon, delta, kind: str = "ise", eps: float = 0.0):
             lz, lt, lq, gd = rk4_vjp(m, h, *stages[k], lz, lt, lq)
             g += gd
             lz += dcost[k]
+            if pen:
+                lt += dstate[k][0]
+                lq += dstate[k][1]
         grad[i] = g
     return J, np.array(grad)
+
+
+def violations(hz: Horizon, delta, limits=(math.inf, math.inf)) -> tuple[float, float]:
+    """``(max |theta| - theta_max, max |q| - q_max)`` at the nodes (<= 0: inside; -inf
+    for an absent limit)."""
+    x = simulate(hz, delta)
+    out = []
+    for col, lim in zip((1, 2), limits):
+        lim = float(lim)
+        out.append(float(np.max(np.abs(x[:, col]))) - lim if math.isfinite(lim) else -math.inf)
+    return out[0], out[1]

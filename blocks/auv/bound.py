@@ -36,12 +36,21 @@ from ..core.errors import DiagramError, SimulationError, UserError, did_you_mean
 from ..core.run.simulator import Simulator
 from . import adjoint
 from . import metrics as M
+from .envelope import VEHICLE, Envelope
 from .plant import AUVPlant
 
 COSTS = ("ise", "iae")
 STARTS = ("zero", "bangbang", "controller")
 #: IAE continuation: eps of sqrt(e^2 + eps^2), in m.
 IAE_EPS = (1e-1, 1e-2, 1e-3, 1e-4)
+#: Pitch (and pitch-rate) limits: weights of the quadratic penalty, raised in turn;
+#: at the last weight the penalised limit is then shifted inwards by the remaining
+#: violation, at most ``PENALTY_SHIFTS`` times, until the optimum's largest
+#: |theta| (|q|) is within ``LIMIT_TOL`` of its limit.
+PENALTY_MU = (1e2, 1e3, 1e4)
+PENALTY_SHIFTS = 8
+#: Accepted distance of the largest |theta| (rad) or |q| (rad/s) from its limit.
+LIMIT_TOL = 1e-3
 CAVEAT = ("This is a local optimum of a direct (open-loop, full-knowledge) optimal control "
           "problem, so the true infimum can only be lower; no causal controller can beat the "
           "infimum, and a controller's ratio to this figure is >= 1 only up to that caveat.")
@@ -65,6 +74,7 @@ class Problem:
     cell: float
     substeps: int
     delta_signal: str  # "block.port" feeding plant.delta in the diagram
+    envelope: Envelope = VEHICLE  # the state limits the optimum must respect
 
     @property
     def n_cells(self) -> int:
@@ -104,7 +114,8 @@ def upstream(diagram: Diagram, names) -> set[str]:
 
 def problem_from(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",
                  name: str = "diagram", cell: float = 0.02, substeps: int | None = None,
-                 reference: str | None = None, max_step: float = 0.02) -> Problem:
+                 reference: str | None = None, max_step: float = 0.02,
+                 envelope: Envelope = VEHICLE) -> Problem:
     """Read the optimal control problem off a diagram.
 
     Parameters
@@ -122,6 +133,9 @@ def problem_from(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",
         step <= ``max_step``).
     reference : str, optional
         ``block.port`` of the reference (default: the source of the input ``z_d``).
+    envelope : Envelope
+        The pitch and pitch-rate limits of the optimum (default the vehicle's,
+        :data:`blocks.auv.envelope.VEHICLE`; ``UNCONSTRAINED`` for none).
     """
     from ..std.math import Saturation
     plants = [b for b in diagram.blocks.values() if isinstance(b, AUVPlant)]
@@ -171,7 +185,7 @@ def problem_from(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",
         raise UserError(f"substeps must be >= 1, got {substeps}")
     return Problem(name, diagram, plant, sat.name, lower, upper, reference, disturbance,
                    float(t_end), float(dt), solver, float(cell), int(substeps),
-                   f"{src[0]}.{src[1]}")
+                   f"{src[0]}.{src[1]}", envelope)
 
 
 def problem_from_file(df, **kw) -> Problem:
@@ -287,6 +301,7 @@ class Run:
     at_limit: float  # share of cells at a limit
     seconds: float
     stages: list = field(default_factory=list)  # IAE: one dict per eps
+    penalty: list = field(default_factory=list)  # ISE: the penalty stages of the limits
 
 
 def projected_gradient(p: Problem, delta, grad) -> np.ndarray:
@@ -304,21 +319,60 @@ def at_limit(p: Problem, delta) -> float:
     return float(np.mean((d <= p.lower + tol) | (d >= p.upper - tol)))
 
 
+def _within(viol, shift) -> bool:
+    """Every limit met to ``LIMIT_TOL``, and an active (shifted) limit reached to it."""
+    return all(v <= LIMIT_TOL and (s == 0.0 or v >= -LIMIT_TOL) for v, s in zip(viol, shift))
+
+
 def _lbfgsb(p: Problem, hz, delta0, kind, eps, maxiter, gtol):
+    """L-BFGS-B on the normalised variables; the state limits by penalty continuation.
+
+    The problem is first solved without the limits. If that optimum violates
+    one by more than ``LIMIT_TOL``, it is solved again with the quadratic penalty
+    of :func:`blocks.auv.adjoint.state_penalty`, weight raised through
+    ``PENALTY_MU`` (each stage warm-started from the last) until the violation
+    is within ``LIMIT_TOL``. Returns ``(result, delta, record)``; ``record`` lists
+    the penalty stages (empty if the limits were not active). At the last
+    weight the violation left is of order 1/weight; shifting the penalised limit
+    inwards by it (a global shift, the pitch limit being active on one glide)
+    brings the optimum's largest |theta| onto the limit without the
+    ill-conditioning of ever larger weights.
+    """
     from scipy.optimize import minimize
     from threadpoolctl import threadpool_limits
     half = 0.5 * (p.upper - p.lower)
+    limits = p.envelope.limits
 
-    def fun(v):
-        J, g = adjoint.cost_and_gradient(hz, p.to_delta(v), kind, eps)
-        return J, g * half
-
-    # L-BFGS-B makes many tiny BLAS calls: BLAS threads only cost time (10x measured)
-    with threadpool_limits(1):
-        res = minimize(fun, p.to_unit(delta0), jac=True, method="L-BFGS-B",
-                       bounds=[(-1.0, 1.0)] * p.n_cells,
-                       options={"maxiter": maxiter, "ftol": 1e-13, "gtol": gtol, "maxcor": 20})
-    return res, p.to_delta(res.x)
+    def solve(v0, mu, lim):
+        def fun(v):
+            J, g = adjoint.cost_and_gradient(hz, p.to_delta(v), kind, eps, lim, mu)
+            return J, g * half
+        # L-BFGS-B makes many tiny BLAS calls: BLAS threads only cost time (10x measured)
+        with threadpool_limits(1):
+            return minimize(fun, v0, jac=True, method="L-BFGS-B",
+                            bounds=[(-1.0, 1.0)] * p.n_cells,
+                            options={"maxiter": maxiter, "ftol": 1e-13, "gtol": gtol,
+                                     "maxcor": 20})
+    res = solve(p.to_unit(delta0), 0.0, limits)
+    record = []
+    if p.envelope.constrained:
+        viol = adjoint.violations(hz, p.to_delta(res.x), limits)
+        nit, nfev = int(res.nit), int(res.nfev)
+        shift = [0.0, 0.0]
+        for i in range(len(PENALTY_MU) + PENALTY_SHIFTS):
+            if _within(viol, shift):
+                break
+            mu = PENALTY_MU[min(i, len(PENALTY_MU) - 1)]
+            if i >= len(PENALTY_MU):  # shift the penalised limits by what is left over
+                shift = [max(0.0, s + v) if math.isfinite(v) else 0.0
+                         for s, v in zip(shift, viol)]
+            res = solve(res.x, mu, [lim - s for lim, s in zip(limits, shift)])
+            nit, nfev = nit + int(res.nit), nfev + int(res.nfev)
+            viol = adjoint.violations(hz, p.to_delta(res.x), limits)
+            record.append({"mu": mu, "shift": list(shift), "violation": [_finite(v) for v in viol],
+                           "status": int(res.status), "iterations": int(res.nit)})
+        res.nit, res.nfev = nit, nfev
+    return res, p.to_delta(res.x), record
 
 
 def optimise(p: Problem, hz, kind: str, start: str, delta0, maxiter: int = 3000,
@@ -326,28 +380,29 @@ def optimise(p: Problem, hz, kind: str, start: str, delta0, maxiter: int = 3000,
     """Minimise ``kind`` from ``delta0``; the IAE through its eps continuation."""
     t0 = time.perf_counter()
     if kind == "ise":
-        res, delta = _lbfgsb(p, hz, delta0, "ise", 0.0, maxiter, gtol)
+        res, delta, record = _lbfgsb(p, hz, delta0, "ise", 0.0, maxiter, gtol)
         J, g = adjoint.cost_and_gradient(hz, delta, "ise")
         pg = projected_gradient(p, delta, g)
         return Run(start, kind, delta, J, int(res.status), str(res.message), int(res.nit),
                    int(res.nfev), float(np.max(np.abs(pg))), at_limit(p, delta),
-                   time.perf_counter() - t0)
+                   time.perf_counter() - t0, penalty=record)
     stages, best, delta = [], None, np.asarray(delta0, dtype=float)
     for eps in eps_schedule:
-        res, delta = _lbfgsb(p, hz, delta, "iae", eps, maxiter, gtol)
+        res, delta, record = _lbfgsb(p, hz, delta, "iae", eps, maxiter, gtol)
         true = adjoint.cost_and_gradient(hz, delta, "iae")[0]
         _, g = adjoint.cost_and_gradient(hz, delta, "iae", eps)
         pg = float(np.max(np.abs(projected_gradient(p, delta, g))))
         stage = {"eps": eps, "smoothed": float(res.fun), "iae": true, "status": int(res.status),
                  "message": str(res.message), "iterations": int(res.nit),
-                 "evaluations": int(res.nfev), "pg_norm": pg}
+                 "evaluations": int(res.nfev), "pg_norm": pg, "penalty": record}
         stages.append(stage)
         if best is None or true < best[0]["iae"]:
             best = (stage, delta.copy())
     stage, delta = best
     return Run(start, kind, delta, stage["iae"], stage["status"], stage["message"],
                sum(s["iterations"] for s in stages), sum(s["evaluations"] for s in stages),
-               stage["pg_norm"], at_limit(p, delta), time.perf_counter() - t0, stages)
+               stage["pg_norm"], at_limit(p, delta), time.perf_counter() - t0, stages,
+               stage.get("penalty", []))
 
 
 # ---------------------------------------------------------------- re-simulating
@@ -402,7 +457,17 @@ def resimulate(p: Problem, delta):
 def errors_of(p: Problem, res) -> dict:
     """ISE and IAE of ``z - z_ref`` (trapezoidal, on the logged samples)."""
     e = M.tracking_error(res[p.reference], res[f"{p.plant.name}.z"])
-    return {"ISE": M.ise(res.t, e), "IAE": M.iae(res.t, e)}
+    out = {"ISE": M.ise(res.t, e), "IAE": M.iae(res.t, e)}
+    for key, sig in (("max_abs_theta", "theta"), ("max_abs_q", "q")):
+        name = f"{p.plant.name}.{sig}"
+        if name in res.signals:
+            out[key] = float(np.max(np.abs(np.asarray(res[name], dtype=float))))
+    return out
+
+
+def _finite(v):
+    """A limit for JSON: None for no limit."""
+    return float(v) if math.isfinite(v) else None
 
 
 # ---------------------------------------------------------------- the whole job
@@ -428,6 +493,9 @@ class Bound:
                "disturbance": p.disturbance, "t_end": p.t_end, "dt": p.dt, "solver": p.solver,
                "cell": p.cell, "n_cells": p.n_cells, "substeps": p.substeps,
                "optimisation_step": p.h, "iae_eps": list(self.eps_schedule), "caveat": CAVEAT,
+               "envelope": {"text": p.envelope.text(), "theta_max_rad": _finite(p.envelope.limits[0]),
+                            "q_max_rad_s": _finite(p.envelope.limits[1]), "penalty_mu": list(PENALTY_MU),
+                            "limit_tol": LIMIT_TOL},
                "controller": self.controller, "notes": self.notes,
                "seconds": round(self.seconds, 3), "costs": {}}
         for cost, run in self.best.items():
@@ -436,7 +504,9 @@ class Bound:
                      "best_start": run.start, "status": run.status, "message": run.message,
                      "iterations": run.iterations, "evaluations": run.evaluations,
                      "projected_gradient_inf_norm": run.pg_norm,
-                     "share_at_limit": run.at_limit, "stages": run.stages}
+                     "share_at_limit": run.at_limit, "stages": run.stages,
+                     "max_abs_theta": fig.get("max_abs_theta"),
+                     "max_abs_q": fig.get("max_abs_q"), "penalty": run.penalty}
             if self.controller:
                 key = cost.upper()
                 entry["controller_ratio"] = self.controller[key] / fig[key]
