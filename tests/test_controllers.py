@@ -96,7 +96,7 @@ def test_switching_term_drives_S_to_zero(z, th, q):
 @settings(max_examples=50, deadline=None)
 @given(z=st.floats(-6, 6), th=st.floats(-1.0, 1.0), q=st.floats(-0.5, 0.5))
 def test_fsmc_equivalent_control_zeroes_S_rate_on_nominal_plant(z, th, q):
-    blk = FSMC("c", e_max=math.inf)     # the linear surface (limited: see e_max below)
+    blk = FSMC("c", e_max=math.inf, theta_max=math.inf)  # linear (limited: see e_max below)
     u_eq = blk.output(0.0, (), (0.0, z, th, q, 0.0, 0.0))[2]
     assert _surface_rate(blk, 0.0, (z, th, q), u_eq) == pytest.approx(0.0, abs=1e-9)
 
@@ -330,7 +330,8 @@ def test_integral_costs():
 def _limited_surface(blk, x):
     """S = Kp sat(z, e_max) - Ki theta - Kd q, written out here (z_d = 0)."""
     z, th, q = x
-    return blk.Kp * max(-blk.e_max, min(blk.e_max, z)) - blk.Ki * th - blk.Kd * q
+    lim = min(blk.e_max, blk.Ki * blk.theta_max / blk.Kp)   # the glide-pitch limit too
+    return blk.Kp * max(-lim, min(lim, z)) - blk.Ki * th - blk.Kd * q
 
 
 @settings(max_examples=60, deadline=None)

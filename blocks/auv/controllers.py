@@ -58,6 +58,7 @@ import numpy as np
 
 from ..core.model.block import Block, Param, register
 from ..core.errors import DiagramError
+from . import envelope as _envelope
 from . import fuzzy as _fuzzy
 from . import neural as _nn
 from . import plant_table as _table
@@ -74,11 +75,13 @@ FF_SAT = 0.9
 #: is not given takes its preset's value; ``tuned`` values come from the
 #: ``divesim optimize`` command of docs/controllers.md.
 _PAPER_SHARED = {"Kp": 1.0, "Ki": 7.5, "Kd": 9.375, "e_max": float("inf"), "a": 1.0, "d": 0.5,
-                 "feedforward": False, "k1": 0.5, "p": 5.0}
+                 "feedforward": False, "k1": 0.5, "p": 5.0, "theta_max": float("inf"),
+                 "K_int": 0.0, "e_int": 0.05, "e_knee": float("inf")}
 _TUNED_SHARED = {"Kp": 12.923, "Ki": 27.184, "Kd": 14.263, "e_max": 1.8309,
                  "a": 1.0, "d": 0.63632,
                  "feedforward": True, "k1": 1.0512, "p": 1.3760, "reaching": "eq17",
-                 "k_f": 0.5}
+                 "k_f": 0.5, "theta_max": _envelope.THETA_MAX, "K_int": 3.0, "e_int": 0.01,
+                 "e_knee": float("inf")}
 PRESETS: dict[str, dict[str, dict]] = {
     "anfsmc": {
         "paper": {**_PAPER_SHARED, "reaching": "eq17", "k_f": 0.5, "adapt_law": "paper",
@@ -133,6 +136,25 @@ def _surface_params() -> dict[str, Param]:
         "e_max": Param(None, "depth-error limit of S: Kp sat(z - z_d, e_max), so that a far "
                        "set point is approached at a bounded pitch (inf: linear, the "
                        "paper's; preset)", "m", min=0.0, open_min=True, allow_inf=True),
+        "e_knee": Param(None, "knee of the braking curve: the depth term of S is Kp g(e), "
+                        "g(e) = 2 e / (1 + sqrt(1 + 2 |e| / e_knee)), = e for |e| << e_knee "
+                        "and sqrt(2 e_knee |e|) beyond: the pitch asked for grows like the "
+                        "square root of the depth error, as a braking distance does (inf: "
+                        "g(e) = e, linear; preset)", "m", min=0.0, open_min=True,
+                        allow_inf=True),
+        "theta_max": Param(None, "pitch limit of the glide: the depth-error limit is "
+                           "min(e_max, Ki theta_max / Kp), so that S = 0 far from the set "
+                           "point glides at |theta| <= theta_max (preset: tuned the "
+                           "envelope's 50 deg, paper inf)", "rad", min=0.0, open_min=True,
+                           allow_inf=True),
+        "K_int": Param(None, "integral gain: S gains K_int int(z - z_d) dt, so that a constant "
+                       "disturbance leaves no steady depth error (0: none; preset)", "1/(m.s)",
+                       min=0.0),
+        "e_int": Param(None, "anti-windup: the integral runs only while |z - z_d| < e_int "
+                       "and the command is inside +-u_max (preset 0.05)", "m", min=0.0,
+                       open_min=True),
+        "u_max": Param(_envelope.DELTA_MAX, "stern-plane limit the anti-windup assumes (the "
+                       "envelope's 25 deg)", "rad", min=0.0, open_min=True),
         "feedforward": Param(None, "use the inputs z_d_dot, z_d_ddot: reference pitch "
                              "theta_d = -asin(sat(z_d_dot/u0)) and its rate in S and in "
                              "u_eq (preset: tuned true, paper false)", kind="bool"),
@@ -200,30 +222,67 @@ class _SlidingBase(Block):
         q_d = ops.where(ops.abs(ratio) < FF_SAT, -acc / (self.u0 * cd), 0.0 * acc)
         return v, sd, ops.asin(sd), q_d
 
-    def _surface(self, kp, ki, kd, u):
-        """``(S, e, e_dot, theta_d, q_d)`` on the tracking errors."""
+    def _surface(self, kp, ki, kd, u, xi=None):
+        """``(S, e, e_dot, theta_d, q_d)`` on the tracking errors (``xi``: the integral)."""
         z_d, z, theta, q = u[0], u[1], u[2], u[3]
         v, _, theta_d, q_d = self._reference(u)
         e = z - z_d
         s = kp * self._limited(e) + self._sigma * (ki * (theta - theta_d) + kd * (q - q_d))
+        if self._integral:
+            s = s + self.K_int * xi
         e_dot = -self.u0 * self.ops.sin(theta) - v
         return s, e, e_dot, theta_d, q_d
 
+    def _setup_limits(self):
+        """The depth-error limit with the glide-pitch limit, and the integral's switch."""
+        lim = self.e_max
+        if not (isinstance(self.theta_max, float) and np.isinf(self.theta_max)):
+            glide = self.Ki * self.theta_max / self.Kp
+            lim = min(lim, glide) if all(isinstance(v, float) for v in (lim, glide)) \
+                else np.minimum(lim, glide)
+        self.e_limit = lim
+        self._integral = not (isinstance(self.K_int, float) and self.K_int == 0.0)
+
+    def _integral_gate(self, e, u_cmd=None):
+        """1 where the integral runs: |e| < e_int (and |u| < u_max, anti-windup)."""
+        ops = self.ops
+        g = ops.where(ops.abs(e) < self.e_int, 1.0, 0.0)
+        if u_cmd is not None:
+            g = g * ops.where(ops.abs(u_cmd) < self.u_max, 1.0, 0.0)
+        return g
+
     @property
     def _linear(self) -> bool:
-        """True when ``e_max`` is a plain infinite value (no limit: the expressions
-        stay as they were; a lane constant of a batch is always limited)."""
-        return isinstance(self.e_max, float) and np.isinf(self.e_max)
+        """True when the depth-error limit is a plain infinite value (no limit: the
+        expressions stay as they were; a lane constant of a batch is always limited)."""
+        return isinstance(self.e_limit, float) and np.isinf(self.e_limit) and not self._curved
+
+    @property
+    def _curved(self) -> bool:
+        """True when the depth term follows the braking curve (``e_knee`` finite)."""
+        return not (isinstance(self.e_knee, float) and np.isinf(self.e_knee))
+
+    def _root(self, e):
+        """``sqrt(1 + 2 |e| / e_knee)`` of the braking curve."""
+        return self.ops.sqrt(1.0 + 2.0 * self.ops.abs(e) / self.e_knee)
 
     def _limited(self, e):
-        """``sat(e, e_max)``, the depth-error term of S."""
-        return e if self._linear else self.ops.clip(e, -self.e_max, self.e_max)
+        """``sat(g(e), e_limit)``, the depth-error term of S (``g(e) = e`` unless curved)."""
+        if self._linear:
+            return e
+        g = 2.0 * e / (1.0 + self._root(e)) if self._curved else e
+        return self.ops.clip(g, -self.e_limit, self.e_limit)
 
     def _limited_rate(self, e, e_dot):
-        """Time derivative of ``sat(e, e_max)``: ``e_dot`` inside the limit, 0 outside."""
+        """Time derivative of ``sat(g(e), e_limit)``: ``g'(e) e_dot`` inside the limit,
+        0 outside (``g' = 1 / sqrt(1 + 2 |e| / e_knee)``)."""
         if self._linear:
             return e_dot
-        return self.ops.where(self.ops.abs(e) < self.e_max, e_dot, 0.0 * e_dot)
+        if not self._curved:
+            return self.ops.where(self.ops.abs(e) < self.e_limit, e_dot, 0.0 * e_dot)
+        r = self._root(e)
+        g = 2.0 * e / (1.0 + r)
+        return self.ops.where(self.ops.abs(g) < self.e_limit, e_dot / r, 0.0 * e_dot)
 
     def _reaching_gain(self, s):
         if self.reaching == "eq17":
@@ -353,10 +412,13 @@ class ANFSMC(_SlidingBase):
             # the gains are state: no direct dependence on the inputs
             self.declare_output(name, unit, doc, feedthrough=not name.startswith("K_"))
         self._build_switch()
+        self._setup_limits()
         W = _nn.initial_weights(self.w_init, self.w_scale, self.v_scale, self.seed)
         names = ("K_p", "K_i", "K_d", "int_e", "S_prev", "started") + _nn.WEIGHT_NAMES
-        self.declare_discrete_state((self.Kp, self.Ki, self.Kd, 0.0, 0.0, 0.0) + W,
-                                    self.period, names=names)
+        x0 = (self.Kp, self.Ki, self.Kd, 0.0, 0.0, 0.0) + W
+        if self._integral:   # the integral of S, last (absent while K_int = 0)
+            names, x0 = names + ("xi",), x0 + (0.0,)
+        self.declare_discrete_state(x0, self.period, names=names)
         self._sign = -1.0 if self.nn_error == "-S" else 1.0
         self._cache = None
 
@@ -374,8 +436,9 @@ class ANFSMC(_SlidingBase):
             return hit
         ops = self.ops
         kp, ki, kd, s_prev, started = x[0], x[1], x[2], x[4], x[5]
-        W = x[6:]
-        s, e, e_dot, theta_d, q_d = self._surface(kp, ki, kd, u)
+        W = x[6:6 + len(_nn.WEIGHT_NAMES)]
+        s, e, e_dot, theta_d, q_d = self._surface(kp, ki, kd, u,
+                                                  x[-1] if self._integral else None)
         k_f = self._reaching_gain(s)
         u_fe = k_f * self.switch(s, ops)
         if self.nn_inputs == "e_edot":
@@ -426,8 +489,13 @@ class ANFSMC(_SlidingBase):
         learn = ops.where(ops.abs(s) > self.dead_zone, 1.0, 0.0)
         step = alpha * (self._sign * s) * learn
         w_max = self.w_max
-        W = tuple(ops.clip(w + step * g, -w_max, w_max) for w, g in zip(x[6:], J))
-        return (kp, ki, kd, x[3] + self.period * e, s, 1.0 + 0.0 * s) + W
+        W = tuple(ops.clip(w + step * g, -w_max, w_max)
+                  for w, g in zip(x[6:6 + len(_nn.WEIGHT_NAMES)], J))
+        out = (kp, ki, kd, x[3] + self.period * e, s, 1.0 + 0.0 * s) + W
+        if self._integral:
+            u_cmd = self._law(t, x, u)[0][0]
+            out = out + (x[-1] + self.period * self._integral_gate(e, u_cmd) * e,)
+        return out
 
 
 @register
@@ -477,7 +545,11 @@ class FSMC(_SlidingBase):
         self.declare_output("u_eq", "rad", "model-based equivalent control")
         self.declare_output("u_fe", "rad", "corrective (fuzzy) control")
         self._build_switch()
-        self.declare_discrete_state((), self.period)
+        self._setup_limits()
+        if self._integral:
+            self.declare_discrete_state((0.0,), self.period, names=("xi",))
+        else:
+            self.declare_discrete_state((), self.period)
         self._m = self.I_y - self.C_Mqdot
         self._cache = None
 
@@ -489,16 +561,22 @@ class FSMC(_SlidingBase):
         ops = self.ops
         theta, q = u[2], u[3]
         sg = self._sigma
-        s, e, e_dot, _, q_d = self._surface(self.Kp, self.Ki, self.Kd, u)
+        s, e, e_dot, _, q_d = self._surface(self.Kp, self.Ki, self.Kd, u,
+                                            x[0] if self._integral else None)
         sn = ops.sin(theta)
         # S' = 0 solved for delta with the nominal model (sg = -1 gives the docstring's form)
         if self.feedforward:
-            u_eq = -(self._m * (self.Kp * self._limited_rate(e, e_dot) + sg * self.Ki * (q - q_d))
+            rate = self.Kp * self._limited_rate(e, e_dot)
+            if self._integral:   # the integral's rate, gated on |e| < e_int
+                rate = rate + self.K_int * self._integral_gate(e) * e
+            u_eq = -(self._m * (rate + sg * self.Ki * (q - q_d))
                      + sg * self.Kd * (self.B_zCB * sn + self.C_Mq * self.u0 * q)) \
                 / (sg * self.Kd * self.u0 ** 2 * self.C_Mds)
         else:   # the paper preset's expression, unchanged while e_max is inf
             kp_rate = self.Kp * self.u0 * sn if self._linear else \
                 -self.Kp * self._limited_rate(e, -self.u0 * sn)
+            if self._integral:
+                kp_rate = kp_rate - self.K_int * self._integral_gate(e) * e
             u_eq = (self._m * (kp_rate - sg * self.Ki * q)
                     - sg * self.Kd * (self.B_zCB * sn + self.C_Mq * self.u0 * q)) \
                 / (sg * self.Kd * self.u0 ** 2 * self.C_Mds)
@@ -506,7 +584,10 @@ class FSMC(_SlidingBase):
         return (u_eq + u_fe, s, u_eq, u_fe)
 
     def update(self, t, x, u):
-        return ()
+        if not self._integral:
+            return ()
+        e = u[1] - u[0]
+        return (x[0] + self.period * self._integral_gate(e, self.output(t, x, u)[0]) * e,)
 
 
 __all__ = ["ANFSMC", "FSMC", "CONVENTION", "PAPER_CONVENTION", "PRESETS"]
