@@ -324,7 +324,7 @@ def _within(viol, shift) -> bool:
     return all(v <= LIMIT_TOL and (s == 0.0 or v >= -LIMIT_TOL) for v, s in zip(viol, shift))
 
 
-def _lbfgsb(p: Problem, hz, delta0, kind, eps, maxiter, gtol):
+def _lbfgsb(p: Problem, hz, delta0, kind, eps, maxiter, gtol, warm=None):
     """L-BFGS-B on the normalised variables; the state limits by penalty continuation.
 
     The problem is first solved without the limits. If that optimum violates
@@ -336,7 +336,8 @@ def _lbfgsb(p: Problem, hz, delta0, kind, eps, maxiter, gtol):
     weight the violation left is of order 1/weight; shifting the penalised limit
     inwards by it (a global shift, the pitch limit being active on one glide)
     brings the optimum's largest |theta| onto the limit without the
-    ill-conditioning of ever larger weights.
+    ill-conditioning of ever larger weights. ``warm`` (the last stage of an earlier
+    record, e.g. the previous eps of the IAE) starts at its weight and shift.
     """
     from scipy.optimize import minimize
     from threadpoolctl import threadpool_limits
@@ -353,13 +354,21 @@ def _lbfgsb(p: Problem, hz, delta0, kind, eps, maxiter, gtol):
                             bounds=[(-1.0, 1.0)] * p.n_cells,
                             options={"maxiter": maxiter, "ftol": 1e-13, "gtol": gtol,
                                      "maxcor": 20})
-    res = solve(p.to_unit(delta0), 0.0, limits)
     record = []
+    first, shift = 0, [0.0, 0.0]
+    if warm and p.envelope.constrained:  # the limit was active: stay with its penalty
+        first, shift = PENALTY_MU.index(warm["mu"]) + 1, list(warm["shift"])
+        res = solve(p.to_unit(delta0), warm["mu"], [lim - s for lim, s in zip(limits, shift)])
+        record.append({"mu": warm["mu"], "shift": list(shift), "warm": True,
+                       "violation": [_finite(v) for v in
+                                     adjoint.violations(hz, p.to_delta(res.x), limits)],
+                       "status": int(res.status), "iterations": int(res.nit)})
+    else:
+        res = solve(p.to_unit(delta0), 0.0, limits)
     if p.envelope.constrained:
         viol = adjoint.violations(hz, p.to_delta(res.x), limits)
         nit, nfev = int(res.nit), int(res.nfev)
-        shift = [0.0, 0.0]
-        for i in range(len(PENALTY_MU) + PENALTY_SHIFTS):
+        for i in range(first, len(PENALTY_MU) + PENALTY_SHIFTS):
             if _within(viol, shift):
                 break
             mu = PENALTY_MU[min(i, len(PENALTY_MU) - 1)]
@@ -376,8 +385,9 @@ def _lbfgsb(p: Problem, hz, delta0, kind, eps, maxiter, gtol):
 
 
 def optimise(p: Problem, hz, kind: str, start: str, delta0, maxiter: int = 3000,
-             gtol: float = 1e-9, eps_schedule=IAE_EPS) -> Run:
-    """Minimise ``kind`` from ``delta0``; the IAE through its eps continuation."""
+             gtol: float = 1e-9, eps_schedule=IAE_EPS, warm=None) -> Run:
+    """Minimise ``kind`` from ``delta0``; the IAE through its eps continuation (each eps
+    warm-started from the last, with its penalty stage: ``warm``)."""
     t0 = time.perf_counter()
     if kind == "ise":
         res, delta, record = _lbfgsb(p, hz, delta0, "ise", 0.0, maxiter, gtol)
@@ -388,7 +398,8 @@ def optimise(p: Problem, hz, kind: str, start: str, delta0, maxiter: int = 3000,
                    time.perf_counter() - t0, penalty=record)
     stages, best, delta = [], None, np.asarray(delta0, dtype=float)
     for eps in eps_schedule:
-        res, delta, record = _lbfgsb(p, hz, delta, "iae", eps, maxiter, gtol)
+        res, delta, record = _lbfgsb(p, hz, delta, "iae", eps, maxiter, gtol, warm)
+        warm = record[-1] if record else warm
         true = adjoint.cost_and_gradient(hz, delta, "iae")[0]
         _, g = adjoint.cost_and_gradient(hz, delta, "iae", eps)
         pg = float(np.max(np.abs(projected_gradient(p, delta, g))))
@@ -584,8 +595,9 @@ def bound(p: Problem, costs=COSTS, starts=STARTS, extra_starts: dict | None = No
             first = best[cost]
             if progress:
                 progress(f"IAE from {first.start}: eps continuation")
+            last = first.stages[-1].get("penalty") if first.stages else None
             run = optimise(p, hz, cost, first.start, first.delta, maxiter, gtol,
-                           tuple(eps_schedule)[1:])
+                           tuple(eps_schedule)[1:], last[-1] if last else None)
             run.iterations += first.iterations
             run.evaluations += first.evaluations
             run.seconds += first.seconds
