@@ -103,11 +103,14 @@ def corner_rows(ctrl, overrides, spread):
         res = lanes(ROOT / "diagrams" / f"{ctrl}_dive_5m.yaml", vals, overrides)
         over = [M.overshoot(res.t, lane(res, "plant.z", i), float(lane(res, "ref.y", i)[-1]))
                 for i in range(len(corners))]
+        ise = [M.ise(res.t, M.tracking_error(lane(res, "ref.y", i), lane(res, "plant.z", i)))
+               for i in range(len(corners))]
         worst = int(np.nanargmax(over))
         sign = "".join("+" if v > 1 else "-" for v in corners[worst])
         out.append({"h": h, "diverged": int(np.sum(np.isfinite(res.diverged))),
                     "worst_overshoot": float(over[worst]), "corner": sign,
                     "over_10": int(np.sum(np.asarray(over) > 10.0)),
+                    "worst_ISE": float(np.nanmax(ise)), "mean_ISE": float(np.nanmean(ise)),
                     "worst_TV": max(M.total_variation(res.t, lane(res, "stern.y", i))
                                     for i in range(len(corners)))})
     return out
@@ -122,6 +125,7 @@ def disturbance_rows(ctrl, overrides):
         for i, d in enumerate((2.0, -2.0)):
             e = lane(res, "plant.z", i) - lane(res, "ref.y", i)
             out.append({"h": h, "d_q": d, "max_err_after_20s_mm": 1e3 * float(np.abs(e[late]).max()),
+                        "IAE": M.iae(res.t, e),
                         "final_err_mm": 1e3 * float(e[-1]),
                         "overshoot": M.overshoot(res.t, lane(res, "plant.z", i),
                                                  float(lane(res, "ref.y", i)[-1]))})
@@ -131,7 +135,7 @@ def disturbance_rows(ctrl, overrides):
 def moving_rows(ctrl, overrides):
     out = []
     for key in ("sine_slow", "sine_disturbed", "staircase"):
-        res = lanes(ROOT / "diagrams" / f"{ctrl}_{key}.yaml", {"ctrl.period": [0.01]}, overrides)
+        res = lanes(ROOT / "diagrams" / f"{ctrl}_{key}.yaml", {"plant.z0": [0.0]}, overrides)
         z, r = lane(res, "plant.z", 0), lane(res, "ref.y", 0)
         e = M.tracking_error(r, z)
         late = res.t >= res.t[-1] - 20.0
@@ -154,19 +158,23 @@ def table(rows, cols):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--set", action="append", default=[], help="override, e.g. ctrl.K_int=2")
+    ap.add_argument("--anfsmc-set", action="append", default=[],
+                    help="override for the ANFSMC diagrams only, e.g. ctrl.k_eq=0")
     ap.add_argument("--no-bound", action="store_true", help="no optimum (no ratios)")
     ap.add_argument("--only", default="steps,corners,disturbance,moving")
     ap.add_argument("--spread", type=float, default=0.3)
     ap.add_argument("--cache", default=str(ROOT / "results" / "envelope_bound"))
     args = ap.parse_args(argv)
     only = set(args.only.split(","))
+    sets = {"anfsmc": args.set + args.anfsmc_set, "fsmc": args.set}
     t0 = time.perf_counter()
-    print(f"overrides: {' '.join(args.set) or '(none)'}\n")
+    print(f"overrides: {' '.join(args.set) or '(none)'}; ANFSMC only: "
+          f"{' '.join(args.anfsmc_set) or '(none)'}\n")
     if "steps" in only:
         opt = {} if args.no_bound else {h: optimum(h, Path(args.cache)) for h in HEIGHTS}
         rows = []
         for ctrl in CTRLS:
-            for r in step_rows(ctrl, args.set):
+            for r in step_rows(ctrl, sets[ctrl]):
                 o = opt.get(r["h"])
                 if o:
                     r.update(ISE_opt=o["ISE"], IAE_opt=o["IAE"], ISE_ratio=r["ISE"] / o["ISE"],
@@ -176,17 +184,17 @@ def main(argv=None):
                            "IAE_ratio", "overshoot", "TV", "theta_max_deg", "opt_theta_deg"]))
         print()
     if "corners" in only:
-        rows = [{"ctrl": c, **r} for c in CTRLS for r in corner_rows(c, args.set, args.spread)]
+        rows = [{"ctrl": c, **r} for c in CTRLS for r in corner_rows(c, sets[c], args.spread)]
         print(table(rows, ["ctrl", "h", "diverged", "worst_overshoot", "corner", "over_10",
-                           "worst_TV"]))
+                           "worst_TV", "worst_ISE", "mean_ISE"]))
         print()
     if "disturbance" in only:
-        rows = [{"ctrl": c, **r} for c in CTRLS for r in disturbance_rows(c, args.set)]
+        rows = [{"ctrl": c, **r} for c in CTRLS for r in disturbance_rows(c, sets[c])]
         print(table(rows, ["ctrl", "h", "d_q", "max_err_after_20s_mm", "final_err_mm",
-                           "overshoot"]))
+                           "IAE", "overshoot"]))
         print()
     if "moving" in only:
-        rows = [{"ctrl": c, **r} for c in CTRLS for r in moving_rows(c, args.set)]
+        rows = [{"ctrl": c, **r} for c in CTRLS for r in moving_rows(c, sets[c])]
         print(table(rows, ["ctrl", "scenario", "ISE", "IAE", "TV", "rms_last20"]))
         print()
     print(f"took {time.perf_counter() - t0:.1f} s")

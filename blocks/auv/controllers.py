@@ -77,11 +77,11 @@ FF_SAT = 0.9
 _PAPER_SHARED = {"Kp": 1.0, "Ki": 7.5, "Kd": 9.375, "e_max": float("inf"), "a": 1.0, "d": 0.5,
                  "feedforward": False, "k1": 0.5, "p": 5.0, "theta_max": float("inf"),
                  "K_int": 0.0, "e_int": 0.05, "e_knee": float("inf")}
-_TUNED_SHARED = {"Kp": 12.923, "Ki": 27.184, "Kd": 14.263, "e_max": 1.8309,
+_TUNED_SHARED = {"Kp": 60.366, "Ki": 47.082, "Kd": 11.962, "e_max": float("inf"),
                  "a": 1.0, "d": 0.63632,
-                 "feedforward": True, "k1": 1.0512, "p": 1.3760, "reaching": "eq17",
-                 "k_f": 0.5, "theta_max": _envelope.THETA_MAX, "K_int": 3.0, "e_int": 0.01,
-                 "e_knee": float("inf")}
+                 "feedforward": True, "k1": 0.84802, "p": 1.6819, "reaching": "eq17",
+                 "k_f": 0.5, "theta_max": _envelope.THETA_MAX, "K_int": 15.0, "e_int": 0.01,
+                 "e_knee": 0.10706}
 PRESETS: dict[str, dict[str, dict]] = {
     "anfsmc": {
         "paper": {**_PAPER_SHARED, "reaching": "eq17", "k_f": 0.5, "adapt_law": "paper",
