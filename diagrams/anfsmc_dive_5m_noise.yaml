@@ -3,7 +3,7 @@ description: >
   ANFSMC, 5 m set-point dive with sampled Gaussian measurement noise on the depth fed to
   the controller (Fig. 10, Table 2 case II): std 0.1 m, a new sample every 0.1 s (a 10 Hz
   depth sensor), held between samples, seeded by simulation.seed. The plant's true depth
-  is plant.z; a depth observer (obs: complementary, tau = 5 s) fuses zmeas.y with
+  is plant.z; a depth observer (obs: complementary, tau = 30 s) fuses zmeas.y with
   -u0 sin(theta), and the controller sees obs.z_hat. Stern plane limited to +-25 deg. The pair
   anfsmc_dive_5m_noise.yaml / fsmc_dive_5m_noise.yaml differ only in this text and the
   ctrl block; `divesim compare` runs both.
@@ -14,7 +14,7 @@ blocks:
   dq:    {type: constant, value: 0.0}
   noise: {type: noise, mean: 0.0, std: 0.1, period: 0.1}
   zmeas: {type: sum, signs: "++"}          # measured depth = z + noise
-  obs:   {type: depth_observer, method: complementary, tau: 5.0}   # z_hat for the controller
+  obs:   {type: depth_observer, method: complementary, tau: 30.0}  # z_hat for the controller
   plant: {type: auv_plant, coefficients: printed}
 wires:
   - ref.y -> ctrl.z_d

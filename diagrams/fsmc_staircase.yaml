@@ -11,7 +11,7 @@ description: >
   `divesim compare` runs both.
 blocks:
   ref:   {type: staircase, times: [0, 20, 40, 60], values: [2, 5, 3, 6]}
-  shape: {type: reference_model, wn: 0.4, zeta: 1.0, rate_max: 1.06, accel_max: 0.12}
+  shape: {type: reference_model, wn: 0.6, zeta: 1.0, rate_max: 1.06, accel_max: 0.10}
   ctrl:  {type: fsmc, period: 0.01}
   stern: {type: saturation, lower: -25*deg, upper: 25*deg}
   dq:    {type: constant, value: 0.0}

@@ -96,7 +96,8 @@ def test_switching_term_drives_S_to_zero(z, th, q):
 @settings(max_examples=50, deadline=None)
 @given(z=st.floats(-6, 6), th=st.floats(-1.0, 1.0), q=st.floats(-0.5, 0.5))
 def test_fsmc_equivalent_control_zeroes_S_rate_on_nominal_plant(z, th, q):
-    blk = FSMC("c", e_max=math.inf, theta_max=math.inf)  # linear (limited: see e_max below)
+    blk = FSMC("c", e_max=math.inf, theta_max=math.inf, e_knee=math.inf,
+               K_int=0.0)  # linear, no integral (limited: see e_max below)
     u_eq = blk.output(0.0, (), (0.0, z, th, q, 0.0, 0.0))[2]
     assert _surface_rate(blk, 0.0, (z, th, q), u_eq) == pytest.approx(0.0, abs=1e-9)
 
@@ -343,11 +344,11 @@ def test_depth_error_limit_caps_S_and_u_eq_still_zeroes_its_rate(z, th, q, e_max
     if abs(abs(z) - e_max) < 1e-3:          # the kink itself: S' is one-sided there
         return
     for cls in (FSMC, ANFSMC):
-        blk = cls("c", e_max=e_max)
+        blk = cls("c", e_max=e_max, e_knee=math.inf, K_int=0.0)
         x0 = blk.discrete.initial if cls is ANFSMC else ()
         out = blk.output(0.0, x0, (0.0, z, th, q, 0.0, 0.0))
         assert out[1] == pytest.approx(_limited_surface(blk, (z, th, q)), abs=1e-12)
-    blk = FSMC("c", e_max=e_max)
+    blk = FSMC("c", e_max=e_max, e_knee=math.inf, K_int=0.0)
     u_eq = blk.output(0.0, (), (0.0, z, th, q, 0.0, 0.0))[2]
     f = plant_rhs((z, th, q), u_eq)
     h = 1e-6
@@ -359,12 +360,14 @@ def test_depth_error_limit_caps_S_and_u_eq_still_zeroes_its_rate(z, th, q, e_max
 def test_depth_error_limit_bounds_the_glide_pitch_of_a_deep_dive():
     """Far from the set point S = 0 means Ki theta + Kd q = -Kp e_max: the dive glides at
     theta = -Kp e_max / Ki (q = 0), so the largest |theta| of a 20 m dive is about that."""
-    blk = FSMC("c", e_max=1.0)
+    blk = FSMC("c", e_max=0.5)      # a glide below the envelope's pitch limit
     glide = blk.Kp * blk.e_max / blk.Ki
+    assert glide < blk.theta_max
     from tests.test_controllers_design import step_loop
     r = simulate(step_loop(blk, 20.0), t_end=15.0, dt=0.01)
     mid = (r.t > 5.0) & (r.t < 8.0)                      # on the surface, still far away
     assert np.all(np.abs(r["c.S"][mid]) < 0.05)
     assert np.allclose(-r["plant.theta"][mid], glide, rtol=0.02)
-    linear = simulate(step_loop(FSMC("c"), 20.0), t_end=15.0, dt=0.01)
+    linear = simulate(step_loop(FSMC("c", e_max=math.inf, theta_max=math.inf), 20.0),
+                      t_end=15.0, dt=0.01)
     assert np.abs(linear["plant.theta"]).max() > 1.5 * glide

@@ -155,7 +155,8 @@ def test_tracking_law_never_shrinks_the_surface_and_freezes_outside_the_layer():
 
 
 def test_network_does_not_learn_inside_the_dead_zone():
-    blk = ANFSMC("c", preset="tuned", nn_inputs="e_edot", dead_zone=0.2)
+    blk = ANFSMC("c", preset="tuned", nn_inputs="e_edot", dead_zone=0.2, e_knee=float("inf"),
+                 K_int=0.0)   # a linear depth term, so that z below gives S exactly
     x = blk.discrete.initial
     w = slice(6, None)
     theta = 0.01

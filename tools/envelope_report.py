@@ -11,7 +11,8 @@ about 1e-4) and prints markdown tables (docs/reproduction.md, "The envelope"):
 * the 32 corners of the five plant factors at 1 -+ spread (0.3) on the 2 m and 5 m
   steps: diverged runs and the worst overshoot;
 * a constant d_q = +-2 N m on the 2 m and 5 m steps: the largest |z - z_d| after 20 s;
-* the moving references (slow and disturbed sinusoid, staircase): whole-run ISE, IAE
+* the moving references (slow and disturbed sinusoid, staircase) and the noisy 5 m dive:
+  whole-run ISE, IAE
   and TV, and the RMS error over the last 20 s.
 
 Usage: python tools/envelope_report.py [--set ctrl.K=V ...] [--no-bound] [--only KIND]
@@ -134,7 +135,7 @@ def disturbance_rows(ctrl, overrides):
 
 def moving_rows(ctrl, overrides):
     out = []
-    for key in ("sine_slow", "sine_disturbed", "staircase"):
+    for key in ("sine_slow", "sine_disturbed", "staircase", "dive_5m_noise"):
         res = lanes(ROOT / "diagrams" / f"{ctrl}_{key}.yaml", {"plant.z0": [0.0]}, overrides)
         z, r = lane(res, "plant.z", 0), lane(res, "ref.y", 0)
         e = M.tracking_error(r, z)
@@ -163,6 +164,8 @@ def main(argv=None):
     ap.add_argument("--no-bound", action="store_true", help="no optimum (no ratios)")
     ap.add_argument("--only", default="steps,corners,disturbance,moving")
     ap.add_argument("--spread", type=float, default=0.3)
+    ap.add_argument("--bound-heights", default=",".join(f"{h:g}" for h in HEIGHTS),
+                    help="the steps whose optimum is computed (or read from --cache)")
     ap.add_argument("--cache", default=str(ROOT / "results" / "envelope_bound"))
     args = ap.parse_args(argv)
     only = set(args.only.split(","))
@@ -171,7 +174,8 @@ def main(argv=None):
     print(f"overrides: {' '.join(args.set) or '(none)'}; ANFSMC only: "
           f"{' '.join(args.anfsmc_set) or '(none)'}\n")
     if "steps" in only:
-        opt = {} if args.no_bound else {h: optimum(h, Path(args.cache)) for h in HEIGHTS}
+        chosen = [float(v) for v in args.bound_heights.split(",") if v.strip()]
+        opt = {} if args.no_bound else {h: optimum(h, Path(args.cache)) for h in chosen}
         rows = []
         for ctrl in CTRLS:
             for r in step_rows(ctrl, sets[ctrl]):
