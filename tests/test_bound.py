@@ -350,3 +350,22 @@ def test_adjoint_gradient_with_the_state_penalty_matches_finite_differences():
                     - A.cost_and_gradient(hz, delta - 1e-6 * e, "ise", 0.0, lim, 50.0)[0])
                    / 2e-6 for e in np.eye(n)])
     assert np.allclose(g, fd, rtol=1e-5, atol=1e-8 * np.abs(fd).max())
+
+
+def test_cli_theta_max_limits_the_pitch_and_records_the_envelope(cli, repo, tmp_path):
+    """--theta-max 20 on a 2 m step (whose optimum pitches to about 38 deg): the optimum's
+    largest pitch is 20 deg to LIMIT_TOL, and the JSON names the envelope."""
+    code, out, err = cli("bound", repo / "diagrams" / "fsmc_dive_2m.yaml",
+                         "--set", "simulation.t_end=8", "--set", "simulation.dt=0.01",
+                         "--cell", "0.2", "--substeps", "2", "--cost", "ise",
+                         "--starts", "bangbang", "--theta-max", "20", "--out", tmp_path)
+    assert code == 0, err
+    summary = json.loads((tmp_path / "fsmc_dive_2m_bound.json").read_text())
+    env = summary["envelope"]
+    assert env["theta_max_rad"] == pytest.approx(20 * DEG) and env["q_max_rad_s"] is None
+    ise = summary["costs"]["ise"]
+    assert abs(ise["max_abs_theta"] - 20 * DEG) <= B.LIMIT_TOL and ise["penalty"]
+    assert "|theta| <= 20 deg" in out and "penalty continuation" in out
+    code, _, err = cli("bound", repo / "diagrams" / "fsmc_dive_2m.yaml", "--theta-max", "-3",
+                       "--out", tmp_path / "x")
+    assert code == 2 and "--theta-max" in err and "must be > 0 deg" in err
