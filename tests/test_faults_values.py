@@ -65,8 +65,10 @@ def test_every_numeric_parameter_rejects_nan_and_inf_unless_declared():
 def test_the_bounds_that_may_be_absent_are_the_limits():
     declared = sorted(f"{t}.{k}" for t, cls in REGISTRY.items()
                       for k, spec in cls.params.items() if spec.allow_inf)
-    # e_max: the depth-error limit of the sliding surface (inf: the paper's linear surface)
-    assert declared == ["anfsmc.e_max", "anfsmc.phi", "fsmc.e_max",
+    # e_max: the depth-error limit of the sliding surface (inf: the paper's linear surface);
+    # e_knee, theta_max: the braking curve's knee and the glide-pitch limit (inf: none)
+    assert declared == ["anfsmc.e_knee", "anfsmc.e_max", "anfsmc.phi", "anfsmc.theta_max",
+                        "fsmc.e_knee", "fsmc.e_max", "fsmc.theta_max",
                         "rate_limiter.falling", "rate_limiter.rising",
                         "reference_model.accel_max", "reference_model.rate_max",
                         "saturation.lower", "saturation.upper"]
