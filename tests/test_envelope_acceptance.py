@@ -64,3 +64,18 @@ def test_the_32_corners_at_30_percent_do_not_diverge_or_overshoot_10_percent(rep
         assert not np.any(np.isfinite(res.diverged)), h
         worst = max(overshoot_pct(res["plant.z"][i], h) for i in range(n))
         assert worst <= 10.0, (h, worst)
+
+
+def test_every_shipped_stern_plane_limit_is_the_envelopes(repo):
+    """blocks/auv/envelope.py states the stern-plane limit once; every shipped dive
+    diagram's saturation feeding plant.delta holds the same figure (25 deg)."""
+    from blocks.auv.bound import problem_from_file
+    files = sorted((repo / "diagrams").glob("*_dive_*.yaml")) + sorted(
+        (repo / "diagrams" / "envelope").glob("*.yaml")) + sorted(
+        (repo / "diagrams" / "paper").glob("*_dive_*.yaml"))
+    files = [f for f in files if "fmu" not in f.name and "sub" not in f.name]
+    assert len(files) > 20
+    for f in files:
+        p = problem_from_file(load(f), cell=0.02, reference="ref.y")
+        assert p.lower == pytest.approx(-envelope.DELTA_MAX, abs=1e-15), f.name
+        assert p.upper == pytest.approx(envelope.DELTA_MAX, abs=1e-15), f.name
