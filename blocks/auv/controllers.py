@@ -51,6 +51,13 @@ Reference feed-forward (``feedforward: true``): with the optional inputs
 rate are ``theta_d = -asin(sat(z_d_dot/u0))`` and
 ``q_d = -z_d_ddot/(u0 cos theta_d)`` (0 while the ratio is saturated), and
 ``S = Kp (z - z_d) - Ki (theta - theta_d) - Kd (q - q_d)``.
+
+Across the envelope (docs/controllers.md, "Beyond the paper"): the depth term is
+``Kp sat(g(e), e_limit)`` with the braking curve ``g(e) = 2 e / (1 + sqrt(1 + 2 |e| /
+e_knee))`` (``g(e) = e`` while ``e_knee`` is inf) and ``e_limit = min(e_max, Ki theta_max /
+Kp)``, so that the glide far from the set point stays within the pitch limit
+``theta_max``; ``K_int > 0`` adds ``K_int xi`` to S, ``xi' = e`` only while ``|e| < e_int``
+and ``|u| < u_max`` (conditional integration, the anti-windup).
 """
 from __future__ import annotations
 
