@@ -241,14 +241,21 @@ class _SlidingBase(Block):
         return s, e, e_dot, theta_d, q_d
 
     def _setup_limits(self):
-        """The depth-error limit with the glide-pitch limit, and the integral's switch."""
-        lim = self.e_max
-        if not (isinstance(self.theta_max, float) and np.isinf(self.theta_max)):
-            glide = self.Ki * self.theta_max / self.Kp
-            lim = min(lim, glide) if all(isinstance(v, float) for v in (lim, glide)) \
-                else np.minimum(lim, glide)
-        self.e_limit = lim
+        """The integral's switch (a Python branch on a parameter only)."""
         self._integral = not (isinstance(self.K_int, float) and self.K_int == 0.0)
+
+    @property
+    def e_limit(self):
+        """The depth-error limit ``min(e_max, Ki theta_max / Kp)``, computed where it is
+        used (not in setup, so that Kp and Ki stay parameters of an exported FMU)."""
+        if isinstance(self.theta_max, float) and np.isinf(self.theta_max):
+            return self.e_max
+        glide = self.Ki * self.theta_max / self.Kp
+        if isinstance(self.e_max, float) and np.isinf(self.e_max):
+            return glide
+        if isinstance(glide, float) and isinstance(self.e_max, float):
+            return min(self.e_max, glide)
+        return self.ops.clip(glide, 0.0 * glide, self.e_max)
 
     def _integral_gate(self, e, u_cmd=None):
         """1 where the integral runs: |e| < e_int (and |u| < u_max, anti-windup)."""
