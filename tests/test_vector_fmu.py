@@ -41,3 +41,36 @@ def test_vector_ports_export_as_structured_scalar_variables(tmp_path: Path):
     np.testing.assert_allclose(r["plant.y[3]"], x1 + x2, atol=1e-8)
     np.testing.assert_allclose(r["K.y[1]"], 2 * x1 + x1 + x2, atol=1e-8)
     np.testing.assert_allclose(r["K.y[2]"], 3 * x2, atol=1e-8)
+
+
+ROUTING = """
+name: routing
+blocks:
+  a: {type: sine, amplitude: 2.0, frequency: 0.4}
+  b: {type: constant, value: [1.5, -0.5]}
+  m: {type: mux, n: 2}
+  sel: {type: selector, indices: [3, 1, 3]}
+  dm: {type: demux, widths: [2, 1]}
+wires:
+  - a.y -> m.u1
+  - b.y -> m.u2
+  - m.y -> sel.u
+  - sel.y -> dm.u
+simulation: {t_end: 2.0, dt: 0.01, solver: rk4}
+"""
+
+
+def test_mux_selector_demux_export_to_a_valid_fmu(tmp_path: Path):
+    (tmp_path / "routing.yaml").write_text(ROUTING)
+    df = load(tmp_path / "routing.yaml", check_wiring=False)
+    fmu = export_fmu(df, tmp_path, outputs=["m.y", "dm.y1", "dm.y2"])
+    assert validate_fmu(str(fmu)) == []
+    r = simulate_fmu(str(fmu), stop_time=2.0, output_interval=0.01)
+    a = 2.0 * np.sin(2 * np.pi * 0.4 * r["time"])
+    np.testing.assert_allclose(r["m.y[1]"], a, atol=1e-12)
+    np.testing.assert_array_equal(r["m.y[2]"], 1.5)
+    np.testing.assert_array_equal(r["m.y[3]"], -0.5)
+    # sel.y = (m3, m1, m3) -> dm.y1 = (m3, m1), dm.y2 = m3
+    np.testing.assert_array_equal(r["dm.y1[1]"], -0.5)
+    np.testing.assert_allclose(r["dm.y1[2]"], a, atol=1e-12)
+    np.testing.assert_array_equal(r["dm.y2"], -0.5)
