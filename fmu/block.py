@@ -581,6 +581,12 @@ class FmuBlock(Block):
         self._next_event[lane] = t_next
         self._at = None  # the event may have changed what the FMU computes
 
+    def c_extern(self):
+        """C backend: the Co-Simulation step as C called from the generated loop
+        (:mod:`fmu.c_driver`), or why not (then the loop calls the block back)."""
+        from .c_driver import cs_extern
+        return cs_extern(self)
+
     def missing_port_hint(self, kind: str, port: str) -> str | None:
         """Why a wire to ``port`` finds no port (a String or Binary variable), or None."""
         return self._unported.get((kind, port))

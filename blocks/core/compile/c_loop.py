@@ -35,7 +35,7 @@ import gc
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 
-from . import c_split
+from . import c_extern, c_split
 from .c_emit import PRELUDE, CEmitter, literal
 from .loop_spec import LoopSpec, finite_sum, stage_blocks
 from .run_params import run_time_params
@@ -59,6 +59,7 @@ class Generated:
     params: dict[int, dict[str, str]] = field(default_factory=dict)  # run-time parameters used
     # (block, attribute) of each P[j]; attribute None: not read (the block's values folded)
     run_params: list[tuple[int, str | None]] = field(default_factory=list)
+    externs: list[int] = field(default_factory=list)  # blocks with a C update (EXF[i], EXC[i])
 
 
 def _trace(b, call, bound, *args, tk=None):
@@ -78,10 +79,12 @@ class _Untraceable(Exception):
 #: in the same file, leaves them out)
 RUN_TYPES = """typedef int (*dv_cb)(int64_t b, int64_t kind, double t, const double *x, \
 const double *u, double *out);
+typedef int (*dv_ext)(void *ctx, int64_t lane, double t, const double *u, double *y);
 typedef struct dv_args {
   int64_t lanes; double *X; double *D; double *Lh; double *LOG; int64_t rows;
   const double *const *T; const int64_t *TN; const double *LC; int64_t *KBAD; dv_cb cb;
   const double *U; double *Y; int64_t klast; const double *P;
+  const dv_ext *EXF; void *const *EXC;
 } dv_args;
 """
 #: ``dv_args``' members, unpacked into locals of the same names at the top of ``dv_run``
@@ -90,7 +93,7 @@ _ARGS = ("const int64_t lanes = a->lanes; double *X = a->X; double *D = a->D; "
          "const double *const *T = a->T; const int64_t *TN = a->TN; const double *LC = a->LC; "
          "int64_t *KBAD = a->KBAD; dv_cb cb = a->cb;\n  "
          "const double *U = a->U; double *Y = a->Y; const int64_t klast = a->klast; "
-         "const double *P = a->P;")
+         "const double *P = a->P; const dv_ext *EXF = a->EXF; void *const *EXC = a->EXC;")
 
 
 def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
@@ -122,10 +125,13 @@ def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
     inputs = inputs or {}
     params = dict(params or {})
     notes: list[str] = []
-    python_only = _python_only(schedule, spec.lanes, inputs)
+    externs: dict[int, c_extern.CExtern] = {}
+    python_only = _python_only(schedule, spec.lanes, inputs,
+                               None if refuse_python_only or inputs else externs)
     order: list[tuple[int, str]] = []
     if run_params:
-        skip = set(python_only) | set(params) | {schedule.producer(j)[0] for j in inputs}
+        skip = (set(python_only) | set(params) | set(externs)
+                | {schedule.producer(j)[0] for j in inputs})
         extra, order = run_time_params(schedule.blocks, skip, spec.lanes)
         quiet = set(extra)
         params.update(extra)
@@ -143,7 +149,7 @@ def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
     while True:
         try:
             with _no_gc():  # a large graph is many small objects: no cycles to collect
-                gen = _generate(spec, python_only, ports, params)
+                gen = _generate(spec, python_only, ports, params, list(externs))
             gen.notes += notes
             gen.params = params
             # a block whose values were folded after all keeps its places in P, unread
@@ -166,13 +172,18 @@ def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
             python_only[exc.b] = exc.why
 
 
-def _python_only(schedule, lanes, inputs) -> dict[int, str]:
-    """The blocks whose code does not trace alone, and why (an input's feeder is not traced)."""
+def _python_only(schedule, lanes, inputs, externs: dict | None) -> dict[int, str]:
+    """The blocks whose code does not trace alone, and why (an input's feeder is not traced);
+    the blocks with a C update of their own go into ``externs`` (None: none are wanted)."""
     probe = Graph(lanes)
     feeders = {schedule.producer(j)[0] for j in inputs}
     python_only: dict[int, str] = {}
     for b, blk in enumerate(schedule.blocks):
-        why = None if b in feeders else trace_block(blk, probe)
+        ext = None if externs is None or b in feeders else c_extern.extern_of(blk)
+        if isinstance(ext, c_extern.CExtern):
+            externs[b] = ext
+            continue
+        why = ext if ext is not None else None if b in feeders else trace_block(blk, probe)
         if why is not None:
             python_only[b] = why
     return python_only
@@ -198,17 +209,19 @@ def _no_gc():
             gc.enable()
 
 
-def _generate(spec: LoopSpec, python_only, ports: _Ports, params) -> Generated:
+def _generate(spec: LoopSpec, python_only, ports: _Ports, params, externs) -> Generated:
     blocks = spec.schedule.blocks
     g = Graph(spec.lanes)
     feeders = {spec.schedule.producer(j)[0] for j in ports.inputs}
     bound = {b: BoundTrace(blocks[b]) for b in range(len(blocks))
-             if b not in python_only and b not in feeders}
+             if b not in python_only and b not in feeders and b not in externs}
     for b, attrs in params.items():  # after BoundTrace saved them: restored after
         for attr, c in (attrs.items() if b in bound else ()):
             setattr(blocks[b], attr, g.leaf(c))
     try:
-        return _CLoopWriter(spec, g, python_only, bound, ports).write()
+        gen = _CLoopWriter(spec, g, python_only, bound, ports, externs).write()
+        gen.externs = externs
+        return gen
     finally:
         for bt in bound.values():
             bt.restore()
@@ -217,8 +230,9 @@ def _generate(spec: LoopSpec, python_only, ports: _Ports, params) -> Generated:
 class _CLoopWriter:
     """The C of one loop, traced block by block into ``self.em`` (see :func:`generate`)."""
 
-    def __init__(self, spec: LoopSpec, g: Graph, python_only, bound, ports: _Ports):
+    def __init__(self, spec: LoopSpec, g: Graph, python_only, bound, ports: _Ports, externs):
         self.spec, self.g, self.ports = spec, g, ports
+        self.externs = {b: i for i, b in enumerate(externs)}
         self.python_only, self.bound = python_only, bound
         self.s = s = spec.schedule
         self.blocks = blocks = s.blocks
@@ -287,6 +301,8 @@ class _CLoopWriter:
             return [self.fed[b]]
         if b in self.python_only:
             return [self.g.leaf(c) for c in self.callback(b, 0, tvar, xs)]
+        if b in self.externs:  # outputs are the discrete state (c_extern)
+            return list(self.d_tuple[b])
         x = self.d_tuple[b] if blk.is_discrete else self.states(b, xs)
         nodes = _trace(b, "output", self.bound[b], tnode, x, self.inputs(b), tk=self.t_major)
         self.check_poison(b, nodes)
@@ -379,6 +395,14 @@ class _CLoopWriter:
             self._at_hit(b, always="{")
             if b in self.python_only:
                 self.callback(b, 2, "t", self.x_leaf)
+            elif b in self.externs:
+                lines, cs = c_extern.call_lines(self.externs[b], [em.expr(n) for n in
+                                                                  self.inputs(b)],
+                                                len(self.d_var[b]))
+                for line in lines:
+                    em.line(line)
+                for v, c in zip(self.d_var[b], cs):
+                    em.line(f"{v} = {c};")
             else:
                 new = _trace(b, "update", self.bound[b], self.t_major, self.d_tuple[b],
                              self.inputs(b))
@@ -441,7 +465,8 @@ class _CLoopWriter:
         """``dv_run``: per-variant loads and stores around the step loop (a large step in
         parts: :mod:`blocks.core.compile.c_split`)."""
         nx = self.nx
-        plain = not self.python_only and self.ports == _Ports({}, [], "(double)k * H", None)
+        plain = (not self.python_only and not self.externs
+                 and self.ports == _Ports({}, [], "(double)k * H", None))
         if self.spec.batch and plain and c_split.vector_libm():
             return c_split.lane_kernel(
                 [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
@@ -454,7 +479,7 @@ class _CLoopWriter:
              "  " + _ARGS,
              f"  const double H = {literal(self.spec.dt)};",
              "  (void)X; (void)D; (void)Lh; (void)T; (void)TN; (void)LC; (void)KBAD; (void)cb; "
-             "(void)rows; (void)LOG; (void)U; (void)Y; (void)P;",
+             "(void)rows; (void)LOG; (void)U; (void)Y; (void)P; (void)EXF; (void)EXC;",
              *self.em.hoisted,
              "  for (int64_t lane = 0; lane < lanes; lane++) {"]
         L += [f"    double x{n} = X[lane * {nx} + {n}];" for n in range(nx)]

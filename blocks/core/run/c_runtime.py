@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from ..compile import c_loop as cgen, run_params as cparams
+from ..compile import c_extern, c_loop as cgen, run_params as cparams
 
 __all__ = ["CHUNK", "CALLBACK", "RunArgs", "CRun", "Prepared"]
 
@@ -32,7 +32,8 @@ class RunArgs(ctypes.Structure):
                 ("Lh", ctypes.c_void_p), ("LOG", ctypes.c_void_p), ("rows", ctypes.c_int64),
                 ("T", ctypes.c_void_p), ("TN", ctypes.c_void_p), ("LC", ctypes.c_void_p),
                 ("KBAD", ctypes.c_void_p), ("cb", CALLBACK), ("U", ctypes.c_void_p),
-                ("Y", ctypes.c_void_p), ("klast", ctypes.c_int64), ("P", ctypes.c_void_p)]
+                ("Y", ctypes.c_void_p), ("klast", ctypes.c_int64), ("P", ctypes.c_void_p),
+                ("EXF", ctypes.c_void_p), ("EXC", ctypes.c_void_p)]
 
 
 _ARGS = [ctypes.c_int64, ctypes.c_int64, ctypes.POINTER(RunArgs)]
@@ -101,11 +102,24 @@ class CRun:
         self.P = cparams.values_of(blocks, gen.run_params)  # this run's parameter values
         self.error = None
         self.cb = CALLBACK(self._callback)
+        self.externs = [self._extern(blocks[b]) for b in gen.externs]  # their C updates
+        n_ext = max(1, len(self.externs))
+        self.EXF = (ctypes.c_void_p * n_ext)(*[e.fn for e in self.externs])
+        self.EXC = (ctypes.c_void_p * n_ext)(*[e.ctx for e in self.externs])
         self.args = RunArgs(lanes=lanes, X=_ptr(self.X), D=_ptr(self.D), Lh=_ptr(self.L),
                             LOG=_ptr(self.log), rows=self.rows,
                             T=ctypes.cast(self.T, ctypes.c_void_p), TN=_ptr(self.TN),
                             LC=_ptr(self.LC), KBAD=_ptr(self.KBAD), cb=self.cb,
-                            klast=sim.n_steps, P=_ptr(self.P))
+                            klast=sim.n_steps, P=_ptr(self.P),
+                            EXF=ctypes.cast(self.EXF, ctypes.c_void_p),
+                            EXC=ctypes.cast(self.EXC, ctypes.c_void_p))
+
+    @staticmethod
+    def _extern(blk) -> c_extern.CExtern:
+        ext = c_extern.extern_of(blk)
+        if not isinstance(ext, c_extern.CExtern):  # it had one when the loop was traced
+            raise RuntimeError(f"block '{blk.name}' no longer offers its C update ({ext})")
+        return ext
 
     def _callback(self, b, kind, t, xp, up, outp):
         try:
@@ -148,6 +162,12 @@ class CRun:
             raise err
         if k == -3:
             raise MemoryError("the C loop could not allocate its work array")
+        if k == -4:  # a block's own C update failed: it says how
+            for ext in self.externs:
+                err = ext.error()
+                if err is not None:
+                    raise err
+            raise RuntimeError("a block's C update failed without saying why")
         return int(k)
 
 

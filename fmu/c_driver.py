@@ -1,0 +1,167 @@
+"""The ``fmu`` block's Co-Simulation step as C, for the C backend.
+
+On the C backend the generated loop calls a block's own C update where it
+has one (:mod:`blocks.core.compile.c_extern`). For an FMU in Co-Simulation
+that update is :data:`SOURCE`'s ``dv_fmu_cs_update``: per sample hit and
+variant it sets the inputs (only when they changed, as the Python path
+does), calls ``doStep(t, step)`` and reads the outputs into the block's
+discrete state, through the FMU's own ``fmi2SetReal``/``fmi2DoStep``/
+``fmi2GetReal`` (FMI 3.0: ``fmi3SetFloat64``/``fmi3DoStep``/``fmi3GetFloat64``).
+
+Python keeps everything else: it loads the binary (fmpy), instantiates one
+instance per variant, sets the start values and initializes them in
+``FmuBlock.initialize`` exactly as on the Python backend, then passes the
+instances' pointers and the C functions' addresses to the loop in a
+:class:`_Context`; after the run it frees them as before. So the two
+backends call the FMU with the same values in the same order and give the
+same bits.
+
+Only FMUs whose ports are all Real (FMI 3.0: Float64) are driven from C; an
+FMU with Integer or Boolean ports, one in Model Exchange, or any FMU when
+``DIVESIM_FMU_C=0`` is called back in Python (the C backend says so once).
+"""
+from __future__ import annotations
+
+import ctypes
+import os
+
+__all__ = ["SOURCE", "cs_extern"]
+
+SOURCE = r"""/* divesim: an FMU's Co-Simulation step driven from the C backend's loop */
+#include <stdint.h>
+#include <stddef.h>
+#include <stdbool.h>
+
+typedef int (*set2_t)(void *, const uint32_t *, size_t, const double *);
+typedef int (*get2_t)(void *, const uint32_t *, size_t, double *);
+typedef int (*step2_t)(void *, double, double, int);
+typedef int (*set3_t)(void *, const uint32_t *, size_t, const double *, size_t);
+typedef int (*get3_t)(void *, const uint32_t *, size_t, double *, size_t);
+typedef int (*step3_t)(void *, double, double, bool, bool *, bool *, bool *, double *);
+typedef void (*any_t)(void);
+
+typedef struct {
+  int64_t v3, n_in, n_out;
+  any_t set, get, step;
+  void *const *comp;                 /* one instance per variant */
+  const uint32_t *vr_in, *vr_out;
+  double h;
+  double *u_last;                    /* n_in per variant: the inputs last set */
+  int64_t *fresh;                    /* per variant: set the inputs at the next step */
+  int64_t bad_lane, bad_what, bad_status;  /* what: 1 set, 2 doStep, 3 terminate, 4 get */
+  double bad_t;
+} dv_fmu_cs;
+
+static int dv_fail(dv_fmu_cs *c, int64_t lane, int64_t what, int status, double t) {
+  c->bad_lane = lane; c->bad_what = what; c->bad_status = status; c->bad_t = t;
+  c->fresh[lane] = 1;
+  return 1;
+}
+
+int dv_fmu_cs_update(void *ctx, int64_t lane, double t, const double *u, double *y) {
+  dv_fmu_cs *c = (dv_fmu_cs *)ctx;
+  void *comp = c->comp[lane];
+  const size_t ni = (size_t)c->n_in, no = (size_t)c->n_out;
+  int s;
+  if (ni) {
+    double *last = c->u_last + (size_t)lane * ni;
+    int changed = c->fresh[lane] != 0;
+    for (size_t i = 0; i < ni && !changed; i++) changed = u[i] != last[i];
+    if (changed) {
+      s = c->v3 ? ((set3_t)c->set)(comp, c->vr_in, ni, u, ni)
+                : ((set2_t)c->set)(comp, c->vr_in, ni, u);
+      if (s > 1) return dv_fail(c, lane, 1, s, t);
+      for (size_t i = 0; i < ni; i++) last[i] = u[i];
+      c->fresh[lane] = 0;
+    }
+  }
+  if (c->v3) {
+    bool event = false, stop = false, early = false;
+    double reached = t;
+    s = ((step3_t)c->step)(comp, t, c->h, true, &event, &stop, &early, &reached);
+    if (s > 1) return dv_fail(c, lane, 2, s, t);
+    if (stop) return dv_fail(c, lane, 3, s, t);
+    s = ((get3_t)c->get)(comp, c->vr_out, no, y, no);
+  } else {
+    s = ((step2_t)c->step)(comp, t, c->h, 1);
+    if (s > 1) return dv_fail(c, lane, 2, s, t);
+    s = ((get2_t)c->get)(comp, c->vr_out, no, y);
+  }
+  if (s > 1) return dv_fail(c, lane, 4, s, t);
+  return 0;
+}
+"""
+
+
+class _Context(ctypes.Structure):
+    """``dv_fmu_cs`` of :data:`SOURCE`."""
+    _fields_ = [("v3", ctypes.c_int64), ("n_in", ctypes.c_int64), ("n_out", ctypes.c_int64),
+                ("set", ctypes.c_void_p), ("get", ctypes.c_void_p), ("step", ctypes.c_void_p),
+                ("comp", ctypes.c_void_p), ("vr_in", ctypes.c_void_p),
+                ("vr_out", ctypes.c_void_p), ("h", ctypes.c_double),
+                ("u_last", ctypes.c_void_p), ("fresh", ctypes.c_void_p),
+                ("bad_lane", ctypes.c_int64), ("bad_what", ctypes.c_int64),
+                ("bad_status", ctypes.c_int64), ("bad_t", ctypes.c_double)]
+
+
+def _why_not(block) -> str | None:
+    """Why ``block`` cannot run its step from C (None: it can)."""
+    if os.environ.get("DIVESIM_FMU_C", "1") == "0":
+        return "DIVESIM_FMU_C=0 asks for the Python callback"
+    if block._interface != "co-simulation":
+        return "a Model Exchange FMU: its calls within the solver's stages are made in Python"
+    for ch in block._in_channels + block._out_channels:
+        if ch.kind != "real" or ch.ctype is not ctypes.c_double:
+            return (f"its {ch.suffix} ports are passed by Python; only Real (Float64) ports "
+                    "are passed from C")
+    if len(block._in_channels) > 1 or len(block._out_channels) != 1:
+        return "its ports are not one Real channel each way"
+    return None
+
+
+def cs_extern(block):
+    """The block's :class:`~blocks.core.compile.c_extern.CExtern` for the instances of its
+    last ``initialize``, or why it has none (a string)."""
+    from blocks.core.compile import c_compiler
+    from blocks.core.compile.c_extern import CExtern
+
+    why = _why_not(block)
+    if why is not None:
+        return why
+    hot = block._hot
+    cached = getattr(block, "_c_driver", None)
+    if cached is not None and cached[0] is hot:
+        return cached[1]
+    lib, _ = c_compiler.load(SOURCE)
+    fn = ctypes.cast(lib.dv_fmu_cs_update, ctypes.c_void_p).value
+    lanes = len(hot)
+    dll = hot[0].fmu.dll
+    pre, kind = ("fmi3", "Float64") if block._v3 else ("fmi2", "Real")
+    address = [ctypes.cast(getattr(dll, f"{pre}{what}"), ctypes.c_void_p).value
+               for what in (f"Set{kind}", f"Get{kind}", "DoStep")]
+    comps = (ctypes.c_void_p * lanes)(*[inst.comp for inst in hot])
+    n_in = block._n_in
+    vr_in = block._in_channels[0].vrs if n_in else (ctypes.c_uint32 * 1)()
+    vr_out = block._out_channels[0].vrs
+    u_last = (ctypes.c_double * max(1, lanes * n_in))()
+    fresh = (ctypes.c_int64 * lanes)(*([1] * lanes))
+    ctx = _Context(v3=int(block._v3), n_in=n_in, n_out=block._n_out, set=address[0],
+                   get=address[1], step=address[2], comp=ctypes.addressof(comps),
+                   vr_in=ctypes.addressof(vr_in), vr_out=ctypes.addressof(vr_out),
+                   h=block._H, u_last=ctypes.addressof(u_last), fresh=ctypes.addressof(fresh),
+                   bad_lane=-1)
+
+    def error():
+        if ctx.bad_lane < 0:
+            return None
+        pre = "fmi3" if block._v3 else "fmi2"
+        what = {1: f"{pre}Set{kind}", 2: "doStep",
+                3: "doStep (the FMU asked to terminate)", 4: f"{pre}Get{kind}"}[ctx.bad_what]
+        lane = None if lanes == 1 else int(ctx.bad_lane)
+        t = ctx.bad_t
+        ctx.bad_lane = -1
+        return block._step_error(t, what, lane)
+
+    ext = CExtern(fn, ctypes.addressof(ctx), error, keep=(lib, ctx, comps, vr_in, u_last, fresh))
+    block._c_driver = (hot, ext)
+    return ext
