@@ -93,6 +93,9 @@ int dv_fmu_cs_update(void *ctx, int64_t lane, double t, const double *u, double 
 """
 
 
+_LIB: list = []
+
+
 class _Context(ctypes.Structure):
     """``dv_fmu_cs`` of :data:`SOURCE`."""
     _fields_ = [("v3", ctypes.c_int64), ("n_in", ctypes.c_int64), ("n_out", ctypes.c_int64),
@@ -132,7 +135,9 @@ def cs_extern(block):
     cached = getattr(block, "_c_driver", None)
     if cached is not None and cached[0] is hot:
         return cached[1]
-    lib, _ = c_compiler.load(SOURCE)
+    if not _LIB:  # compiled once per machine (divesim's C cache), loaded once per process
+        _LIB.append(c_compiler.load(SOURCE)[0])
+    lib = _LIB[0]
     fn = ctypes.cast(lib.dv_fmu_cs_update, ctypes.c_void_p).value
     lanes = len(hot)
     dll = hot[0].fmu.dll

@@ -61,10 +61,13 @@ def test_every_shipped_diagram_agrees_with_the_python_backend(path):
     assert_agree(a, b)
 
 
-def test_fmu_plant_runs_through_the_callback(tmp_path):
+def test_fmu_plant_runs_through_the_callback(tmp_path, monkeypatch):
+    """The fallback for FMUs the C cannot drive (here forced; tests/test_fmu_cbackend.py
+    has the FMU stepped from C)."""
     from blocks.auv import plant_fmu
     fmu = plant_fmu.build_fmu(tmp_path)
     df = load(REPO / "diagrams" / "anfsmc_dive_5m_fmu.yaml", [f"plant.path={fmu}"])
+    monkeypatch.setenv("DIVESIM_FMU_C", "0")
     a, b = both(df.diagram, df.simulation["dt"], 2.0, seed=0, python_only=["plant"])
     assert_agree(a, b)
 

@@ -40,9 +40,12 @@ class CExtern:
 def extern_of(block) -> CExtern | str | None:
     """The block's :class:`CExtern`, why it has none (a string), or None (no such method)."""
     method = getattr(block, "c_extern", None)
-    if method is None or not block.is_discrete:
+    if method is None:
         return None
-    return method()
+    ext = method()
+    if isinstance(ext, CExtern) and not block.is_discrete:
+        return "its C update is for a discrete block, and it has continuous states"
+    return ext
 
 
 def call_lines(i: int, inputs: list[str], n_state: int) -> tuple[list[str], list[str]]:

@@ -207,7 +207,11 @@ class Prepared:
         refreshed = set(self.paths.values())
         run_time = {p for p in self.gen.run_params if p[1] is not None}  # read from P: type only
         items = []
+        externs = set(self.gen.externs)
         for b, blk in enumerate(sim.schedule.blocks):
+            if b in externs:  # its C is one call: only its sizes matter (it is asked again)
+                items.append((b, len(blk.inputs), len(blk.discrete.initial)))
+                continue
             for k, v in vars(blk).items():
                 if (b, k) in run_time:
                     items.append((b, k, isinstance(v, (float, np.floating))
