@@ -9,12 +9,15 @@ the diagram. It runs in three versions, timed in this process, interleaved:
           base step; the two loops agree to rounding);
 * fmu_me: the same FMU in Model Exchange (``interface: model-exchange``): the
           diagram's RK4 integrates its states, four derivative calls per step;
-* rest:   the plant replaced by constants (the cost of everything else).
+* rest:   the plant replaced by constants (the cost of everything else);
+* c_native, c_fmu: native and fmu on the C backend (the FMU's doStep called
+          from the generated C, fmu/c_driver.py).
 
-It prints per-step times (median of ``--repeat``), the whole-loop ratio
-fmu / native and the plant's own cost ratio (fmu - rest) / (native - rest),
-whose target is <= 3. Machines here are shared and noisy: only the ratios
-measured in one run mean anything.
+It prints per-step times (median of ``--repeat`` whole ``run()`` calls), the
+whole-loop ratios fmu / native on both backends (targets: <= 1.5 on Python,
+<= 3 on C) and the plant's own cost ratio (fmu - rest) / (native - rest).
+Machines here are shared and noisy: only the ratios measured in one run mean
+anything.
 
     python benchmarks/bench_fmu.py [--repeat 5] [--fmu build/AUVDiving.fmu]
 """
@@ -34,7 +37,8 @@ from blocks.core.load.loader import load
 from blocks.std.sources import Constant
 
 DIAGRAM = Path(__file__).resolve().parents[1] / "diagrams" / "anfsmc_dive_5m.yaml"
-TARGET = 3.0
+TARGET_C = 3.0    # FMU dive / native dive on the C backend (issue 23)
+TARGET_PY = 1.5   # the same on the Python backend
 
 
 def diagrams(fmu_path: str) -> dict:
@@ -78,10 +82,16 @@ def main(argv=None) -> int:
 
 def run(fmu_path: str, repeat: int) -> int:
     sim = load(DIAGRAM).simulation
+    made = diagrams(fmu_path)
     sims = {name: Simulator(d, sim["dt"], sim["t_end"], sim["solver"], log_every=sim["log_every"])
-            for name, d in diagrams(fmu_path).items()}
+            for name, d in made.items()}
+    for name in ("native", "fmu"):  # the C backend: the FMU stepped from the generated C
+        sims[f"c_{name}"] = Simulator(made[name], sim["dt"], sim["t_end"], sim["solver"],
+                                      log_every=sim["log_every"], backend="c")
     times: dict[str, list[float]] = {name: [] for name in sims}
-    results = {}
+    results = {name: s.run() for name, s in sims.items()}  # warm: compiled, loaded
+    if sims["c_fmu"].c_python_only:
+        print(f"note: the C backend called the FMU back in Python: {sims['c_fmu'].c_python_only}")
     for _ in range(repeat):  # interleaved: a slow spell hits every version alike
         for name, s in sims.items():
             t0 = time.perf_counter()
@@ -89,23 +99,31 @@ def run(fmu_path: str, repeat: int) -> int:
             times[name].append(time.perf_counter() - t0)
     steps = sims["native"].n_steps + 1
     per = {name: statistics.median(ts) / steps * 1e6 for name, ts in times.items()}
-    err, err_me = (max(float(np.max(np.abs(results["native"][f"plant.{p}"]
-                                           - results[name][f"plant.{p}"])))
-                       for p in ("z", "theta", "q")) for name in ("fmu", "fmu_me"))
+    err, err_me, err_c = (max(float(np.max(np.abs(results[ref][f"plant.{p}"]
+                                                  - results[name][f"plant.{p}"])))
+                              for p in ("z", "theta", "q"))
+                          for ref, name in (("native", "fmu"), ("native", "fmu_me"),
+                                            ("fmu", "c_fmu")))
     loop_ratio = per["fmu"] / per["native"]
     own_native, own_fmu = per["native"] - per["rest"], per["fmu"] - per["rest"]
-    print(f"{steps} steps of dt = {sim['dt']:g} s, median of {repeat} interleaved runs")
+    print(f"{steps} steps of dt = {sim['dt']:g} s, median of {repeat} interleaved runs "
+          "(whole run() calls)")
     for name, label in (("native", "native auv_plant loop"), ("fmu", "FMU plant loop"),
-                        ("fmu_me", "FMU plant loop, ME"), ("rest", "loop without plant")):
-        print(f"  {label:22s}: {per[name]:6.2f} us/step")
+                        ("fmu_me", "FMU plant loop, ME"), ("rest", "loop without plant"),
+                        ("c_native", "C: native loop"), ("c_fmu", "C: FMU plant loop")):
+        print(f"  {label:22s}: {per[name]:6.3f} us/step")
     print(f"  plant's own cost      : native {own_native:.2f} us/step, FMU {own_fmu:.2f} us/step")
     own_me = per["fmu_me"] - per["rest"]
     print(f"Model Exchange: plant cost {own_me:.2f} us/step, ratio ME / native = "
           f"{own_me / own_native:.2f}, ME / co-simulation = {own_me / own_fmu:.2f}; "
           f"states within {err_me:.1e} of the native loop")
-    print(f"whole-loop ratio FMU / native = {loop_ratio:.2f}")
-    print(f"plant cost ratio FMU / native = {own_fmu / own_native:.2f}  (target <= {TARGET:g}); "
+    print(f"plant cost ratio FMU / native = {own_fmu / own_native:.2f}; "
           f"largest state difference {err:.1e}")
+    print(f"Python backend: whole-loop ratio FMU / native = {loop_ratio:.2f}  "
+          f"(target <= {TARGET_PY:g})")
+    print(f"C backend:      whole-loop ratio FMU / native = "
+          f"{per['c_fmu'] / per['c_native']:.2f}  (target <= {TARGET_C:g}); "
+          f"C FMU loop vs Python FMU loop: largest state difference {err_c:.1e}")
     return 0
 
 
