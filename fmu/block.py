@@ -387,6 +387,7 @@ class FmuBlock(Block):
                 initial.append(y)
             self._hot.append(inst)
         self._u_last = None  # inputs last given to the FMU(s): set again only on change
+        self._fast_step = None  # Co-Simulation: fmu.c_driver.python_step, made at the first step
         self._at = None  # ME: the (t, x, u) last set in the FMU
         n_stages = None
         solver = getattr(context, "solver", None)
@@ -422,6 +423,11 @@ class FmuBlock(Block):
     def update(self, t, x, u):
         if len(self._hot) > 1:
             return self._update_lanes(t, u)
+        if self._fast_step is None:  # one foreign call per step where it applies
+            from .c_driver import python_step
+            self._fast_step = python_step(self) or False
+        if self._fast_step:
+            return self._fast_step(t, u)
         inst = self._hot[0]
         if self._n_in and u != self._u_last:  # an FMU keeps its inputs until they are set again
             self._set_inputs(inst, t, u)

@@ -50,6 +50,7 @@ typedef struct {
   int64_t *fresh;                    /* per variant: set the inputs at the next step */
   int64_t bad_lane, bad_what, bad_status;  /* what: 1 set, 2 doStep, 3 terminate, 4 get */
   double bad_t;
+  const double *u_py; double *y_py;  /* the inputs and outputs of dv_fmu_cs_py */
 } dv_fmu_cs;
 
 static int dv_fail(dv_fmu_cs *c, int64_t lane, int64_t what, int status, double t) {
@@ -90,6 +91,12 @@ int dv_fmu_cs_update(void *ctx, int64_t lane, double t, const double *u, double 
   if (s > 1) return dv_fail(c, lane, 4, s, t);
   return 0;
 }
+
+/* the Python backend's single run: inputs and outputs in the context's buffers */
+int dv_fmu_cs_py(void *ctx, double t) {
+  dv_fmu_cs *c = (dv_fmu_cs *)ctx;
+  return dv_fmu_cs_update(ctx, 0, t, c->u_py, c->y_py);
+}
 """
 
 
@@ -104,7 +111,8 @@ class _Context(ctypes.Structure):
                 ("vr_out", ctypes.c_void_p), ("h", ctypes.c_double),
                 ("u_last", ctypes.c_void_p), ("fresh", ctypes.c_void_p),
                 ("bad_lane", ctypes.c_int64), ("bad_what", ctypes.c_int64),
-                ("bad_status", ctypes.c_int64), ("bad_t", ctypes.c_double)]
+                ("bad_status", ctypes.c_int64), ("bad_t", ctypes.c_double),
+                ("u_py", ctypes.c_void_p), ("y_py", ctypes.c_void_p)]
 
 
 def _why_not(block) -> str | None:
@@ -170,3 +178,48 @@ def cs_extern(block):
     ext = CExtern(fn, ctypes.addressof(ctx), error, keep=(lib, ctx, comps, vr_in, u_last, fresh))
     block._c_driver = (hot, ext)
     return ext
+
+
+def python_step(block):
+    """The Python backend's Co-Simulation update of a single run in one ctypes call.
+
+    ``step(t, u) -> outputs`` does what ``FmuBlock.update`` does (inputs set
+    when changed, ``doStep``, outputs read, the same errors) through
+    ``dv_fmu_cs_update``: one foreign call per step instead of two or three
+    through fmpy's functions, the same FMU calls with the same values. None
+    where the C update does not apply (see :func:`cs_extern`) or no C
+    compiler is found: the block then calls the FMU through fmpy's functions.
+    """
+    if len(block._hot) != 1:
+        return None
+    try:
+        ext = cs_extern(block)
+    except Exception:  # no C compiler (or it failed): the ctypes path does the same
+        return None
+    if isinstance(ext, str):
+        return None
+    import struct
+    fn = _LIB[0].dv_fmu_cs_py
+    fn.restype = ctypes.c_int
+    fn.argtypes = [ctypes.c_void_p, ctypes.c_double]
+    n_in, n_out = block._n_in, block._n_out
+    u_buf = (ctypes.c_double * max(1, n_in))()
+    y_buf = (ctypes.c_double * n_out)()
+    context = ext.keep[1]
+    context.u_py, context.y_py = ctypes.addressof(u_buf), ctypes.addressof(y_buf)
+    ctx = ext.ctx
+    pack = struct.Struct(f"{n_in}d").pack_into
+    unpack = struct.Struct(f"{n_out}d").unpack_from
+    last = [None]
+
+    def step(t, u):
+        if n_in and u != last[0]:  # the C compares again (as the Python path does, once)
+            pack(u_buf, 0, *u)
+            last[0] = u
+        if fn(ctx, t):
+            raise ext.error()
+        return unpack(y_buf)
+
+    step.buffers = (u_buf, y_buf)
+    step.keep = ext  # the context lives as long as the function
+    return step

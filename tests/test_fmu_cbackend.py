@@ -49,12 +49,23 @@ def run(diagram, backend, t_end=2.0, lanes=None, dt=0.001, log_every=10):
     return sim.run(), sim
 
 
+def through_fmpy(diagram, monkeypatch, **kw):
+    """The Python backend calling the FMU through fmpy's ctypes functions (no C driver)."""
+    with monkeypatch.context() as mp:
+        mp.setenv("DIVESIM_FMU_C", "0")
+        return run(diagram, "python", **kw)[0]
+
+
 @pytest.mark.parametrize("version", ["2.0", "3.0"])
-def test_fmu_dive_on_c_equals_the_python_backend_bit_for_bit(version, plant2, plant3):
+def test_fmu_dive_on_c_equals_the_python_backend_bit_for_bit(version, plant2, plant3,
+                                                              monkeypatch):
     fmu = plant2 if version == "2.0" else plant3
     df = load(FMU_DIVE, [f"plant.path={fmu}"])
-    py, _ = run(df.diagram, "python")
+    ref = through_fmpy(df.diagram, monkeypatch)
+    py, _ = run(df.diagram, "python")  # one call per step through fmu.c_driver
     c, sim = run(df.diagram, "c")
+    for name in ref.names:
+        np.testing.assert_array_equal(py[name], ref[name], err_msg=name)
     assert sim.c_python_only == {}  # no callback: the FMU is stepped from C
     assert c.names == py.names
     for name in py.names:  # the same calls with the same values: the same bits
@@ -83,7 +94,7 @@ def open_loop(tmp_path, fmu, delta=0.1, starts="{}") -> Path:
     return path
 
 
-def test_batch_with_an_fmu_on_c_each_lane_equals_its_single_run(tmp_path, plant2):
+def test_batch_with_an_fmu_on_c_each_lane_equals_its_single_run(tmp_path, plant2, monkeypatch):
     path = open_loop(tmp_path, plant2)
     df = load(path)
     deltas = np.array([-0.02, 0.005, 0.03])
@@ -94,8 +105,8 @@ def test_batch_with_an_fmu_on_c_each_lane_equals_its_single_run(tmp_path, plant2
     for lane, d in enumerate(deltas):
         single, _ = run(load(path, [f"big.value={d}"]).diagram, "c", t_end=1.0, dt=0.005,
                         log_every=1)
-        python, _ = run(load(path, [f"big.value={d}"]).diagram, "python", t_end=1.0,
-                        dt=0.005, log_every=1)
+        python = through_fmpy(load(path, [f"big.value={d}"]).diagram, monkeypatch, t_end=1.0,
+                              dt=0.005, log_every=1)
         for port in ("z", "theta", "q"):
             np.testing.assert_array_equal(batch[f"plant.{port}"][lane], single[f"plant.{port}"])
             np.testing.assert_array_equal(single[f"plant.{port}"], python[f"plant.{port}"])
@@ -107,12 +118,14 @@ def test_batch_with_an_fmu_on_c_each_lane_equals_its_single_run(tmp_path, plant2
 
 def failures(diagram, lanes=None):
     messages = []
-    for backend in ("python", "c"):
-        with pytest.raises(SimulationError) as err:
+    for backend, driver in (("python", "0"), ("python", "1"), ("c", "1")):
+        with pytest.MonkeyPatch.context() as mp, pytest.raises(SimulationError) as err:
+            mp.setenv("DIVESIM_FMU_C", driver)
             run(diagram, backend, t_end=1.0, dt=0.005, lanes=lanes)
         messages.append(str(err.value))
-    assert messages[0] == messages[1]  # the C backend says what the Python one says
-    return messages[1]
+    # the C driver says what the calls through fmpy say
+    assert messages[0] == messages[1] == messages[2], messages
+    return messages[2]
 
 
 def test_a_failing_doStep_is_named_as_on_the_python_backend(tmp_path, plant2):
