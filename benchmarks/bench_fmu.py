@@ -117,13 +117,13 @@ def run(fmu_path: str, repeat: int) -> int:
     print(f"Model Exchange: plant cost {own_me:.2f} us/step, ratio ME / native = "
           f"{own_me / own_native:.2f}, ME / co-simulation = {own_me / own_fmu:.2f}; "
           f"states within {err_me:.1e} of the native loop")
-    print(f"plant cost ratio FMU / native = {own_fmu / own_native:.2f}; "
-          f"largest state difference {err:.1e}")
     print(f"Python backend: whole-loop ratio FMU / native = {loop_ratio:.2f}  "
           f"(target <= {TARGET_PY:g})")
     print(f"C backend:      whole-loop ratio FMU / native = "
           f"{per['c_fmu'] / per['c_native']:.2f}  (target <= {TARGET_C:g}); "
-          f"C FMU loop vs Python FMU loop: largest state difference {err_c:.1e}")
+          f"C FMU loop vs Python FMU loop: states within {err_c:.1e}")
+    print(f"plant cost ratio FMU / native = {own_fmu / own_native:.2f}; "
+          f"largest state difference {err:.1e}")
     return 0
 
 

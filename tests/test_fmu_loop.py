@@ -178,4 +178,5 @@ def test_benchmark_runs(fmu_path, capsys):
     assert bench.run(str(fmu_path), repeat=1) == 0
     out = capsys.readouterr().out
     assert "plant cost ratio FMU / native" in out
+    assert "C backend:      whole-loop ratio FMU / native" in out
     assert float(out.split("largest state difference")[1].strip()) < 1e-9
