@@ -164,3 +164,18 @@ def test_model_exchange_falls_back_to_the_callback(plant2):
     c, sim = run(df.diagram, "c", t_end=0.5)
     assert "Model Exchange" in sim.c_python_only["plant"]
     np.testing.assert_array_equal(c["plant.z"], py["plant.z"])
+
+
+def test_an_fmu_with_integer_and_boolean_ports_is_called_back(tmp_path_factory):
+    from test_fmu_import import TYPE_STARTS, compile_fmu, types_diagram
+
+    from fmu.block import FmuBlock
+    fmu = compile_fmu(tmp_path_factory.mktemp("types"), "modelDescription.xml", "types.c",
+                      "linux64", "types")
+    block = FmuBlock("f", path=str(fmu), interface="co-simulation", start_values=TYPE_STARTS)
+    d = types_diagram(block)
+    py, _ = run(d, "python", t_end=1.0, dt=0.01, log_every=1)
+    c, sim = run(d, "c", t_end=1.0, dt=0.01, log_every=1)
+    assert "Integer" in sim.c_python_only["f"] and "only Real" in sim.c_python_only["f"]
+    for name in py.names:
+        np.testing.assert_array_equal(c[name], py[name], err_msg=name)
