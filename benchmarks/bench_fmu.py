@@ -13,7 +13,7 @@ the diagram. It runs in three versions, timed in this process, interleaved:
 * c_native, c_fmu: native and fmu on the C backend (the FMU's doStep called
           from the generated C, fmu/c_driver.py).
 
-It prints per-step times (median of ``--repeat`` whole ``run()`` calls), the
+It prints per-step CPU times (median of ``--repeat`` whole ``run()`` calls), the
 whole-loop ratios fmu / native on both backends (targets: <= 1.5 on Python,
 <= 3 on C) and the plant's own cost ratio (fmu - rest) / (native - rest).
 Machines here are shared and noisy: only the ratios measured in one run mean
@@ -94,9 +94,9 @@ def run(fmu_path: str, repeat: int) -> int:
         print(f"note: the C backend called the FMU back in Python: {sims['c_fmu'].c_python_only}")
     for _ in range(repeat):  # interleaved: a slow spell hits every version alike
         for name, s in sims.items():
-            t0 = time.perf_counter()
+            t0 = time.process_time()  # CPU time: a shared machine's waits are not counted
             results[name] = s.run()
-            times[name].append(time.perf_counter() - t0)
+            times[name].append(time.process_time() - t0)
     steps = sims["native"].n_steps + 1
     per = {name: statistics.median(ts) / steps * 1e6 for name, ts in times.items()}
     err, err_me, err_c = (max(float(np.max(np.abs(results[ref][f"plant.{p}"]
@@ -107,7 +107,7 @@ def run(fmu_path: str, repeat: int) -> int:
     loop_ratio = per["fmu"] / per["native"]
     own_native, own_fmu = per["native"] - per["rest"], per["fmu"] - per["rest"]
     print(f"{steps} steps of dt = {sim['dt']:g} s, median of {repeat} interleaved runs "
-          "(whole run() calls)")
+          "(CPU time of whole run() calls)")
     for name, label in (("native", "native auv_plant loop"), ("fmu", "FMU plant loop"),
                         ("fmu_me", "FMU plant loop, ME"), ("rest", "loop without plant"),
                         ("c_native", "C: native loop"), ("c_fmu", "C: FMU plant loop")):
