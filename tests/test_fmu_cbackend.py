@@ -155,6 +155,14 @@ def test_the_python_callback_is_the_announced_fallback(tmp_path, plant2, monkeyp
     notes = c_callback_notes(sim)
     assert len(notes) == 1 and "block 'plant' (fmu)" in notes[0] and "calls it back" in notes[0]
     np.testing.assert_array_equal(fallback["plant.z"], c["plant.z"])
+    # the same simulator, asked again with and without the C step, follows the setting
+    sim = Simulator(df.diagram, 0.005, 1.0, "rk4", backend="c")
+    first = sim.run()
+    assert set(sim.c_python_only) == {"plant"}
+    monkeypatch.setenv("DIVESIM_FMU_C", "1")
+    second = sim.run()
+    assert sim.c_python_only == {}
+    np.testing.assert_array_equal(first["plant.z"], second["plant.z"])
 
 
 def test_model_exchange_falls_back_to_the_callback(plant2):

@@ -227,7 +227,10 @@ class Prepared:
         return tuple(items)
 
     def still_valid(self, sim) -> bool:
-        return self._fingerprint(sim) == self.fingerprint
+        blocks = sim.schedule.blocks
+        return (self._fingerprint(sim) == self.fingerprint
+                and all(isinstance(c_extern.extern_of(blocks[b]), c_extern.CExtern)
+                        for b in self.gen.externs))  # e.g. DIVESIM_FMU_C=0 set since
 
     def current_tables(self, sim) -> list[np.ndarray]:
         out = []
