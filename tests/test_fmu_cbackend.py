@@ -165,13 +165,34 @@ def test_the_python_callback_is_the_announced_fallback(tmp_path, plant2, monkeyp
     np.testing.assert_array_equal(first["plant.z"], second["plant.z"])
 
 
-def test_model_exchange_falls_back_to_the_callback(plant2):
-    df = load(FMU_DIVE, [f"plant.path={plant2}", "plant.interface=model-exchange",
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_model_exchange_from_c_equals_the_python_backend(version, plant2, plant3, monkeypatch):
+    fmu = plant2 if version == "2.0" else plant3
+    df = load(FMU_DIVE, [f"plant.path={fmu}", "plant.interface=model-exchange",
                          "plant.start_values="])
-    py, _ = run(df.diagram, "python", t_end=0.5)
-    c, sim = run(df.diagram, "c", t_end=0.5)
-    assert "Model Exchange" in sim.c_python_only["plant"]
-    np.testing.assert_array_equal(c["plant.z"], py["plant.z"])
+    ref = through_fmpy(df.diagram, monkeypatch, t_end=1.0)
+    c, sim = run(df.diagram, "c", t_end=1.0)
+    assert sim.c_python_only == {}  # setTime, states, derivatives ... called from C
+    for name in ref.names:
+        np.testing.assert_array_equal(c[name], ref[name], err_msg=name)
+    native, _ = run(load(REPO / "diagrams" / "anfsmc_dive_5m.yaml").diagram, "c", t_end=1.0)
+    np.testing.assert_allclose(c["plant.z"], native["plant.z"], rtol=0, atol=1e-12)
+
+
+def test_model_exchange_batch_from_c(tmp_path, plant2, monkeypatch):
+    path = open_loop(tmp_path, plant2)
+    text = path.read_text().replace("step: 0.01, start_values: {}",
+                                    "interface: model-exchange")
+    path.write_text(text)
+    df = load(path)
+    deltas = np.array([-0.02, 0.03])
+    batch, sim = run(build_chunk(df.data, df.path, {"big.value": deltas}), "c", t_end=1.0,
+                     lanes=2, dt=0.005, log_every=1)
+    assert sim.c_python_only == {}
+    for lane, d in enumerate(deltas):
+        ref = through_fmpy(load(path, [f"big.value={d}"]).diagram, monkeypatch, t_end=1.0,
+                           dt=0.005, log_every=1)
+        np.testing.assert_array_equal(batch["plant.z"][lane], ref["plant.z"])
 
 
 def test_an_fmu_with_integer_and_boolean_ports_is_called_back(tmp_path_factory):
@@ -187,3 +208,8 @@ def test_an_fmu_with_integer_and_boolean_ports_is_called_back(tmp_path_factory):
     assert "Integer" in sim.c_python_only["f"] and "only Real" in sim.c_python_only["f"]
     for name in py.names:
         np.testing.assert_array_equal(c[name], py[name], err_msg=name)
+
+    # in Model Exchange its time events keep it in Python too
+    block = FmuBlock("f", path=str(fmu), interface="model-exchange", start_values=TYPE_STARTS)
+    _, sim = run(types_diagram(block), "c", t_end=0.5, dt=0.01)
+    assert "time events" in sim.c_python_only["f"]

@@ -13,21 +13,20 @@ The generated function::
 
     int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)
 
-with ``a`` holding ``lanes, X, D, Lh, LOG, rows, T, TN, LC, KBAD, cb, U, Y, klast``
-(:data:`RUN_TYPES`), advances every variant (``lanes``; 1 in a single run) over steps
-``k0 <= k < k1``. ``X``, ``D``, ``Lh`` hold per variant the continuous states,
-the discrete states and the held outputs of discrete blocks; ``LOG`` the
-logged series, ``LOG[(j * lanes + lane) * rows + row]`` for column ``j``
-(``t``, then the signals); ``T``/``TN`` the
-run-time tables and their row counts; ``LC`` the per-variant parameters
-(one row per lane constant). A single run returns at the first step whose
-states are not finite (its index), a batch run records that step per
-variant in ``KBAD`` and goes on. -2 means a Python callback raised.
+with ``a`` (:data:`RUN_TYPES`) advances every variant (``lanes``; 1 in a single
+run) over steps ``k0 <= k < k1``. ``X``, ``D``, ``Lh`` hold per variant the
+continuous states, the discrete states and the held outputs of discrete
+blocks; ``LOG`` the logged series, ``LOG[(j * lanes + lane) * rows + row]``
+for column ``j`` (``t``, then the signals); ``T``/``TN`` the run-time tables
+and their row counts; ``LC`` the per-variant parameters (one row per lane
+constant); ``EXF``/``EXC`` blocks' own C functions (:mod:`.c_extern`). A
+single run returns at the first step whose states are not finite (its
+index), a batch run records that step per variant in ``KBAD`` and goes on.
+-2 means a Python callback raised, -4 a block's own C function failed.
 
 Blocks whose code does not trace are *Python-only* (see
-:func:`blocks.core.compile.trace.trace_block`). In a single run they are called back
-through ``cb`` (their discrete state stays in Python); a batch run refuses
-them.
+:func:`blocks.core.compile.trace.trace_block`): a single run calls them back
+through ``cb`` (their discrete state stays in Python); a batch run refuses them.
 """
 from __future__ import annotations
 
@@ -79,7 +78,8 @@ class _Untraceable(Exception):
 #: in the same file, leaves them out)
 RUN_TYPES = """typedef int (*dv_cb)(int64_t b, int64_t kind, double t, const double *x, \
 const double *u, double *out);
-typedef int (*dv_ext)(void *ctx, int64_t lane, double t, const double *u, double *y);
+typedef int (*dv_ext)(void *ctx, int64_t lane, double t, const double *x, const double *u, \
+double *out);
 typedef struct dv_args {
   int64_t lanes; double *X; double *D; double *Lh; double *LOG; int64_t rows;
   const double *const *T; const int64_t *TN; const double *LC; int64_t *KBAD; dv_cb cb;
@@ -118,9 +118,9 @@ def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
     (the derivatives at the major step, for Model Exchange).
 
     ``run_params``: every float attribute of a block is read from ``P`` at run time
-    (:mod:`blocks.core.compile.run_params`; ``Generated.run_params`` lists them), so
-    new values reuse the compiled loop.
-    """
+    (:mod:`.run_params`; ``Generated.run_params`` lists them), so new values reuse the
+    compiled loop. Blocks with C functions of their own (:mod:`.c_extern`) call them,
+    except with ``inputs`` or ``refuse_python_only``."""
     schedule = spec.schedule
     inputs = inputs or {}
     params = dict(params or {})
@@ -205,8 +205,7 @@ def _no_gc():
     try:
         yield
     finally:
-        if enabled:
-            gc.enable()
+        gc.enable() if enabled else None
 
 
 def _generate(spec: LoopSpec, python_only, ports: _Ports, params, externs) -> Generated:
@@ -219,9 +218,7 @@ def _generate(spec: LoopSpec, python_only, ports: _Ports, params, externs) -> Ge
         for attr, c in (attrs.items() if b in bound else ()):
             setattr(blocks[b], attr, g.leaf(c))
     try:
-        gen = _CLoopWriter(spec, g, python_only, bound, ports, externs).write()
-        gen.externs = externs
-        return gen
+        return _CLoopWriter(spec, g, python_only, bound, ports, externs).write()
     finally:
         for bt in bound.values():
             bt.restore()
@@ -231,9 +228,8 @@ class _CLoopWriter:
     """The C of one loop, traced block by block into ``self.em`` (see :func:`generate`)."""
 
     def __init__(self, spec: LoopSpec, g: Graph, python_only, bound, ports: _Ports, externs):
-        self.spec, self.g, self.ports = spec, g, ports
-        self.externs = {b: i for i, b in enumerate(externs)}
-        self.python_only, self.bound = python_only, bound
+        self.spec, self.g, self.ports, self.python_only = spec, g, ports, python_only
+        self.externs, self.bound = {b: i for i, b in enumerate(externs)}, bound
         self.s = s = spec.schedule
         self.blocks = blocks = s.blocks
         self.em = CEmitter(batch=spec.batch, hoist="P[")
@@ -295,14 +291,24 @@ class _CLoopWriter:
         em.line(f"if (cb({b}, {kind}, {tvar}, cbx{i}, cbu{i}, cbo{i})) return -2;")
         return [f"cbo{i}[{o}]" for o in range(nout)]
 
+    def extern(self, b, which, tvar, xs, n):
+        """C lines calling block b's own C function (c_extern); the C names of its results."""
+        self.n_cb += 1
+        us = [self.em.expr(n) if n is not self.poison else "0.0" for n in self.inputs(b)]
+        known = any(n is not self.poison for n in self.inputs(b)) or not us  # else u = NULL
+        return c_extern.emit_call(self.em.line, 2 * self.externs[b] + which, self.externs[b],
+                                  self.n_cb, tvar, [self.em.expr(v) for v in self.states(b, xs)],
+                                  us if known else None, n)
+
     def outputs(self, b, tnode, xs, tvar):
         blk = self.blocks[b]
         if b in self.fed:
             return [self.fed[b]]
         if b in self.python_only:
             return [self.g.leaf(c) for c in self.callback(b, 0, tvar, xs)]
-        if b in self.externs:  # outputs are the discrete state (c_extern)
-            return list(self.d_tuple[b])
+        if b in self.externs:  # a discrete one's outputs are its state (c_extern)
+            return (list(self.d_tuple[b]) if blk.is_discrete else
+                    [self.g.leaf(c) for c in self.extern(b, 1, tvar, xs, len(blk.outputs))])
         x = self.d_tuple[b] if blk.is_discrete else self.states(b, xs)
         nodes = _trace(b, "output", self.bound[b], tnode, x, self.inputs(b), tk=self.t_major)
         self.check_poison(b, nodes)
@@ -323,7 +329,7 @@ class _CLoopWriter:
         nd = sum(n for _, n in self.d_layout)
         source = self._function(nd, len(self.held))
         return Generated(source, self.g, self.python_only, self.d_layout, self.held, self.nx,
-                         1 + len(self.spec.log_signals))
+                         1 + len(self.spec.log_signals), externs=list(self.externs))
 
     def _at_hit(self, b, always: str | None = None):
         """Open the block at its sample hits (``always``: what opens it at every step)."""
@@ -396,12 +402,7 @@ class _CLoopWriter:
             if b in self.python_only:
                 self.callback(b, 2, "t", self.x_leaf)
             elif b in self.externs:
-                lines, cs = c_extern.call_lines(self.externs[b], [em.expr(n) for n in
-                                                                  self.inputs(b)],
-                                                len(self.d_var[b]))
-                for line in lines:
-                    em.line(line)
-                for v, c in zip(self.d_var[b], cs):
+                for v, c in zip(self.d_var[b], self.extern(b, 0, "t", (), len(self.d_var[b]))):
                     em.line(f"{v} = {c};")
             else:
                 new = _trace(b, "update", self.bound[b], self.t_major, self.d_tuple[b],
@@ -450,6 +451,8 @@ class _CLoopWriter:
         em, derivatives = self.em, self.ports.derivatives
         if b in self.python_only:
             cs = self.callback(b, 1, tvar, xs)
+        elif b in self.externs:
+            cs = self.extern(b, 0, tvar, xs, len(self.blocks[b].continuous.names))
         else:
             nodes = _trace(b, "derivatives", self.bound[b], tnode, self.states(b, xs),
                            self.inputs(b), tk=self.t_major)

@@ -104,7 +104,8 @@ class CRun:
         self.cb = CALLBACK(self._callback)
         self.externs = [self._extern(blocks[b]) for b in gen.externs]  # their C updates
         n_ext = max(1, len(self.externs))
-        self.EXF = (ctypes.c_void_p * n_ext)(*[e.fn for e in self.externs])
+        self.EXF = (ctypes.c_void_p * (2 * n_ext))(*[f for e in self.externs
+                                                     for f in (e.fn, e.output)])
         self.EXC = (ctypes.c_void_p * n_ext)(*[e.ctx for e in self.externs])
         self.args = RunArgs(lanes=lanes, X=_ptr(self.X), D=_ptr(self.D), Lh=_ptr(self.L),
                             LOG=_ptr(self.log), rows=self.rows,
@@ -210,7 +211,9 @@ class Prepared:
         externs = set(self.gen.externs)
         for b, blk in enumerate(sim.schedule.blocks):
             if b in externs:  # its C is one call: only its sizes matter (it is asked again)
-                items.append((b, len(blk.inputs), len(blk.discrete.initial)))
+                items.append((b, len(blk.inputs), len(blk.outputs), blk.is_discrete,
+                              len(blk.discrete.initial if blk.is_discrete
+                                  else blk.continuous.names)))
                 continue
             for k, v in vars(blk).items():
                 if (b, k) in run_time:
