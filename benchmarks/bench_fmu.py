@@ -10,8 +10,8 @@ the diagram. It runs in three versions, timed in this process, interleaved:
 * fmu_me: the same FMU in Model Exchange (``interface: model-exchange``): the
           diagram's RK4 integrates its states, four derivative calls per step;
 * rest:   the plant replaced by constants (the cost of everything else);
-* c_native, c_fmu: native and fmu on the C backend (the FMU's doStep called
-          from the generated C, fmu/c_driver.py).
+* c_native, c_fmu, c_fmu_me: native, fmu and fmu_me on the C backend (the
+          FMU's functions called from the generated C, fmu/c_driver.py).
 
 It prints per-step CPU times (median of ``--repeat`` whole ``run()`` calls), the
 whole-loop ratios fmu / native on both backends (targets: <= 1.5 on Python,
@@ -85,13 +85,15 @@ def run(fmu_path: str, repeat: int) -> int:
     made = diagrams(fmu_path)
     sims = {name: Simulator(d, sim["dt"], sim["t_end"], sim["solver"], log_every=sim["log_every"])
             for name, d in made.items()}
-    for name in ("native", "fmu"):  # the C backend: the FMU stepped from the generated C
+    for name in ("native", "fmu", "fmu_me"):  # the C backend: FMU calls from the generated C
         sims[f"c_{name}"] = Simulator(made[name], sim["dt"], sim["t_end"], sim["solver"],
                                       log_every=sim["log_every"], backend="c")
     times: dict[str, list[float]] = {name: [] for name in sims}
     results = {name: s.run() for name, s in sims.items()}  # warm: compiled, loaded
-    if sims["c_fmu"].c_python_only:
-        print(f"note: the C backend called the FMU back in Python: {sims['c_fmu'].c_python_only}")
+    for name in ("c_fmu", "c_fmu_me"):
+        if sims[name].c_python_only:
+            print(f"note: {name}: the C backend called the FMU back in Python: "
+                  f"{sims[name].c_python_only}")
     for _ in range(repeat):  # interleaved: a slow spell hits every version alike
         for name, s in sims.items():
             t0 = time.process_time()  # CPU time: a shared machine's waits are not counted
@@ -110,7 +112,8 @@ def run(fmu_path: str, repeat: int) -> int:
           "(CPU time of whole run() calls)")
     for name, label in (("native", "native auv_plant loop"), ("fmu", "FMU plant loop"),
                         ("fmu_me", "FMU plant loop, ME"), ("rest", "loop without plant"),
-                        ("c_native", "C: native loop"), ("c_fmu", "C: FMU plant loop")):
+                        ("c_native", "C: native loop"), ("c_fmu", "C: FMU plant loop"),
+                        ("c_fmu_me", "C: FMU plant loop, ME")):
         print(f"  {label:22s}: {per[name]:6.3f} us/step")
     print(f"  plant's own cost      : native {own_native:.2f} us/step, FMU {own_fmu:.2f} us/step")
     own_me = per["fmu_me"] - per["rest"]
@@ -122,6 +125,8 @@ def run(fmu_path: str, repeat: int) -> int:
     print(f"C backend:      whole-loop ratio FMU / native = "
           f"{per['c_fmu'] / per['c_native']:.2f}  (target <= {TARGET_C:g}); "
           f"C FMU loop vs Python FMU loop: states within {err_c:.1e}")
+    print(f"C backend, Model Exchange: ratio FMU / native = "
+          f"{per['c_fmu_me'] / per['c_native']:.2f}")
     print(f"plant cost ratio FMU / native = {own_fmu / own_native:.2f}; "
           f"largest state difference {err:.1e}")
     return 0
