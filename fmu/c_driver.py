@@ -1,24 +1,31 @@
-"""The ``fmu`` block's Co-Simulation step as C, for the C backend.
+"""The ``fmu`` block's FMI calls as C, for the C backend.
 
-On the C backend the generated loop calls a block's own C update where it
-has one (:mod:`blocks.core.compile.c_extern`). For an FMU in Co-Simulation
-that update is :data:`SOURCE`'s ``dv_fmu_cs_update``: per sample hit and
-variant it sets the inputs (only when they changed, as the Python path
-does), calls ``doStep(t, step)`` and reads the outputs into the block's
-discrete state, through the FMU's own ``fmi2SetReal``/``fmi2DoStep``/
-``fmi2GetReal`` (FMI 3.0: ``fmi3SetFloat64``/``fmi3DoStep``/``fmi3GetFloat64``).
+On the C backend the generated loop calls a block's own C functions where
+it has them (:mod:`blocks.core.compile.c_extern`). For an FMU they are in
+:data:`SOURCE`:
+
+* Co-Simulation, ``dv_fmu_cs_update``: per sample hit and variant, set the
+  inputs (only when they changed, as the Python path does), call
+  ``doStep(t, step)`` and read the outputs into the block's discrete state,
+  through the FMU's own ``fmi2SetReal``/``fmi2DoStep``/``fmi2GetReal``
+  (FMI 3.0: ``fmi3SetFloat64``/``fmi3DoStep``/``fmi3GetFloat64``).
+* Model Exchange, ``dv_fmu_me_output`` and ``dv_fmu_me_derivatives``: set
+  time, states and inputs where they changed, read the outputs or the
+  derivatives, and call ``completedIntegratorStep`` at the first output
+  call after the solver's last stage, as ``FmuBlock`` does in Python.
 
 Python keeps everything else: it loads the binary (fmpy), instantiates one
 instance per variant, sets the start values and initializes them in
 ``FmuBlock.initialize`` exactly as on the Python backend, then passes the
 instances' pointers and the C functions' addresses to the loop in a
-:class:`_Context`; after the run it frees them as before. So the two
-backends call the FMU with the same values in the same order and give the
-same bits.
+context structure; the block frees them as before. So the two backends
+call the FMU with the same values in the same order and give the same bits.
 
-Only FMUs whose ports are all Real (FMI 3.0: Float64) are driven from C; an
-FMU with Integer or Boolean ports, one in Model Exchange, or any FMU when
-``DIVESIM_FMU_C=0`` is called back in Python (the C backend says so once).
+Only FMUs whose ports are all Real (FMI 3.0: Float64) are driven from C,
+and in Model Exchange only those without time or state events; the others,
+and any FMU when ``DIVESIM_FMU_C=0``, are called back in Python (the C
+backend says so once). A step event asked for at ``completedIntegratorStep``
+is an error naming ``DIVESIM_FMU_C=0``.
 """
 from __future__ import annotations
 
