@@ -78,8 +78,7 @@ class _Untraceable(Exception):
 #: in the same file, leaves them out)
 RUN_TYPES = """typedef int (*dv_cb)(int64_t b, int64_t kind, double t, const double *x, \
 const double *u, double *out);
-typedef int (*dv_ext)(void *ctx, int64_t lane, double t, const double *x, const double *u, \
-double *out);
+typedef int (*dv_ext)(void *, int64_t, double, const double *, const double *, double *);
 typedef struct dv_args {
   int64_t lanes; double *X; double *D; double *Lh; double *LOG; int64_t rows;
   const double *const *T; const int64_t *TN; const double *LC; int64_t *KBAD; dv_cb cb;
@@ -294,11 +293,12 @@ class _CLoopWriter:
     def extern(self, b, which, tvar, xs, n):
         """C lines calling block b's own C function (c_extern); the C names of its results."""
         self.n_cb += 1
-        us = [self.em.expr(n) if n is not self.poison else "0.0" for n in self.inputs(b)]
-        known = any(n is not self.poison for n in self.inputs(b)) or not us  # else u = NULL
+        us = [None if v is self.poison else self.em.expr(v) for v in self.inputs(b)]
+        if None in us and any(p.feedthrough for p in self.blocks[b].outputs):  # else u NULL
+            raise _Untraceable(b, "some of its inputs are not computed where its outputs are")
         return c_extern.emit_call(self.em.line, 2 * self.externs[b] + which, self.externs[b],
                                   self.n_cb, tvar, [self.em.expr(v) for v in self.states(b, xs)],
-                                  us if known else None, n)
+                                  None if None in us else us, n)
 
     def outputs(self, b, tnode, xs, tvar):
         blk = self.blocks[b]
