@@ -20,6 +20,7 @@ from ..core.io.resultset import ResultSet
 from ..core.model.diagram import with_aliases
 from ..core.run.failures import MAX_ABS
 from ..core.run.simulator import Simulator
+from ..core.run.variable_step import VARIABLE_SOLVERS, StepOptions, VariableStepSimulator, step_options
 from ..core.analysis.metric_table import METRICS, compute_metrics, metric_units, summary_lines
 
 @dataclass
@@ -51,6 +52,12 @@ def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
         log.extend(df.diagram.signal(s) for s in wanted_signals(df))
         log = list(dict.fromkeys(log))
     try:
+        if sim["solver"] in VARIABLE_SOLVERS or any(k in sim for k in STEP_KEYS):
+            options = step_options(sim["solver"], **{k: sim[k] for k in STEP_KEYS if k in sim})
+            return VariableStepSimulator(df.diagram, sim["dt"], sim["t_end"], sim["solver"],
+                                         log, sim["log_every"], lanes=lanes,
+                                         backend=sim.get("backend", "python"),
+                                         max_abs=sim.get("max_abs", MAX_ABS), options=options)
         simulator = Simulator(df.diagram, sim["dt"], sim["t_end"], sim["solver"], log,
                               sim["log_every"], lanes=lanes,
                               backend=sim.get("backend", "python"),
@@ -58,6 +65,9 @@ def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
     except DiagramError as exc:
         raise UserError(exc.message, exc.loc or _where(df.locs, ("simulation",), df.path)) from None
     return simulator
+
+
+STEP_KEYS = tuple(StepOptions.__dataclass_fields__)  # simulation: options of rk45, dop853, bdf
 
 
 def c_callback_notes(sim: Simulator) -> list[str]:
@@ -233,6 +243,9 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
                 "backend": df.simulation.get("backend", "python"),
                 "overrides": df.overrides, "warnings": warnings, "metrics": metrics,
                 "metric_units": units}
+        if result.meta.get("solver_stats"):  # variable-step runs: counts and events
+            meta["solver_stats"] = result.meta["solver_stats"]
+            meta["events"] = result.meta.get("events", [])
         paths = write_run(rs, result, stem, meta, extra, npz_written=stream)
     phases.add("write", time.perf_counter() - t_write)  # the swap into place included
     lines = [f"warning: {w}" for w in warnings]

@@ -20,7 +20,8 @@ from .failures import (beyond, first_beyond, raise_beyond,
                        show_bad)
 from .result import Result
 
-__all__ = ["Simulator", "simulate", "RunContext", "steps_per_period", "Result", "Divergence"]
+__all__ = ["Simulator", "simulate", "RunContext", "steps_per_period", "Result", "Divergence",
+           "resolve_log"]
 
 CHUNK = 2000  # most steps between progress reports (fewer if the logged rows are large)
 MAX_STEPS = 1e12  # more steps than any run could finish (and than an int64 counter needs)
@@ -90,8 +91,12 @@ class Simulator:
         from ..compile.loop_spec import SOLVERS, LoopSpec
         if backend not in BACKENDS:
             raise DiagramError(f"unknown backend '{backend}'{did_you_mean(backend, BACKENDS)}")
+        if solver in ("rk45", "dop853", "bdf"):
+            raise DiagramError(f"solver '{solver}' is variable-step: run it with "
+                               "blocks.core.run.variable_step.VariableStepSimulator")
         if solver not in SOLVERS:
-            raise DiagramError(f"unknown solver '{solver}'{did_you_mean(solver, SOLVERS)}")
+            raise DiagramError(f"unknown solver '{solver}'"
+                               f"{did_you_mean(solver, (*SOLVERS, 'rk45', 'dop853', 'bdf'))}")
         if not (dt > 0 and math.isfinite(dt)):
             raise DiagramError(f"dt must be a positive number of seconds, got {dt}")
         if not (t_end >= 0 and math.isfinite(t_end)):
@@ -116,6 +121,11 @@ class Simulator:
         self._c_prepared = None
         self.c_python_only: dict[str, str] = {}  # C backend: blocks called back, and why
         self.schedule = schedule = diagram.compile()
+        for blk in schedule.blocks:
+            if blk.needs_events:  # see blocks.core.run.variable_step
+                raise DiagramError(f"block '{blk.name}' ({blk.type_name}) needs events: use a "
+                                   f"variable-step solver (solver: rk45), not {solver}",
+                                   diagram.block_locs.get(blk.name))
         self.ratios = {b: steps_per_period(blk.discrete.period, dt, f"block '{blk.name}'",
                                            diagram.block_locs.get(blk.name))
                        for b, blk in enumerate(schedule.blocks) if blk.is_discrete}
@@ -448,6 +458,9 @@ class Simulator:
         raise_from_state(self.schedule, k_bad * self.dt, k_bad, X, L)
 
 
+resolve_log = _resolve_log  # the logged signals' indices (also for variable-step runs)
+
+
 def _discard(row) -> None:
     pass
 
@@ -464,6 +477,7 @@ def simulate(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",
     t_end, dt : float
         End time and base step in seconds; ``t_end`` must be a multiple of ``dt``.
     solver : {"rk4", "heun", "euler"}
+        (variable-step ones: :class:`blocks.core.run.variable_step.VariableStepSimulator`)
     log : list of "block.port", optional
         Signals to log; all output ports by default.
     log_every : int
