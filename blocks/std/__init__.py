@@ -13,6 +13,7 @@ TYPES = {
     "math": ("sum", "gain", "product", "saturation", "dead_zone", "rate_limiter"),
     "reference": ("reference_model",),
     "sources": ("constant", "step", "sine", "ramp", "staircase", "clock", "noise"),
+    "switching": ("relay", "bouncing_ball"),
 }
 
 for _module, _names in TYPES.items():

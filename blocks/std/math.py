@@ -51,6 +51,17 @@ class Product(Block):
         self.output_expr = {"y": " * ".join(f"u{i + 1}" for i in range(self.n))}
 
 
+def _side_events():
+    """``zero_crossings`` and ``mode_after`` of a block with limits ``lower`` and ``upper``:
+    the mode is -1 below the lower one, 1 above the upper one, else 0 (for events)."""
+    def zero_crossings(self, t, x, u, mode):
+        return (u[0] - self.lower, u[0] - self.upper)
+
+    def mode_after(self, t, x, u, mode):
+        return 1 if u[0] > self.upper else -1 if u[0] < self.lower else 0
+    return zero_crossings, mode_after
+
+
 @register
 class Saturation(Block):
     """y = u limited to [lower, upper]."""
@@ -65,6 +76,14 @@ class Saturation(Block):
         self.declare_input("u")
         self.declare_output("y")
         self.output_expr = {"y": "clip(u, lower, upper)"}
+        self.declare_zero_crossings(("lower", "upper"))  # events: _side_events below
+
+    zero_crossings, mode_after = _side_events()
+
+    def output_in_mode(self, t, x, u, mode):
+        if mode is None:
+            return (self.ops.clip(u[0], self.lower, self.upper),)
+        return ((self.lower, u[0], self.upper)[mode + 1],)
 
     def kink(self, t, x, u):
         """Where the input sits on a limit (saturated, slope 0), else None."""
@@ -83,6 +102,14 @@ class DeadZone(Block):
         self.declare_input("u")
         self.declare_output("y")
         self.output_expr = {"y": "u - clip(u, lower, upper)"}
+        self.declare_zero_crossings(("lower", "upper"))  # events: _side_events below
+
+    zero_crossings, mode_after = _side_events()
+
+    def output_in_mode(self, t, x, u, mode):
+        if mode is None:
+            return (u[0] - self.ops.clip(u[0], self.lower, self.upper),)
+        return ((u[0] - self.lower, 0.0, u[0] - self.upper)[mode + 1],)
 
     def kink(self, t, x, u):
         """Where the input is inside the dead zone (slope 0) or on its edge, else None."""

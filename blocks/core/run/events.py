@@ -63,7 +63,7 @@ class ModalPlan:
 
     def _output(self, b: int, t: float, X) -> None:
         blk = self.blocks[b]
-        if b in self.mode or (blk.zero_crossing_names and not blk.is_discrete):
+        if blk.zero_crossing_names:
             values = blk.output_in_mode(t, self._x(b, X), self._u(b), self.mode.get(b))
         elif blk.is_discrete:
             values = blk.output(t, self.D[b], self._u(b))
