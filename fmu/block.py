@@ -43,6 +43,7 @@ needed, within limits) by :mod:`fmu.archive`.
 """
 from __future__ import annotations
 
+import ctypes
 import os
 import re
 import shutil
@@ -225,12 +226,10 @@ class FmuBlock(Block):
                 raise DiagramError(f"{self._where}: parameter 'step' is the co-simulation "
                                    "communication step; in Model Exchange the diagram's solver "
                                    "integrates the FMU at its dt (remove 'step')")
-            if md.numberOfEventIndicators:
-                raise DiagramError(
-                    f"{self._where}: FMU {Path(self.path).name} has "
-                    f"{md.numberOfEventIndicators} event indicator(s) (state events), which "
-                    "the fmu block does not handle in Model Exchange"
-                    + ("; use interface: co-simulation" if has["co-simulation"] else ""))
+            # event indicators (state events) are zero-crossing functions: a variable-step
+            # run locates them (zero_crossings, reset below); fixed-step solvers refuse
+            # the block (needs_events) rather than step through the events
+            self.needs_events = bool(md.numberOfEventIndicators)
         return wanted
 
     def _setup_states(self, md) -> None:
@@ -257,6 +256,8 @@ class FmuBlock(Block):
         # the values after initialization replace these start values (initialize())
         self.declare_continuous_state(names, initial)
         self._n_states = len(states)
+        self._nz = int(md.numberOfEventIndicators or 0)
+        self.declare_zero_crossings([f"indicator{i + 1}" for i in range(self._nz)])
 
     # ---------------------------------------------------------------- running
     def _extract(self) -> str:
@@ -390,8 +391,8 @@ class FmuBlock(Block):
         self._at = None  # ME: the (t, x, u) last set in the FMU
         n_stages = None
         solver = getattr(context, "solver", None)
-        if me and solver is not None:
-            from blocks.core.compile.loop_spec import SOLVERS
+        from blocks.core.compile.loop_spec import SOLVERS
+        if me and solver in SOLVERS:  # a variable-step run calls zero_crossings, reset
             n_stages = len(SOLVERS[solver].c)
         self._n_stages, self._stage_calls = n_stages, 0
         self._dt = float(context.dt)
@@ -580,6 +581,36 @@ class FmuBlock(Block):
                 "apply that in Model Exchange (use interface: co-simulation)")
         self._next_event[lane] = t_next
         self._at = None  # the event may have changed what the FMU computes
+
+    # --------------------------------------- model exchange events (variable step)
+    def zero_crossings(self, t, x, u, mode):
+        """The FMU's event indicators (state events)."""
+        if not self._nz:
+            return ()
+        inst = self._hot[0]
+        self._me_set(inst, t, x, u)
+        buf = (ctypes.c_double * self._nz)()
+        self._call("getEventIndicators", inst.fmu.getEventIndicators, buf, self._nz)
+        return tuple(buf)
+
+    def next_time_event(self):
+        """The FMU's nextEventTime (time events), or None."""
+        return self._next_event[0] if self._next_event else None
+
+    def reset(self, t, x, u, mode, crossed):
+        """enterEventMode, newDiscreteStates until settled: the FMU's states if it changed them."""
+        inst = self._hot[0]
+        self._me_set(inst, t, x, u)
+        try:
+            changed, stop, t_next = inst.event_update()
+        except Exception:
+            raise self._step_error(t, "the event iteration") from None
+        if stop:
+            raise SimulationError(f"{self._where}: the FMU asked to terminate the simulation "
+                                  f"at an event at t = {t:.6g} s{self._log.take()}")
+        self._next_event[0] = t_next
+        self._at = None  # the event may have changed what the FMU computes
+        return tuple(inst.initial_states()) if changed else None
 
     def missing_port_hint(self, kind: str, port: str) -> str | None:
         """Why a wire to ``port`` finds no port (a String or Binary variable), or None."""

@@ -485,11 +485,16 @@ def test_model_exchange_refusals(types_fmu, plant2, tmp_path):
         FmuBlock("f", path=str(types_fmu), interface="model-exchange", step=0.01)
     events = repackage(plant2, tmp_path / "events.fmu", lambda xml: xml.replace(
         'numberOfEventIndicators="0"', 'numberOfEventIndicators="2"', 1))
-    with pytest.raises(DiagramError, match=r"events.fmu'\): FMU events.fmu has 2 event "
-                                           r"indicator\(s\) \(state events\), which the fmu block "
-                                           r"does not handle in Model Exchange; use interface: "
-                                           r"co-simulation"):
-        FmuBlock("plant", path=str(events), interface="model-exchange")
+    # event indicators (state events) need a variable-step run with events
+    # (tests/test_fmu_events.py); the fixed-step solvers refuse the block
+    d = Diagram()
+    plant = d.add(FmuBlock("plant", path=str(events), interface="model-exchange"))
+    d.add(REGISTRY["constant"]("c", value=0.0))
+    for port in plant.inputs:
+        d.connect("c.y", f"plant.{port.name}")
+    with pytest.raises(DiagramError, match=r"block 'plant' \(fmu\) needs events: use a "
+                                           r"variable-step solver \(solver: rk45\), not rk4"):
+        Simulator(d, DT, 1.0)
     FmuBlock("plant", path=str(events))  # co-simulation still runs it
     stateless = repackage(types_fmu, tmp_path / "stateless.fmu", lambda xml: re.sub(
         r"<Derivatives>.*?</Derivatives>", "", xml, flags=re.S))

@@ -362,6 +362,10 @@ class Block:
         """The continuous state right after an event of functions ``crossed``, or None."""
         return None
 
+    def next_time_event(self) -> float | None:
+        """The time of the block's next time event (a breakpoint of the run), or None."""
+        return None
+
     def output_in_mode(self, t, x, u, mode) -> tuple:
         """The outputs with the mode held (default: :meth:`output`)."""
         return self.output(t, x, u)

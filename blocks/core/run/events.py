@@ -14,6 +14,7 @@ import math
 from typing import Callable, Sequence
 
 from ..errors import SimulationError
+from ..model.block import Block
 from ..compile.loop_spec import stage_blocks
 
 __all__ = ["ModalPlan", "crossed", "locate", "MAX_SETTLE"]
@@ -36,8 +37,9 @@ class ModalPlan:
                      for b, blk in enumerate(blocks)]
         self.xs = [slice(s.state_offset[b], s.state_offset[b] + len(blk.continuous.names))
                    for b, blk in enumerate(blocks)]
-        self.moded = [b for b in s.order if blocks[b].zero_crossing_names]
-        moded = set(self.moded)
+        self.moded = [b for b in s.order if blocks[b].zero_crossing_names
+                      or type(blocks[b]).next_time_event is not Block.next_time_event]
+        self.is_moded = moded = set(self.moded)
         self.sampled = [b for b in range(len(blocks))
                         if blocks[b].is_discrete and b not in moded]
         continuous = [b for b in range(len(blocks)) if blocks[b].continuous.names]
@@ -63,7 +65,7 @@ class ModalPlan:
 
     def _output(self, b: int, t: float, X) -> None:
         blk = self.blocks[b]
-        if blk.zero_crossing_names:
+        if b in self.is_moded:
             values = blk.output_in_mode(t, self._x(b, X), self._u(b), self.mode.get(b))
         elif blk.is_discrete:
             values = blk.output(t, self.D[b], self._u(b))
@@ -107,7 +109,7 @@ class ModalPlan:
         for b in self.continuous:
             blk = self.blocks[b]
             x, u = tuple(X[self.xs[b]]), self._u(b)
-            if blk.zero_crossing_names:
+            if b in self.is_moded:
                 values = blk.derivatives_in_mode(t, x, u, self.mode.get(b))
             else:
                 values = blk.derivatives(t, x, u)
@@ -141,12 +143,27 @@ class ModalPlan:
         raise SimulationError(f"the modes of blocks {names} do not settle at t = {t:.9g} s "
                               f"({MAX_SETTLE} passes): they switch each other back and forth")
 
-    def apply(self, t: float, X, which: Sequence[int]) -> tuple[list, list[str]]:
-        """Resets of the blocks whose functions ``which`` crossed, then settled modes;
-        the new states and the names of the blocks that had an event."""
+    def next_time_event(self, t: float) -> tuple[float, list[int]]:
+        """The first time event after ``t`` (inf if none) and the blocks that have it."""
+        first, who = math.inf, []
+        for b in self.moded:
+            te = self.blocks[b].next_time_event()
+            if te is None or not te > t:
+                continue
+            if te < first:
+                first, who = te, [b]
+            elif te == first:
+                who.append(b)
+        return first, who
+
+    def apply(self, t: float, X, which: Sequence[int],
+              timed: Sequence[int] = ()) -> tuple[list, list[str]]:
+        """Resets of the blocks whose functions ``which`` crossed (and of the blocks
+        ``timed`` at their time event), then settled modes; the new states and the names
+        of the blocks that had an event."""
         X = list(X)
         self.full(t, X)
-        by_block: dict[int, list[int]] = {}
+        by_block: dict[int, list[int]] = {b: [] for b in timed}
         for k in which:
             b, i = self.zc_owner[k]
             by_block.setdefault(b, []).append(i)

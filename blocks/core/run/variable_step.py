@@ -236,10 +236,15 @@ class _Run:
         t1 = k1 * sim.dt
         at_once = 0
         while t0 < t1:
+            t_time, timed = plan.next_time_event(t0)
+            t_stop = min(t1, t_time)  # a time event is a breakpoint too
+            if t_stop < t1 and t_stop == t0:
+                raise SimulationError(f"blocks {', '.join(self.plan.blocks[b].name for b in timed)}"
+                                      f": a time event at t = {t0:.9g} s does not move on")
             if not self.X:
-                solver = _NoStates(t0, t1, opt.max_step)
+                solver = _NoStates(t0, t_stop, opt.max_step)
             else:
-                solver = self.cls(plan.derivatives, t0, np.array(self.X), t1, rtol=opt.rtol,
+                solver = self.cls(plan.derivatives, t0, np.array(self.X), t_stop, rtol=opt.rtol,
                                   atol=opt.atol, max_step=opt.max_step)
                 self.restarts += 1
             g = plan.zero_crossings
@@ -268,15 +273,17 @@ class _Run:
                         y = [float(v) for v in sol(tb)]
                     event = (tb, y, which)
                     break
-                self._log_until(sol, tb, k1, inclusive=True)
+                self._log_until(sol, tb, k1, inclusive=tb < t_stop or t_stop == t1)
                 gl = gr
             self._note_solver(solver)
             if event is None:
                 self.X = [float(v) for v in solver.y] if self.X else []
-                return
+                if t_stop == t1:
+                    return
+                event = (t_stop, self.X, [])  # the time event
             tb, y, which = event
             self._log_until(sol, tb, k1, inclusive=False)
-            self.X, names = plan.apply(tb, y, which)
+            self.X, names = plan.apply(tb, y, which, timed if tb == t_stop else ())
             self.events.append({"t": tb, "blocks": names})
             at_once = at_once + 1 if tb == t0 else 0
             if at_once > MAX_EVENTS_AT_ONCE:
