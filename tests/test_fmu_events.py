@@ -23,6 +23,7 @@ from fmu import package as fmu_package
 from fmu.block import FmuBlock
 
 DATA = Path(__file__).parent / "data"
+BALL_SRC = Path(__file__).parents[1] / "examples" / "events" / "bouncing_ball_fmu"
 
 
 def build(root: Path, folder: str, source: str, name: str) -> Path:
@@ -30,9 +31,9 @@ def build(root: Path, folder: str, source: str, name: str) -> Path:
         pytest.skip("gcc not found")
     tree = root / "tree"
     (tree / "binaries" / "linux64").mkdir(parents=True)
-    shutil.copy(DATA / folder / "modelDescription.xml", tree / "modelDescription.xml")
+    shutil.copy(folder / "modelDescription.xml", tree / "modelDescription.xml")
     subprocess.run(["gcc", "-std=c99", "-O2", "-fPIC", "-shared", "-Wall",
-                    f"-I{fmu_package.fmi_headers_dir()}", str(DATA / folder / source),
+                    f"-I{fmu_package.fmi_headers_dir()}", str(folder / source),
                     "-o", str(tree / "binaries" / "linux64" / f"{name}.so"), "-lm"],
                    check=True, capture_output=True)
     out = root / f"{name}.fmu"
@@ -45,13 +46,13 @@ def build(root: Path, folder: str, source: str, name: str) -> Path:
 
 @pytest.fixture(scope="module")
 def ball_fmu(tmp_path_factory) -> Path:
-    return build(tmp_path_factory.mktemp("ball"), "fmu_bouncing_ball", "bouncing_ball.c",
+    return build(tmp_path_factory.mktemp("ball"), BALL_SRC, "bouncing_ball.c",
                  "bouncing_ball")
 
 
 @pytest.fixture(scope="module")
 def types_fmu(tmp_path_factory) -> Path:
-    return build(tmp_path_factory.mktemp("types"), "fmu_types", "types.c", "types")
+    return build(tmp_path_factory.mktemp("types"), DATA / "fmu_types", "types.c", "types")
 
 
 def ball_run(path, solver="rk45", **opts):

@@ -226,7 +226,8 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         npz = rs.path(f"{stem}.npz") if stream else None
         with phase("simulate"):
             result = sim.run(seed=int(df.simulation["seed"]), progress=progress, stream=npz)
-        for note in c_callback_notes(sim):
+        for note in c_callback_notes(sim) + ([sim.backend_note] if getattr(
+                sim, "backend_note", "") else []):
             print(f"note: {note}", file=sys.stderr)
         t_write = time.perf_counter()
         extra = {}

@@ -96,9 +96,12 @@ class VariableStepSimulator:
         if lanes is not None:
             raise DiagramError(f"solver {solver} runs one variant at a time: batches "
                                "(sweeps, Monte Carlo) need a fixed-step solver (rk4)")
-        if backend != "python":
-            raise DiagramError(f"solver {solver} runs on the python backend only: the C "
-                               "backend compiles the fixed-step loop (use backend: python)")
+        if backend not in ("python", "c"):
+            raise DiagramError(f"unknown backend '{backend}'{did_you_mean(backend, ('python', 'c'))}")
+        #: why ``backend: c`` does not apply (the C backend compiles the fixed-step loop)
+        self.backend_note = (f"backend c: solver {solver} evaluates the diagram in Python "
+                             "(the C backend compiles only the fixed-step loop; "
+                             "docs/events-and-solvers.md)") if backend == "c" else ""
         if not (dt > 0 and math.isfinite(dt)) or not (t_end >= 0 and math.isfinite(t_end)):
             raise DiagramError(f"dt must be > 0 s and t_end >= 0 s, got {dt}, {t_end}")
         n = round(t_end / dt)

@@ -1,6 +1,6 @@
 /*
  * bouncing_ball.c -- a bouncing ball as an FMI 2.0 Model Exchange FMU with a state
- * event, for tests/test_fmu_events.py (written for divesim, after the model the
+ * event, for examples/events (written for divesim, after the model the
  * Reference-FMUs' BouncingBall describes: h' = v, v' = -g; at h = 0 falling,
  * v := -e v; below v_min the ball rests).
  *
