@@ -107,3 +107,9 @@ def test_rk45_dive_matches_rk4_with_fewer_evaluations():
     r = simulator_for(df).run()
     assert np.max(np.abs(r["plant.z"] - ref["plant.z"])) < 1e-6
     assert r.meta["solver_stats"]["derivative_evaluations"] < 4 * 8000  # rk4: 4 per step
+
+
+def test_counts_are_per_run():
+    sim = VariableStepSimulator(lag(), 0.01, 1.0, "rk45")
+    first = sim.run().meta["solver_stats"]["derivative_evaluations"]
+    assert sim.run().meta["solver_stats"]["derivative_evaluations"] == first

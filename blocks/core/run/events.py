@@ -81,6 +81,7 @@ class ModalPlan:
         self.D = {b: tuple(float(v) for v in self.blocks[b].discrete.initial)
                   for b in self.sampled}
         self.mode = {}
+        self.nfev = self.passes = 0
         for b in sorted(self.constant):
             self._output(b, t, ())
 
