@@ -53,6 +53,8 @@ class ModalPlan:
         self.mode: dict[int, object] = {}
         self.nfev = 0
         self.passes = 0
+        self._deriv: Callable | None = None
+        self.source = ""
 
     # -- the values of one block
     def _u(self, b: int) -> tuple:
@@ -80,7 +82,7 @@ class ModalPlan:
         """Discrete states at their initial values, constant blocks' outputs computed."""
         self.D = {b: tuple(float(v) for v in self.blocks[b].discrete.initial)
                   for b in self.sampled}
-        self.mode = {}
+        self.mode.clear()
         self.nfev = self.passes = 0
         for b in sorted(self.constant):
             self._output(b, t, ())
@@ -102,8 +104,18 @@ class ModalPlan:
             self.D[b] = tuple(self.blocks[b].update(t, self.D[b], self._u(b)))
 
     def derivatives(self, t: float, X) -> list[float]:
-        """dX/dt with the modes and held outputs as they are."""
+        """dX/dt with the modes and held outputs as they are (X: a numpy array), from the
+        generated function of :mod:`blocks.core.compile.rhs`."""
         self.nfev += 1
+        if self._deriv is None:
+            from ..compile.rhs import derivative_function
+            ops = self.blocks[0].ops if self.blocks else None
+            self._deriv, self.source = derivative_function(
+                self.s, self.minor, self.continuous, self.is_moded, self.S, self.mode, ops)
+        return self._deriv(t, X)
+
+    def derivatives_interpreted(self, t: float, X) -> list[float]:
+        """:meth:`derivatives`, block by block (no generated code)."""
         for b in self.minor:
             self._output(b, t, X)
         out = [0.0] * len(X)

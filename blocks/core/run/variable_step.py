@@ -179,6 +179,7 @@ class _Run:
         self.events: list[dict] = []
         self.steps = self.restarts = 0
         self.njev = self.nlu = 0
+        self.h_next: float | None = None
         self.k_log = 0  # the next log step (of dt) to write
         self.log_rows = [sim.log_signals]
 
@@ -247,8 +248,10 @@ class _Run:
             if not self.X:
                 solver = _NoStates(t0, t_stop, opt.max_step)
             else:
+                # a restart at a breakpoint tries the step size the last step proposed
+                first = min(self.h_next, t_stop - t0) if self.h_next else None
                 solver = self.cls(plan.derivatives, t0, np.array(self.X), t_stop, rtol=opt.rtol,
-                                  atol=opt.atol, max_step=opt.max_step)
+                                  atol=opt.atol, max_step=opt.max_step, first_step=first)
                 self.restarts += 1
             g = plan.zero_crossings
             gl = plan.zero_crossings(t0, self.X) if plan.moded else []
@@ -285,6 +288,7 @@ class _Run:
                     return
                 event = (t_stop, self.X, [])  # the time event
             tb, y, which = event
+            self.h_next = None  # after an event the solver picks its first step afresh
             self._log_until(sol, tb, k1, inclusive=False)
             self.X, names = plan.apply(tb, y, which, timed if tb == t_stop else ())
             self.events.append({"t": tb, "blocks": names})
@@ -296,6 +300,8 @@ class _Run:
             t0 = tb
 
     def _note_solver(self, solver) -> None:
+        h = getattr(solver, "h_abs", None)  # scipy's proposal for its next step
+        self.h_next = float(h) if h is not None and math.isfinite(h) and h > 0 else None
         self.njev += getattr(solver, "njev", 0)
         self.nlu += getattr(solver, "nlu", 0)
 
