@@ -185,7 +185,7 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
              f"  evaluation order: "
              f"{' -> '.join(sched.blocks[b].name for b in sched.order if b < own)}",
              f"  solver {df.simulation['solver']}, dt {df.simulation['dt']:g} s, "
-             f"t_end {df.simulation['t_end']:g} s"]
+             f"t_end {df.simulation['t_end']:g} s" + _step_note(sim)]
     if sched.defaults:
         lines.append("  unwired inputs at their defaults: " + ", ".join(
             f"{sched.blocks[b].name} = {sched.blocks[b].value:g}"
@@ -199,6 +199,16 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
     if not warnings:
         lines.append("  no warnings")
     return "\n".join(lines), warnings
+
+
+def _step_note(sim) -> str:
+    """The variable-step options of ``check``'s solver line ("" for a fixed-step run)."""
+    opt = getattr(sim, "options", None)
+    if opt is None:
+        return ""
+    return (f" (variable step: rtol {opt.rtol:g}, atol {opt.atol:g}, max_step "
+            f"{opt.max_step:g} s, events {'located to %g s' % opt.event_tol if opt.events else 'at step ends'}; "
+            "dt is the log grid)")
 
 
 def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
@@ -254,6 +264,10 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         lines.append("checks: as in an earlier run of this same diagram and code, read from "
                      "the cache (divesim check runs them again)")
     lines.append(f"ran {stem} ({df.path}): {result.t.size} samples to t = {result.t[-1]:g} s")
+    stats = result.meta.get("solver_stats")
+    if stats:
+        lines.append(f"  solver {stats['solver']}: {stats['derivative_evaluations']} derivative "
+                     f"evaluations, {stats['steps']} steps, {stats['events']} events")
     lines += summary_lines(finals_for(df), result.t, signals, metrics, units)
     lines.append("wrote " + ", ".join(str(p) for p in paths.values()))
     return "\n".join(lines)
