@@ -40,6 +40,8 @@ def sweepable():
     for name, cls in sorted(REGISTRY.items()):
         if name == "fmu":  # its batch test is in test_fmu_block.py
             continue
+        if cls.needs_events:  # variable-step only (single runs): tests/test_events.py
+            continue
         for pname, spec in cls.params.items():
             if spec.kind == "float" and pname != "period":
                 yield name, pname

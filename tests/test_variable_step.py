@@ -113,3 +113,16 @@ def test_counts_are_per_run():
     sim = VariableStepSimulator(lag(), 0.01, 1.0, "rk45")
     first = sim.run().meta["solver_stats"]["derivative_evaluations"]
     assert sim.run().meta["solver_stats"]["derivative_evaluations"] == first
+
+
+def test_run_writes_the_counts_into_the_json(tmp_path):
+    import json
+    from blocks.app.runner import check_file, run_file
+    df = load("examples/events/stiff_actuator.yaml", overrides=["simulation.t_end=5"])
+    summary = run_file(df, tmp_path)
+    assert "derivative evaluations" in summary
+    meta = json.loads((tmp_path / "stiff_actuator.json").read_text())
+    assert meta["solver_stats"]["solver"] == "bdf"
+    assert meta["solver_stats"]["derivative_evaluations"] > 0
+    text, _ = check_file(df)
+    assert "variable step: rtol 1e-08" in text

@@ -5,6 +5,8 @@ Both declare zero-crossing functions: with a variable-step solver and events on
 """
 from __future__ import annotations
 
+import numpy as np
+
 from ..core.errors import DiagramError
 from ..core.model.block import Block, Param, register
 
@@ -28,9 +30,9 @@ class Relay(Block):
                                kind="bool")}
 
     def setup(self):
-        if self.off_point > self.on_point:
-            raise DiagramError(f"block '{self.name}': off_point ({self.off_point:g}) must not "
-                               f"exceed on_point ({self.on_point:g}): the hysteresis band "
+        if np.any(np.asarray(self.off_point) > np.asarray(self.on_point)):  # (variants too)
+            raise DiagramError(f"block '{self.name}': off_point ({self.off_point}) must not "
+                               f"exceed on_point ({self.on_point}): the hysteresis band "
                                "is [off_point, on_point]")
         self.declare_input("u")
         self.declare_output("y")
