@@ -207,6 +207,7 @@ blocks:
   g:     {type: gain, k: -1.5}
   sc:    {type: scope, n: 2}
   rm:    {type: reference_model, wn: 3.0, zeta: 0.7, rate_max: 0.8, accel_max: 2.0}
+  relay: {type: relay, on_point: 0.3, off_point: -0.2}
 wires:
   - sine.y -> prod.u1
   - ramp.y -> prod.u2
@@ -227,6 +228,7 @@ wires:
   - int.y -> sc.u1
   - sat.y -> sc.u2
   - sine.y -> rm.u
+  - sine.y -> relay.u
 """
     path = tmp_path / "allstd.yaml"
     path.write_text(text)
@@ -235,7 +237,8 @@ wires:
     import blocks.std as std
     from blocks.core.model.block import REGISTRY
     shipped = {n for n, c in REGISTRY.items() if c.__module__.startswith(std.__name__)}
-    assert shipped - types == {"clock", "noise", "step"}  # tested above
+    # bouncing_ball needs events: variable-step only (tests/test_events.py)
+    assert shipped - types == {"clock", "noise", "step", "bouncing_ball"}  # tested above
     for solver in ("rk4", "heun"):
         a, b = both(df.diagram, 0.01, 2.5, solver)
         assert_agree(a, b, rtol=0.0)

@@ -140,7 +140,7 @@ def test_bad_port_reference_and_names():
 def test_simulation_settings_errors():
     d = Diagram()
     d.add(Constant("c"))
-    with pytest.raises(DiagramError, match="did you mean 'rk4'"):
+    with pytest.raises(DiagramError, match="did you mean 'rk4"):  # rk4 or rk45
         simulate(d, 1.0, 0.1, solver="rk5")
     with pytest.raises(DiagramError, match="whole number of steps"):
         simulate(d, 1.0, 0.3)
