@@ -593,7 +593,7 @@ class FmuBlock(Block):
         self._call("getEventIndicators", inst.fmu.getEventIndicators, buf, self._nz)
         return tuple(buf)
 
-    def next_time_event(self):
+    def next_time_event(self, t):
         """The FMU's nextEventTime (time events), or None."""
         return self._next_event[0] if self._next_event else None
 

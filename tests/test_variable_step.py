@@ -126,3 +126,19 @@ def test_run_writes_the_counts_into_the_json(tmp_path):
     assert meta["solver_stats"]["derivative_evaluations"] > 0
     text, _ = check_file(df)
     assert "variable step: rtol 1e-08" in text
+
+
+def test_a_step_between_log_points_is_a_breakpoint():
+    """integrator of a step at 1.2345 s (not on the grid): exactly max(t - 1.2345, 0)."""
+    d = Diagram()
+    d.add(REGISTRY["step"]("s", t_step=1.2345, initial=0.0, final=1.0))
+    d.add(REGISTRY["staircase"]("st", times=[0.0, 0.77], values=[0.0, 2.0]))
+    d.add(REGISTRY["integrator"]("i"))
+    d.add(REGISTRY["integrator"]("j"))
+    d.connect("s.y", "i.u")
+    d.connect("st.y", "j.u")
+    r = VariableStepSimulator(d, 0.1, 3.0, "rk45").run()
+    # the sources switch 1e-9 * t early (blocks.std.sources.switch_time: a switch written
+    # as a multiple of dt stays on its step); without the breakpoint: ~rtol
+    assert np.max(np.abs(r["i.y"] - np.maximum(r.t - 1.2345, 0.0))) < 1.3e-9
+    assert np.max(np.abs(r["j.y"] - 2 * np.maximum(r.t - 0.77, 0.0))) < 2.5e-9

@@ -59,6 +59,10 @@ class Step(_Reference):
         super().setup()
         self.t_on = switch_time(self.t_step)
 
+    def next_time_event(self, t):
+        """The step, a breakpoint of a variable-step run."""
+        return float(self.t_on) if self.t_on > t else None
+
 
 @register
 class Sine(_Reference):
@@ -100,6 +104,10 @@ class Ramp(_Reference):
         super().setup()
         self.t_on = switch_time(self.t_start)
 
+    def next_time_event(self, t):
+        """The start, a breakpoint of a variable-step run."""
+        return float(self.t_on) if self.t_on > t else None
+
     def max_rate(self) -> float:
         return float(np.max(np.abs(self.slope)))
 
@@ -128,6 +136,11 @@ class Staircase(_Reference):
             [repr(self.values[0])] + [f"where(tk >= {float(switch_time(tt))!r}, {b - a!r}, 0.0)" for tt, a, b
                                       in zip(self.times[1:], self.values, self.values[1:])]),
             "y_dot": "0.0", "y_ddot": "0.0"}
+
+    def next_time_event(self, t):
+        """The next switch, a breakpoint of a variable-step run."""
+        later = [float(switch_time(tt)) for tt in self.times[1:] if switch_time(tt) > t]
+        return later[0] if later else None
 
 
 @register

@@ -6,7 +6,9 @@ order and with the same inlined expressions (:func:`~blocks.core.model.expressio
 or block calls, then every continuous block's derivatives. Signals it does not compute
 (held outputs of discrete blocks, constants, moded blocks held between events) are
 read from the list ``S`` the caller keeps up to date. A block in ``moded`` computes
-through ``output_in_mode`` / ``derivatives_in_mode`` with its mode from ``MODE``.
+through ``output_in_mode`` / ``derivatives_in_mode`` with its mode from ``MODE``. An
+expression's ``tk`` (the time a source decides its mode on) is ``TK[0]``, the time the
+solver last started from: the sources' switching times are breakpoints (time events).
 """
 from __future__ import annotations
 
@@ -25,7 +27,7 @@ def _tuple(items: list[str]) -> str:
 
 
 def _source(s, minor: list[int], continuous: list[int], moded: set[int]):
-    """The source of ``make(S, MODE, ops, V, C)`` and the values and callables it binds."""
+    """The source of ``make(S, MODE, TK, ops, V, C)`` and the values and callables it binds."""
     blocks, sig = s.blocks, [names.signal(j) for j in range(len(s.signal_names))]
     values: dict = {}
     calls: dict[str, Callable] = {}
@@ -51,7 +53,7 @@ def _source(s, minor: list[int], continuous: list[int], moded: set[int]):
                        if kind == "output_expr" else [f"k{v[1:]}" for v in states(b)])
             exprs = exprs_of(b, kind)
             if exprs:
-                m = {"t": "t", "tk": "t"}
+                m = {"t": "t", "tk": "TK[0]"}
                 m.update({p.name: sig[j] for p, j in zip(blk.inputs, s.input_signals[b])})
                 m.update(zip(blk.continuous.names, states(b)))
                 body += [f"        {v} = {expressions.inline(blk, e, m, values)}"
@@ -66,7 +68,7 @@ def _source(s, minor: list[int], continuous: list[int], moded: set[int]):
                 call = f"{fn}(t, {x}, {u})"
             body.append(f"        {', '.join(targets)}, = {call}")
     ks = [f"k{i}" for i in range(s.n_states)]
-    lines = ["def make(S, MODE, ops, V, C):"]
+    lines = ["def make(S, MODE, TK, ops, V, C):"]
     lines += [f"    F_{n} = ops.{n}" for n in expressions.FUNCTIONS]
     lines += [f"    {key} = V['{key}']" for key in values]
     lines += [f"    {fn} = C['{fn}']" for fn in calls]
@@ -75,9 +77,10 @@ def _source(s, minor: list[int], continuous: list[int], moded: set[int]):
 
 
 def derivative_function(schedule, minor: list[int], continuous: list[int], moded: set[int],
-                        S: list, MODE: dict, ops) -> tuple[Callable, str]:
-    """``deriv(t, X)`` for ``schedule`` (see the module) and its source."""
+                        shared: tuple, ops) -> tuple[Callable, str]:
+    """``deriv(t, X)`` for ``schedule`` (see the module) and its source; ``shared`` is
+    ``(S, MODE, TK)``, the lists and dict it reads."""
     source, values, calls = _source(schedule, minor, continuous, moded)
     namespace: dict = {}
     exec(compile(source, "<divesim derivatives>", "exec"), namespace)  # noqa: S102 (our own code)
-    return namespace["make"](S, MODE, ops, values, calls), source
+    return namespace["make"](*shared, ops, values, calls), source

@@ -362,8 +362,9 @@ class Block:
         """The continuous state right after an event of functions ``crossed``, or None."""
         return None
 
-    def next_time_event(self) -> float | None:
-        """The time of the block's next time event (a breakpoint of the run), or None."""
+    def next_time_event(self, t: float) -> float | None:
+        """The time of the block's first time event after ``t`` (a breakpoint of a
+        variable-step run, where ``reset`` is called), or None."""
         return None
 
     def output_in_mode(self, t, x, u, mode) -> tuple:

@@ -37,8 +37,10 @@ class ModalPlan:
                      for b, blk in enumerate(blocks)]
         self.xs = [slice(s.state_offset[b], s.state_offset[b] + len(blk.continuous.names))
                    for b, blk in enumerate(blocks)]
-        self.moded = [b for b in s.order if blocks[b].zero_crossing_names
-                      or type(blocks[b]).next_time_event is not Block.next_time_event]
+        self.moded = [b for b in s.order if blocks[b].zero_crossing_names]
+        self.timed = [b for b in s.order
+                      if type(blocks[b]).next_time_event is not Block.next_time_event]
+        self.tk = [0.0]  # the time the generated derivatives read as ``tk``: the restart's
         self.is_moded = moded = set(self.moded)
         self.sampled = [b for b in range(len(blocks))
                         if blocks[b].is_discrete and b not in moded]
@@ -111,23 +113,9 @@ class ModalPlan:
             from ..compile.rhs import derivative_function
             ops = self.blocks[0].ops if self.blocks else None
             self._deriv, self.source = derivative_function(
-                self.s, self.minor, self.continuous, self.is_moded, self.S, self.mode, ops)
+                self.s, self.minor, self.continuous, self.is_moded,
+                (self.S, self.mode, self.tk), ops)
         return self._deriv(t, X)
-
-    def derivatives_interpreted(self, t: float, X) -> list[float]:
-        """:meth:`derivatives`, block by block (no generated code)."""
-        for b in self.minor:
-            self._output(b, t, X)
-        out = [0.0] * len(X)
-        for b in self.continuous:
-            blk = self.blocks[b]
-            x, u = tuple(X[self.xs[b]]), self._u(b)
-            if b in self.is_moded:
-                values = blk.derivatives_in_mode(t, x, u, self.mode.get(b))
-            else:
-                values = blk.derivatives(t, x, u)
-            out[self.xs[b]] = values
-        return out
 
     def zero_crossings(self, t: float, X) -> list[float]:
         """Every moded block's zero-crossing values at ``t`` (after a full pass)."""
@@ -159,8 +147,8 @@ class ModalPlan:
     def next_time_event(self, t: float) -> tuple[float, list[int]]:
         """The first time event after ``t`` (inf if none) and the blocks that have it."""
         first, who = math.inf, []
-        for b in self.moded:
-            te = self.blocks[b].next_time_event()
+        for b in self.timed:
+            te = self.blocks[b].next_time_event(t)
             if te is None or not te > t:
                 continue
             if te < first:

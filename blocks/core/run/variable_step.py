@@ -245,6 +245,7 @@ class _Run:
             if t_stop < t1 and t_stop == t0:
                 raise SimulationError(f"blocks {', '.join(self.plan.blocks[b].name for b in timed)}"
                                       f": a time event at t = {t0:.9g} s does not move on")
+            plan.tk[0] = t0  # the sources' modes are held from here (see compile.rhs)
             if not self.X:
                 solver = _NoStates(t0, t_stop, opt.max_step)
             else:
