@@ -142,3 +142,22 @@ def test_a_step_between_log_points_is_a_breakpoint():
     # as a multiple of dt stays on its step); without the breakpoint: ~rtol
     assert np.max(np.abs(r["i.y"] - np.maximum(r.t - 1.2345, 0.0))) < 1.3e-9
     assert np.max(np.abs(r["j.y"] - 2 * np.maximum(r.t - 0.77, 0.0))) < 2.5e-9
+
+
+def test_an_unknown_solver_in_a_diagram_gets_a_suggestion(tmp_path):
+    with pytest.raises(UserError, match=r"'dop835' is not one of .*did you mean 'dop853'"):
+        load("examples/events/thermostat.yaml", overrides=["simulation.solver=dop835"])
+
+
+from hypothesis import given, strategies as st  # noqa: E402
+
+
+@given(st.floats(allow_nan=True, allow_infinity=True))
+def test_tolerances_are_accepted_exactly_when_positive_and_finite(value):
+    ok = value > 0 and np.isfinite(value) and value >= 100 * np.finfo(float).eps
+    try:
+        opts = step_options("rk45", rtol=value, atol=value)
+    except DiagramError as exc:
+        assert not ok and "simulation." in str(exc)
+    else:
+        assert ok and opts.rtol == value and opts.atol == value

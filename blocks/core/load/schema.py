@@ -78,4 +78,9 @@ def check_schema(data: Any, locs: dict, file: str) -> None:
         raise UserError(f"block name {shorten(repr(err.instance))} must be an identifier",
                         where(locs, path + (err.instance, "__key__"), file))
     what = ".".join(map(str, path)) or "the file"
+    if err.validator == "enum" and isinstance(err.instance, str):  # e.g. simulation.solver
+        choices = [str(c) for c in err.validator_value]
+        raise UserError(f"{shorten(what)}: '{shorten(err.instance)}' is not one of "
+                        f"{', '.join(choices)}{did_you_mean(err.instance, choices)}",
+                        where(locs, path, file))
     raise UserError(f"{shorten(what)}: {shorten(err.message, 400)}", where(locs, path, file))
