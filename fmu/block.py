@@ -593,6 +593,19 @@ class FmuBlock(Block):
         self._call("getEventIndicators", inst.fmu.getEventIndicators, buf, self._nz)
         return tuple(buf)
 
+    def completed_step(self, t, x, u):
+        """``completedIntegratorStep`` after a variable-step run's step: True for a step event."""
+        inst = self._hot[0]
+        self._me_set(inst, t, x, u)
+        done = inst.completed_step()
+        if done is None:
+            raise self._step_error(t, "completedIntegratorStep")
+        enter, stop = done
+        if stop:
+            raise SimulationError(f"{self._where}: the FMU asked to terminate the simulation at "
+                                  f"t = {t:.6g} s{self._log.take()}")
+        return enter
+
     def next_time_event(self, t):
         """The FMU's nextEventTime (time events), or None."""
         return self._next_event[0] if self._next_event else None

@@ -119,3 +119,22 @@ def test_time_events_of_a_model_exchange_fmu(types_fmu):
     tk = r.t
     expected = 0.5 + np.floor(tk / 0.25 + 1e-9)
     assert np.max(np.abs(r["f.y"] - expected)) < 1e-12
+
+
+def test_completed_steps_and_step_events_of_a_model_exchange_fmu(types_fmu):
+    """tests/data/fmu_types counts completedIntegratorStep calls (steps) and asks for a
+    step event every `every` of them (counted in stepev at the event iteration)."""
+    from blocks.core.model.block import REGISTRY
+    d = Diagram()
+    d.add(FmuBlock("f", path=str(types_fmu), interface="model-exchange",
+                   start_values="every=3"))
+    d.add(REGISTRY["sine"]("u"))
+    d.add(REGISTRY["constant"]("zero", value=0.0))
+    d.connect("u.y", "f.u")
+    for port in ("n", "b"):
+        d.connect("zero.y", f"f.{port}")
+    r = VariableStepSimulator(d, 0.01, 1.0, "rk45").run()
+    stats = r.meta["solver_stats"]
+    steps, stepev = int(r["f.steps"][-1]), int(r["f.stepev"][-1])
+    assert steps == stats["steps"] > 6
+    assert stepev == steps // 3

@@ -367,6 +367,11 @@ class Block:
         variable-step run, where ``reset`` is called), or None."""
         return None
 
+    def completed_step(self, t, x, u) -> bool:
+        """Called after each accepted step of a variable-step run; True asks for an event
+        there (a step event: ``reset`` is called with no functions crossed)."""
+        return False
+
     def output_in_mode(self, t, x, u, mode) -> tuple:
         """The outputs with the mode held (default: :meth:`output`)."""
         return self.output(t, x, u)

@@ -40,6 +40,8 @@ class ModalPlan:
         self.moded = [b for b in s.order if blocks[b].zero_crossing_names]
         self.timed = [b for b in s.order
                       if type(blocks[b]).next_time_event is not Block.next_time_event]
+        self.stepped = [b for b in s.order
+                        if type(blocks[b]).completed_step is not Block.completed_step]
         self.tk = [0.0]  # the time the generated derivatives read as ``tk``: the restart's
         self.is_moded = moded = set(self.moded)
         self.sampled = [b for b in range(len(blocks))
@@ -156,6 +158,12 @@ class ModalPlan:
             elif te == first:
                 who.append(b)
         return first, who
+
+    def steps_done(self, t: float, X) -> list[int]:
+        """Tell the blocks that want it that a step ended at ``t``; those asking for an event."""
+        self.full(t, X)
+        return [b for b in self.stepped
+                if self.blocks[b].completed_step(t, self._x(b, X), self._u(b))]
 
     def apply(self, t: float, X, which: Sequence[int],
               timed: Sequence[int] = ()) -> tuple[list, list[str]]:

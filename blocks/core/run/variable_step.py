@@ -280,6 +280,12 @@ class _Run:
                         y = [float(v) for v in sol(tb)]
                     event = (tb, y, which)
                     break
+                asking = plan.steps_done(tb, y) if plan.stepped else []
+                if asking:  # a step event: at the end of this step
+                    event = (tb, y, [])
+                    timed = sorted(set(asking) | set(timed if tb == t_stop else ()))
+                    t_stop = tb
+                    break
                 self._log_until(sol, tb, k1, inclusive=tb < t_stop or t_stop == t1)
                 gl = gr
             self._note_solver(solver)
