@@ -73,15 +73,23 @@ def thermostat():
     return d
 
 
-def test_relay_thermostat_switching_times_match_closed_form():
-    opts = step_options("rk45", rtol=1e-10, atol=1e-12, event_tol=1e-9)
-    r = VariableStepSimulator(thermostat(), 0.1, 140.0, "rk45", options=opts).run()
+@pytest.mark.parametrize("solver, rtol", [("dop853", 1e-13), ("rk45", 1e-10)])
+def test_relay_thermostat_switching_times_match_closed_form(solver, rtol):
+    tol = 1e-9
+    opts = step_options(solver, rtol=rtol, atol=1e-13, event_tol=tol)
+    r = VariableStepSimulator(thermostat(), 0.1, 140.0, solver, options=opts).run()
     got = impacts(r, "relay")
     first = 100 * math.log(20 / 9.5)  # 0 -> 10.5 K towards 20 K
     period = 100 * math.log(10.5 / 9.5)  # 10.5 -> 9.5 towards 0, and 9.5 -> 10.5 towards 20
     want = first + period * np.arange(got.size)
     assert got.size >= 6
-    assert np.max(np.abs(got - want)) < 1e-7
+    if solver == "dop853":  # integration error far below the event tolerance:
+        # each switching is within event_tol of the closed form from the one before
+        assert abs(got[0] - first) < tol
+        assert np.max(np.abs(np.diff(got) - period)) < tol
+        assert np.max(np.abs(got - want)) < got.size * tol  # the lateness adds up
+    else:  # rk45: the temperature's integration error / its slope dominates
+        assert np.max(np.abs(got - want)) < 1e-7
     on = r["relay.y"]
     assert on[0] == 1.0 and set(np.unique(on)) == {0.0, 1.0}
 
