@@ -207,6 +207,9 @@ blocks:
   g:     {type: gain, k: -1.5}
   sc:    {type: scope, n: 2}
   rm:    {type: reference_model, wn: 3.0, zeta: 0.7, rate_max: 0.8, accel_max: 2.0}
+  mx:    {type: mux, n: 3}
+  dm:    {type: demux, widths: [1, 2]}
+  sel:   {type: selector, indices: [3, 1]}
   relay: {type: relay, on_point: 0.3, off_point: -0.2}
 wires:
   - sine.y -> prod.u1
@@ -228,6 +231,11 @@ wires:
   - int.y -> sc.u1
   - sat.y -> sc.u2
   - sine.y -> rm.u
+  - sine.y -> mx.u1
+  - c.y -> mx.u2
+  - ramp.y -> mx.u3
+  - mx.y -> dm.u
+  - mx.y -> sel.u
   - sine.y -> relay.u
 """
     path = tmp_path / "allstd.yaml"
@@ -237,8 +245,9 @@ wires:
     import blocks.std as std
     from blocks.core.model.block import REGISTRY
     shipped = {n for n, c in REGISTRY.items() if c.__module__.startswith(std.__name__)}
+    from test_std_fmu import std_types  # the lookup, logic, discrete ... blocks: tested there
     # bouncing_ball needs events: variable-step only (tests/test_events.py)
-    assert shipped - types == {"clock", "noise", "step", "bouncing_ball"}  # tested above
+    assert shipped - types - std_types() == {"clock", "noise", "step", "bouncing_ball"}
     for solver in ("rk4", "heun"):
         a, b = both(df.diagram, 0.01, 2.5, solver)
         assert_agree(a, b, rtol=0.0)

@@ -23,6 +23,9 @@ def cmd_run(argv) -> int:
     p.add_argument("--stream", action="store_true",
                    help="write the log to the NPZ chunk by chunk while the run goes on "
                         "(memory stays small for long runs; the same files)")
+    p.add_argument("--no-csv", action="store_true",
+                   help="write the log as NPZ only, no CSV (the same arrays; formatting "
+                        "the CSV text is most of the writing time of a long run)")
     p.add_argument("--backend", choices=("python", "c"), default=None,
                    help="python (default) or c: compile the loop to C (needs a C compiler; "
                         "same results, see docs/c-backend.md); overrides simulation.backend")
@@ -37,7 +40,7 @@ def cmd_run(argv) -> int:
     progress = Progress(not args.no_progress)
     try:
         summary = run_file(df, out, plot=args.plot, progress=progress, strict=args.strict,
-                           stream=args.stream)
+                           stream=args.stream, csv=not args.no_csv)
     finally:
         progress.close()
     print(summary)
@@ -84,27 +87,34 @@ def cmd_blocks(argv) -> int:
             raise UserError(f"unknown block type '{args.type}'{did_you_mean(args.type, names)}")
         names = [args.type]
     for name in names:
-        print(describe_block(REGISTRY[name]))
+        print(describe_block(REGISTRY[name], full=bool(args.type)))
     return 0
 
 
-def describe_block(cls) -> str:
+def describe_block(cls, full: bool = False) -> str:
+    """``divesim blocks``' entry of a block type; ``full``: with its whole docstring."""
+    import inspect
     from ..core.load import user_blocks as plugins
-    doc = (cls.__doc__ or "").strip().splitlines()
+    doc = inspect.cleandoc(cls.__doc__ or "").splitlines()
     lines = [f"{cls.type_name}: {doc[0] if doc else '(no description)'}"]
+    if full and len(doc) > 1:
+        lines.extend([f"  {line}".rstrip() for line in doc[1:]] + [""])
     source = plugins.source(cls)
     if source:
         lines.append(f"  from: {source}")
     try:
         with plugins.guard(cls, "example", None):
             inst = cls("example")
-        ins = ", ".join(p.name if p.default is None else f"{p.name}={p.default:g}"
-                        for p in inst.inputs) or "-"
-        outs = ", ".join(p.name for p in inst.outputs) or "-"
+        ins = _ports(inst, inst.inputs, inst.input_groups)
+        outs = _ports(inst, inst.outputs, inst.output_groups)
         lines.append(f"  inputs: {ins}   outputs: {outs}"
                      + ("  (with the defaults)" if cls.ports_note else ""))
         if any(p.default is not None for p in inst.inputs):
             lines.append("  (NAME=V: an optional input, reads V when left unwired)")
+        groups = [*inst.input_groups.values(), *inst.output_groups.values()]
+        if any(g.inherited or g.width > 1 for g in groups):
+            lines.append("  (NAME[1..n]: a vector of width n; NAME[*]: its width is that of "
+                         "the signal wired to it)")
     except UserError:  # a block that needs parameters to be built (e.g. an FMU path)
         lines.append("  ports: set by its parameters")
     if cls.ports_note:
@@ -112,6 +122,22 @@ def describe_block(cls) -> str:
     for key, spec in cls.params.items():
         lines.append(f"  {key}: {spec.describe()}")
     return "\n".join(lines)
+
+
+def _ports(inst, ports, groups) -> str:
+    """Ports as ``divesim blocks`` lists them: a vector once, as ``NAME[1..n]`` (inherited
+    width: ``NAME[*]``); a scalar input with a default as ``NAME=V``."""
+    out, seen = [], set()
+    by_element = {e: g for g in groups.values() for e in g.names}
+    for p in ports:
+        g = by_element.get(p.name)
+        if g is not None and (g.width > 1 or g.inherited):
+            if g.name not in seen:
+                seen.add(g.name)
+                out.append(f"{g.name}[{'*' if g.inherited else f'1..{g.width}'}]")
+            continue
+        out.append(p.name if p.default is None else f"{p.name}={p.default:g}")
+    return ", ".join(out) or "-"
 
 
 @command("fmu", "build the AUV plant FMU (divesim fmu build [--out DIR]) or export a "

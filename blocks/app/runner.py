@@ -89,6 +89,12 @@ def wanted_signals(df: DiagramFile) -> list[str]:
 
 def _unknown_signal(what: str, name: str, names, where):
     from ..core.errors import did_you_mean
+    width = 0
+    while f"{name}[{width + 1}]" in names:
+        width += 1
+    if width:
+        return UserError(f"{what}: '{name}' is a vector of width {width}; name its elements, "
+                         f"{name}[1] ... {name}[{width}]", where)
     return UserError(f"{what}: no signal '{name}'{did_you_mean(name, names)}", where)
 
 
@@ -178,7 +184,10 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
     sched = sim.schedule
     rates = sorted({b.discrete.period or df.simulation["dt"] for b in sched.blocks if b.is_discrete})
     own = sched.n_diagram_blocks
-    lines = [f"{df.path}: ok — {own} blocks, {len(df.diagram.wires)} wires, "
+    vector_wires = df.diagram.vector_wires
+    written = len(df.diagram.wires) - sum(v.width - 1 for v in vector_wires)
+    lines = [f"{df.path}: ok — {own} blocks, {written} wires"
+             + (f" ({len(vector_wires)} carrying vectors)" if vector_wires else "") + ", "
              f"{sched.n_states} continuous states, "
              f"{sum(b.is_discrete for b in sched.blocks)} discrete blocks"
              + (f" (sample periods {', '.join(f'{r:g}' for r in rates)} s)" if rates else ""),
@@ -186,6 +195,10 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
              f"{' -> '.join(sched.blocks[b].name for b in sched.order if b < own)}",
              f"  solver {df.simulation['solver']}, dt {df.simulation['dt']:g} s, "
              f"t_end {df.simulation['t_end']:g} s" + _step_note(sim)]
+    vectors = [f"{b.name}.{g.name} [{g.width}]" for b in sched.blocks[:own]
+               for g in b.output_groups.values() if g.width > 1]
+    if vectors:
+        lines.append("  vector signals (width): " + ", ".join(vectors))
     if sched.defaults:
         lines.append("  unwired inputs at their defaults: " + ", ".join(
             f"{sched.blocks[b].name} = {sched.blocks[b].value:g}"
@@ -212,14 +225,14 @@ def _step_note(sim) -> str:
 
 
 def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
-             strict: bool = False, stream: bool = False) -> str:
+             strict: bool = False, stream: bool = False, csv: bool = True) -> str:
     """Run a diagram file and write its results into ``out``; a summary for the user.
 
     The output folder is locked and checked (writable, room for the expected
     size) before anything runs; the results replace the previous ones as a
     unit (see :class:`~blocks.core.io.resultset.ResultSet`). ``stream`` (or
     ``simulation.stream: true``): the log goes to the set's NPZ chunk by chunk
-    while the run goes on (same files).
+    while the run goes on (same files). ``csv=False``: no CSV (the NPZ and JSON only).
     """
     stream = stream or bool(df.simulation.get("stream", False))
     with phase("compile"):
@@ -257,7 +270,7 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         if result.meta.get("solver_stats"):  # variable-step runs: counts and events
             meta["solver_stats"] = result.meta["solver_stats"]
             meta["events"] = result.meta.get("events", [])
-        paths = write_run(rs, result, stem, meta, extra, npz_written=stream)
+        paths = write_run(rs, result, stem, meta, extra, npz_written=stream, csv=csv)
     phases.add("write", time.perf_counter() - t_write)  # the swap into place included
     lines = [f"warning: {w}" for w in warnings]
     if cached:

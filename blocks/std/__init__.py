@@ -12,7 +12,13 @@ TYPES = {
     "dynamic": ("state_space", "transfer_fcn", "integrator", "pid", "unit_delay", "zoh", "scope"),
     "math": ("sum", "gain", "product", "saturation", "dead_zone", "rate_limiter"),
     "reference": ("reference_model",),
+    "lookup": ("lookup_1d", "lookup_2d"),
+    "logic": ("switch", "compare_to_constant", "relational_operator", "logic"),
+    "nonlinear": ("quantizer", "min_max", "backlash"),
+    "discrete": ("discrete_state_space", "discrete_transfer_fcn", "discrete_pid"),
+    "delays": ("transport_delay",),
     "sources": ("constant", "step", "sine", "ramp", "staircase", "clock", "noise"),
+    "vector": ("mux", "demux", "selector"),
     "switching": ("relay", "bouncing_ball"),
 }
 

@@ -29,7 +29,7 @@ from typing import NamedTuple
 from ..model import expressions, ops
 from . import loop_names as names
 from .loop_spec import SOLVERS, Tableau  # noqa: F401 (re-exported)
-from .loop_spec import LoopSpec, stage_blocks
+from .loop_spec import LoopSpec, finite_sum, stage_blocks
 
 __all__ = ["GeneratedLoop", "generate", "MAX_OPTIMIZED_LINES", "MAX_NESTING", "build"]
 
@@ -105,6 +105,9 @@ class _LoopWriter:
         self.used = {self.sig[j] for j in spec.log_signals} | {
             self.sig[j] for b in range(len(blocks)) for j in s.input_signals[b]}
         self.values: dict = {}
+        # a single run reads the blocks' float attributes of its inlined expressions at
+        # the start of each chunk (``Q_i = BK_j.name``): a new value needs no new loop
+        self.live: dict | None = None if spec.batch else {}
         self.traced: dict = {}
         self.minor, self.constant = stage_blocks(s, blocks, self.continuous)
         self.hits: dict = {}  # traced discrete blocks: batch_trace.Traced
@@ -182,7 +185,7 @@ class _LoopWriter:
                      else (blk.derivative_expr, names.derivatives_call(b)))
         if exprs:
             m = self.expression_names(b, prefix, tvar)
-            lines = [f"{ind}{v} = {expressions.inline(blk, e, m, self.values)}"
+            lines = [f"{ind}{v} = {expressions.inline(blk, e, m, self.values, self.live)}"
                      for v, e in zip(targets, exprs.values())
                      if not (self.lean and kind == "output" and v not in self.used)]
         else:
@@ -214,6 +217,7 @@ class _LoopWriter:
         self._discrete_updates()
         L.extend("    " + line for line in self._stages(major_at))
         self._tail(last_pass)
+        L[self.chunk_at:self.chunk_at] = expressions.live_reads(self.live, self.values, " " * 8)
         L[values_at:values_at] = [f"    {key} = V['{key}']" for key in self.values]
         source = "\n".join(L) + "\n"
         values = self.values
@@ -239,6 +243,7 @@ class _LoopWriter:
         values_at = len(L)
         L.append(f"    H = {h!r}")
         L.append("    def run_chunk(k0, k1, X, D, L, append):")
+        self.chunk_at = len(L)
         if self.xs:
             L.append(f"        {_targets(self.xs)} = X")
         if self.discrete:
@@ -276,11 +281,11 @@ class _LoopWriter:
                 ind += "    "
             L.extend(self.call_output(b, "x", "t", ind))
             if self.lean and blocks[b].is_discrete:  # held outputs change only here
-                L.append(f"{ind}fin = isfinite({' + '.join(self.outputs(b))})")
+                L.append(f"{ind}fin = isfinite({finite_sum(self.outputs(b))})")
                 L.append(f"{ind}if not fin.all():")
                 L.append(f"{ind}    bad(k, fin)")
             if self.check_chunks and blocks[b].is_discrete and blocks[b].outputs:
-                L.append(f"{ind}if not isfinite({' + '.join(self.outputs(b))}):")
+                L.append(f"{ind}if not isfinite({finite_sum(self.outputs(b))}):")
                 L.append(f"{ind}    bad = True")
 
     def _log(self) -> None:
@@ -296,7 +301,7 @@ class _LoopWriter:
         watch = self.xs + ([] if self.lean else [self.sig[j] for j in self.held])
         if not watch or self.spec.checked or self.check_chunks or self.lane_chunks:
             return
-        expr = " + ".join(watch)
+        expr = finite_sum(watch)
         if self.spec.batch:
             self.L.append(f"            fin = isfinite({expr})")
             self.L.append("            if not fin.all():")
@@ -362,11 +367,11 @@ class _LoopWriter:
             L.append(f"            t = k * {self.spec.dt!r}")
             L.extend(last_pass)
         if self.check_chunks and (xs or held):
-            tests = (["bad"] if held else []) + ([f"not isfinite({' + '.join(xs)})"] if xs else [])
+            tests = (["bad"] if held else []) + ([f"not isfinite({finite_sum(xs)})"] if xs else [])
             L.append(f"        if {' or '.join(tests)}:")
             L.append(f"            return k1 - 1, {ret}")
         if self.lane_chunks and xs:
-            L.append(f"        if not isfinite({' + '.join(xs)}).all():")
+            L.append(f"        if not isfinite({finite_sum(xs)}).all():")
             L.append(f"            return k1 - 1, {ret}")
         L.append(f"        return -1, {ret}")
         L.append("    return run_chunk")

@@ -28,9 +28,11 @@ from . import expressions
 from . import ops as _ops
 from ..errors import DiagramError, ParamError, did_you_mean, shorten
 from .arithmetic import ExpressionError, evaluate
+from .zero_crossings import EventMethods
+from .ports import Port, PortGroup, element_names
 
-__all__ = ["KINDS", "MAX_INT", "Param", "Port", "StateDeclaration", "Block", "Registry",
-           "REGISTRY", "register"]
+__all__ = ["KINDS", "MAX_INT", "Param", "Port", "PortGroup", "StateDeclaration", "Block",
+           "Registry", "REGISTRY", "register", "element_names"]
 
 KINDS = ("float", "int", "bool", "str", "floats", "matrix")
 MAX_INT = 2 ** 63 - 1  # integer parameters (counts, seeds) fit in an int64
@@ -188,23 +190,16 @@ def _number(value: Any, what: str) -> float:
 
 
 @dataclass
-class Port:
-    name: str
-    unit: str = ""
-    doc: str = ""
-    feedthrough: tuple[str, ...] = ()  # inputs this output depends on directly
-    default: float | None = None  # inputs: the value read when left unwired (None: must be wired)
-
-
-@dataclass
 class StateDeclaration:
     names: tuple[str, ...] = ()
     initial: tuple = ()
     period: float | None = None  # None for continuous state
 
 
-class Block:
-    """Base class of every block type (the analogue of Drake's LeafSystem)."""
+class Block(EventMethods):
+    """Base class of every block type (the analogue of Drake's LeafSystem).
+
+    Its zero-crossing events (variable-step runs) come from :class:`EventMethods`."""
 
     #: Name used in YAML diagrams (``type: gain``).
     type_name: ClassVar[str] = ""
@@ -218,6 +213,9 @@ class Block:
         self.ops = _ops.SCALAR
         self.inputs: list[Port] = []
         self.outputs: list[Port] = []
+        #: every declared port as a whole (its width), by name
+        self.input_groups: dict[str, PortGroup] = {}
+        self.output_groups: dict[str, PortGroup] = {}
         self.continuous = StateDeclaration()
         self.discrete: StateDeclaration | None = None
         for key in values:
@@ -260,25 +258,85 @@ class Block:
         """Declare ports and state (override)."""
 
     def declare_input(self, name: str, unit: str = "", doc: str = "",
-                      default: float | None = None) -> None:
-        """Declare an input; with a ``default`` it may be left unwired and then reads it."""
+                      default: float | None = None, width: int | None = 1) -> None:
+        """Declare an input; with a ``default`` it may be left unwired and then reads it.
+
+        ``width`` n > 1 makes it a vector: n scalar inputs ``name[1]`` ...
+        ``name[n]``. ``width=None``: its width is that of the signal wired to it
+        (1 until the diagram is compiled; :meth:`input_width` tells it in ``setup``).
+        """
         if default is not None:
             default = float(default)
             if not math.isfinite(default):
                 raise DiagramError(f"block '{self.name}': the default of input '{name}' "
                                    f"must be a finite number, got {default}")
-        self.inputs.append(Port(name, unit, doc, default=default))
+        group = PortGroup(name, self._width(name, width), width is None)
+        self.input_groups[name] = group
+        self.inputs.extend(Port(n, unit, doc, default=default) for n in group.names)
 
     def declare_output(self, name: str, unit: str = "", doc: str = "",
-                       feedthrough: bool | tuple[str, ...] = True) -> None:
-        """Declare an output; ``feedthrough`` is True (all inputs), False or input names."""
+                       feedthrough: bool | tuple[str, ...] = True, width: int = 1) -> None:
+        """Declare an output; ``feedthrough`` is True (all inputs), False or input names
+        (a vector input's name stands for all its elements). ``width`` n > 1 makes
+        it a vector of n scalar outputs ``name[1]`` ... ``name[n]``."""
         if feedthrough is True:
             deps = tuple(p.name for p in self.inputs)
         elif feedthrough is False:
             deps = ()
         else:
-            deps = tuple(feedthrough)
-        self.outputs.append(Port(name, unit, doc, deps))
+            groups = self.input_groups
+            deps = tuple(e for n in feedthrough
+                         for e in (groups[n].names if n in groups else (n,)))
+        group = PortGroup(name, self._width(name, width), False)
+        self.output_groups[name] = group
+        self.outputs.extend(Port(n, unit, doc, deps) for n in group.names)
+
+    def input_width(self, name: str) -> int:
+        """The width of input ``name``: as declared, or (an inherited one, also before it
+        is declared) the width of the signal wired to it, 1 until that is known."""
+        group = self.input_groups.get(name)
+        return group.width if group is not None else self._inherited.get(name, 1)
+
+    #: inherited input widths the diagram found (set before ``setup`` by :meth:`rebuilt`)
+    _inherited: ClassVar[dict[str, int]] = {}
+    #: False while the widths may still change: :meth:`width_error` then waits
+    _final: ClassVar[bool] = False
+    _deferred: ClassVar[str | None] = None
+
+    def width_error(self, message: str) -> None:
+        """Report widths that do not fit (in ``setup``): an error once the diagram's
+        widths are settled; before, recorded (a width may still grow) and setup goes on."""
+        if self._final:
+            raise DiagramError(f"block '{self.name}': {message}")
+        self._deferred = message
+
+    def _width(self, name: str, width: int | None) -> int:
+        if width is None:
+            return self._inherited.get(name, 1)
+        if isinstance(width, bool) or not isinstance(width, (int, np.integer)) or width < 1:
+            raise DiagramError(f"block '{self.name}': port '{name}' must have a width of at "
+                               f"least 1, got {width!r}")
+        return int(width)
+
+    def rebuilt(self, values: dict | None = None, widths: dict[str, int] | None = None,
+                final: bool | None = None) -> "Block":
+        """A new block of this type and name, with this block's parameters updated by
+        ``values`` and its inherited input widths (or ``widths``; ``final``: they are
+        settled, see :meth:`width_error`)."""
+        cls = type(self)
+        given = {k: v for k, v in self.param_values.items() if v is not None}
+        given.update(values or {})
+        if cls.__init__ is not Block.__init__:
+            if widths is None:
+                return cls(self.name, **given)
+            raise DiagramError(f"block '{self.name}' ({self.type_name}) has an input of "
+                               "inherited width but its own __init__; only blocks built "
+                               "from their parameters can inherit widths")
+        new = cls.__new__(cls)
+        new._inherited = dict(self._inherited if widths is None else widths)
+        new._final = self._final if final is None else final
+        Block.__init__(new, self.name, **given)
+        return new
 
     def declare_continuous_state(self, names, initial) -> None:
         self.continuous = StateDeclaration(tuple(names), tuple(initial))
@@ -335,50 +393,6 @@ class Block:
     #: Optional analytic Jacobian: ``jacobian(t, x, u) -> (A, B, C, D)``
     #: as numpy arrays, for linearisation. None means "use finite differences".
     jacobian = None
-
-    # ------------------------------------------------------------ events
-    #: Names of the block's zero-crossing functions (``declare_zero_crossings``). A
-    #: variable-step run (see :mod:`blocks.core.run.variable_step`) gives such a block a
-    #: *mode*, constant between events, and locates where a function changes sign.
-    #: Fixed-step loops ignore all of this (they call ``output``/``derivatives``).
-    zero_crossing_names: tuple[str, ...] = ()
-    #: True for a block that is wrong without events (a bouncing ball): the fixed-step
-    #: solvers refuse it.
-    needs_events: ClassVar[bool] = False
-
-    def declare_zero_crossings(self, names) -> None:
-        """Declare zero-crossing functions (computed by :meth:`zero_crossings`)."""
-        self.zero_crossing_names = tuple(names)
-
-    def zero_crossings(self, t, x, u, mode) -> tuple:
-        """The values of the zero-crossing functions (an event where one changes sign)."""
-        return ()
-
-    def mode_after(self, t, x, u, mode):
-        """The mode these values call for (``mode`` is None at the start of a run)."""
-        return None
-
-    def reset(self, t, x, u, mode, crossed: tuple[int, ...]) -> tuple | None:
-        """The continuous state right after an event of functions ``crossed``, or None."""
-        return None
-
-    def next_time_event(self, t: float) -> float | None:
-        """The time of the block's first time event after ``t`` (a breakpoint of a
-        variable-step run, where ``reset`` is called), or None."""
-        return None
-
-    def completed_step(self, t, x, u) -> bool:
-        """Called after each accepted step of a variable-step run; True asks for an event
-        there (a step event: ``reset`` is called with no functions crossed)."""
-        return False
-
-    def output_in_mode(self, t, x, u, mode) -> tuple:
-        """The outputs with the mode held (default: :meth:`output`)."""
-        return self.output(t, x, u)
-
-    def derivatives_in_mode(self, t, x, u, mode) -> tuple:
-        """The derivatives with the mode held (default: :meth:`derivatives`)."""
-        return self.derivatives(t, x, u)
 
     # ------------------------------------------------------------ queries
     def missing_port_hint(self, kind: str, port: str) -> str | None:

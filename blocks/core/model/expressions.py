@@ -28,7 +28,7 @@ import numpy as np
 
 from ..errors import DiagramError
 
-__all__ = ["FUNCTIONS", "names_in", "check", "inline", "method"]
+__all__ = ["FUNCTIONS", "names_in", "check", "inline", "live_reads", "method"]
 
 FUNCTIONS = ("sin", "cos", "tan", "tanh", "exp", "sqrt", "abs", "sign", "clip", "where",
              "minimum", "maximum", "floor", "bipolar_sigmoid")
@@ -105,11 +105,18 @@ class _Rename(ast.NodeTransformer):
         return ast.copy_location(ast.parse(new, mode="eval").body, node)
 
 
-def _value_name(block, name: str, values: dict) -> str:
-    """A literal for a scalar attribute, else a name bound in ``values``."""
+def _value_name(block, name: str, values: dict, live: dict | None = None) -> str:
+    """A literal for a scalar attribute, else a name bound in ``values``; with ``live``
+    a float attribute is a name the caller reads from the block at run time
+    (``live[(id(block), name)] = (variable, block, name)``)."""
     value = getattr(block, name)
     if isinstance(value, (bool, np.bool_)):
         return repr(bool(value))
+    if live is not None and isinstance(value, (float, np.floating)):
+        key = (id(block), name)
+        if key not in live:
+            live[key] = (f"Q_{len(live)}", block, name)
+        return live[key][0]
     if isinstance(value, Number) and np.isfinite(float(value)):
         return repr(float(value))
     key = f"P_{len(values)}"
@@ -117,11 +124,13 @@ def _value_name(block, name: str, values: dict) -> str:
     return key
 
 
-def inline(block, expr: str, signals: dict[str, str], values: dict) -> str:
+def inline(block, expr: str, signals: dict[str, str], values: dict,
+           live: dict | None = None) -> str:
     """``expr`` with block names replaced by loop variables and constants.
 
     ``signals`` maps input, state and time names to variables of the loop;
-    non-literal attribute values are added to ``values`` under fresh names.
+    non-literal attribute values are added to ``values`` under fresh names;
+    with ``live``, float attributes are names read at run time (see ``_value_name``).
     """
     names, spans = _names(block, expr)
     mapping: dict[str, str] = {}
@@ -131,7 +140,7 @@ def inline(block, expr: str, signals: dict[str, str], values: dict) -> str:
         elif n in FUNCTIONS:
             mapping[n] = f"F_{n}"
         else:
-            mapping[n] = _value_name(block, n, values)
+            mapping[n] = _value_name(block, n, values, live)
     if spans is None:
         tree = _Rename(mapping).visit(_parse(block, expr))
         return "(" + ast.unparse(tree) + ")"
@@ -146,6 +155,19 @@ def inline(block, expr: str, signals: dict[str, str], values: dict) -> str:
         at = end
     out.append(text[at:].decode())
     return "(" + "".join(out).strip() + ")"
+
+
+def live_reads(live: dict | None, values: dict, indent: str) -> list[str]:
+    """Lines ``Q_i = BK_j.name`` reading the attributes :func:`inline` named in ``live``
+    from their blocks (each block bound in ``values`` as ``BK_j``)."""
+    lines, bound = [], {}
+    for var, block, name in (live or {}).values():
+        key = bound.get(id(block))
+        if key is None:
+            key = bound[id(block)] = f"BK_{len(bound)}"
+            values[key] = block
+        lines.append(f"{indent}{var} = {key}.{name}")
+    return lines
 
 
 def method(block, kind: str, major_time: bool = False):
