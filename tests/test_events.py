@@ -119,3 +119,26 @@ def test_saturation_in_a_loop_switches_mode_at_the_limit():
                               + 2 * (math.cos(math.pi - ts) - np.cos(t))))
     assert np.max(np.abs(r["i.y"] - exact)) < 1e-8
     assert [round(e["t"], 9) for e in r.meta["events"]] == [round(ts, 9), round(math.pi - ts, 9)]
+
+
+def test_switch_and_compare_switch_where_the_control_crosses():
+    """switch(u1 = 1, u2 = sine, u3 = -1) and compare_to_constant(sine >= 0.5) into
+    integrators: the integrals of the exact square waves (crossings at asin(0.5))."""
+    d = Diagram()
+    d.add(REGISTRY["sine"]("s", frequency=1 / (2 * math.pi)))
+    d.add(REGISTRY["constant"]("one", value=1.0))
+    d.add(REGISTRY["constant"]("minus", value=-1.0))
+    d.add(REGISTRY["switch"]("sw", threshold=0.5))
+    d.add(REGISTRY["compare_to_constant"]("cmp", operator=">=", constant=0.5))
+    d.add(REGISTRY["integrator"]("i"))
+    d.add(REGISTRY["integrator"]("j"))
+    for a, b in (("one.y", "sw.u1"), ("s.y", "sw.u2"), ("minus.y", "sw.u3"), ("sw.y", "i.u"),
+                 ("s.y", "cmp.u"), ("cmp.y", "j.u")):
+        d.connect(a, b)
+    opts = step_options("rk45", rtol=1e-10, atol=1e-12)
+    r = VariableStepSimulator(d, 0.01, 4.0, "rk45", options=opts).run()
+    a, b = math.asin(0.5), math.pi - math.asin(0.5)
+    inside = np.clip(r.t, a, b) - a  # time spent with sin t >= 0.5
+    assert np.max(np.abs(r["j.y"] - inside)) < 1e-8
+    assert np.max(np.abs(r["i.y"] - (2 * inside - r.t))) < 1e-8
+    assert len(r.meta["events"]) == 2

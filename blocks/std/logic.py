@@ -33,6 +33,21 @@ class Switch(Block):
             self.declare_input(name)
         self.declare_output("y")
         self.output_expr = {"y": f"where({self.criterion}, u1, u3)"}
+        self.declare_zero_crossings(("control",))  # events (variable step): the mode is
+        # whether u2 passes, held between events
+
+    def zero_crossings(self, t, x, u, mode):
+        return (u[1] if self.criterion == "u2 != 0" else u[1] - self.threshold,)
+
+    def mode_after(self, t, x, u, mode):
+        c = u[1]
+        return bool(c >= self.threshold if self.criterion == "u2 >= threshold" else
+                    c > self.threshold if self.criterion == "u2 > threshold" else c != 0)
+
+    def output_in_mode(self, t, x, u, mode):
+        if mode is None:
+            return self.output(t, x, u)
+        return (u[0] if mode else u[2],)
 
 
 @register
@@ -46,6 +61,18 @@ class CompareToConstant(Block):
         self.declare_input("u")
         self.declare_output("y")
         self.output_expr = {"y": f"where(u {self.operator} constant, 1.0, 0.0)"}
+        self.declare_zero_crossings(("u - constant",))  # events (variable step)
+
+    def zero_crossings(self, t, x, u, mode):
+        return (u[0] - self.constant,)
+
+    def mode_after(self, t, x, u, mode):
+        return _holds(self.operator, u[0], self.constant)
+
+    def output_in_mode(self, t, x, u, mode):
+        if mode is None:
+            return self.output(t, x, u)
+        return (1.0 if mode else 0.0,)
 
 
 @register
@@ -60,6 +87,12 @@ class RelationalOperator(Block):
         self.declare_output("y")
         self.output_expr = {"y": _RELATIONS.get(self.operator,
                                                 f"where(u1 {self.operator} u2, 1.0, 0.0)")}
+
+
+def _holds(op: str, a: float, b: float) -> bool:
+    """``a op b`` for a comparison operator of :data:`OPERATORS`."""
+    return {"==": a == b, "!=": a != b, "<": a < b, "<=": a <= b, ">": a > b,
+            ">=": a >= b}[op]
 
 
 # == and != of two signals through <= and >= (the same for every pair, NaN included):
