@@ -213,6 +213,7 @@ blocks:
   mx:    {type: mux, n: 3}
   dm:    {type: demux, widths: [1, 2]}
   sel:   {type: selector, indices: [3, 1]}
+  relay: {type: relay, on_point: 0.3, off_point: -0.2}
 wires:
   - sine.y -> prod.u1
   - ramp.y -> prod.u2
@@ -238,6 +239,7 @@ wires:
   - ramp.y -> mx.u3
   - mx.y -> dm.u
   - mx.y -> sel.u
+  - sine.y -> relay.u
 """
     path = tmp_path / "allstd.yaml"
     path.write_text(text)
@@ -247,7 +249,8 @@ wires:
     from blocks.core.model.block import REGISTRY
     shipped = {n for n, c in REGISTRY.items() if c.__module__.startswith(std.__name__)}
     from test_std_fmu import std_types  # the lookup, logic, discrete ... blocks: tested there
-    assert shipped - types - std_types() == {"clock", "noise", "step"}  # tested above
+    # bouncing_ball needs events: variable-step only (tests/test_events.py)
+    assert shipped - types - std_types() == {"clock", "noise", "step", "bouncing_ball"}
     for solver in ("rk4", "heun"):
         a, b = both(df.diagram, 0.01, 2.5, solver)
         assert_agree(a, b, rtol=0.0)

@@ -20,6 +20,7 @@ from ..core.io.resultset import ResultSet
 from ..core.model.diagram import with_aliases
 from ..core.run.failures import MAX_ABS
 from ..core.run.simulator import Simulator
+from ..core.run.variable_step import VARIABLE_SOLVERS, StepOptions, VariableStepSimulator, step_options
 from ..core.analysis.metric_table import METRICS, compute_metrics, metric_units, summary_lines
 
 @dataclass
@@ -51,6 +52,12 @@ def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
         log.extend(df.diagram.signal(s) for s in wanted_signals(df))
         log = list(dict.fromkeys(log))
     try:
+        if sim["solver"] in VARIABLE_SOLVERS or any(k in sim for k in STEP_KEYS):
+            options = step_options(sim["solver"], **{k: sim[k] for k in STEP_KEYS if k in sim})
+            return VariableStepSimulator(df.diagram, sim["dt"], sim["t_end"], sim["solver"],
+                                         log, sim["log_every"], lanes=lanes,
+                                         backend=sim.get("backend", "python"),
+                                         max_abs=sim.get("max_abs", MAX_ABS), options=options)
         simulator = Simulator(df.diagram, sim["dt"], sim["t_end"], sim["solver"], log,
                               sim["log_every"], lanes=lanes,
                               backend=sim.get("backend", "python"),
@@ -58,6 +65,9 @@ def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
     except DiagramError as exc:
         raise UserError(exc.message, exc.loc or _where(df.locs, ("simulation",), df.path)) from None
     return simulator
+
+
+STEP_KEYS = tuple(StepOptions.__dataclass_fields__)  # simulation: options of rk45, dop853, bdf
 
 
 def c_callback_notes(sim: Simulator) -> list[str]:
@@ -184,7 +194,7 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
              f"  evaluation order: "
              f"{' -> '.join(sched.blocks[b].name for b in sched.order if b < own)}",
              f"  solver {df.simulation['solver']}, dt {df.simulation['dt']:g} s, "
-             f"t_end {df.simulation['t_end']:g} s"]
+             f"t_end {df.simulation['t_end']:g} s" + _step_note(sim)]
     vectors = [f"{b.name}.{g.name} [{g.width}]" for b in sched.blocks[:own]
                for g in b.output_groups.values() if g.width > 1]
     if vectors:
@@ -202,6 +212,16 @@ def check_file(df: DiagramFile) -> tuple[str, list[str]]:
     if not warnings:
         lines.append("  no warnings")
     return "\n".join(lines), warnings
+
+
+def _step_note(sim) -> str:
+    """The variable-step options of ``check``'s solver line ("" for a fixed-step run)."""
+    opt = getattr(sim, "options", None)
+    if opt is None:
+        return ""
+    return (f" (variable step: rtol {opt.rtol:g}, atol {opt.atol:g}, max_step "
+            f"{opt.max_step:g} s, events {'located to %g s' % opt.event_tol if opt.events else 'at step ends'}; "
+            "dt is the log grid)")
 
 
 def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
@@ -229,7 +249,8 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         npz = rs.path(f"{stem}.npz") if stream else None
         with phase("simulate"):
             result = sim.run(seed=int(df.simulation["seed"]), progress=progress, stream=npz)
-        for note in c_callback_notes(sim):
+        for note in c_callback_notes(sim) + ([sim.backend_note] if getattr(
+                sim, "backend_note", "") else []):
             print(f"note: {note}", file=sys.stderr)
         t_write = time.perf_counter()
         extra = {}
@@ -246,6 +267,9 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
                 "backend": df.simulation.get("backend", "python"),
                 "overrides": df.overrides, "warnings": warnings, "metrics": metrics,
                 "metric_units": units}
+        if result.meta.get("solver_stats"):  # variable-step runs: counts and events
+            meta["solver_stats"] = result.meta["solver_stats"]
+            meta["events"] = result.meta.get("events", [])
         paths = write_run(rs, result, stem, meta, extra, npz_written=stream, csv=csv)
     phases.add("write", time.perf_counter() - t_write)  # the swap into place included
     lines = [f"warning: {w}" for w in warnings]
@@ -253,6 +277,10 @@ def run_file(df: DiagramFile, out: Path, plot: bool = False, progress=None,
         lines.append("checks: as in an earlier run of this same diagram and code, read from "
                      "the cache (divesim check runs them again)")
     lines.append(f"ran {stem} ({df.path}): {result.t.size} samples to t = {result.t[-1]:g} s")
+    stats = result.meta.get("solver_stats")
+    if stats:
+        lines.append(f"  solver {stats['solver']}: {stats['derivative_evaluations']} derivative "
+                     f"evaluations, {stats['steps']} steps, {stats['events']} events")
     lines += summary_lines(finals_for(df), result.t, signals, metrics, units)
     lines.append("wrote " + ", ".join(str(p) for p in paths.values()))
     return "\n".join(lines)

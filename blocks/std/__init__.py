@@ -19,6 +19,7 @@ TYPES = {
     "delays": ("transport_delay",),
     "sources": ("constant", "step", "sine", "ramp", "staircase", "clock", "noise"),
     "vector": ("mux", "demux", "selector"),
+    "switching": ("relay", "bouncing_ball"),
 }
 
 for _module, _names in TYPES.items():

@@ -109,6 +109,17 @@ class Product(Block):
         return tuple(out)
 
 
+def _side_events():
+    """``zero_crossings`` and ``mode_after`` of a block with limits ``lower`` and ``upper``:
+    the mode is -1 below the lower one, 1 above the upper one, else 0 (for events)."""
+    def zero_crossings(self, t, x, u, mode):
+        return (u[0] - self.lower, u[0] - self.upper)
+
+    def mode_after(self, t, x, u, mode):
+        return 1 if u[0] > self.upper else -1 if u[0] < self.lower else 0
+    return zero_crossings, mode_after
+
+
 @register
 class Saturation(Block):
     """y = u limited to [lower, upper], element-wise (a list gives one limit per element)."""
@@ -128,8 +139,16 @@ class Saturation(Block):
         self.declare_output("y", width=self.n)
         if self.n == 1 and not lists:  # as before vectors (the limits stay tunable in an FMU)
             self.output_expr = {"y": "clip(u, lower, upper)"}
-        else:
+            self.declare_zero_crossings(("lower", "upper"))  # events: _side_events below
+        else:  # a vector: no modes (its kinks are left to the error control)
             self._lo, self._hi = lo, hi
+
+    zero_crossings, mode_after = _side_events()
+
+    def output_in_mode(self, t, x, u, mode):
+        if mode is None:
+            return self.output(t, x, u)
+        return ((self.lower, u[0], self.upper)[mode + 1],)
 
     def output(self, t, x, u):
         clip = self.ops.clip
@@ -162,6 +181,14 @@ class DeadZone(Block):
         self.declare_input("u")
         self.declare_output("y")
         self.output_expr = {"y": "u - clip(u, lower, upper)"}
+        self.declare_zero_crossings(("lower", "upper"))  # events: _side_events below
+
+    zero_crossings, mode_after = _side_events()
+
+    def output_in_mode(self, t, x, u, mode):
+        if mode is None:
+            return (u[0] - self.ops.clip(u[0], self.lower, self.upper),)
+        return ((u[0] - self.lower, 0.0, u[0] - self.upper)[mode + 1],)
 
     def kink(self, t, x, u):
         """Where the input is inside the dead zone (slope 0) or on its edge, else None."""

@@ -28,6 +28,7 @@ from . import expressions
 from . import ops as _ops
 from ..errors import DiagramError, ParamError, did_you_mean, shorten
 from .arithmetic import ExpressionError, evaluate
+from .zero_crossings import EventMethods
 from .ports import Port, PortGroup, element_names
 
 __all__ = ["KINDS", "MAX_INT", "Param", "Port", "PortGroup", "StateDeclaration", "Block",
@@ -195,8 +196,10 @@ class StateDeclaration:
     period: float | None = None  # None for continuous state
 
 
-class Block:
-    """Base class of every block type (the analogue of Drake's LeafSystem)."""
+class Block(EventMethods):
+    """Base class of every block type (the analogue of Drake's LeafSystem).
+
+    Its zero-crossing events (variable-step runs) come from :class:`EventMethods`."""
 
     #: Name used in YAML diagrams (``type: gain``).
     type_name: ClassVar[str] = ""
