@@ -94,11 +94,20 @@ def test_relay_thermostat_switching_times_match_closed_form(solver, rtol):
     assert on[0] == 1.0 and set(np.unique(on)) == {0.0, 1.0}
 
 
-def test_relay_fixed_step_switches_at_the_step_after_the_crossing():
-    r = Simulator(thermostat(), 0.1, 140.0).run()
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_relay_fixed_step_switches_at_the_step_after_the_crossing(backend):
+    r = Simulator(thermostat(), 0.1, 140.0, backend=backend).run()
     y, x = r["relay.y"], r["room.y"]
     k = int(np.argmax(y == 0.0))  # first step off: the first step with x >= 10.5
     assert x[k] >= 10.5 and x[k - 1] < 10.5
+    # every later sample: on below 9.5, off above 10.5, else as the sample before (numpy)
+    e = 10.0 - x
+    want = np.empty_like(y)
+    was = 1.0
+    for i, ei in enumerate(e):
+        was = 1.0 if ei >= 0.5 else 0.0 if ei <= -0.5 else was
+        want[i] = was
+    np.testing.assert_array_equal(y, want)
 
 
 def test_saturation_in_a_loop_switches_mode_at_the_limit():

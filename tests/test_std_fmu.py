@@ -33,6 +33,7 @@ blocks:
   pid: {type: discrete_pid, kp: 1, ki: 2, kd: 0.1, n: 20, method: trapezoidal, lower: -1, upper: 1, anti_windup: back_calculation, kb: 3}
   td: {type: transport_delay, delay: 0.123, initial: 0.5}
   tdp: {type: transport_delay, delay: 0.25, period: 0.1, initial: -0.5}
+  rl: {type: relay, on_point: 0.3, off_point: -0.2, on_value: 2.0, off_value: -1.0}
 wires:
   - a.y -> t1.u
   - a.y -> t2.u1
@@ -56,10 +57,11 @@ wires:
   - a.y -> td.u
   - lg.y -> inv.u
   - a.y -> tdp.u
+  - a.y -> rl.u
 simulation: {t_end: 3.0, dt: 0.01, solver: rk4}
 """
 OUTPUTS = ["t1.y", "t2.y", "q.y", "sw.y", "mm.y", "cmp.y", "rel.y", "lg.y", "bl.y",
-           "dtf.y", "dss.y", "pid.y", "td.y", "inv.y", "tdp.y"]
+           "dtf.y", "dss.y", "pid.y", "td.y", "inv.y", "tdp.y", "rl.y"]
 
 
 @pytest.fixture(scope="module")
@@ -90,7 +92,8 @@ def std_types() -> set[str]:
 
 def test_the_diagram_holds_every_block_type_of_the_new_modules():
     modules = {f"blocks.std.{m}" for m in ("lookup", "logic", "nonlinear", "discrete", "delays")}
-    assert std_types() >= {n for n, c in REGISTRY.items() if c.__module__ in modules}
+    # relay too; bouncing_ball needs events, which an exported FMU's fixed step has not
+    assert std_types() >= {n for n, c in REGISTRY.items() if c.__module__ in modules} | {"relay"}
 
 
 @pytest.mark.parametrize("solver", ["rk4", "heun"])
