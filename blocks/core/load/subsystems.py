@@ -97,6 +97,7 @@ def flatten(diagram: Diagram, data: dict, locs: dict, file: str, base: tuple = (
         return where(locs, base + path, file)
 
     env = evaluate_section(data.get("parameters"), lambda p: at("parameters", *p), given)
+    diagram.parameters[prefix] = env
     inports = list(data.get("inports") or [])
     if inports and INPORT in data["blocks"]:
         raise UserError(f"a subsystem with inports cannot have a block named '{INPORT}': "

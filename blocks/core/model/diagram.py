@@ -56,6 +56,9 @@ class Diagram:
         self.aliases: dict[str, str] = {}
         #: the wires as written that carry vectors (blocks.core.model.vectors.VectorWire)
         self.vector_wires: list = []
+        #: the named parameters' values in scope of each level, by block-name prefix
+        #: ("" the top level, "auto." a subsystem's; set by the loader)
+        self.parameters: dict[str, dict] = {}
 
     def signal(self, name: str) -> str:
         """The signal ``name`` stands for: an alias's target, else ``name`` itself."""

@@ -188,7 +188,13 @@ class Prepared:
         run_time = {p for p in self.gen.run_params if p[1] is not None}  # read from P: type only
         items = []
         for b, blk in enumerate(sim.schedule.blocks):
+            # the methods bind_ops builds from a block's expressions: the trace reads the
+            # expressions (and a callback looks its method up when called)
+            built = ({"output"} if blk.output_expr else set()) | \
+                ({"derivatives"} if blk.derivative_expr else set())
             for k, v in vars(blk).items():
+                if k in built:
+                    continue
                 if (b, k) in run_time:
                     items.append((b, k, isinstance(v, (float, np.floating))
                                   and not isinstance(v, bool)))

@@ -107,6 +107,7 @@ class Simulator:
             raise DiagramError(f"log_every must be a whole number >= 1, got {log_every}")
         self.diagram, self.dt, self.t_end, self.n_steps = diagram, dt, t_end, n
         self.solver, self.log_every, self.lanes = solver, log_every, lanes
+        self._log_request = log  # for rebuild()
         self.backend = backend
         if not max_abs > 0:
             raise DiagramError(f"max_abs must be > 0 (inf: no bound), got {max_abs}")
@@ -141,6 +142,18 @@ class Simulator:
             self._fast = self._chunk_checked(self._fast)
         elif lean and rerun:
             self._fast = self._lanes_checked(self._fast)
+
+    def set_parameters(self, values) -> dict[str, list[str]]:
+        """Change block parameters (``{"BLOCK.PARAM": value}`` or ``--set`` texts) for the
+        next runs, as a load with ``--set`` would: :mod:`blocks.core.run.parameter_updates`."""
+        from .parameter_updates import set_parameters
+        return set_parameters(self, values)
+
+    def rebuild(self) -> None:
+        """Build the schedule and loops again from the diagram's (changed) blocks."""
+        Simulator.__init__(self, self.diagram, self.dt, self.t_end, self.solver,
+                           self._log_request, self.log_every, lanes=self.lanes,
+                           backend=self.backend, max_abs=self.max_abs)
 
     # -- failure handling --------------------------------------------------
     def _chk(self, k, t, b, what, values):
