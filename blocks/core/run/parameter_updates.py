@@ -91,7 +91,9 @@ def _resolved(diagram, block, param: str, value, loc: Loc):
     return value
 
 
-def _rebuilt(block, values: dict, locs: dict):
+def _rebuilt(block, values: dict, locs: dict, at: Loc | None):
+    """``block.rebuilt(values)``; its errors as the loader reports them (a parameter's at
+    its ``--set``, one of the whole block at the block, ``at``)."""
     from ..load import user_blocks as plugins
     cls = type(block)
     loc = next(iter(locs.values()))
@@ -101,7 +103,7 @@ def _rebuilt(block, values: dict, locs: dict):
     except ParamError as exc:
         raise UserError(exc.message + plugins.origin(cls), locs.get(exc.param, loc)) from None
     except DiagramError as exc:
-        raise UserError(exc.message + plugins.origin(cls), loc) from None
+        raise UserError(exc.message + plugins.origin(cls), exc.loc or at or loc) from None
 
 
 def _structure(block) -> dict:
@@ -234,11 +236,12 @@ def set_parameters(sim, values: Mapping[str, Any] | Iterable[str]) -> dict[str, 
     plan = []
     for name, vals in changes.items():
         old = diagram.blocks[name]
-        new = _rebuilt(old, vals, locs[name])
+        at = diagram.block_locs.get(name)
+        new = _rebuilt(old, vals, locs[name], at)
         _check_structure(old, new, next(iter(locs[name].values())))
         if all(same_value(old.param_values.get(k), new.param_values.get(k)) for k in vals):
             continue  # the values it has
-        floats = _floats_only(_rebuilt(old, {}, locs[name]), new)
+        floats = _floats_only(_rebuilt(old, {}, locs[name], at), new)
         plan.append((old, new, floats))
     return _apply(sim, plan)
 

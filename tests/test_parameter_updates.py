@@ -1,0 +1,115 @@
+"""Simulator.set_parameters: a change between runs gives what a new load with --set gives."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import blocks  # noqa: F401
+from blocks.app.runner import simulator_for
+from blocks.core.errors import UserError
+from blocks.core.load.loader import load
+
+SMALL = "tests/data/small.yaml"
+DIVE = "diagrams/anfsmc_dive_5m.yaml"
+SHORT = ["simulation.t_end=2"]
+
+
+def _sim(path, overrides, backend):
+    df = load(path, overrides)
+    df.simulation["backend"] = backend
+    return simulator_for(df), int(df.simulation["seed"])
+
+
+def _equal(a, b) -> bool:
+    return a.signals.keys() == b.signals.keys() and all(
+        np.array_equal(a.signals[n], b.signals[n]) for n in a.signals)
+
+
+CASES = [
+    (SMALL, [], "g.num=[2.5]", "rebuilt"),          # transfer_fcn: matrices derived in setup
+    (SMALL, [], "k.k=3.5", "in_place"),             # a plain gain
+    (DIVE, SHORT, "ctrl.d=0.3", "rebuilt"),         # the fuzzy switch, derived in setup
+    (DIVE, SHORT, "ctrl.Kp=8", "in_place"),         # a float and an initial state
+    (DIVE, SHORT, "plant.u0=1.7", "in_place"),      # an expression block's attribute
+]
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+@pytest.mark.parametrize("path,base,change,how", CASES)
+def test_same_as_a_new_load(path, base, change, how, backend):
+    sim, seed = _sim(path, base, backend)
+    before = sim.run(seed=seed)
+    done = sim.set_parameters([change])
+    assert done[how] == [change.split(".")[0]]
+    after = sim.run(seed=seed)
+    ref_sim, ref_seed = _sim(path, base + [change], backend)  # the independent reference
+    ref = ref_sim.run(seed=ref_seed)
+    assert _equal(after, ref)
+    assert not _equal(before, ref)  # the change matters: the check can fail
+    if backend == "c":
+        # a float set in place reuses the traced and compiled loop; a rebuilt block traces
+        assert sim.c_timing["reused"] is (how == "in_place")
+
+
+def test_mapping_and_back_again():
+    sim, seed = _sim(SMALL, [], "python")
+    first = sim.run(seed=seed)
+    sim.set_parameters({"g.num": [2.5], "k.k": "3.5/2"})
+    ref, _ = _sim(SMALL, ["g.num=[2.5]", "k.k=1.75"], "python")
+    assert _equal(sim.run(seed=seed), ref.run(seed=seed))
+    sim.set_parameters({"g.num": [1.0], "k.k": 2.0})
+    assert _equal(sim.run(seed=seed), first)
+
+
+def test_plain_float_does_not_recompile():
+    sim, seed = _sim(SMALL, [], "c")
+    sim.run(seed=seed)
+    prepared = sim._c_prepared
+    for k in (1.5, 2.5, 3.0):
+        sim.set_parameters({"k.k": k})
+        sim.run(seed=seed)
+        assert sim.c_timing["reused"] and sim.c_timing["trace"] == 0.0
+        assert not sim.c_timing["compiled"] and sim._c_prepared is prepared
+
+
+def test_named_parameters_in_expressions(tmp_path):
+    f = tmp_path / "named.yaml"
+    f.write_text("parameters: {K: 2.0}\n"
+                 "blocks:\n  c: {type: constant, value: 1.0}\n  k: {type: gain, k: K}\n"
+                 "wires: [c.y -> k.u]\nsimulation: {t_end: 0.1, dt: 0.01}\n")
+    sim, _ = _sim(f, [], "python")
+    sim.set_parameters(["k.k=K*3"])
+    assert np.all(sim.run().signals["k.y"] == 6.0)
+    with pytest.raises(UserError, match="params.K is not a block parameter"):
+        sim.set_parameters(["params.K=3"])
+
+
+def test_structural_change_is_refused():
+    sim, seed = _sim(SMALL, [], "python")
+    first = sim.run(seed=seed)
+    with pytest.raises(UserError) as err:
+        sim.set_parameters(["k.k=5", "g.den=[1, 2, 1]"])
+    text = str(err.value)
+    assert "continuous states of block 'g'" in text and "new Simulator" in text
+    assert _equal(sim.run(seed=seed), first)  # nothing changed, the gain neither
+    with pytest.raises(UserError, match="type of block 'k' cannot change"):
+        sim.set_parameters(["k.type=constant"])
+
+
+@pytest.mark.parametrize("change", ["k.k=fast", "k.k=[1, 2", "sat.lower=nan", "k.kk=2",
+                                    "kk.k=2", "g.den=[0, 0]"])
+def test_messages_are_the_loaders(change):
+    with pytest.raises(UserError) as loaded:
+        load(SMALL, [change])
+    sim, _ = _sim(SMALL, [], "python")
+    with pytest.raises(UserError) as changed:
+        sim.set_parameters([change])
+    if change.startswith("kk."):  # the loader names the file; a Simulator its diagram
+        assert "no block named 'kk'" in str(changed.value)
+        assert str(changed.value).startswith(f"--set '{change}'")
+    elif change.startswith("g.den"):  # an error of the whole block: at its line
+        assert changed.value.message == loaded.value.message
+        assert (changed.value.loc.file, changed.value.loc.line) == \
+            (loaded.value.loc.file, loaded.value.loc.line)
+    else:
+        assert str(changed.value) == str(loaded.value)
