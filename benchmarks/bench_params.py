@@ -5,7 +5,9 @@ logging the depth every 10 steps) on the C backend:
 
 * ``loop``: one Simulator, ``--runs`` runs in a Python loop, each with another
   value of the controller's reaching gain ``ctrl.k1`` (set as the block's
-  attribute, ``block.k1 = value``, then ``sim.run()``): the float attributes
+  attribute, ``block.k1 = value``, then ``sim.run()``: what
+  ``Simulator.set_parameters`` ends with for a float the block computes with,
+  without its checks and rebuild, a few ms here): the float attributes
   are read by the compiled loop at run time (blocks/core/compile/run_params.py),
   so the loop compiles once; printed: how many runs compiled or re-traced;
 * ``batch``: the same values as one batch of ``--runs`` variants.

@@ -24,6 +24,7 @@ Nothing is changed unless every value is accepted.
 from __future__ import annotations
 
 import types
+import weakref
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
@@ -37,6 +38,8 @@ from ..model.parameters import PREFIX, resolve
 __all__ = ["set_parameters", "same_value"]
 
 _MAX_DEPTH = 12  # nesting of objects compared attribute by attribute
+#: per block changed in place: a block built from its current values, not run
+_TWINS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 def _parsed(values) -> list[tuple[str, Any, str]]:
@@ -157,7 +160,11 @@ def same_value(a, b, _seen=None, _depth=0) -> bool:
     seen[pair] = (a, b)
     deeper = _depth + 1
     if isinstance(a, (tuple, list)):
-        return len(a) == len(b) and all(same_value(x, y, seen, deeper) for x, y in zip(a, b))
+        if len(a) != len(b):
+            return False
+        if a and all(type(x) is float for x in a) and all(type(y) is float for y in b):
+            return np.array(a).tobytes() == np.array(b).tobytes()  # long lists of floats: fast
+        return all(same_value(x, y, seen, deeper) for x, y in zip(a, b))
     if isinstance(a, dict):
         return list(a) == list(b) and all(same_value(a[k], b[k], seen, deeper) for k in a)
     if isinstance(a, types.FunctionType):  # e.g. built from a block's expressions
@@ -241,7 +248,10 @@ def set_parameters(sim, values: Mapping[str, Any] | Iterable[str]) -> dict[str, 
         _check_structure(old, new, next(iter(locs[name].values())))
         if all(same_value(old.param_values.get(k), new.param_values.get(k)) for k in vals):
             continue  # the values it has
-        floats = _floats_only(_rebuilt(old, {}, locs[name], at), new)
+        twin = _TWINS.get(old)
+        if twin is None or not same_value(twin.param_values, old.param_values):
+            twin = _rebuilt(old, {}, locs[name], at)  # as built from its values, before any run
+        floats = _floats_only(twin, new)
         plan.append((old, new, floats))
     return _apply(sim, plan)
 
@@ -259,6 +269,7 @@ def _apply(sim, plan) -> dict[str, list[str]]:
             old.param_values.update(new.param_values)  # the same dict: the C check keeps it
             if _expression_methods(old):
                 old.bind_ops(old.ops)  # their methods hold the values as constants
+            _TWINS[old] = new  # never run: what ``old`` is built from its values now
             done["in_place"].append(old.name)
         else:
             sim.diagram.blocks[old.name] = new
