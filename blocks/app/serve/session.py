@@ -44,6 +44,10 @@ class Session:
         # linearize prints (redirect_stdout is process-wide): one at a time; runs need no lock
         self.lin_lock = threading.Lock()
         self.df = self.load([])       # a broken diagram stops ``serve`` before it listens
+        # the kept simulator (see :meth:`simulator`): one run or change at a time
+        self.run_lock = threading.Lock()
+        self._live = None             # (df, simulator, {key: --set text applied})
+        self.reloads = 0              # loads and simulators built by rerun (for the tests)
 
     def load(self, changes: list[str]):
         import blocks  # noqa: F401  (registers the block libraries)
@@ -52,6 +56,50 @@ class Session:
         if self.backend:
             df.simulation["backend"] = self.backend
         return df
+
+    def simulator(self, changes: list[str]):
+        """``(df, simulator)`` for ``changes``; hold :attr:`run_lock` while using them.
+
+        Changes of top-level block parameters only (``BLOCK.PARAM=VALUE``): the
+        simulator kept from the last call, its values changed with
+        ``Simulator.set_parameters`` (the loader's checks and messages; the compiled
+        loop kept when only floats change). Anything else (``params.NAME``,
+        ``simulation.KEY``, a value that changes a block's ports or states): the
+        file loaded again with the changes and a new simulator.
+        """
+        from ...core.load.overrides import parse_override
+        from ...core.run.parameter_updates import StructureChange
+        wanted = {}
+        for text in changes:
+            parts, _ = parse_override(text)
+            if len(parts) != 2 or parts[0] not in (self.df.data.get("blocks") or {}) \
+                    or parts[0] not in self.df.diagram.blocks or parts[1] == "type":
+                return self._reload(changes)
+            wanted[".".join(parts)] = text
+        if self._live is None:
+            self._reload([])
+        df, sim, applied = self._live
+        # a value no longer changed goes back to the one the page started from
+        back = {k: self.df.diagram.blocks[k.split(".")[0]].param_values.get(k.split(".")[1])
+                for k in applied if k not in wanted}
+        try:
+            sim.set_parameters(back)
+            self._live = (df, sim, {k: t for k, t in applied.items() if k in wanted})
+            sim.set_parameters([t for k, t in wanted.items() if applied.get(k) != t])
+        except StructureChange:
+            return self._reload(changes)
+        self._live = (df, sim, wanted)
+        return df, sim
+
+    def _reload(self, changes: list[str]):
+        from ..runner import simulator_for
+        self._live = None
+        self.reloads += 1
+        df = self.load(changes)
+        sim = simulator_for(df)
+        if not changes:
+            self._live = (df, sim, {})
+        return df, sim
 
     # ------------------------------------------------------------ the picture
     def info(self) -> dict:
@@ -147,16 +195,16 @@ def rerun(session: Session, changes: list[str], progress=None, cancelled=None) -
     from ...core.analysis.metric_table import compute_metrics, metric_units
     from ...core.io.plot import panel_signals
     from ...core.model.diagram import with_aliases
-    from ..runner import panels_for, simulator_for
-    df = session.load(changes)
-    sim = simulator_for(df)
-
+    from ..runner import panels_for
     def tick(fraction):
         if cancelled is not None and cancelled():
             raise Cancelled()
         if progress is not None:
             progress(fraction)
-    result = sim.run(seed=int(df.simulation["seed"]), progress=tick)
+    with session.run_lock:  # an older run still going gives up at its next report
+        tick(0.0)
+        df, sim = session.simulator(changes)
+        result = sim.run(seed=int(df.simulation["seed"]), progress=tick)
     signals = with_aliases(result.signals, df.diagram.aliases)
     panels = panels_for(df, list(signals))
     entries = df.outputs.get("metrics", [])

@@ -35,11 +35,15 @@ from ..model.arithmetic import ExpressionError
 from ..model.block import StateDeclaration
 from ..model.parameters import PREFIX, resolve
 
-__all__ = ["set_parameters", "same_value"]
+__all__ = ["set_parameters", "same_value", "StructureChange"]
 
 _MAX_DEPTH = 12  # nesting of objects compared attribute by attribute
 #: per block changed in place: a block built from its current values, not run
 _TWINS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+class StructureChange(UserError):
+    """A value that would change a block's ports, widths or states: a new Simulator's."""
 
 
 def _parsed(values) -> list[tuple[str, Any, str]]:
@@ -124,7 +128,7 @@ def _check_structure(old, new, loc: Loc) -> None:
     a, b = _structure(old), _structure(new)
     for what in a:
         if a[what] != b[what]:
-            raise UserError(f"this changes the {what} of block '{old.name}' ({old.type_name}): "
+            raise StructureChange(f"this changes the {what} of block '{old.name}' ({old.type_name}): "
                             f"{_short(a[what])} -> {_short(b[what])}; a Simulator keeps the "
                             "structure it was built for: load the diagram with the new value "
                             "(--set) and build a new Simulator", loc)
