@@ -12,10 +12,12 @@ import urllib.error
 import urllib.request
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from blocks.app.serve.server import App, make_server
 from blocks.app.serve.session import Session
+from blocks.core.errors import UserError
 
 REPO = Path(__file__).resolve().parents[1]
 DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"
@@ -119,6 +121,50 @@ def test_the_c_backend_gives_the_metrics_of_run_backend_c(tmp_path, capsys):
                 str(tmp_path), "--no-progress"]) == 0
     expected = json.loads((tmp_path / "anfsmc_dive_5m.json").read_text())["metrics"]
     assert got["metrics"] == pytest.approx(expected, rel=1e-12, abs=0)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_changes_keep_the_simulator_and_give_a_new_loads_values(backend, tmp_path):
+    """A sequence of changes as the page sends them (every change from the file each
+    time): the kept simulator's values equal a new load's with the same --set."""
+    from blocks.app.runner import simulator_for
+    from blocks.app.serve.session import rerun
+    from blocks.core.load.loader import load
+    base = ["simulation.t_end=3"]
+    session = Session(str(DIVE), base=base, backend=backend)
+    steps = [["ctrl.Kp=9.5"], ["ctrl.Kp=9.5", "ctrl.d=0.3"], ["ctrl.d=0.3"], [],
+             ["ctrl.Kd=12", "plant.u0=1.6"]]
+    for changes in steps:
+        got = rerun(session, changes)
+        df = load(DIVE, base + changes)
+        df.simulation["backend"] = backend
+        ref = simulator_for(df).run(seed=int(df.simulation["seed"]))
+        for name, values in got["signals"].items():
+            np.testing.assert_array_equal(np.array(values, dtype=float), ref.signals[name])
+    assert session.reloads == 1  # one simulator for all of them
+    rerun(session, ["simulation.t_end=2"])
+    assert session.reloads == 2  # not a block parameter: loaded again
+    with pytest.raises(UserError) as err:
+        rerun(session, ["ctrl.Kd=fast"])
+    with pytest.raises(UserError) as cli_err:
+        load(DIVE, base + ["ctrl.Kd=fast"])
+    assert str(err.value) == str(cli_err.value)
+
+
+def test_a_change_of_structure_loads_again():
+    from blocks.app.serve.session import rerun
+    from blocks.core.load.loader import load
+    from blocks.core.run.simulator import Simulator
+    small = Path(__file__).parent / "data" / "small.yaml"
+    session = Session(str(small))
+    rerun(session, ["k.k=3"])
+    got = rerun(session, ["k.k=3", "g.den=[1, 2, 1]"])  # a second order: one state more
+    assert session.reloads == 2
+    df = load(small, ["k.k=3", "g.den=[1, 2, 1]"])
+    ref = Simulator(df.diagram, 0.01, 1.0).run(seed=0)
+    assert got["signals"]
+    for name, values in got["signals"].items():
+        np.testing.assert_array_equal(np.array(values, dtype=float), ref[name])
 
 
 def test_the_printed_address_opens_the_page(tmp_path):
