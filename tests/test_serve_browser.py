@@ -242,6 +242,30 @@ def test_the_margins_are_those_of_divesim_linearize(dive, tmp_path, capsys):
     shoot(page, "serve_margins", tmp_path, "#loop-panel")
 
 
+def test_the_c_backend_slider_gives_the_values_of_run_backend_c(browser, tmp_path):
+    """``divesim serve --backend c``: after slider moves (a float the compiled loop reads,
+    then one the controller derives its fuzzy switch from) the plotted depth and the
+    metrics equal ``divesim run --backend c --set``'s, from one kept simulator."""
+    served = Served(browser, DIVE, tmp_path, backend="c")
+    try:
+        page = served.page
+        page.locator("#diagram .hit[data-block='ctrl']").click()
+        kp = served.set_slider("ctrl.Kp", "9")
+        sets = ["--set", f"ctrl.Kp={kp}"]
+        metrics, log = cli_run(tmp_path, DIVE, "--backend", "c", *sets)
+        assert served.metrics() == pytest.approx(metrics, rel=1e-12, abs=0)
+        np.testing.assert_array_equal(served.plotted(0, "plant.z")[1], log["plant.z"])
+        before = log["plant.z"]
+        d = served.set_slider("ctrl.d", "0.5")
+        metrics, log = cli_run(tmp_path, DIVE, "--backend", "c", *sets, "--set", f"ctrl.d={d}")
+        assert served.metrics() == pytest.approx(metrics, rel=1e-12, abs=0)
+        np.testing.assert_array_equal(served.plotted(0, "plant.z")[1], log["plant.z"])
+        assert not np.array_equal(before, log["plant.z"])
+        assert served.app.session.reloads == 1 and not served.errors
+    finally:
+        served.close()
+
+
 def test_a_bad_value_shows_the_cli_message(dive, capsys):
     page = dive.page
     page.locator("#diagram .hit[data-block='ctrl']").click()
