@@ -6,8 +6,9 @@ backend (``--backend python`` for the other), opened in headless Chromium
 times. Printed: the median and worst latency measured in the page (from the slider's
 input event to the plots and metrics redrawn: the page's 30 ms debounce, the request,
 the run, the JSON and the drawing), beside the run alone in this process
-(:func:`blocks.app.serve.session.rerun`: load, build and run of the same values, and the
-simulator's ``run`` only). Target: latency <= 0.3 s on the C backend.
+(:func:`blocks.app.serve.session.rerun`: the kept simulator's ``set_parameters``, run
+and answer) and a new load, simulator and run of the same values (what ``rerun`` did
+before it kept its simulator). Target: latency <= 0.3 s on the C backend.
 
     python benchmarks/bench_serve.py [--backend c|python] [--changes 10]
 """
@@ -64,11 +65,10 @@ def main() -> None:
             latencies.append(latency)
             fresh = f"ctrl.Kp={float(taken) + 1e-9!r}"  # a value not run yet, as the page's was
             t0 = time.perf_counter()
-            rerun(sess, [fresh])
+            rerun(sess, [fresh])  # the kept simulator: set_parameters + run + the answer
             alone.append(time.perf_counter() - t0)
-            sim = simulator_for(sess.load([fresh]))
-            t0 = time.perf_counter()
-            sim.run(seed=0)
+            t0 = time.perf_counter()  # what rerun did before: load, a new simulator, run
+            simulator_for(sess.load([fresh])).run(seed=0)
             run_only.append(time.perf_counter() - t0)
         for i in range(args.changes):
             warm.append(move(values[i % 2])[0])
@@ -78,9 +78,11 @@ def main() -> None:
     print(f"divesim serve, {DIVE.name}, backend {args.backend}, {len(values)} slider changes")
     print(f"  slider change -> plots redrawn (browser): median {med(latencies):.3f} s, "
           f"worst {max(latencies):.3f} s  (target <= 0.3 s)")
-    print(f"  the run alone, same kind of new value (load + build + run): median "
-          f"{med(alone):.3f} s; the simulator's run only: median {med(run_only):.3f} s")
-    print(f"  ratio latency / run alone: {med(latencies) / med(alone):.2f}")
+    print(f"  rerun alone, same kind of new value (kept simulator: set_parameters + run + "
+          f"answer): median {med(alone):.3f} s")
+    print(f"  baseline, a new load + simulator + run per change (serve before): median "
+          f"{med(run_only):.3f} s; ratio baseline / rerun {med(run_only) / med(alone):.1f}")
+    print(f"  ratio latency / rerun alone: {med(latencies) / med(alone):.2f}")
     print(f"  values run before (compiled loop cached): slider -> plots median "
           f"{med(warm):.3f} s, worst {max(warm):.3f} s")
 

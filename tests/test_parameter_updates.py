@@ -30,6 +30,7 @@ CASES = [
     (SMALL, [], "k.k=3.5", "in_place"),             # a plain gain
     (DIVE, SHORT, "ctrl.d=0.3", "rebuilt"),         # the fuzzy switch, derived in setup
     (DIVE, SHORT, "ctrl.Kp=8", "in_place"),         # a float and an initial state
+    (DIVE, SHORT, "ctrl.Kp=6", "in_place"),         # and Kp_min, which setup fills in
     (DIVE, SHORT, "plant.u0=1.7", "in_place"),      # an expression block's attribute
 ]
 

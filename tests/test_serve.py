@@ -132,8 +132,9 @@ def test_changes_keep_the_simulator_and_give_a_new_loads_values(backend, tmp_pat
     from blocks.core.load.loader import load
     base = ["simulation.t_end=3"]
     session = Session(str(DIVE), base=base, backend=backend)
+    # Kp_min and Kp_max follow Kp unless given; Kp=6 is below the preset Kp's Kp_min
     steps = [["ctrl.Kp=9.5"], ["ctrl.Kp=9.5", "ctrl.d=0.3"], ["ctrl.d=0.3"], [],
-             ["ctrl.Kd=12", "plant.u0=1.6"]]
+             ["ctrl.Kd=12", "plant.u0=1.6"], ["ctrl.Kp_max=30"], ["ctrl.Kp=6"]]
     for changes in steps:
         got = rerun(session, changes)
         df = load(DIVE, base + changes)

@@ -79,8 +79,9 @@ class Session:
         if self._live is None:
             self._reload([])
         df, sim, applied = self._live
-        # a value no longer changed goes back to the one the page started from
-        back = {k: self.df.diagram.blocks[k.split(".")[0]].param_values.get(k.split(".")[1])
+        # a value no longer changed goes back to the one the page started from (None: not
+        # given, the block's default or what its setup fills in)
+        back = {k: self.df.diagram.blocks[k.split(".")[0]].given_values.get(k.split(".")[1])
                 for k in applied if k not in wanted}
         try:
             sim.set_parameters(back)
@@ -88,6 +89,9 @@ class Session:
             sim.set_parameters([t for k, t in wanted.items() if applied.get(k) != t])
         except StructureChange:
             return self._reload(changes)
+        except UserError:
+            self.load(changes)  # the loader's own message (its place in the file, too)
+            raise
         self._live = (df, sim, wanted)
         return df, sim
 

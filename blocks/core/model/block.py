@@ -233,6 +233,8 @@ class Block:
                                  "per-variant matrices and lists)", key)
             setattr(self, key, value)
         self.param_values = {key: getattr(self, key) for key in self.params}
+        #: the values given (checked); the others are defaults, or filled in by ``setup``
+        self.given_values = {key: self.param_values[key] for key in values}
         try:
             self.setup()
         except (ArithmeticError, FloatingPointError) as exc:
@@ -317,12 +319,14 @@ class Block:
 
     def rebuilt(self, values: dict | None = None, widths: dict[str, int] | None = None,
                 final: bool | None = None) -> "Block":
-        """A new block of this type and name, with this block's parameters updated by
-        ``values`` and its inherited input widths (or ``widths``; ``final``: they are
+        """A new block of this type and name, built from the values this one was given
+        updated by ``values`` (None: not given), so that ``setup`` fills in the others
+        again, and its inherited input widths (or ``widths``; ``final``: they are
         settled, see :meth:`width_error`)."""
         cls = type(self)
-        given = {k: v for k, v in self.param_values.items() if v is not None}
+        given = dict(getattr(self, "given_values", self.param_values))
         given.update(values or {})
+        given = {k: v for k, v in given.items() if v is not None}
         if cls.__init__ is not Block.__init__:
             if widths is None:
                 return cls(self.name, **given)

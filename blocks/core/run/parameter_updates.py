@@ -38,6 +38,7 @@ from ..model.parameters import PREFIX, resolve
 __all__ = ["set_parameters", "same_value", "StructureChange"]
 
 _MAX_DEPTH = 12  # nesting of objects compared attribute by attribute
+_RECORDS = ("param_values", "given_values")  # what a block was built from, not computed with
 #: per block changed in place: a block built from its current values, not run
 _TWINS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
@@ -204,7 +205,7 @@ def _floats_only(before, after) -> list[str] | None:
     derived = _expression_methods(before)
     changed = []
     for k in a:
-        if k == "param_values" or k in derived or same_value(a[k], b[k]):
+        if k in _RECORDS or k in derived or same_value(a[k], b[k]):
             continue
         if _is_float(a[k]) and _is_float(b[k]) or _initial_only(a[k], b[k]):
             changed.append(k)
@@ -270,7 +271,9 @@ def _apply(sim, plan) -> dict[str, list[str]]:
                     getattr(old, k).initial = value.initial
                 else:
                     setattr(old, k, value)
-            old.param_values.update(new.param_values)  # the same dict: the C check keeps it
+            for k in _RECORDS:  # the same dicts: the C check keeps them
+                getattr(old, k).clear()
+                getattr(old, k).update(getattr(new, k))
             if _expression_methods(old):
                 old.bind_ops(old.ops)  # their methods hold the values as constants
             _TWINS[old] = new  # never run: what ``old`` is built from its values now
