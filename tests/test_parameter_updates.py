@@ -114,3 +114,53 @@ def test_messages_are_the_loaders(change):
             (loaded.value.loc.file, loaded.value.loc.line)
     else:
         assert str(changed.value) == str(loaded.value)
+
+
+VECTOR = """\
+blocks:
+  c: {type: constant, value: [2.0, -3.0, 0.5]}
+  sat: {type: saturation, lower: [-1, -2, -1], upper: [1, 2, 0.25]}
+  g: {type: gain, k: 2.0}
+wires: [c.y -> sat.u, sat.y -> g.u]
+simulation: {t_end: 0.05, dt: 0.01}
+"""
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_vector_limits_derived_in_setup(tmp_path, backend):
+    f = tmp_path / "vector.yaml"
+    f.write_text(VECTOR)
+    sim, _ = _sim(f, [], backend)
+    first = sim.run()
+    change = "sat.upper=[1.5, 2.5, 0.4]"
+    sim.set_parameters([change])
+    ref, _ = _sim(f, [change], backend)
+    got, want = sim.run(), ref.run()
+    assert _equal(got, want) and not _equal(first, want)
+    np.testing.assert_array_equal(got["g.y[1]"], 3.0)  # 2 * min(2, 1.5): the new limit
+    with pytest.raises(UserError, match="widths of block 'sat'|width"):
+        sim.set_parameters(["sat.upper=[1, 2]"])
+
+
+def test_a_block_inside_a_subsystem_and_a_batch(tmp_path):
+    """A block inside a subsystem, by its path; its expressions see the subsystem's
+    parameters. Reference: the subsystem's file with the values written in it."""
+    import shutil
+    shutil.copytree("diagrams/subsystems", tmp_path / "subsystems")
+    shutil.copy("diagrams/anfsmc_dive_5m_sub.yaml", tmp_path)
+    top = tmp_path / "anfsmc_dive_5m_sub.yaml"
+    sim, _ = _sim(top, SHORT, "python")
+    sim.set_parameters({"auto.ctrl.d": 0.3, "auto.stern.upper": "limit/2"})
+    sub = tmp_path / "subsystems" / "anfsmc_autopilot.yaml"
+    text = sub.read_text()
+    text = text.replace("ctrl:  {type: anfsmc, period: period}",
+                        "ctrl:  {type: anfsmc, period: period, d: 0.3}")
+    text = text.replace("upper: limit}", "upper: limit/2}")
+    sub.write_text(text)
+    ref, _ = _sim(top, SHORT, "python")
+    assert _equal(sim.run(), ref.run())
+    df = load(SMALL, [])
+    batch = simulator_for(df, lanes=3)
+    batch.set_parameters({"k.k": 3.5})  # a batch's loop holds floats as constants: built again
+    single, _ = _sim(SMALL, ["k.k=3.5"], "python")
+    np.testing.assert_array_equal(batch.run(seeds=[0, 0, 0])["k.y"][1], single.run()["k.y"])
