@@ -164,3 +164,14 @@ def test_a_block_inside_a_subsystem_and_a_batch(tmp_path):
     batch.set_parameters({"k.k": 3.5})  # a batch's loop holds floats as constants: built again
     single, _ = _sim(SMALL, ["k.k=3.5"], "python")
     np.testing.assert_array_equal(batch.run(seeds=[0, 0, 0])["k.y"][1], single.run()["k.y"])
+
+
+def test_a_value_given_then_taken_back_follows_setup_again():
+    """Kp_max given (even equal to what setup derives), then not given: it follows Kp."""
+    sim, seed = _sim(DIVE, SHORT, "python")
+    derived = sim.diagram.blocks["ctrl"].param_values["Kp_max"]
+    sim.set_parameters({"ctrl.Kp_max": derived})
+    sim.set_parameters({"ctrl.Kp_max": None, "ctrl.Kp": 20.0})
+    assert sim.diagram.blocks["ctrl"].Kp_max == 40.0
+    ref, _ = _sim(DIVE, SHORT + ["ctrl.Kp=20"], "python")
+    assert _equal(sim.run(seed=seed), ref.run(seed=seed))

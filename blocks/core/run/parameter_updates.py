@@ -251,8 +251,8 @@ def set_parameters(sim, values: Mapping[str, Any] | Iterable[str]) -> dict[str, 
         at = diagram.block_locs.get(name)
         new = _rebuilt(old, vals, locs[name], at)
         _check_structure(old, new, next(iter(locs[name].values())))
-        if all(same_value(old.param_values.get(k), new.param_values.get(k)) for k in vals):
-            continue  # the values it has
+        if same_value(old.given_values, new.given_values):
+            continue  # built from the values it was built from
         twin = _TWINS.get(old)
         if twin is None or not same_value(twin.param_values, old.param_values):
             twin = _rebuilt(old, {}, locs[name], at)  # as built from its values, before any run
