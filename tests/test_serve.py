@@ -168,6 +168,52 @@ def test_a_change_of_structure_loads_again():
         np.testing.assert_array_equal(np.array(values, dtype=float), ref[name])
 
 
+NAMED = """\
+parameters: {K: 2.0, Ki: K/10, lim: 1.5}
+blocks:
+  r: {type: step, final: 1.0}
+  e: {type: sum, signs: "+-"}
+  pi: {type: pid, kp: K, ki: Ki}
+  sat: {type: saturation, lower: -lim, upper: lim}
+  g: {type: transfer_fcn, num: [1.0], den: [1.0, 1.0]}
+wires: [r.y -> e.u1, g.y -> e.u2, e.y -> pi.e, pi.y -> sat.u, sat.y -> g.u]
+simulation: {t_end: 2, dt: 0.01}
+outputs:
+  plot:
+    - {title: loop, signals: [g.y, sat.y]}
+"""
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_named_parameters_keep_the_simulator(backend, tmp_path):
+    """params.NAME changes (with expressions of other parameters and of blocks using
+    them) keep the simulator too; each answer equals a new load's with the same --set."""
+    from blocks.app.runner import simulator_for
+    from blocks.app.serve.session import rerun
+    from blocks.core.load.loader import load
+    f = tmp_path / "named.yaml"
+    f.write_text(NAMED)
+    session = Session(str(f), backend=backend)
+    steps = [["params.K=3"], ["params.K=3", "sat.upper=1.8"], ["sat.upper=1.8"],
+             ["params.lim=0.5", "g.num=[2.0]"], [], ["pi.kp=1"]]
+    previous = None
+    for changes in steps:
+        got = rerun(session, changes)
+        df = load(f, changes)
+        df.simulation["backend"] = backend
+        ref = simulator_for(df).run(seed=0)
+        for name, values in got["signals"].items():
+            np.testing.assert_array_equal(np.array(values, dtype=float), ref.signals[name])
+        assert got["signals"] != previous
+        previous = got["signals"]
+    assert session.reloads == 1
+    with pytest.raises(UserError) as err:
+        rerun(session, ["params.K=fast"])
+    with pytest.raises(UserError) as cli_err:
+        load(f, ["params.K=fast"])
+    assert str(err.value) == str(cli_err.value)
+
+
 def test_the_printed_address_opens_the_page(tmp_path):
     env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "PYTHONPATH": str(REPO),
            "HOME": str(tmp_path), "XDG_CONFIG_HOME": str(tmp_path / "cfg")}

@@ -63,15 +63,20 @@ class Session:
         Changes of top-level block parameters only (``BLOCK.PARAM=VALUE``): the
         simulator kept from the last call, its values changed with
         ``Simulator.set_parameters`` (the loader's checks and messages; the compiled
-        loop kept when only floats change). Anything else (``params.NAME``,
-        ``simulation.KEY``, a value that changes a block's ports or states): the
-        file loaded again with the changes and a new simulator.
+        loop kept when only floats change). With named parameters (``params.NAME``)
+        too: see :meth:`_rebuilt_from_data`. Anything else (``simulation.KEY``, a
+        value that changes a block's ports or states): the file loaded again with the
+        changes and a new simulator.
         """
         from ...core.load.overrides import parse_override
         from ...core.run.parameter_updates import StructureChange
-        wanted = {}
+        wanted, named = {}, False
         for text in changes:
             parts, _ = parse_override(text)
+            if len(parts) == 2 and parts[0] == "params" and \
+                    parts[1] in (self.df.data.get("parameters") or {}):
+                named = True
+                continue
             if len(parts) != 2 or parts[0] not in (self.df.data.get("blocks") or {}) \
                     or parts[0] not in self.df.diagram.blocks or parts[1] == "type":
                 return self._reload(changes)
@@ -79,6 +84,8 @@ class Session:
         if self._live is None:
             self._reload([])
         df, sim, applied = self._live
+        if named or applied is None:
+            return self._rebuilt_from_data(changes)
         # a value no longer changed goes back to the one the page started from (None: not
         # given, the block's default or what its setup fills in)
         back = {k: self.df.diagram.blocks[k.split(".")[0]].given_values.get(k.split(".")[1])
@@ -93,6 +100,45 @@ class Session:
             self.load(changes)  # the loader's own message (its place in the file, too)
             raise
         self._live = (df, sim, wanted)
+        return df, sim
+
+    def _rebuilt_from_data(self, changes: list[str]):
+        """The kept simulator given the block values a load with ``changes`` would give.
+
+        The loaded data (subsystems read into it) with the changes applied as the
+        loader applies them is built again, and every block parameter whose given
+        value differs from the kept simulator's is set with ``set_parameters``; a
+        named parameter is so evaluated by the loader's own code, with every
+        expression and subsystem that uses it. An error is the loader's.
+        """
+        import copy
+        from ...core.errors import DiagramError
+        from ...core.load.loader import apply_overrides, build
+        from ...core.model.vectors import resolve_widths
+        from ...core.run.parameter_updates import StructureChange, same_value
+        df, sim, _ = self._live
+        data, locs = copy.deepcopy(self.df.data), dict(self.df.locs)
+        try:
+            apply_overrides(data, list(changes), self.path, locs)
+            target = build(data, locs, self.path)
+            resolve_widths(target)
+        except (UserError, DiagramError):
+            self.load(changes)  # the loader's own message
+            raise
+        if list(target.blocks) != list(sim.diagram.blocks) or any(
+                type(b) is not type(sim.diagram.blocks[n]) for n, b in target.blocks.items()):
+            return self._reload(changes)
+        values = {}
+        for name, blk in target.blocks.items():
+            have = sim.diagram.blocks[name].given_values
+            for k in dict.fromkeys([*have, *blk.given_values]):
+                if not same_value(have.get(k), blk.given_values.get(k)):
+                    values[f"{name}.{k}"] = blk.given_values.get(k)
+        try:
+            sim.set_parameters(values)
+        except StructureChange:
+            return self._reload(changes)
+        self._live = (df, sim, None)  # now only this way knows what differs from the file
         return df, sim
 
     def _reload(self, changes: list[str]):
