@@ -2,10 +2,11 @@
 changed parameters: the picture, the parameters, a run, the loop margins, a band.
 
 Every function takes the diagram file and the changed parameters as ``--set``
-overrides (``BLOCK.PARAM=VALUE``, ``params.NAME=VALUE``), loads them with the
-command line's loader (so a bad value is refused with the CLI's message) and
+overrides (``BLOCK.PARAM=VALUE``, ``params.NAME=VALUE``), checks them as the
+command line's loader does (so a bad value is refused with the CLI's message) and
 returns plain JSON-ready data. :func:`rerun` is the one function a parameter
-change calls.
+change calls; it keeps one simulator and changes its parameters
+(:meth:`Session.simulator`).
 """
 from __future__ import annotations
 
