@@ -72,7 +72,7 @@ def _same(a, b, depth: int = 0) -> bool:
 
 def _state(block, context) -> dict:
     block.initialize(context)
-    return {k: v for k, v in vars(block).items() if k not in ("param_values", "ops")}
+    return {k: v for k, v in vars(block).items() if k not in ("param_values", "given_values", "ops")}
 
 
 def _probe_value(spec, value: float) -> float | None:

@@ -201,10 +201,12 @@ def test_tunable_parameters_change_the_run_as_set_does(tmp_path):
     assert kind["stern.upper"] == ("parameter", "tunable")
     assert kind["ctrl.eta1"] == ("parameter", "tunable")
     # setup() derives coefficients or tables from these: compiled in, shown as constants
-    for name in ("plant.u0", "plant.C_Mq", "ctrl.period", "ref.t_step"):
+    # (the controller's gains too: setup derives their limits Kp_min ... from them, as a
+    # new load with --set ctrl.Kp=... does)
+    for name in ("plant.u0", "plant.C_Mq", "ctrl.period", "ref.t_step", "ctrl.Kp", "ctrl.Kd"):
         assert kind[name] == ("local", "constant")
     # these are an initial state: fixed parameters
-    for name in ("plant.z0", "plant.theta0", "ctrl.Kp", "ctrl.Kd"):
+    for name in ("plant.z0", "plant.theta0"):
         assert kind[name] == ("parameter", "fixed")
     values = {"stern.upper": 0.2, "ctrl.eta1": 0.3, "ref.final": 3.0, "plant.z0": 1.0,
               "plant.theta0": -0.05}
