@@ -12,10 +12,12 @@ import urllib.error
 import urllib.request
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from blocks.app.serve.server import App, make_server
 from blocks.app.serve.session import Session
+from blocks.core.errors import UserError
 
 REPO = Path(__file__).resolve().parents[1]
 DIVE = REPO / "diagrams" / "anfsmc_dive_5m.yaml"
@@ -119,6 +121,97 @@ def test_the_c_backend_gives_the_metrics_of_run_backend_c(tmp_path, capsys):
                 str(tmp_path), "--no-progress"]) == 0
     expected = json.loads((tmp_path / "anfsmc_dive_5m.json").read_text())["metrics"]
     assert got["metrics"] == pytest.approx(expected, rel=1e-12, abs=0)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_changes_keep_the_simulator_and_give_a_new_loads_values(backend, tmp_path):
+    """A sequence of changes as the page sends them (every change from the file each
+    time): the kept simulator's values equal a new load's with the same --set."""
+    from blocks.app.runner import simulator_for
+    from blocks.app.serve.session import rerun
+    from blocks.core.load.loader import load
+    base = ["simulation.t_end=3"]
+    session = Session(str(DIVE), base=base, backend=backend)
+    # Kp_min and Kp_max follow Kp unless given; Kp=6 is below the preset Kp's Kp_min
+    steps = [["ctrl.Kp=9.5"], ["ctrl.Kp=9.5", "ctrl.d=0.3"], ["ctrl.d=0.3"], [],
+             ["ctrl.Kd=12", "plant.u0=1.6"], ["ctrl.Kp_max=30"], ["ctrl.Kp=6"]]
+    for changes in steps:
+        got = rerun(session, changes)
+        df = load(DIVE, base + changes)
+        df.simulation["backend"] = backend
+        ref = simulator_for(df).run(seed=int(df.simulation["seed"]))
+        for name, values in got["signals"].items():
+            np.testing.assert_array_equal(np.array(values, dtype=float), ref.signals[name])
+    assert session.reloads == 1  # one simulator for all of them
+    rerun(session, ["simulation.t_end=2"])
+    assert session.reloads == 2  # not a block parameter: loaded again
+    with pytest.raises(UserError) as err:
+        rerun(session, ["ctrl.Kd=fast"])
+    with pytest.raises(UserError) as cli_err:
+        load(DIVE, base + ["ctrl.Kd=fast"])
+    assert str(err.value) == str(cli_err.value)
+
+
+def test_a_change_of_structure_loads_again():
+    from blocks.app.serve.session import rerun
+    from blocks.core.load.loader import load
+    from blocks.core.run.simulator import Simulator
+    small = Path(__file__).parent / "data" / "small.yaml"
+    session = Session(str(small))
+    rerun(session, ["k.k=3"])
+    got = rerun(session, ["k.k=3", "g.den=[1, 2, 1]"])  # a second order: one state more
+    assert session.reloads == 2
+    df = load(small, ["k.k=3", "g.den=[1, 2, 1]"])
+    ref = Simulator(df.diagram, 0.01, 1.0).run(seed=0)
+    assert got["signals"]
+    for name, values in got["signals"].items():
+        np.testing.assert_array_equal(np.array(values, dtype=float), ref[name])
+
+
+NAMED = """\
+parameters: {K: 2.0, Ki: K/10, lim: 1.5}
+blocks:
+  r: {type: step, final: 1.0}
+  e: {type: sum, signs: "+-"}
+  pi: {type: pid, kp: K, ki: Ki}
+  sat: {type: saturation, lower: -lim, upper: lim}
+  g: {type: transfer_fcn, num: [1.0], den: [1.0, 1.0]}
+wires: [r.y -> e.u1, g.y -> e.u2, e.y -> pi.e, pi.y -> sat.u, sat.y -> g.u]
+simulation: {t_end: 2, dt: 0.01}
+outputs:
+  plot:
+    - {title: loop, signals: [g.y, sat.y]}
+"""
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_named_parameters_keep_the_simulator(backend, tmp_path):
+    """params.NAME changes (with expressions of other parameters and of blocks using
+    them) keep the simulator too; each answer equals a new load's with the same --set."""
+    from blocks.app.runner import simulator_for
+    from blocks.app.serve.session import rerun
+    from blocks.core.load.loader import load
+    f = tmp_path / "named.yaml"
+    f.write_text(NAMED)
+    session = Session(str(f), backend=backend)
+    steps = [["params.K=3"], ["params.K=3", "sat.upper=1.8"], ["sat.upper=1.8"],
+             ["params.lim=0.5", "g.num=[2.0]"], [], ["pi.kp=1"]]
+    previous = None
+    for changes in steps:
+        got = rerun(session, changes)
+        df = load(f, changes)
+        df.simulation["backend"] = backend
+        ref = simulator_for(df).run(seed=0)
+        for name, values in got["signals"].items():
+            np.testing.assert_array_equal(np.array(values, dtype=float), ref.signals[name])
+        assert got["signals"] != previous
+        previous = got["signals"]
+    assert session.reloads == 1
+    with pytest.raises(UserError) as err:
+        rerun(session, ["params.K=fast"])
+    with pytest.raises(UserError) as cli_err:
+        load(f, ["params.K=fast"])
+    assert str(err.value) == str(cli_err.value)
 
 
 def test_the_printed_address_opens_the_page(tmp_path):

@@ -2,10 +2,11 @@
 changed parameters: the picture, the parameters, a run, the loop margins, a band.
 
 Every function takes the diagram file and the changed parameters as ``--set``
-overrides (``BLOCK.PARAM=VALUE``, ``params.NAME=VALUE``), loads them with the
-command line's loader (so a bad value is refused with the CLI's message) and
+overrides (``BLOCK.PARAM=VALUE``, ``params.NAME=VALUE``), checks them as the
+command line's loader does (so a bad value is refused with the CLI's message) and
 returns plain JSON-ready data. :func:`rerun` is the one function a parameter
-change calls.
+change calls; it keeps one simulator and changes its parameters
+(:meth:`Session.simulator`).
 """
 from __future__ import annotations
 
@@ -44,6 +45,10 @@ class Session:
         # linearize prints (redirect_stdout is process-wide): one at a time; runs need no lock
         self.lin_lock = threading.Lock()
         self.df = self.load([])       # a broken diagram stops ``serve`` before it listens
+        # the kept simulator (see :meth:`simulator`): one run or change at a time
+        self.run_lock = threading.Lock()
+        self._live = None             # (df, simulator, {key: --set text applied})
+        self.reloads = 0              # loads and simulators built by rerun (for the tests)
 
     def load(self, changes: list[str]):
         import blocks  # noqa: F401  (registers the block libraries)
@@ -52,6 +57,100 @@ class Session:
         if self.backend:
             df.simulation["backend"] = self.backend
         return df
+
+    def simulator(self, changes: list[str]):
+        """``(df, simulator)`` for ``changes``; hold :attr:`run_lock` while using them.
+
+        Changes of top-level block parameters only (``BLOCK.PARAM=VALUE``): the
+        simulator kept from the last call, its values changed with
+        ``Simulator.set_parameters`` (the loader's checks and messages; the compiled
+        loop kept when only floats change). With named parameters (``params.NAME``)
+        too: see :meth:`_rebuilt_from_data`. Anything else (``simulation.KEY``, a
+        value that changes a block's ports or states): the file loaded again with the
+        changes and a new simulator.
+        """
+        from ...core.load.overrides import parse_override
+        from ...core.run.parameter_updates import StructureChange
+        wanted, named = {}, False
+        for text in changes:
+            parts, _ = parse_override(text)
+            if len(parts) == 2 and parts[0] == "params" and \
+                    parts[1] in (self.df.data.get("parameters") or {}):
+                named = True
+                continue
+            if len(parts) != 2 or parts[0] not in (self.df.data.get("blocks") or {}) \
+                    or parts[0] not in self.df.diagram.blocks or parts[1] == "type":
+                return self._reload(changes)
+            wanted[".".join(parts)] = text
+        if self._live is None:
+            self._reload([])
+        df, sim, applied = self._live
+        if named or applied is None:
+            return self._rebuilt_from_data(changes)
+        # a value no longer changed goes back to the one the page started from (None: not
+        # given, the block's default or what its setup fills in)
+        back = {k: self.df.diagram.blocks[k.split(".")[0]].given_values.get(k.split(".")[1])
+                for k in applied if k not in wanted}
+        try:
+            sim.set_parameters(back)
+            self._live = (df, sim, {k: t for k, t in applied.items() if k in wanted})
+            sim.set_parameters([t for k, t in wanted.items() if applied.get(k) != t])
+        except StructureChange:
+            return self._reload(changes)
+        except UserError:
+            self.load(changes)  # the loader's own message (its place in the file, too)
+            raise
+        self._live = (df, sim, wanted)
+        return df, sim
+
+    def _rebuilt_from_data(self, changes: list[str]):
+        """The kept simulator given the block values a load with ``changes`` would give.
+
+        The loaded data (subsystems read into it) with the changes applied as the
+        loader applies them is built again, and every block parameter whose given
+        value differs from the kept simulator's is set with ``set_parameters``; a
+        named parameter is so evaluated by the loader's own code, with every
+        expression and subsystem that uses it. An error is the loader's.
+        """
+        import copy
+        from ...core.errors import DiagramError
+        from ...core.load.loader import apply_overrides, build
+        from ...core.model.vectors import resolve_widths
+        from ...core.run.parameter_updates import StructureChange, same_value
+        df, sim, _ = self._live
+        data, locs = copy.deepcopy(self.df.data), dict(self.df.locs)
+        try:
+            apply_overrides(data, list(changes), self.path, locs)
+            target = build(data, locs, self.path)
+            resolve_widths(target)
+        except (UserError, DiagramError):
+            self.load(changes)  # the loader's own message
+            raise
+        if list(target.blocks) != list(sim.diagram.blocks) or any(
+                type(b) is not type(sim.diagram.blocks[n]) for n, b in target.blocks.items()):
+            return self._reload(changes)
+        values = {}
+        for name, blk in target.blocks.items():
+            have = sim.diagram.blocks[name].given_values
+            for k in dict.fromkeys([*have, *blk.given_values]):
+                if not same_value(have.get(k), blk.given_values.get(k)):
+                    values[f"{name}.{k}"] = blk.given_values.get(k)
+        try:
+            sim.set_parameters(values)
+        except StructureChange:
+            return self._reload(changes)
+        self._live = (df, sim, None)  # now only this way knows what differs from the file
+        return df, sim
+
+    def _reload(self, changes: list[str]):
+        from ..runner import simulator_for
+        self._live = None
+        self.reloads += 1
+        df = self.load(changes)
+        sim = simulator_for(df)
+        if not changes:
+            self._live = (df, sim, {})
+        return df, sim
 
     # ------------------------------------------------------------ the picture
     def info(self) -> dict:
@@ -147,16 +246,16 @@ def rerun(session: Session, changes: list[str], progress=None, cancelled=None) -
     from ...core.analysis.metric_table import compute_metrics, metric_units
     from ...core.io.plot import panel_signals
     from ...core.model.diagram import with_aliases
-    from ..runner import panels_for, simulator_for
-    df = session.load(changes)
-    sim = simulator_for(df)
-
+    from ..runner import panels_for
     def tick(fraction):
         if cancelled is not None and cancelled():
             raise Cancelled()
         if progress is not None:
             progress(fraction)
-    result = sim.run(seed=int(df.simulation["seed"]), progress=tick)
+    with session.run_lock:  # an older run still going gives up at its next report
+        tick(0.0)
+        df, sim = session.simulator(changes)
+        result = sim.run(seed=int(df.simulation["seed"]), progress=tick)
     signals = with_aliases(result.signals, df.diagram.aliases)
     panels = panels_for(df, list(signals))
     entries = df.outputs.get("metrics", [])
