@@ -105,8 +105,8 @@ def test_bad_requests_are_answered_and_the_server_goes_on(server):
 
 def test_a_newer_run_cancels_the_older_one(server):
     app, _ = server
-    first = app.submit("run", {"changes": ["ctrl.Kp=10"]})
-    second = app.submit("run", {"changes": ["ctrl.Kp=11"]})
+    first = app.submit("run", {"changes": ["ctrl.Kp=45"]})
+    second = app.submit("run", {"changes": ["ctrl.Kp=50"]})
     first.done.wait(60)
     second.done.wait(60)
     assert first.cancel.is_set() and first.state in ("cancelled", "done")
@@ -116,8 +116,8 @@ def test_a_newer_run_cancels_the_older_one(server):
 def test_the_c_backend_gives_the_metrics_of_run_backend_c(tmp_path, capsys):
     from blocks.app.serve.session import rerun
     from blocks.cli import main as cli
-    got = rerun(Session(str(DIVE), backend="c"), ["ctrl.Kp=9.5"])
-    assert cli(["run", str(DIVE), "--backend", "c", "--set", "ctrl.Kp=9.5", "--out",
+    got = rerun(Session(str(DIVE), backend="c"), ["ctrl.Kp=45"])
+    assert cli(["run", str(DIVE), "--backend", "c", "--set", "ctrl.Kp=45", "--out",
                 str(tmp_path), "--no-progress"]) == 0
     expected = json.loads((tmp_path / "anfsmc_dive_5m.json").read_text())["metrics"]
     assert got["metrics"] == pytest.approx(expected, rel=1e-12, abs=0)
@@ -132,9 +132,9 @@ def test_changes_keep_the_simulator_and_give_a_new_loads_values(backend, tmp_pat
     from blocks.core.load.loader import load
     base = ["simulation.t_end=3"]
     session = Session(str(DIVE), base=base, backend=backend)
-    # Kp_min and Kp_max follow Kp unless given; Kp=6 is below the preset Kp's Kp_min
-    steps = [["ctrl.Kp=9.5"], ["ctrl.Kp=9.5", "ctrl.d=0.3"], ["ctrl.d=0.3"], [],
-             ["ctrl.Kd=12", "plant.u0=1.6"], ["ctrl.Kp_max=30"], ["ctrl.Kp=6"]]
+    # Kp_min and Kp_max follow Kp unless given; Kp=25 is below the preset Kp's Kp_min
+    steps = [["ctrl.Kp=45"], ["ctrl.Kp=45", "ctrl.d=0.3"], ["ctrl.d=0.3"], [],
+             ["ctrl.Kd=14", "plant.u0=1.6"], ["ctrl.Kp_max=130"], ["ctrl.Kp=25"]]
     for changes in steps:
         got = rerun(session, changes)
         df = load(DIVE, base + changes)

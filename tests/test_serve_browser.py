@@ -173,8 +173,8 @@ def test_a_slider_move_gives_the_signal_and_metrics_of_run_set(dive, tmp_path):
     page.locator("#diagram .hit[data-block='ctrl']").click()
     assert page.locator("#block-panel h2").inner_text().startswith("ctrl")
     before = dive.metrics()
-    value = dive.set_slider("ctrl.Kp", "8")
-    assert abs(float(value) - 8) < 0.2 and page.locator(".param.changed").count() == 1
+    value = dive.set_slider("ctrl.Kp", "45")
+    assert abs(float(value) - 45) < 0.5 and page.locator(".param.changed").count() == 1
     metrics, log = cli_run(tmp_path, DIVE, "--set", f"ctrl.Kp={value}")
     got = dive.metrics()
     assert got == pytest.approx(metrics, rel=1e-12, abs=0) and got != before
@@ -250,7 +250,7 @@ def test_the_c_backend_slider_gives_the_values_of_run_backend_c(browser, tmp_pat
     try:
         page = served.page
         page.locator("#diagram .hit[data-block='ctrl']").click()
-        kp = served.set_slider("ctrl.Kp", "9")
+        kp = served.set_slider("ctrl.Kp", "50")
         sets = ["--set", f"ctrl.Kp={kp}"]
         metrics, log = cli_run(tmp_path, DIVE, "--backend", "c", *sets)
         assert served.metrics() == pytest.approx(metrics, rel=1e-12, abs=0)
