@@ -96,7 +96,8 @@ class Export:
         from blocks.core.compile import c_loop as cgen
         from blocks.core.compile.loop_spec import SOLVERS, LoopSpec
         from blocks.core.model.diagram import Diagram
-        from blocks.core.run.simulator import RunContext, steps_per_period
+        from blocks.core.run.simulator import RunContext
+        from blocks.core.run.time_grid import steps_per_period
         from blocks.std.sources import Constant
 
         from .params import block_params

@@ -19,12 +19,12 @@ from .failures import (beyond, first_beyond, raise_beyond,
                        Divergence, check_types, check_values, raise_from_state, run_failure,
                        show_bad)
 from .result import Result
+from .time_grid import steps_per_period, time_grid
 
 __all__ = ["Simulator", "simulate", "RunContext", "steps_per_period", "Result", "Divergence",
            "resolve_log"]
 
 CHUNK = 2000  # most steps between progress reports (fewer if the logged rows are large)
-MAX_STEPS = 1e12  # more steps than any run could finish (and than an int64 counter needs)
 BACKENDS = ("python", "c")
 
 
@@ -43,21 +43,6 @@ class RunContext:
         """This block's own generator: depends only on the seed and block name."""
         seed = self.seed if lane is None or self.seeds is None else self.seeds[lane]
         return np.random.default_rng([seed, zlib.crc32(self.block_name.encode())])
-
-
-def steps_per_period(period: float | None, dt: float, what: str, loc=None) -> int:
-    """A sample period as a whole number of base steps, or a clear error."""
-    if period is None:
-        return 1
-    ratio = period / dt
-    if not (math.isfinite(ratio) and ratio <= MAX_STEPS):
-        raise DiagramError(f"{what}: sample period {period:g} s is more than {MAX_STEPS:.0e} "
-                           f"base steps of dt = {dt:g} s; make it shorter", loc)
-    m = round(ratio)
-    if m < 1 or abs(ratio - m) > 1e-9 * max(1.0, ratio):
-        raise DiagramError(f"{what}: sample period {period:g} s is not a multiple of the "
-                           f"base step dt = {dt:g} s; make it k*dt for a whole k >= 1", loc)
-    return m
 
 
 def _resolve_log(schedule: Schedule, log: Sequence[str] | None) -> list[int]:
@@ -97,19 +82,7 @@ class Simulator:
         if solver not in SOLVERS:
             raise DiagramError(f"unknown solver '{solver}'"
                                f"{did_you_mean(solver, (*SOLVERS, 'rk45', 'dop853', 'bdf'))}")
-        if not (dt > 0 and math.isfinite(dt)):
-            raise DiagramError(f"dt must be a positive number of seconds, got {dt}")
-        if not (t_end >= 0 and math.isfinite(t_end)):
-            raise DiagramError(f"t_end must be >= 0 s, got {t_end}")
-        if not t_end / dt <= MAX_STEPS:
-            raise DiagramError(f"t_end / dt = {t_end:g} s / {dt:g} s is more than {MAX_STEPS:.0e} "
-                               "steps; make dt larger or t_end shorter")
-        n = round(t_end / dt)
-        if abs(n * dt - t_end) > 1e-9 * max(1.0, t_end):
-            raise DiagramError(f"t_end = {t_end:g} s is not a whole number of steps of "
-                               f"dt = {dt:g} s")
-        if log_every < 1:
-            raise DiagramError(f"log_every must be a whole number >= 1, got {log_every}")
+        n = time_grid(dt, t_end, log_every)
         self.diagram, self.dt, self.t_end, self.n_steps = diagram, dt, t_end, n
         self.solver, self.log_every, self.lanes = solver, log_every, lanes
         self._log_request = log  # for rebuild()
