@@ -119,6 +119,10 @@ class ModalPlan:
                 (self.S, self.mode, self.tk), ops)
         return self._deriv(t, X)
 
+    def use_derivatives(self, deriv: Callable, source: str) -> None:
+        """Evaluate dX/dt with ``deriv(t, X)`` (the C backend's compiled function)."""
+        self._deriv, self.source = deriv, source
+
     def zero_crossings(self, t: float, X) -> list[float]:
         """Every moded block's zero-crossing values at ``t`` (after a full pass)."""
         self.full(t, X)

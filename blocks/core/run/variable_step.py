@@ -24,6 +24,7 @@ import numpy as np
 from ..errors import DiagramError, SimulationError, did_you_mean
 from ..model.diagram import Diagram
 from ..util.interrupts import check_interrupted
+from .c_derivatives import c_derivatives
 from .events import ModalPlan, crossed, locate
 from .result import Result
 from .simulator import RunContext, resolve_log, steps_per_period
@@ -98,10 +99,9 @@ class VariableStepSimulator:
                                "(sweeps, Monte Carlo) need a fixed-step solver (rk4)")
         if backend not in ("python", "c"):
             raise DiagramError(f"unknown backend '{backend}'{did_you_mean(backend, ('python', 'c'))}")
-        #: why ``backend: c`` does not apply (the C backend compiles the fixed-step loop)
-        self.backend_note = (f"backend c: solver {solver} evaluates the diagram in Python "
-                             "(the C backend compiles only the fixed-step loop; "
-                             "docs/events-and-solvers.md)") if backend == "c" else ""
+        #: what of ``backend: c`` does not apply (set by a run: the derivative function
+        #: is compiled, the rest of the variable-step run is Python)
+        self.backend_note = ""
         if not (dt > 0 and math.isfinite(dt)) or not (t_end >= 0 and math.isfinite(t_end)):
             raise DiagramError(f"dt must be > 0 s and t_end >= 0 s, got {dt}, {t_end}")
         n = round(t_end / dt)
@@ -175,6 +175,13 @@ class _Run:
             block.initialize(RunContext(sim.dt, sim.t_end, seed, block.name, None, None,
                                         sim.solver))
         self.X = [float(v) for blk in blocks for v in blk.continuous.initial]
+        if sim.backend == "c":
+            deriv, info = c_derivatives(self.plan)
+            if deriv is not None:
+                self.plan.use_derivatives(deriv, info)
+            else:
+                sim.backend_note = (f"backend c: solver {sim.solver} evaluates the derivatives "
+                                    f"in Python ({info}; docs/events-and-solvers.md)")
         self.rows: list[tuple] = []
         self.events: list[dict] = []
         self.steps = self.restarts = 0

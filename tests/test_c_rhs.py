@@ -1,0 +1,62 @@
+"""Variable-step runs on the C backend: the compiled derivative function."""
+import math
+
+import numpy as np
+import pytest
+
+import blocks.std  # noqa: F401 (registers the std blocks)
+from blocks.core.model.block import REGISTRY, Block
+from blocks.core.model.diagram import Diagram
+from blocks.core.run.variable_step import VariableStepSimulator, step_options
+
+K = 2.0
+
+
+def loop(extra=None):
+    """y' = K (r - y), r a unit step at 0.5 s (closed form 1 - exp(-K (t - 0.5)))."""
+    d = Diagram()
+    d.add(REGISTRY["step"]("r", t_step=0.5, initial=0.0, final=1.0))
+    d.add(REGISTRY["sum"]("e", signs="+-"))
+    d.add(extra("k") if extra else REGISTRY["gain"]("k", k=K))
+    d.add(REGISTRY["integrator"]("i"))
+    for a, b in (("r.y", "e.u1"), ("i.y", "e.u2"), ("e.y", "k.u"), ("k.y", "i.u")):
+        d.connect(a, b)
+    return d
+
+
+def run(d, backend, solver="rk45"):
+    sim = VariableStepSimulator(d, 0.01, 3.0, solver, backend=backend,
+                                options=step_options(solver, rtol=1e-10, atol=1e-12))
+    return sim, sim.run()
+
+
+@pytest.mark.parametrize("solver", ["rk45", "dop853", "bdf"])
+def test_linear_loop_on_c_equals_python_and_the_closed_form(solver):
+    sim_c, c = run(loop(), "c", solver)
+    _, p = run(loop(), "python", solver)
+    assert sim_c.backend_note == "" and sim_c.plan.source.lstrip().startswith("#include")
+    for name in p.signals:  # the same arithmetic in C: equal to round-off
+        np.testing.assert_allclose(c[name], p[name], rtol=1e-12, atol=1e-15)
+    assert c.meta["solver_stats"]["steps"] == p.meta["solver_stats"]["steps"]
+    want = np.where(c.t > 0.5, 1 - np.exp(-K * np.clip(c.t - 0.5, 0, None)), 0.0)
+    assert np.max(np.abs(c["i.y"] - want)) < 1e-8
+
+
+class PyGain(Block):
+    """y = K u through float(): no C form."""
+    type_name = "test_rhs_python_gain"
+    params = {}
+
+    def setup(self):
+        self.declare_input("u")
+        self.declare_output("y")
+
+    def output(self, t, x, u):
+        return (K * math.fsum([float(u[0])]),)
+
+
+def test_a_block_without_c_form_falls_back_to_python_and_says_so():
+    sim, c = run(loop(PyGain), "c")
+    assert "'k'" in sim.backend_note and "no C form" in sim.backend_note
+    _, p = run(loop(PyGain), "python")
+    np.testing.assert_array_equal(c["i.y"], p["i.y"])
