@@ -34,7 +34,7 @@ def run(d, backend, solver="rk45"):
 def test_linear_loop_on_c_equals_python_and_the_closed_form(solver):
     sim_c, c = run(loop(), "c", solver)
     _, p = run(loop(), "python", solver)
-    assert sim_c.backend_note == "" and sim_c.plan.source.lstrip().startswith("#include")
+    assert sim_c.backend_note == "" and len(sim_c.c_rhs_sources) == 1
     for name in p.signals:  # the same arithmetic in C: equal to round-off
         np.testing.assert_allclose(c[name], p[name], rtol=1e-12, atol=1e-15)
     assert c.meta["solver_stats"]["steps"] == p.meta["solver_stats"]["steps"]
@@ -60,3 +60,41 @@ def test_a_block_without_c_form_falls_back_to_python_and_says_so():
     assert "'k'" in sim.backend_note and "no C form" in sim.backend_note
     _, p = run(loop(PyGain), "python")
     np.testing.assert_array_equal(c["i.y"], p["i.y"])
+
+
+def switching_runs(diagram, solver, t_end, **opts):
+    out = []
+    for backend in ("python", "c"):
+        sim = VariableStepSimulator(diagram(), 0.1, t_end, solver, backend=backend,
+                                    options=step_options(solver, **opts))
+        out.append((sim, sim.run()))
+    return out
+
+
+@pytest.mark.parametrize("solver", ["rk45", "dop853"])
+def test_moded_blocks_on_c_equal_python_with_one_function_per_mode(solver):
+    """The bouncing ball (derivatives in a mode) and the thermostat (a relay held in S)."""
+    import test_events as ev
+    for diagram, name, t_end in ((ev.ball_diagram, "ball", 9.0), (ev.thermostat, "relay", 140.0)):
+        (_, p), (sim, c) = switching_runs(diagram, solver, t_end, rtol=1e-10, atol=1e-12)
+        assert sim.backend_note == "" and len(sim.c_rhs_sources) >= 1
+        np.testing.assert_allclose(ev.impacts(c, name), ev.impacts(p, name), rtol=1e-12)
+        for s in p.signals:
+            np.testing.assert_allclose(c[s], p[s], rtol=1e-12, atol=1e-12)
+
+
+def test_dive_rk45_on_c_equals_python():
+    """The shipped 5 m dive (a moded saturation in the loop) with rk45 on both backends."""
+    from blocks.app.runner import simulator_for
+    from blocks.core.load.loader import load
+    over = ["simulation.solver=rk45", "simulation.rtol=1e-8", "simulation.atol=1e-10",
+            "simulation.t_end=10"]
+    sims = [simulator_for(load("diagrams/anfsmc_dive_5m.yaml",
+                               overrides=over + [f"simulation.backend={b}"]))
+            for b in ("python", "c")]
+    p, c = (s.run() for s in sims)
+    assert sims[1].backend_note == "" and sims[1].c_rhs_sources
+    assert c.meta["solver_stats"]["steps"] == p.meta["solver_stats"]["steps"]
+    for s in p.signals:
+        scale = max(1.0, float(np.max(np.abs(p[s]))))
+        assert np.max(np.abs(c[s] - p[s])) <= 1e-12 * scale, s

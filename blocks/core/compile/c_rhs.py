@@ -10,7 +10,8 @@ same order, traced (:mod:`blocks.core.compile.trace`) into one C function::
 ``X`` the continuous states, ``S`` every signal's latest value (the held outputs of
 discrete blocks and constants are read from it, as the Python function reads its list),
 ``K`` the derivatives it writes, ``T``/``TN`` the run-time tables and their row counts.
-Moded blocks (zero crossings) have no C form here: the Python function serves them.
+A moded block (zero crossings) computes in its mode, held between events, as in the
+Python function: one ``dv_rhs`` per combination of the modes, compiled when it first occurs.
 """
 from __future__ import annotations
 
@@ -22,7 +23,7 @@ from . import c_extern
 from .c_emit import PRELUDE, CEmitter
 from .trace import BoundTrace, Graph, TraceError, trace_block
 
-__all__ = ["RhsSource", "rhs_source"]
+__all__ = ["RhsSource", "rhs_source", "rhs_refusal"]
 
 
 @dataclass
@@ -34,7 +35,8 @@ class RhsSource:
     why: str = ""
 
 
-def _refusal(blocks, group) -> str:
+def rhs_refusal(blocks, group) -> str:
+    """Why one of ``blocks[b]`` for b in ``group`` has no C form ("" if all have)."""
     probe = Graph(None)
     for b in group:
         blk = blocks[b]
@@ -46,11 +48,21 @@ def _refusal(blocks, group) -> str:
     return ""
 
 
-def rhs_source(schedule, minor: list[int], continuous: list[int]) -> RhsSource:
-    """``dv_rhs`` for ``schedule`` (blocks initialized), or why it has none."""
+def _call(blk, bt, method, t, x, u, tk, modes, b):
+    if b in modes:  # a moded block in one mode: that mode's arithmetic only
+        name = "output_in_mode" if method == "output" else "derivatives_in_mode"
+        return tuple(getattr(blk, name)(t, x, u, modes[b]))
+    return bt.call(method, t, x, u, tk=tk)
+
+
+def rhs_source(schedule, minor: list[int], continuous: list[int],
+               modes: dict | None = None) -> RhsSource:
+    """``dv_rhs`` for ``schedule`` (blocks initialized), or why it has none; the blocks in
+    ``modes`` (block index -> mode) compute in that mode (one function per combination)."""
+    modes = modes or {}
     blocks = schedule.blocks
     group = list(dict.fromkeys(minor + continuous))
-    why = _refusal(blocks, group)
+    why = rhs_refusal(blocks, group)
     if why:
         return RhsSource(why=why)
     g = Graph(None)
@@ -68,12 +80,13 @@ def rhs_source(schedule, minor: list[int], continuous: list[int]) -> RhsSource:
     try:
         for b in minor:
             x, u = args(b)
-            for o, n in enumerate(bound[b].call("output", t, x, u, tk=tk)):
+            for o, n in enumerate(_call(blocks[b], bound[b], "output", t, x, u, tk, modes, b)):
                 sig[schedule.signal_of[(b, o)]] = g.lift(n)
         for b in continuous:
             x, u = args(b)
             off = schedule.state_offset[b]
-            for m, n in enumerate(bound[b].call("derivatives", t, x, u, tk=tk)):
+            for m, n in enumerate(_call(blocks[b], bound[b], "derivatives", t, x, u, tk, modes,
+                                        b)):
                 em.line(f"K[{off + m}] = {em.expr(g.lift(n))};")
     except TraceError as exc:
         return RhsSource(why=f"a stage block does not trace in place ({exc})")

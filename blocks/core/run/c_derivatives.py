@@ -3,7 +3,9 @@
 :func:`c_derivatives` compiles :mod:`blocks.core.compile.c_rhs` for a
 :class:`~blocks.core.run.events.ModalPlan` and wraps it as ``deriv(t, X)`` (the
 signature of the Python function), one ctypes call per evaluation into preallocated
-buffers. Runs with moded blocks (zero crossings) keep the Python function.
+buffers. With moded blocks (zero crossings) there is one compiled function per
+combination of their modes (held between events), compiled when it first occurs; a
+combination whose arithmetic does not trace uses the Python function (see ``notes``).
 """
 from __future__ import annotations
 
@@ -13,50 +15,79 @@ from typing import Callable
 import numpy as np
 
 from ..compile import c_compiler
-from ..compile.c_rhs import rhs_source
+from ..compile.c_rhs import RhsSource, rhs_refusal, rhs_source
 
 __all__ = ["CDerivatives", "c_derivatives"]
 
 _P = ctypes.c_void_p
 
 
-class CDerivatives:
-    """``deriv(t, X)`` through the compiled ``dv_rhs``, reading the plan's ``S`` and ``tk``."""
+class _Compiled:
+    """One loaded ``dv_rhs`` and the tables it reads."""
 
-    def __init__(self, fn, S: list, tk: list, n_states: int, tables: list[np.ndarray]):
-        self.fn, self.S_list, self.tk = fn, S, tk
-        self.S = np.zeros(max(1, len(S)))
-        self.K = np.zeros(max(1, n_states))
-        self.n = n_states
-        self.tables = [np.ascontiguousarray(a, dtype=float) for a in tables]
+    def __init__(self, src: RhsSource):
+        lib, _ = c_compiler.load(src.source)
+        self.fn = fn = lib.dv_rhs
+        fn.restype = None
+        fn.argtypes = [ctypes.c_double, ctypes.c_double, _P, _P, _P, _P, _P]
+        self.tables = [np.ascontiguousarray(a, dtype=float) for a in src.tables or []]
         self.T = (_P * max(1, len(self.tables)))(*[a.ctypes.data for a in self.tables])
-        self.TN = np.array([a.size for a in self.tables] or [0], dtype=np.int64)
-        self._ptrs = (self.S.ctypes.data, self.K.ctypes.data, ctypes.cast(self.T, _P),
-                      self.TN.ctypes.data)
+        self.TN = np.array(src.table_rows or [0], dtype=np.int64)
+        self.Tp, self.TNp = ctypes.cast(self.T, _P), self.TN.ctypes.data
 
-    def __call__(self, t: float, X) -> np.ndarray:
+
+class CDerivatives:
+    """``deriv(t, X)`` through the compiled ``dv_rhs``, reading the plan's ``S``, ``tk``
+    and (moded blocks) ``mode``."""
+
+    def __init__(self, plan):
+        self.plan, self.S_list, self.tk = plan, plan.S, plan.tk
+        self.moded = [b for b in plan.moded if b in set(plan.minor) | set(plan.continuous)]
+        self.S = np.zeros(max(1, len(plan.S)))
+        self.K = np.zeros(max(1, plan.s.n_states))
+        self.n = plan.s.n_states
+        self.Sp, self.Kp = self.S.ctypes.data, self.K.ctypes.data
+        self._python_fn: Callable | None = None
+        self.by_modes: dict = {}
+        self.sources: list[str] = []
+        self.notes: list[str] = []
+
+    def _key(self):
+        key = tuple(self.plan.mode.get(b) for b in self.moded)
+        try:
+            hash(key)
+        except TypeError:
+            key = repr(key)
+        return key
+
+    def _compile(self, key):
+        modes = {b: self.plan.mode.get(b) for b in self.moded}
+        src = rhs_source(self.plan.s, self.plan.minor, self.plan.continuous, modes)
+        if src.why:
+            self.notes.append(f"modes {key}: derivatives in Python ({src.why})")
+            self.by_modes[key] = None
+            return None
+        self.sources.append(src.source)
+        c = self.by_modes[key] = _Compiled(src)
+        return c
+
+    def __call__(self, t: float, X):
+        key = self._key() if self.moded else ()
+        c = self.by_modes[key] if key in self.by_modes else self._compile(key)
+        if c is None:
+            if self._python_fn is None:
+                self._python_fn = self.plan.python_derivatives()[0]
+            return self._python_fn(t, X)
         X = np.ascontiguousarray(X, dtype=float)
         self.S[:len(self.S_list)] = self.S_list
-        Sp, Kp, Tp, TNp = self._ptrs
-        self.fn(t, self.tk[0], X.ctypes.data, Sp, Kp, Tp, TNp)
+        c.fn(t, self.tk[0], X.ctypes.data, self.Sp, self.Kp, c.Tp, c.TNp)
         return self.K[:self.n].copy()
 
 
-def c_derivatives(plan) -> tuple[Callable | None, str]:
-    """The compiled ``deriv`` of ``plan`` (blocks initialized) and its C source, or None
-    and why the Python function serves (moded blocks, a block without a C form)."""
-    if plan.moded:
-        names = ", ".join(f"'{plan.blocks[b].name}'" for b in plan.moded)
-        return None, (f"blocks {names} have zero crossings: their modes are evaluated in "
-                      "Python")
-    src = rhs_source(plan.s, plan.minor, plan.continuous)
-    if src.why:
-        return None, src.why
-    lib, _ = c_compiler.load(src.source)
-    fn = lib.dv_rhs
-    fn.restype = None
-    fn.argtypes = [ctypes.c_double, ctypes.c_double, _P, _P, _P, _P, _P]
-    rows = src.table_rows or []
-    deriv = CDerivatives(fn, plan.S, plan.tk, plan.s.n_states, src.tables or [])
-    deriv.TN[:len(rows)] = rows
-    return deriv, src.source
+def c_derivatives(plan) -> tuple[CDerivatives | None, str]:
+    """The compiled ``deriv`` of ``plan`` (blocks initialized; each mode combination
+    compiled when it first occurs), or None and why the Python function serves."""
+    why = rhs_refusal(plan.blocks, list(dict.fromkeys(plan.minor + plan.continuous)))
+    if why:
+        return None, why
+    return CDerivatives(plan), ""

@@ -112,12 +112,15 @@ class ModalPlan:
         generated function of :mod:`blocks.core.compile.rhs`."""
         self.nfev += 1
         if self._deriv is None:
-            from ..compile.rhs import derivative_function
-            ops = self.blocks[0].ops if self.blocks else None
-            self._deriv, self.source = derivative_function(
-                self.s, self.minor, self.continuous, self.is_moded,
-                (self.S, self.mode, self.tk), ops)
+            self._deriv, self.source = self.python_derivatives()
         return self._deriv(t, X)
+
+    def python_derivatives(self) -> tuple[Callable, str]:
+        """The generated Python ``deriv(t, X)`` and its source."""
+        from ..compile.rhs import derivative_function
+        ops = self.blocks[0].ops if self.blocks else None
+        return derivative_function(self.s, self.minor, self.continuous, self.is_moded,
+                                   (self.S, self.mode, self.tk), ops)
 
     def use_derivatives(self, deriv: Callable, source: str) -> None:
         """Evaluate dX/dt with ``deriv(t, X)`` (the C backend's compiled function)."""

@@ -115,6 +115,7 @@ class VariableStepSimulator:
         self.max_abs = max_abs
         self.c_timing: dict = {}
         self.c_python_only: dict[str, str] = {}
+        self.c_rhs_sources: list[str] = []
         self.schedule = schedule = diagram.compile()
         self.plan = ModalPlan(schedule)
         self.ratios = {b: steps_per_period(schedule.blocks[b].discrete.period, dt,
@@ -152,6 +153,11 @@ class VariableStepSimulator:
                 raise SimulationError(f"signal blew up: '{name}' is {values[i]} at "
                                       f"t = {t[i]:.6g} s ({self.solver})")
         self.stats = run.stats()
+        if run.c_deriv is not None:
+            #: the C of the compiled derivative functions (one per mode combination)
+            self.c_rhs_sources = list(run.c_deriv.sources)
+            if run.c_deriv.notes:
+                self.backend_note = "backend c: " + "; ".join(run.c_deriv.notes)
         return Result(t, signals, self.solver, self.dt, seed, None,
                       {"solver_stats": self.stats, "events": run.events[:1000]})
 
@@ -175,10 +181,11 @@ class _Run:
             block.initialize(RunContext(sim.dt, sim.t_end, seed, block.name, None, None,
                                         sim.solver))
         self.X = [float(v) for blk in blocks for v in blk.continuous.initial]
+        self.c_deriv = None
         if sim.backend == "c":
-            deriv, info = c_derivatives(self.plan)
-            if deriv is not None:
-                self.plan.use_derivatives(deriv, info)
+            self.c_deriv, info = c_derivatives(self.plan)
+            if self.c_deriv is not None:
+                self.plan.use_derivatives(self.c_deriv, "")
             else:
                 sim.backend_note = (f"backend c: solver {sim.solver} evaluates the derivatives "
                                     f"in Python ({info}; docs/events-and-solvers.md)")
