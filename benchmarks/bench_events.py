@@ -7,6 +7,8 @@
 2. The 5 m dive (diagrams/anfsmc_dive_5m.yaml, 30 s, controller sampled every 10 ms):
    rk45 (rtol 1e-8) against the shipped RK4 at 1 ms; the derivative evaluations
    of both and the largest depth difference.
+3. The same rk45 dive on the C backend (the derivative function compiled) against the
+   Python backend: the time inside derivative evaluations, per evaluation, and the ratio.
 
     python benchmarks/bench_events.py [--repeat 3]
 
@@ -77,9 +79,39 @@ def dive(repeat: int) -> None:
           f"max |z difference| {dz:.2g} m; rk45/rk4 time {t_rk45 / t_rk4:.1f}x")
 
 
+def c_derivatives(repeat: int) -> None:
+    path = ROOT / "diagrams" / "anfsmc_dive_5m.yaml"
+    over = ["simulation.solver=rk45", "simulation.rtol=1e-8", "simulation.atol=1e-10"]
+    spent = {}
+    for backend in ("python", "c"):
+        sim = simulator_for(load(path, overrides=over + [f"simulation.backend={backend}"]))
+        sim.run()  # compiles (C) and warms up
+        plan, inner = sim.plan, sim.plan.derivatives
+        clock = [0.0]
+
+        def timed_deriv(t, x, inner=inner, clock=clock):
+            t0 = time.perf_counter()
+            out = inner(t, x)
+            clock[0] += time.perf_counter() - t0
+            return out
+        plan.derivatives = timed_deriv  # the run hands the plan's method to scipy
+        runs = []
+        for _ in range(repeat):
+            clock[0] = 0.0
+            t_run, r = timed(sim.run, 1)
+            runs.append((clock[0], t_run, r.meta["solver_stats"]["derivative_evaluations"]))
+        spent[backend] = sorted(runs)[len(runs) // 2]
+    (tp, rp, n), (tc, rc, _) = spent["python"], spent["c"]
+    print(f"5 m dive rk45, {n} derivative evaluations: python {tp:.3f} s "
+          f"({1e6 * tp / n:.1f} us each, run {rp:.3f} s); c {tc:.3f} s "
+          f"({1e6 * tc / n:.1f} us each, run {rc:.3f} s); derivatives python/c "
+          f"{tp / tc:.1f}x, whole run python/c {rp / rc:.2f}x")
+
+
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
     stiff(args.repeat)
     dive(args.repeat)
+    c_derivatives(args.repeat)

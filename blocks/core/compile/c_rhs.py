@@ -4,12 +4,12 @@ For a variable-step run on the C backend: the same blocks a Runge-Kutta stage of
 fixed-step loop evaluates (:func:`~blocks.core.compile.loop_spec.stage_blocks`), in the
 same order, traced (:mod:`blocks.core.compile.trace`) into one C function::
 
-    void dv_rhs(double t, double tk, const double *X, const double *S, double *K,
-                const double *const *T, const int64_t *TN)
+    void dv_rhs(const double *A, double *K, const double *const *T, const int64_t *TN)
 
-``X`` the continuous states, ``S`` every signal's latest value (the held outputs of
-discrete blocks and constants are read from it, as the Python function reads its list),
-``K`` the derivatives it writes, ``T``/``TN`` the run-time tables and their row counts.
+``A`` holds ``t``, ``tk``, the continuous states and the signals the stage reads but does
+not compute (``RhsSource.read``: held outputs of discrete blocks, constants, read from the
+plan's latest values as the Python function reads its list), ``K`` gets the derivatives,
+``T``/``TN`` are the run-time tables and their row counts.
 A moded block (zero crossings) computes in its mode, held between events, as in the
 Python function: one ``dv_rhs`` per combination of the modes, compiled when it first occurs.
 """
@@ -33,6 +33,7 @@ class RhsSource:
     tables: list[np.ndarray] | None = None
     table_rows: list[int] | None = None
     why: str = ""
+    read: list[int] | None = None  # the signals in A after the states, in order
 
 
 def rhs_refusal(blocks, group) -> str:
@@ -69,13 +70,20 @@ def rhs_source(schedule, minor: list[int], continuous: list[int],
     em = CEmitter()
     bound = {b: BoundTrace(blocks[b]) for b in group}
     t, tk = g.leaf("t"), g.leaf("tk")
-    X = [g.leaf(f"X[{i}]") for i in range(schedule.n_states)]
+    nx = schedule.n_states
+    X = [g.leaf(f"A[{2 + i}]") for i in range(nx)]
     sig: dict = {}
+    read: dict[int, object] = {}
+
+    def held(j):
+        if j not in read:
+            read[j] = g.leaf(f"A[{2 + nx + len(read)}]")
+        return read[j]
 
     def args(b):
         off = schedule.state_offset[b]
         x = tuple(X[off:off + len(blocks[b].continuous.names)])
-        return x, tuple(sig[j] if j in sig else g.leaf(f"S[{j}]") for j in schedule.input_signals[b])
+        return x, tuple(sig[j] if j in sig else held(j) for j in schedule.input_signals[b])
 
     try:
         for b in minor:
@@ -95,7 +103,8 @@ def rhs_source(schedule, minor: list[int], continuous: list[int],
             bt.restore()
     if g.lane_consts:
         return RhsSource(why="per-variant constants in a single run")
-    lines = [PRELUDE, "void dv_rhs(double t, double tk, const double *X, const double *S, "
-             "double *K, const double *const *T, const int64_t *TN)\n{",
-             "  (void)t; (void)tk; (void)X; (void)S; (void)T; (void)TN;", *em.lines, "}"]
-    return RhsSource("\n".join(lines) + "\n", list(g.tables), list(g.table_rows))
+    lines = [PRELUDE, "void dv_rhs(const double *A, double *K, const double *const *T, "
+             "const int64_t *TN)\n{", "  const double t = A[0], tk = A[1];",
+             "  (void)t; (void)tk; (void)T; (void)TN;", *em.lines, "}"]
+    return RhsSource("\n".join(lines) + "\n", list(g.tables), list(g.table_rows),
+                     read=list(read))

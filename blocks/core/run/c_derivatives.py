@@ -10,6 +10,7 @@ combination whose arithmetic does not trace uses the Python function (see ``note
 from __future__ import annotations
 
 import ctypes
+import operator
 from typing import Callable
 
 import numpy as np
@@ -25,15 +26,34 @@ _P = ctypes.c_void_p
 class _Compiled:
     """One loaded ``dv_rhs`` and the tables it reads."""
 
-    def __init__(self, src: RhsSource):
+    def __init__(self, src: RhsSource, nx: int):
+        self.nx = nx
         lib, _ = c_compiler.load(src.source)
         self.fn = fn = lib.dv_rhs
         fn.restype = None
-        fn.argtypes = [ctypes.c_double, ctypes.c_double, _P, _P, _P, _P, _P]
+        fn.argtypes = None  # the arguments are ready c_void_p: no conversion per call
         self.tables = [np.ascontiguousarray(a, dtype=float) for a in src.tables or []]
         self.T = (_P * max(1, len(self.tables)))(*[a.ctypes.data for a in self.tables])
         self.TN = np.array(src.table_rows or [0], dtype=np.int64)
-        self.Tp, self.TNp = ctypes.cast(self.T, _P), self.TN.ctypes.data
+        self.n_read = m = len(src.read or [])
+        self.A = np.zeros(2 + nx + m)
+        self.K = np.zeros(max(1, nx))
+        self.dx = self.K[:nx]
+        self.get = operator.itemgetter(*src.read) if m else None
+        self.args = (_P(self.A.ctypes.data), _P(self.K.ctypes.data), ctypes.cast(self.T, _P),
+                     _P(self.TN.ctypes.data))
+
+    def __call__(self, t: float, tk: float, X, S: list) -> np.ndarray:
+        A, nx, m = self.A, self.nx, self.n_read
+        A[0] = t
+        A[1] = tk
+        A[2:2 + nx] = X
+        if m == 1:
+            A[2 + nx] = self.get(S)
+        elif m:
+            A[2 + nx:] = self.get(S)
+        self.fn(*self.args)
+        return self.dx.copy()
 
 
 class CDerivatives:
@@ -43,17 +63,14 @@ class CDerivatives:
     def __init__(self, plan):
         self.plan, self.S_list, self.tk = plan, plan.S, plan.tk
         self.moded = [b for b in plan.moded if b in set(plan.minor) | set(plan.continuous)]
-        self.S = np.zeros(max(1, len(plan.S)))
-        self.K = np.zeros(max(1, plan.s.n_states))
         self.n = plan.s.n_states
-        self.Sp, self.Kp = self.S.ctypes.data, self.K.ctypes.data
         self._python_fn: Callable | None = None
         self.by_modes: dict = {}
         self.sources: list[str] = []
         self.notes: list[str] = []
 
     def _key(self):
-        key = tuple(self.plan.mode.get(b) for b in self.moded)
+        key = tuple(map(self.plan.mode.get, self.moded))
         try:
             hash(key)
         except TypeError:
@@ -68,7 +85,7 @@ class CDerivatives:
             self.by_modes[key] = None
             return None
         self.sources.append(src.source)
-        c = self.by_modes[key] = _Compiled(src)
+        c = self.by_modes[key] = _Compiled(src, self.n)
         return c
 
     def __call__(self, t: float, X):
@@ -78,10 +95,7 @@ class CDerivatives:
             if self._python_fn is None:
                 self._python_fn = self.plan.python_derivatives()[0]
             return self._python_fn(t, X)
-        X = np.ascontiguousarray(X, dtype=float)
-        self.S[:len(self.S_list)] = self.S_list
-        c.fn(t, self.tk[0], X.ctypes.data, self.Sp, self.Kp, c.Tp, c.TNp)
-        return self.K[:self.n].copy()
+        return c(t, self.tk[0], X, self.S_list)
 
 
 def c_derivatives(plan) -> tuple[CDerivatives | None, str]:
