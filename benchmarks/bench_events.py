@@ -8,7 +8,9 @@
    rk45 (rtol 1e-8) against the shipped RK4 at 1 ms; the derivative evaluations
    of both and the largest depth difference.
 3. The same rk45 dive on the C backend (the derivative function compiled) against the
-   Python backend: the time inside derivative evaluations, per evaluation, and the ratio.
+   Python backend: the time inside derivative evaluations, per evaluation, and the ratio;
+   then the same for a loop of 40 second-order lags in series (80 states), where the
+   arithmetic, not the call, is the cost.
 
     python benchmarks/bench_events.py [--repeat 3]
 
@@ -79,33 +81,57 @@ def dive(repeat: int) -> None:
           f"max |z difference| {dz:.2g} m; rk45/rk4 time {t_rk45 / t_rk4:.1f}x")
 
 
+def derivative_time(make, repeat: int) -> tuple:
+    """(seconds inside derivative evaluations, run seconds, evaluations), median run."""
+    sim = make()
+    sim.run()  # compiles (C) and warms up
+    inner, clock = sim.plan.derivatives, [0.0]
+
+    def timed_deriv(t, x):
+        t0 = time.perf_counter()
+        out = inner(t, x)
+        clock[0] += time.perf_counter() - t0
+        return out
+    sim.plan.derivatives = timed_deriv  # the run hands the plan's method to scipy
+    runs = []
+    for _ in range(repeat):
+        clock[0] = 0.0
+        t_run, r = timed(sim.run, 1)
+        runs.append((clock[0], t_run, r.meta["solver_stats"]["derivative_evaluations"]))
+    return sorted(runs)[len(runs) // 2]
+
+
+def lag_chain(backend: str, n: int = 40):
+    from blocks.core.model.block import REGISTRY
+    from blocks.core.model.diagram import Diagram
+    from blocks.core.run.variable_step import VariableStepSimulator, step_options
+    d = Diagram()
+    d.add(REGISTRY["step"]("r", t_step=0.0, initial=0.0, final=1.0))
+    d.add(REGISTRY["sum"]("e", signs="+-"))
+    d.connect("r.y", "e.u1")
+    prev = "e.y"
+    for i in range(n):
+        d.add(REGISTRY["transfer_fcn"](f"p{i}", num=[1.0], den=[0.01, 0.2, 1.0]))
+        d.connect(prev, f"p{i}.u")
+        prev = f"p{i}.y"
+    d.connect(prev, "e.u2")
+    return VariableStepSimulator(d, 0.01, 5.0, "rk45", backend=backend,
+                                 options=step_options("rk45", rtol=1e-8, atol=1e-10))
+
+
 def c_derivatives(repeat: int) -> None:
     path = ROOT / "diagrams" / "anfsmc_dive_5m.yaml"
     over = ["simulation.solver=rk45", "simulation.rtol=1e-8", "simulation.atol=1e-10"]
-    spent = {}
-    for backend in ("python", "c"):
-        sim = simulator_for(load(path, overrides=over + [f"simulation.backend={backend}"]))
-        sim.run()  # compiles (C) and warms up
-        plan, inner = sim.plan, sim.plan.derivatives
-        clock = [0.0]
-
-        def timed_deriv(t, x, inner=inner, clock=clock):
-            t0 = time.perf_counter()
-            out = inner(t, x)
-            clock[0] += time.perf_counter() - t0
-            return out
-        plan.derivatives = timed_deriv  # the run hands the plan's method to scipy
-        runs = []
-        for _ in range(repeat):
-            clock[0] = 0.0
-            t_run, r = timed(sim.run, 1)
-            runs.append((clock[0], t_run, r.meta["solver_stats"]["derivative_evaluations"]))
-        spent[backend] = sorted(runs)[len(runs) // 2]
-    (tp, rp, n), (tc, rc, _) = spent["python"], spent["c"]
-    print(f"5 m dive rk45, {n} derivative evaluations: python {tp:.3f} s "
-          f"({1e6 * tp / n:.1f} us each, run {rp:.3f} s); c {tc:.3f} s "
-          f"({1e6 * tc / n:.1f} us each, run {rc:.3f} s); derivatives python/c "
-          f"{tp / tc:.1f}x, whole run python/c {rp / rc:.2f}x")
+    cases = {"5 m dive rk45": lambda b: simulator_for(load(
+        path, overrides=over + [f"simulation.backend={b}"])),
+        "40 lags in a loop rk45": lag_chain}
+    for label, make in cases.items():
+        (tp, rp, n), (tc, rc, _) = (derivative_time(lambda: make(b), repeat)
+                                    for b in ("python", "c"))
+        print(f"{label}, {n} derivative evaluations: python {tp:.3f} s "
+              f"({1e6 * tp / n:.1f} us each, run {rp:.3f} s); c {tc:.3f} s "
+              f"({1e6 * tc / n:.1f} us each, run {rc:.3f} s); derivatives python/c "
+              f"{tp / tc:.2f}x, whole run python/c {rp / rc:.2f}x")
 
 
 if __name__ == "__main__":
