@@ -49,7 +49,8 @@ def rhs_refusal(blocks, group) -> str:
     return ""
 
 
-def _call(blk, bt, method, t, x, u, tk, modes, b):
+def _call(blk, bt, method, args, modes, b):
+    t, x, u, tk = args
     if b in modes:  # a moded block in one mode: that mode's arithmetic only
         name = "output_in_mode" if method == "output" else "derivatives_in_mode"
         return tuple(getattr(blk, name)(t, x, u, modes[b]))
@@ -88,13 +89,13 @@ def rhs_source(schedule, minor: list[int], continuous: list[int],
     try:
         for b in minor:
             x, u = args(b)
-            for o, n in enumerate(_call(blocks[b], bound[b], "output", t, x, u, tk, modes, b)):
+            for o, n in enumerate(_call(blocks[b], bound[b], "output", (t, x, u, tk), modes, b)):
                 sig[schedule.signal_of[(b, o)]] = g.lift(n)
         for b in continuous:
             x, u = args(b)
             off = schedule.state_offset[b]
-            for m, n in enumerate(_call(blocks[b], bound[b], "derivatives", t, x, u, tk, modes,
-                                        b)):
+            for m, n in enumerate(_call(blocks[b], bound[b], "derivatives", (t, x, u, tk),
+                                        modes, b)):
                 em.line(f"K[{off + m}] = {em.expr(g.lift(n))};")
     except TraceError as exc:
         return RhsSource(why=f"a stage block does not trace in place ({exc})")
