@@ -98,3 +98,28 @@ def test_dive_rk45_on_c_equals_python():
     for s in p.signals:
         scale = max(1.0, float(np.max(np.abs(p[s]))))
         assert np.max(np.abs(c[s] - p[s])) <= 1e-12 * scale, s
+
+
+def clipped_sine():
+    d = Diagram()
+    d.add(REGISTRY["sine"]("s", amplitude=2.0, frequency=1 / (2 * math.pi)))
+    d.add(REGISTRY["saturation"]("sat", lower=-1.0, upper=1.0))
+    d.add(REGISTRY["integrator"]("i"))
+    d.connect("s.y", "sat.u")
+    d.connect("sat.y", "i.u")
+    return d
+
+
+def test_saturation_modes_each_get_a_compiled_function_and_the_exact_integral():
+    """Linear, upper, linear again: two mode combinations, two C functions."""
+    sim, c = run(clipped_sine(), "c")
+    assert sim.backend_note == "" and len(sim.c_rhs_sources) == 2
+    ts = math.asin(0.5)  # 2 sin t = 1
+    t = c.t
+    exact = np.where(t < ts, 2 * (1 - np.cos(t)),
+                     np.where(t < math.pi - ts, 2 * (1 - math.cos(ts)) + (t - ts),
+                              2 * (1 - math.cos(ts)) + (math.pi - 2 * ts)
+                              + 2 * (math.cos(math.pi - ts) - np.cos(t))))
+    assert np.max(np.abs(c["i.y"] - exact)) < 1e-8
+    _, p = run(clipped_sine(), "python")
+    np.testing.assert_allclose(c["i.y"], p["i.y"], rtol=1e-12, atol=1e-15)
