@@ -88,14 +88,11 @@ def test_relay_thermostat_switching_times_match_closed_form(solver, rtol):
         assert abs(got[0] - first) < tol
         assert np.max(np.abs(np.diff(got) - period)) < tol
         assert np.max(np.abs(got - want)) < got.size * tol  # the lateness adds up
-        # Absolute times: a switch located late by d (<= event_tol) runs the wrong mode
-        # for d, which shifts the whole later trajectory by d * (1 + s_wrong / s_right)
-        # (slopes at the threshold: 0.095 K/s against 0.105 K/s at both thresholds), so
-        # switching k is late by at most event_tol * (1 + k * gain), never early.
-        gain = 1 + 0.095 / 0.105
+        # absolute times too: the secant step after the bisection applies each event a
+        # few ulps past its crossing, so the lateness no longer carries into later ones
         err = got - want
         assert np.all(err > -1e-11)
-        assert np.all(err <= tol * (1 + gain * np.arange(got.size)))
+        assert np.all(np.abs(err) < tol)
     else:  # rk45: the temperature's integration error / its slope dominates
         assert np.max(np.abs(got - want)) < 1e-7
     on = r["relay.y"]

@@ -198,9 +198,32 @@ def crossed(gl: Sequence[float], gr: Sequence[float]) -> list[int]:
             if (a < 0 < b) or (a > 0 > b) or (a != 0 and b == 0)]
 
 
+def _secant_refined(g, ta, tb, gl, gr, tol):
+    """The bracket narrowed around the secant root of the earliest crossing function.
+
+    Within a bracket of width ``tol`` a smooth function is linear to O(tol^2), so the
+    secant root is far closer than ``tol``; the new right end lies a few ulps past it
+    (kept only if the sign has changed there, so the bracket stays a bracket)."""
+    roots = [ta + (tb - ta) * gl[i] / (gl[i] - gr[i]) for i in crossed(gl, gr)
+             if gl[i] != gr[i]]
+    if not roots:
+        return ta, tb, gl, gr
+    ts = min(roots)
+    step = max(1e-6 * tol, 8 * math.ulp(max(abs(ts), 1.0)))
+    t1 = ts + step
+    if not (ta < t1 < tb):
+        return ta, tb, gl, gr
+    g1 = g(t1)
+    if crossed(gl, g1) and all(math.isfinite(v) for v in g1):
+        return ta, t1, gl, g1
+    return t1, tb, g1, gr
+
+
 def locate(g: Callable[[float], list], ta: float, tb: float, gl, gr, tol: float):
     """Bisection for the first sign change in ``(ta, tb]``: ``(t_left, t_right, g_left,
-    g_right)`` with ``t_right - t_left <= tol`` and a crossing between them."""
+    g_right)`` with ``t_right - t_left <= tol`` and a crossing between them. A last
+    secant step then brings ``t_right`` to just past the crossing (the event is applied
+    at ``t_right``: without it, up to ``tol`` late)."""
     while tb - ta > tol:
         tm = 0.5 * (ta + tb)
         if not (ta < tm < tb):  # no float between them
@@ -210,6 +233,7 @@ def locate(g: Callable[[float], list], ta: float, tb: float, gl, gr, tol: float)
             tb, gr = tm, gm
         else:
             ta, gl = tm, gm
+    ta, tb, gl, gr = _secant_refined(g, ta, tb, gl, gr, tol)
     if not all(math.isfinite(v) for v in gr):
         raise SimulationError(f"a zero-crossing function is not finite at t = {tb:.9g} s")
     return ta, tb, gl, gr
