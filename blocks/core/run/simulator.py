@@ -21,7 +21,7 @@ from .failures import (beyond, first_beyond, raise_beyond,
 from .result import Result
 from .time_grid import steps_per_period, time_grid
 
-__all__ = ["Simulator", "simulate", "RunContext", "steps_per_period", "Result", "Divergence",
+__all__ = ["Simulator", "simulate", "RunContext", "Result", "Divergence",
            "resolve_log"]
 
 CHUNK = 2000  # most steps between progress reports (fewer if the logged rows are large)

@@ -27,7 +27,8 @@ from ..util.interrupts import check_interrupted
 from .c_derivatives import c_derivatives
 from .events import ModalPlan, crossed, locate
 from .result import Result
-from .simulator import RunContext, resolve_log, steps_per_period
+from .simulator import RunContext, resolve_log
+from .time_grid import steps_per_period, time_grid
 
 __all__ = ["VARIABLE_SOLVERS", "StepOptions", "step_options", "VariableStepSimulator",
            "MAX_EVENTS_AT_ONCE"]
@@ -102,14 +103,7 @@ class VariableStepSimulator:
         #: what of ``backend: c`` does not apply (set by a run: the derivative function
         #: is compiled, the rest of the variable-step run is Python)
         self.backend_note = ""
-        if not (dt > 0 and math.isfinite(dt)) or not (t_end >= 0 and math.isfinite(t_end)):
-            raise DiagramError(f"dt must be > 0 s and t_end >= 0 s, got {dt}, {t_end}")
-        n = round(t_end / dt)
-        if abs(n * dt - t_end) > 1e-9 * max(1.0, t_end):
-            raise DiagramError(f"t_end = {t_end:g} s is not a whole number of steps of "
-                               f"dt = {dt:g} s (the log grid)")
-        if log_every < 1:
-            raise DiagramError(f"log_every must be a whole number >= 1, got {log_every}")
+        n = time_grid(dt, t_end, log_every, " (the log grid)")
         self.diagram, self.dt, self.t_end, self.n_steps = diagram, dt, t_end, n
         self.solver, self.log_every, self.lanes, self.backend = solver, log_every, None, backend
         self.max_abs = max_abs
