@@ -92,8 +92,9 @@ def test_sliding_dynamics_with_the_integral_are_stable_below_the_routh_limit():
 @pytest.mark.parametrize("cls", [FSMC, ANFSMC], ids=["fsmc", "anfsmc"])
 def test_constant_disturbance_leaves_no_depth_error_after_20_s(cls):
     """d_q = +-2 N m from t = 0 on a 2 m dive: |z - z_d| <= 1 mm after 20 s with the tuned
-    preset's integral; without it the offset the switching term needs (1.3 mm with the tuned
-    gains) misses the line."""
+    preset's integral; without it the offset the switching term needs is at least 5x larger
+    (with the stage-2 gains it missed the line, 1.3 mm; the FSMC's stage-3 reaching gain
+    brings it to 0.58 mm, the integral to 0.04 mm)."""
     for dq in (2.0, -2.0):
         errs = {}
         for kint in (None, 0.0):
@@ -103,7 +104,7 @@ def test_constant_disturbance_leaves_no_depth_error_after_20_s(cls):
             r = simulate(d, t_end=30.0, dt=0.01)
             errs[kint] = np.abs(r["plant.z"] - 2.0)[r.t >= 20.0].max()
         assert errs[None] <= 1e-3, dq
-        assert errs[0.0] > 1e-3, dq
+        assert errs[0.0] > 5.0 * errs[None], dq
 
 
 def test_anti_windup_keeps_the_integral_from_winding_up_on_a_long_dive():

@@ -95,13 +95,17 @@ PRESETS: dict[str, dict[str, dict]] = {
                   "eta1": 0.001, "eta2": 0.0001, "eta3": 0.001, "sigma": 0.0,
                   "phi": float("inf"), "nn_inputs": "e_edot", "k_eq": 0.3, "mu": 0.002,
                   "dead_zone": 0.0},
-        "tuned": {**_TUNED_SHARED, "adapt_law": "tracking",
+        # the shallow-step re-tune of docs/controllers.md (issue 24): each controller its own
+        # Kp, Ki, Kd, e_knee, k1 (and p), the rest shared
+        "tuned": {**_TUNED_SHARED, "Kp": 74.574, "Ki": 48.050, "Kd": 13.228,
+                  "e_knee": 0.071545, "k1": 0.79102, "adapt_law": "tracking",
                   "eta1": 0.0, "eta2": 0.0, "eta3": 0.0, "sigma": 0.1, "phi": 0.1,
                   "nn_inputs": "reference", "k_eq": 0.3, "mu": 0.002, "dead_zone": 0.05},
     },
     "fsmc": {
         "paper": {**_PAPER_SHARED, "reaching": "fixed", "k_f": 0.5},
-        "tuned": dict(_TUNED_SHARED),
+        "tuned": {**_TUNED_SHARED, "Kp": 72.092, "Ki": 42.047, "Kd": 12.727,
+                  "e_knee": 0.061043, "k1": 2.0383, "p": 2.1454},
     },
 }
 PRESET_NAMES = ("tuned", "paper")
