@@ -5,7 +5,8 @@ inside it by a penalty continuation. On a deep step the unconstrained optimum pi
 past 90 deg, and pulling it back can stall (the 20 m ISE stopped at L-BFGS-B's 3000
 iterations above the controllers' own ISE). Here the start is the shipped FSMC's stern-plane
 history (per cell), which is inside the envelope already, and the penalty is on from the
-first stage: weight 1e4 (--mu), then the penalised limit shifted inwards by the
+first stage: weight 1e4 (--mu; 1e6 at once leaves a violation inside the 1e-3 rad
+tolerance, so no shift, but converges slowly), then the penalised limit shifted inwards by the
 violation left over (as `divesim bound` does), each stage warm-started from the last, up
 to --maxiter iterations each. Each stage's discrete cost, its change from the previous
 stage, the largest |theta| and the inf-norm of the projected gradient are printed, so the
@@ -51,7 +52,8 @@ def minimise(p, hz, d0, kind, eps, lim, mu, maxiter):
     with threadpool_limits(1):
         res = minimize(fun, p.to_unit(d0), jac=True, method="L-BFGS-B",
                        bounds=[(-1.0, 1.0)] * p.n_cells,
-                       options={"maxiter": maxiter, "ftol": 1e-14, "gtol": 1e-10, "maxcor": 20})
+                       options={"maxiter": maxiter, "maxfun": 2 * maxiter, "ftol": 1e-14,
+                                "gtol": 1e-10, "maxcor": 20})
     return res, p.to_delta(res.x)
 
 
