@@ -7,7 +7,8 @@ about 1e-4) and prints markdown tables (docs/reproduction.md, "The envelope"):
 * steps of 0.5, 1, 2, 3.5, 5, 8, 12 and 20 m from rest (30 s): ISE and IAE, their
   ratios to the open-loop optimum inside the envelope (`divesim bound` with
   |theta| <= 50 deg; cells of 0.1 s, RK4 at 20 ms; cached in --cache), overshoot,
-  TV(delta) and the largest |theta|;
+  TV(delta) and the largest |theta| (for the deep steps, where `divesim bound`'s ISE can
+  stall, tools/envelope_optimum.py writes the same cache files from a feasible start);
 * the 32 corners of the five plant factors at 1 -+ spread (0.3) on the 2 m and 5 m
   steps: diverged runs and the worst overshoot;
 * a constant d_q = +-2 N m on the 2 m and 5 m steps: the largest |z - z_d| after 20 s;
