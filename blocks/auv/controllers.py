@@ -39,8 +39,9 @@ uses the same sample.
 Presets: ``preset: paper`` is the paper's form as reproduced in
 docs/reproduction.md (no reference feed-forward, the S^2 descent of eqs
 (9)-(11), a fixed k_f in the FSMC); ``preset: tuned`` (the default) is the
-design of docs/controllers.md: reference feed-forward, one surface (with a
-depth-error limit ``e_max``) and reaching-gain policy shared by both blocks, the surface adaptation off
+design of docs/controllers.md: reference feed-forward, one surface form (with a
+depth-error limit ``e_max``) and reaching-gain policy shared by both blocks (each block its
+own stage-3 gains), the surface adaptation off
 (eta = 0; the tracking law, frozen outside a boundary layer and never below
 its initial gains, is switched on by its rates), and a network that learns
 outside a dead zone. A parameter given explicitly overrides the
@@ -114,7 +115,7 @@ DEFAULT_PRESET = "tuned"
 
 def _preset_param() -> dict[str, Param]:
     return {"preset": Param(DEFAULT_PRESET, "named parameter set: tuned (docs/controllers.md, from "
-                            "one `divesim optimize` run) or paper (the paper's form, "
+                            "its `divesim optimize` runs) or paper (the paper's form, "
                             "docs/reproduction.md); explicit parameters override it",
                             kind="str", choices=PRESET_NAMES)}
 
