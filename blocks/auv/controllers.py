@@ -39,8 +39,9 @@ uses the same sample.
 Presets: ``preset: paper`` is the paper's form as reproduced in
 docs/reproduction.md (no reference feed-forward, the S^2 descent of eqs
 (9)-(11), a fixed k_f in the FSMC); ``preset: tuned`` (the default) is the
-design of docs/controllers.md: reference feed-forward, one surface (with a
-depth-error limit ``e_max``) and reaching-gain policy shared by both blocks, the surface adaptation off
+design of docs/controllers.md: reference feed-forward, one surface form (with a
+depth-error limit ``e_max``) and reaching-gain policy shared by both blocks (each block its
+own stage-3 gains), the surface adaptation off
 (eta = 0; the tracking law, frozen outside a boundary layer and never below
 its initial gains, is switched on by its rates), and a network that learns
 outside a dead zone. A parameter given explicitly overrides the
@@ -95,13 +96,17 @@ PRESETS: dict[str, dict[str, dict]] = {
                   "eta1": 0.001, "eta2": 0.0001, "eta3": 0.001, "sigma": 0.0,
                   "phi": float("inf"), "nn_inputs": "e_edot", "k_eq": 0.3, "mu": 0.002,
                   "dead_zone": 0.0},
-        "tuned": {**_TUNED_SHARED, "adapt_law": "tracking",
+        # the shallow-step re-tune of docs/controllers.md (issue 24): each controller its own
+        # Kp, Ki, Kd, e_knee, k1 (and p), the rest shared
+        "tuned": {**_TUNED_SHARED, "Kp": 74.574, "Ki": 48.050, "Kd": 13.228,
+                  "e_knee": 0.071545, "k1": 0.79102, "adapt_law": "tracking",
                   "eta1": 0.0, "eta2": 0.0, "eta3": 0.0, "sigma": 0.1, "phi": 0.1,
                   "nn_inputs": "reference", "k_eq": 0.3, "mu": 0.002, "dead_zone": 0.05},
     },
     "fsmc": {
         "paper": {**_PAPER_SHARED, "reaching": "fixed", "k_f": 0.5},
-        "tuned": dict(_TUNED_SHARED),
+        "tuned": {**_TUNED_SHARED, "Kp": 72.092, "Ki": 42.047, "Kd": 12.727,
+                  "e_knee": 0.061043, "k1": 2.0383, "p": 2.1454},
     },
 }
 PRESET_NAMES = ("tuned", "paper")
@@ -110,7 +115,7 @@ DEFAULT_PRESET = "tuned"
 
 def _preset_param() -> dict[str, Param]:
     return {"preset": Param(DEFAULT_PRESET, "named parameter set: tuned (docs/controllers.md, from "
-                            "one `divesim optimize` run) or paper (the paper's form, "
+                            "its `divesim optimize` runs) or paper (the paper's form, "
                             "docs/reproduction.md); explicit parameters override it",
                             kind="str", choices=PRESET_NAMES)}
 
