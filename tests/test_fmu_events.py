@@ -4,9 +4,6 @@ and fmpy's CVode, and the time events of tests/data/fmu_types (``jump``: x += 1 
 from __future__ import annotations
 
 import math
-import shutil
-import subprocess
-import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -19,29 +16,15 @@ from blocks.core.errors import DiagramError
 from blocks.core.model.diagram import Diagram
 from blocks.core.run.simulator import Simulator
 from blocks.core.run.variable_step import VariableStepSimulator, step_options
-from fmu import package as fmu_package
 from fmu.block import FmuBlock
 
 DATA = Path(__file__).parent / "data"
 BALL_SRC = Path(__file__).parents[1] / "examples" / "events" / "bouncing_ball_fmu"
 
 
-def build(root: Path, folder: str, source: str, name: str) -> Path:
-    if shutil.which("gcc") is None:
-        pytest.skip("gcc not found")
-    tree = root / "tree"
-    (tree / "binaries" / "linux64").mkdir(parents=True)
-    shutil.copy(folder / "modelDescription.xml", tree / "modelDescription.xml")
-    subprocess.run(["gcc", "-std=c99", "-O2", "-fPIC", "-shared", "-Wall",
-                    f"-I{fmu_package.fmi_headers_dir()}", str(folder / source),
-                    "-o", str(tree / "binaries" / "linux64" / f"{name}.so"), "-lm"],
-                   check=True, capture_output=True)
-    out = root / f"{name}.fmu"
-    with zipfile.ZipFile(out, "w") as zf:
-        for f in sorted(tree.rglob("*")):
-            if f.is_file():
-                zf.write(f, f.relative_to(tree).as_posix())
-    return out
+def build(root: Path, folder: Path, source: str, name: str) -> Path:
+    from test_fmu_import import compile_fmu
+    return compile_fmu(root, "modelDescription.xml", source, "linux64", name, folder)
 
 
 @pytest.fixture(scope="module")

@@ -75,15 +75,16 @@ def me_only(plant2, tmp_path_factory) -> Path:
     return repackage(plant2, tmp_path_factory.mktemp("me") / "AUVDiving_ME.fmu", drop_cs)
 
 
-def compile_fmu(root: Path, xml: str, source: str, platform_dir: str, name: str) -> Path:
-    """A test FMU from tests/data/fmu_types: its modelDescription.xml and gcc's binary."""
+def compile_fmu(root: Path, xml: str, source: str, platform_dir: str, name: str,
+                folder: Path = TYPES_SRC) -> Path:
+    """A test FMU from C source in ``folder`` (tests/data/fmu_types): its XML and gcc's binary."""
     if shutil.which("gcc") is None:
         pytest.skip("gcc not found")
     tree = root / "tree"
     (tree / "binaries" / platform_dir).mkdir(parents=True)
-    shutil.copy(TYPES_SRC / xml, tree / "modelDescription.xml")
+    shutil.copy(folder / xml, tree / "modelDescription.xml")
     subprocess.run(["gcc", "-std=c99", "-O2", "-fPIC", "-shared", "-Wall",
-                    f"-I{fmu_package.fmi_headers_dir()}", str(TYPES_SRC / source),
+                    f"-I{fmu_package.fmi_headers_dir()}", str(folder / source),
                     "-o", str(tree / "binaries" / platform_dir / f"{name}.so"), "-lm"],
                    check=True, capture_output=True)
     out = root / f"{name}.fmu"
