@@ -106,6 +106,12 @@ class Export:
         self.name = model_identifier(name or default)
         sim = df.simulation
         self.dt, self.solver = float(sim["dt"]), sim["solver"]
+        if self.solver not in SOLVERS:
+            raise DiagramError(f"{df.path}: simulation.solver is {self.solver}, a variable-step "
+                               "solver, but an exported FMU steps its diagram with a fixed-step "
+                               f"one ({', '.join(SOLVERS)}): export with --set "
+                               "simulation.solver=rk4 (blocks that need events, such as "
+                               "bouncing_ball, cannot be exported)")
         self.t_end, self.seed = float(sim["t_end"]), int(sim["seed"])
         itf = interface(src, inputs, outputs, subsystem, keep)
         self.interface = itf

@@ -1,5 +1,6 @@
 """Zero-crossing events in variable-step runs, against closed forms."""
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -156,3 +157,18 @@ def test_switch_and_compare_switch_where_the_control_crosses():
     assert np.max(np.abs(r["j.y"] - inside)) < 1e-8
     assert np.max(np.abs(r["i.y"] - (2 * inside - r.t))) < 1e-8
     assert len(r.meta["events"]) == 2
+
+
+@pytest.mark.parametrize("command", [["fmu", "export"], ["ssp"], ["optimize"]])
+def test_a_variable_step_diagram_where_a_fixed_step_is_needed_is_a_message(cli, tmp_path,
+                                                                             command):
+    """An exported FMU, an SSP part and a batch step with a fixed-step solver: a
+    variable-step diagram gets a message saying so and what to set, not a traceback."""
+    path = Path(__file__).parents[1] / "examples" / "events" / "thermostat.yaml"
+    args = {"fmu": ["--out", tmp_path], "ssp": ["-o", tmp_path / "t.ssp"],
+            "optimize": ["--param", "relay.on_point=0.1:1", "--cost", "ise(room.y)",
+                         "--out", tmp_path]}[command[0]]
+    code, out, err = cli(*command, path, *args)
+    assert code == 2, err
+    assert "variable-step" in err and "simulation.solver=rk4" in err
+    assert "Traceback" not in err

@@ -21,7 +21,7 @@ class Mux(Block):
         self.declare_output("y", width=sum(g.width for g in self.input_groups.values()))
 
     def output(self, t, x, u):
-        return tuple(u[i] for i in range(len(u)))
+        return tuple(u)
 
 
 @register
@@ -44,7 +44,7 @@ class Demux(Block):
             self.declare_output(f"y{i + 1}", width=int(w))
 
     def output(self, t, x, u):
-        return tuple(u[i] for i in range(len(u)))
+        return tuple(u)
 
 
 @register

@@ -47,7 +47,7 @@ class Session:
         self.df = self.load([])       # a broken diagram stops ``serve`` before it listens
         # the kept simulator (see :meth:`simulator`): one run or change at a time
         self.run_lock = threading.Lock()
-        self._live = None             # (df, simulator, {key: --set text applied})
+        self._live = None             # (df, simulator) kept between changes
         self.reloads = 0              # loads and simulators built by rerun (for the tests)
 
     def load(self, changes: list[str]):
@@ -61,47 +61,25 @@ class Session:
     def simulator(self, changes: list[str]):
         """``(df, simulator)`` for ``changes``; hold :attr:`run_lock` while using them.
 
-        Changes of top-level block parameters only (``BLOCK.PARAM=VALUE``): the
-        simulator kept from the last call, its values changed with
-        ``Simulator.set_parameters`` (the loader's checks and messages; the compiled
-        loop kept when only floats change). With named parameters (``params.NAME``)
-        too: see :meth:`_rebuilt_from_data`. Anything else (``simulation.KEY``, a
-        value that changes a block's ports or states): the file loaded again with the
-        changes and a new simulator.
+        Changes of block parameters and named parameters (``BLOCK.PARAM=VALUE``,
+        ``params.NAME=VALUE``): the simulator kept from the last call, given the
+        values a load with the changes would give (:meth:`_rebuilt_from_data`; the
+        compiled loop is kept when only floats change). Anything else
+        (``simulation.KEY``, a value that changes a block's ports or states): the file
+        loaded again with the changes and a new simulator.
         """
         from ...core.load.overrides import parse_override
-        from ...core.run.parameter_updates import StructureChange
-        wanted, named = {}, False
+        blocks, named = self.df.data.get("blocks") or {}, self.df.data.get("parameters") or {}
         for text in changes:
             parts, _ = parse_override(text)
-            if len(parts) == 2 and parts[0] == "params" and \
-                    parts[1] in (self.df.data.get("parameters") or {}):
-                named = True
-                continue
-            if len(parts) != 2 or parts[0] not in (self.df.data.get("blocks") or {}) \
-                    or parts[0] not in self.df.diagram.blocks or parts[1] == "type":
+            if len(parts) != 2 or not (
+                    (parts[0] == "params" and parts[1] in named)
+                    or (parts[0] in blocks and parts[0] in self.df.diagram.blocks
+                        and parts[1] != "type")):
                 return self._reload(changes)
-            wanted[".".join(parts)] = text
         if self._live is None:
             self._reload([])
-        df, sim, applied = self._live
-        if named or applied is None:
-            return self._rebuilt_from_data(changes)
-        # a value no longer changed goes back to the one the page started from (None: not
-        # given, the block's default or what its setup fills in)
-        back = {k: self.df.diagram.blocks[k.split(".")[0]].given_values.get(k.split(".")[1])
-                for k in applied if k not in wanted}
-        try:
-            sim.set_parameters(back)
-            self._live = (df, sim, {k: t for k, t in applied.items() if k in wanted})
-            sim.set_parameters([t for k, t in wanted.items() if applied.get(k) != t])
-        except StructureChange:
-            return self._reload(changes)
-        except UserError:
-            self.load(changes)  # the loader's own message (its place in the file, too)
-            raise
-        self._live = (df, sim, wanted)
-        return df, sim
+        return self._rebuilt_from_data(changes)
 
     def _rebuilt_from_data(self, changes: list[str]):
         """The kept simulator given the block values a load with ``changes`` would give.
@@ -117,7 +95,7 @@ class Session:
         from ...core.load.loader import apply_overrides, build
         from ...core.model.vectors import resolve_widths
         from ...core.run.parameter_updates import StructureChange, same_value
-        df, sim, _ = self._live
+        df, sim = self._live
         data, locs = copy.deepcopy(self.df.data), dict(self.df.locs)
         try:
             apply_overrides(data, list(changes), self.path, locs)
@@ -139,7 +117,7 @@ class Session:
             sim.set_parameters(values)
         except StructureChange:
             return self._reload(changes)
-        self._live = (df, sim, None)  # now only this way knows what differs from the file
+        self._live = (df, sim)
         return df, sim
 
     def _reload(self, changes: list[str]):
@@ -149,7 +127,7 @@ class Session:
         df = self.load(changes)
         sim = simulator_for(df)
         if not changes:
-            self._live = (df, sim, {})
+            self._live = (df, sim)
         return df, sim
 
     # ------------------------------------------------------------ the picture

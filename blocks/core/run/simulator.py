@@ -77,8 +77,11 @@ class Simulator:
         if backend not in BACKENDS:
             raise DiagramError(f"unknown backend '{backend}'{did_you_mean(backend, BACKENDS)}")
         if solver in ("rk45", "dop853", "bdf"):
-            raise DiagramError(f"solver '{solver}' is variable-step: run it with "
-                               "blocks.core.run.variable_step.VariableStepSimulator")
+            raise DiagramError(f"solver '{solver}' is variable-step, and this needs a fixed-step "
+                               f"one ({', '.join(SOLVERS)}; batches, sweeps and optimisation "
+                               "run with them): set simulation.solver, e.g. --set "
+                               "simulation.solver=rk4 (a single variable-step run is "
+                               "blocks.core.run.variable_step.VariableStepSimulator)")
         if solver not in SOLVERS:
             raise DiagramError(f"unknown solver '{solver}'"
                                f"{did_you_mean(solver, (*SOLVERS, 'rk45', 'dop853', 'bdf'))}")
