@@ -10,12 +10,20 @@ logging the depth every 10 steps) on the C backend:
   without its checks and rebuild, a few ms here): the float attributes
   are read by the compiled loop at run time (blocks/core/compile/run_params.py),
   so the loop compiles once; printed: how many runs compiled or re-traced;
-* ``batch``: the same values as one batch of ``--runs`` variants.
+* ``single``: the same Simulator run ``--runs`` times with one value (what a
+  run costs with no parameter change);
+* ``batch``: the same values as one batch of ``--runs`` variants (the lane
+  kernel, variants innermost);
+* ``lane by lane``: that batch with ``DIVESIM_SIMD_LIBM=0`` (each variant's
+  steps one after another, the batch loop before issue 23's kernel).
 
-Both are warmed once (the batch's C differs from the single run's: its
+All are warmed once (a batch's C differs from the single run's: its
 per-variant values are lane constants) and timed in the same process, wall
-and CPU. Printed: the loop's cost per run against the batch's (target <= 1.5x)
-and the largest difference of the final depths between a loop run and its lane.
+and CPU. Printed: the loop's cost per run against each (issue 23's target:
+loop <= 1.5x the batch) and the largest difference of the final depths between
+a loop run and its lane. A loop of single runs cannot beat a batch whose lanes
+are cheaper than a single run: the loop / kernel ratio is bounded below by
+single / kernel lane, which issue 23 asks to be >= 4.
 
     python benchmarks/bench_params.py [--runs 1000] [--t-end 20]
 """
@@ -62,21 +70,37 @@ def main() -> None:
         finals.append(res["plant.z"][-1])
     loop_wall, loop_cpu = time.perf_counter() - w0, time.process_time() - c0
 
-    bdiag = build_chunk(df.data, df.path, {"ctrl.k1": values})
-    bsim = Simulator(bdiag, 0.001, args.t_end, "rk4", ["plant.z"], 10, lanes=args.runs,
-                     backend="c")
-    bsim.run(seeds=list(range(args.runs)))  # compiles the batch loop
+    blk.k1 = k1
     w0, c0 = time.perf_counter(), time.process_time()
-    bres = bsim.run(seeds=list(range(args.runs)))
-    batch_wall, batch_cpu = time.perf_counter() - w0, time.process_time() - c0
-    diff = float(np.max(np.abs(np.asarray(finals) - bres["plant.z"][:, -1])))
+    for _ in values:
+        sim.run()
+    single_wall, single_cpu = time.perf_counter() - w0, time.process_time() - c0
+
+    bdiag = build_chunk(df.data, df.path, {"ctrl.k1": values})
+    timed = {}
+    for name, simd in (("batch", "1"), ("lane by lane", "0")):
+        os.environ["DIVESIM_SIMD_LIBM"] = simd
+        bsim = Simulator(bdiag, 0.001, args.t_end, "rk4", ["plant.z"], 10, lanes=args.runs,
+                         backend="c")
+        bsim.run(seeds=list(range(args.runs)))  # compiles the batch loop
+        w0, c0 = time.perf_counter(), time.process_time()
+        bres = bsim.run(seeds=list(range(args.runs)))
+        timed[name] = (time.perf_counter() - w0, time.process_time() - c0, bres)
+    os.environ.pop("DIVESIM_SIMD_LIBM")
+    diff = float(np.max(np.abs(np.asarray(finals) - timed["batch"][2]["plant.z"][:, -1])))
 
     n = args.runs
-    print(f"loop : {loop_wall:7.3f} s wall {loop_cpu:7.3f} s cpu  "
-          f"({1e3 * loop_wall / n:.3f} ms a run); runs that re-traced {traced}, compiled {compiled}")
-    print(f"batch: {batch_wall:7.3f} s wall {batch_cpu:7.3f} s cpu  ({1e3 * batch_wall / n:.3f} ms a run)")
-    print(f"loop / batch: {loop_wall / batch_wall:.2f}x wall, {loop_cpu / batch_cpu:.2f}x cpu "
-          f"(target <= 1.5x); final depth, loop run against its lane: max |diff| {diff:.3g} m")
+    print(f"loop        : {loop_wall:7.3f} s wall {loop_cpu:7.3f} s cpu  "
+          f"({1e3 * loop_cpu / n:.3f} ms cpu a run); runs that re-traced {traced}, compiled {compiled}")
+    print(f"single      : {single_wall:7.3f} s wall {single_cpu:7.3f} s cpu  "
+          f"({1e3 * single_cpu / n:.3f} ms cpu a run, no parameter change)")
+    for name, (wall, cpu, _) in timed.items():
+        print(f"{name:12s}: {wall:7.3f} s wall {cpu:7.3f} s cpu  ({1e3 * cpu / n:.3f} ms cpu a run)")
+    for name, (wall, cpu, _) in timed.items():
+        print(f"loop / {name}: {loop_wall / wall:.2f}x wall, {loop_cpu / cpu:.2f}x cpu"
+              + (" (target <= 1.5x)" if name == "batch" else ""))
+    print(f"loop / single: {loop_cpu / single_cpu:.2f}x cpu (the cost of a new value); "
+          f"final depth, loop run against its lane: max |diff| {diff:.3g} m")
 
 
 if __name__ == "__main__":
