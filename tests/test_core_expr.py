@@ -62,6 +62,8 @@ def test_matches_python_arithmetic(tree):
     ("pi/6", math.pi / 6), ("-25*deg", -25 * math.pi / 180), ("2**10", 1024.0),
     ("sqrt(2)", math.sqrt(2)), ("7 % 3", 1.0), ("+3", 3.0), ("1e-3", 1e-3),
     ("abs(-2)", 2.0), ("radians(180)", math.pi), (" 4 ", 4.0), ("--1", 1.0),
+    ("asin(1)", math.pi / 2), ("sin(-asin(0.2*pi/1.5))", -0.2 * math.pi / 1.5), ("acos(-1)", math.pi),
+    ("atan(1)", math.pi / 4),
 ])
 def test_known_values(text, value):
     assert evaluate(text) == pytest.approx(value, rel=1e-15)
@@ -70,7 +72,7 @@ def test_known_values(text, value):
 REJECTED = [
     "x", "os", "__import__('os')", "().__class__", "(1).real", "pi.real", "open('f')",
     "lambda: 1", "[1, 2]", "(1, 2)", "{1: 2}", "'a'", "True", "None", "1 if 1 else 2",
-    "sin(1, 2)", "sin(x=1)", "sin", "sqrt(-1)", "log(0)", "exp(1000)", "1/0", "5 % 0",
+    "sin(1, 2)", "sin(x=1)", "sin", "sqrt(-1)", "asin(2)", "acos(-1.5)", "log(0)", "exp(1000)", "1/0", "5 % 0",
     "0 ** -1", "2 ** 5000", "1 < 2", "1 and 2", "not 1", "~1", "1 << 2", "1 // 2",
     "f'{1}'", "x := 1", "import os", "eval('1')", "getattr(1, 'real')", "[x for x in ()]",
     "1; 2", "", "   ", "pi/", "1e", "9" * (MAX_LENGTH + 1),

@@ -17,10 +17,12 @@ import numpy as np
 __all__ = ["CONSTANTS", "FUNCTIONS", "MAX_LENGTH", "ExpressionError", "names_in", "evaluate"]
 
 CONSTANTS = {"pi": math.pi, "e": math.e, "deg": math.pi / 180.0, "inf": math.inf}
-FUNCTIONS = {"sin": math.sin, "cos": math.cos, "tan": math.tan, "sqrt": math.sqrt,
+FUNCTIONS = {"sin": math.sin, "cos": math.cos, "tan": math.tan, "asin": math.asin,
+             "acos": math.acos, "atan": math.atan, "sqrt": math.sqrt,
              "exp": math.exp, "log": math.log, "radians": math.radians,
              "degrees": math.degrees, "abs": abs}
-_ARRAY_FUNCTIONS = {"sin": np.sin, "cos": np.cos, "tan": np.tan, "sqrt": np.sqrt,
+_ARRAY_FUNCTIONS = {"sin": np.sin, "cos": np.cos, "tan": np.tan, "asin": np.arcsin,
+                    "acos": np.arccos, "atan": np.arctan, "sqrt": np.sqrt,
                     "exp": np.exp, "log": np.log, "radians": np.radians,
                     "degrees": np.degrees, "abs": np.abs}
 _BINARY = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul,
