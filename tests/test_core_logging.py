@@ -166,7 +166,7 @@ def test_csv_written_in_blocks_is_one_savetxt(n, monkeypatch):
     np.savetxt(buf, np.column_stack([t, signals["a.y"], signals["b.y"]]), delimiter=",",
                header="t,a.y,b.y", comments="", fmt="%.17g")
     whole = csv_text(t, signals)
-    monkeypatch.setattr(results.write_csv, "__defaults__", (5,))  # blocks of 5 rows
+    monkeypatch.setattr(results.write_csv, "__defaults__", (5, None))  # blocks of 5 rows
     assert csv_text(t, signals) == whole == buf.getvalue()
 
 

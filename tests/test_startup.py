@@ -5,7 +5,8 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-HEAVY = ("matplotlib", "control", "scipy", "fmpy", "dask", "jsonschema", "skfuzzy")
+HEAVY = ("matplotlib", "control", "scipy", "fmpy", "dask", "jsonschema", "skfuzzy",
+         "pyarrow", "pandas")
 
 
 def _imported_after(code: str) -> list[str]:

@@ -22,9 +22,9 @@ from ..util.interrupts import check_interrupted
 from .resultset import ResultSet
 
 __all__ = ["PACKAGES", "package_versions", "atomic_path", "write_bytes", "write_csv",
-           "csv_text", "expected_size", "write_run", "write_result"]
+           "FAST_VALUES", "csv_text", "expected_size", "write_run", "write_result"]
 
-PACKAGES = ("divesim", "numpy", "scipy", "control", "fmpy", "PyYAML", "matplotlib")
+PACKAGES = ("divesim", "numpy", "scipy", "control", "fmpy", "PyYAML", "matplotlib", "pyarrow")
 
 
 def package_versions() -> dict[str, str]:
@@ -104,25 +104,68 @@ def write_bytes(path: str | Path, data: bytes) -> None:
         tmp.write_bytes(data)
 
 
-def write_csv(fh, t: np.ndarray, signals: dict[str, np.ndarray], rows: int = 50_000) -> None:
+# Above this many values (rows x columns) a CSV is formatted by pyarrow: its import
+# (~40 ms) is then less than the time it saves (~400 ns a value: pyarrow ~90, % ~490).
+FAST_VALUES = 250_000
+
+
+def write_csv(fh, t: np.ndarray, signals: dict[str, np.ndarray], rows: int = 50_000,
+              fast: bool | None = None) -> None:
     """Write ``t`` and the signals as CSV to ``fh`` (text or binary), ``rows`` rows at a
     time (the text of a long run is never held in memory as a whole).
 
-    Every value is ``%.17g`` (17 significant digits: reads back as the same double),
-    as ``numpy.savetxt(fmt="%.17g")`` writes it; a chunk is formatted by one ``%``
-    of a row pattern repeated over the chunk's values (one call instead of one per
-    row: 1.5 times faster, the same text).
+    Every value is written as text that reads back as the same double (NaN as
+    ``nan``, infinities as ``inf``/``-inf``). Up to :data:`FAST_VALUES` values
+    (``fast=None``) or with ``fast=False`` that text is ``%.17g``, as
+    ``numpy.savetxt(fmt="%.17g")`` writes it, a chunk formatted by one ``%`` of a
+    row pattern; above (or with ``fast=True``) it is the shortest text that reads
+    back as the same double, as pyarrow's CSV writer formats it (5x faster; the
+    ``%.17g`` writer if pyarrow cannot be imported).
     """
     names = list(signals)
     binary = not isinstance(fh, io.TextIOBase)
-    row = ",".join(["%.17g"] * (1 + len(names))) + "\n"
     fh.write(_encoded(",".join(["t"] + names) + "\n", binary))
+    if fast is None:
+        fast = len(t) * (1 + len(names)) > FAST_VALUES
+    chunks = _arrow_chunks if fast and _arrow() is not None else _percent_chunks
+    for text in chunks(t, [signals[n] for n in names], rows):
+        fh.write(text if binary else text.decode("ascii"))
+        check_interrupted()
+
+
+def _percent_chunks(t, cols: list, rows: int):
+    row = (",".join(["%.17g"] * (1 + len(cols))) + "\n").encode()
     for a in range(0, len(t), rows):
         b = a + rows
-        cols = (np.column_stack([t[a:b]] + [signals[n][a:b] for n in names]) if names
-                else np.asarray(t[a:b], dtype=float)[:, None])
-        fh.write(_encoded(row * len(cols) % tuple(cols.astype(float).ravel().tolist()), binary))
-        check_interrupted()
+        chunk = (np.column_stack([t[a:b]] + [c[a:b] for c in cols]) if cols
+                 else np.asarray(t[a:b], dtype=float)[:, None])
+        yield row * len(chunk) % tuple(chunk.astype(float).ravel().tolist())
+
+
+def _arrow():
+    """pyarrow and pyarrow.csv, imported on first use; None if not installed."""
+    try:
+        import pyarrow
+        import pyarrow.csv
+    except ImportError:
+        return None
+    return pyarrow
+
+
+def _arrow_chunks(t, cols: list, rows: int):
+    pa = _arrow()
+    # from_buffers, not pa.array: pa.array imports pandas (0.25 s) to look for a Series
+    options = pa.csv.WriteOptions(include_header=False, batch_size=rows)
+    names = [str(i) for i in range(1 + len(cols))]
+    for a in range(0, len(t), rows):
+        b = a + rows
+        arrays = []
+        for c in [t] + cols:
+            v = np.ascontiguousarray(c[a:b], dtype=np.float64)
+            arrays.append(pa.Array.from_buffers(pa.float64(), len(v), [None, pa.py_buffer(v)]))
+        sink = pa.BufferOutputStream()
+        pa.csv.write_csv(pa.Table.from_arrays(arrays, names=names), sink, options)
+        yield sink.getvalue().to_pybytes()
 
 
 def _encoded(text: str, binary: bool):
