@@ -49,14 +49,19 @@ def main() -> None:
                PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))
     print(f"anfsmc dive, {args.t_end:g} s, every signal at every step, backend {args.backend}; "
           f"load {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+    writes = []
     with tempfile.TemporaryDirectory() as tmp:
         for label, extra in (("CSV + NPZ", []), ("--no-csv", ["--no-csv"])):
             prof = run(Path(tmp) / label.replace(" ", ""), args.t_end, args.backend, extra, env)
             sim, write = prof["simulate"], prof["write"]
+            writes.append((sim, write))
             size = sum(p.stat().st_size for p in (Path(tmp) / label.replace(" ", "")).iterdir())
             print(f"{label:10s}: simulate {sim:7.3f} s  write {write:7.3f} s  "
                   f"write/simulate {write / sim:5.2f}  ({size / 1e6:.0f} MB)")
-    print("target: write/simulate <= 1")
+    csv = writes[0][1] - writes[1][1]
+    print(f"the CSV alone (the difference of the writes): {csv:.3f} s, "
+          f"{csv / writes[0][0]:.2f} x simulate")
+    print(f"target: write/simulate <= 1; load now {os.getloadavg()[0]:.2f}")
 
 
 if __name__ == "__main__":
