@@ -105,7 +105,8 @@ def write_bytes(path: str | Path, data: bytes) -> None:
 
 
 # Above this many values (rows x columns) a CSV is formatted by pyarrow: its import
-# (~40 ms) is then less than the time it saves (~400 ns a value: pyarrow ~90, % ~490).
+# (~40 ms) then costs less than it saves (pyarrow ~90-130 ns a value, % 360-490 ns; they
+# cross near 100,000 values in a new process, docs/performance.md).
 FAST_VALUES = 250_000
 
 
