@@ -171,3 +171,27 @@ def test_run_no_csv_writes_the_npz_and_json_only(tmp_path, capsys):
     for k in a.files:
         assert np.array_equal(a[k], b[k])
     assert cli(["verify", str(tmp_path / "npz")]) == 0
+
+
+def test_a_fast_csv_stopped_after_a_chunk_leaves_the_previous_set(tmp_path, capsys, monkeypatch):
+    import signal
+    from blocks.core.util.interrupts import Interrupted
+    monkeypatch.setattr(results, "FAST_VALUES", 0)
+    path = str(REPO / "diagrams" / "pid_dive_5m.yaml")
+    args = ["run", path, "--out", str(tmp_path), "--no-progress", "--set", "simulation.t_end=2"]
+    assert cli(args) == 0
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    chunks = []
+
+    def stop_after_the_first_chunk():
+        chunks.append(sys._getframe(1).f_code.co_name)
+        raise Interrupted(signal.SIGTERM)
+
+    monkeypatch.setattr(results.write_csv, "__defaults__", (100, None))  # 100-row chunks
+    monkeypatch.setattr(results, "check_interrupted", stop_after_the_first_chunk)
+    assert cli(args + ["--set", "simulation.t_end=3"]) == 128 + signal.SIGTERM
+    capsys.readouterr()
+    assert chunks == ["write_csv"]  # stopped between two chunks of the CSV
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+    assert sorted(p.name for p in tmp_path.parent.iterdir() if ".new-" in p.name) == []
+    assert cli(["verify", str(tmp_path)]) == 0
