@@ -195,3 +195,18 @@ def test_a_fast_csv_stopped_after_a_chunk_leaves_the_previous_set(tmp_path, caps
     assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
     assert sorted(p.name for p in tmp_path.parent.iterdir() if ".new-" in p.name) == []
     assert cli(["verify", str(tmp_path)]) == 0
+
+
+def test_a_short_run_writes_its_csv_without_importing_pyarrow(tmp_path):
+    probe = ("import sys\nfrom blocks.cli import main\n"
+             f"rc = main(['run', {str(REPO / 'diagrams' / 'anfsmc_dive_5m.yaml')!r}, "
+             f"'--no-progress', '--out', {str(tmp_path)!r}])\n"
+             "print(rc, 'pyarrow' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                         cwd=REPO, env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"},
+                         check=True).stdout
+    assert out.split()[-2:] == ["0", "False"]  # 3,001 rows x 19 columns: below FAST_VALUES
+    text = (tmp_path / "anfsmc_dive_5m.csv").read_text()
+    npz = np.load(tmp_path / "anfsmc_dive_5m.npz")
+    names = text.split("\n", 1)[0].split(",")
+    assert text == savetxt(npz["t"], {n: npz[n] for n in names[1:]})
