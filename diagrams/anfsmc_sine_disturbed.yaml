@@ -5,16 +5,20 @@ description: >
   k_Mds = 0.8 (less stern-plane authority), k_Mq = 1.2 (more pitch damping), k_Iy =
   k_Mqdot = 1.2 (more inertia), k_B = 0.8 (less restoring moment) is the worst of the 32
   corners for both controllers by IAE (see docs/reproduction.md); the controllers keep
-  their nominal parameters. Stern plane limited to +-25 deg. The pair
-  anfsmc_sine_disturbed.yaml / fsmc_sine_disturbed.yaml differ only in this text and the
-  ctrl block; `divesim compare` runs both.
+  their nominal parameters. Initial state = initial desired state, as in sine_slow: z =
+  0, theta = -asin(z_d'(0)/u0) = -24.76 deg, q = 0 (u0 is not varied). Stern plane
+  limited to +-25 deg. The pair anfsmc_sine_disturbed.yaml / fsmc_sine_disturbed.yaml
+  differ only in this text and the ctrl block; `divesim compare` runs both.
 blocks:
   ref:   {type: sine, amplitude: 2.0, frequency: 0.05}    # 2 sin(0.1 pi t)
   ctrl:  {type: anfsmc, period: 0.01}
   stern: {type: saturation, lower: -25*deg, upper: 25*deg}
   dq:    {type: sine, amplitude: 0.5, frequency: 0.5}     # d(t) = 0.5 sin(pi t) N.m
+  # theta0 = the desired pitch at t = 0, -asin(z_d'(0)/u0) with z_d'(0) = 0.2 pi m/s: the
+  # paper's "initial state coincides with the initial desired state" (Sect. 6.2)
   plant: {type: auv_plant, coefficients: printed,
-          k_Mds: 0.8, k_Mq: 1.2, k_Iy: 1.2, k_Mqdot: 1.2, k_B: 0.8}
+          k_Mds: 0.8, k_Mq: 1.2, k_Iy: 1.2, k_Mqdot: 1.2, k_B: 0.8,
+          theta0: -asin(0.2*pi/1.5)}
 wires:
   - ref.y -> ctrl.z_d
   - ref.y_dot -> ctrl.z_d_dot       # reference feed-forward (docs/controllers.md)

@@ -1,15 +1,19 @@
 name: anfsmc_sine_slow
 description: >
   ANFSMC, feasible sinusoid z_d = 2 sin(0.1 pi t) (peak rate 0.63 m/s < u0), the trackable
-  variant of Fig. 6. Initial state = initial desired state. Stern plane limited to +-25
-  deg. The pair anfsmc_sine_slow.yaml / fsmc_sine_slow.yaml differ only in this text and
-  the ctrl block; `divesim compare` runs both.
+  variant of Fig. 6. Initial state = initial desired state (the paper's Sect. 6.2): z =
+  z_d(0) = 0, theta = -asin(z_d'(0)/u0) = -24.76 deg, q = q_d(0) = 0. Stern plane limited
+  to +-25 deg. The pair anfsmc_sine_slow.yaml / fsmc_sine_slow.yaml differ only in this
+  text and the ctrl block; `divesim compare` runs both.
 blocks:
   ref:   {type: sine, amplitude: 2.0, frequency: 0.05}    # 2 sin(0.1 pi t)
   ctrl:  {type: anfsmc, period: 0.01}
   stern: {type: saturation, lower: -25*deg, upper: 25*deg}
   dq:    {type: constant, value: 0.0}
-  plant: {type: auv_plant, coefficients: printed}
+  # theta0 = the desired pitch at t = 0, -asin(z_d'(0)/u0) with z_d'(0) = 0.2 pi m/s: the
+  # paper's "initial state coincides with the initial desired state" (Sect. 6.2)
+  plant: {type: auv_plant, coefficients: printed,
+          theta0: -asin(0.2*pi/1.5)}
 wires:
   - ref.y -> ctrl.z_d
   - ref.y_dot -> ctrl.z_d_dot       # reference feed-forward (docs/controllers.md)
