@@ -67,7 +67,10 @@ def evaluate(ctrl, ov, sine=False):
            "diverged": int(np.sum(np.isfinite(res.diverged))),
            "stair_tv": one(E.ROOT / "diagrams" / f"{ctrl}_staircase.yaml", ov)}
     if sine:
-        out["sine_tv"] = one(E.ROOT / "diagrams" / f"{ctrl}_sine_slow.yaml", ov)
+        # from the level start the shipped preset was designed against (the diagram now
+        # starts in the desired state, where the TV is far below the hinge)
+        out["sine_tv"] = one(E.ROOT / "diagrams" / f"{ctrl}_sine_slow.yaml",
+                             list(ov) + ["plant.theta0=0"])
     return out
 
 
