@@ -59,6 +59,7 @@ class Generated:
     # (block, attribute) of each P[j]; attribute None: not read (the block's values folded)
     run_params: list[tuple[int, str | None]] = field(default_factory=list)
     externs: list[int] = field(default_factory=list)  # blocks with a C update (EXF[i], EXC[i])
+    buckets: list[int] = field(default_factory=list)  # interp tables with a bucket table (.c_split)
 
 
 def _trace(b, call, bound, *args, tk=None):
@@ -329,7 +330,8 @@ class _CLoopWriter:
         nd = sum(n for _, n in self.d_layout)
         source = self._function(nd, len(self.held))
         return Generated(source, self.g, self.python_only, self.d_layout, self.held, self.nx,
-                         1 + len(self.spec.log_signals), externs=list(self.externs))
+                         1 + len(self.spec.log_signals), externs=list(self.externs),
+                         buckets=c_split.bucketed(source))
 
     def _at_hit(self, b, always: str | None = None):
         """Open the block at its sample hits (``always``: what opens it at every step)."""
@@ -473,7 +475,8 @@ class _CLoopWriter:
         if self.spec.batch and plain and c_split.vector_libm():
             return c_split.lane_kernel(
                 [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
-                self.em.lines, (nx, nd, nl), len(self.g.lane_consts), True, self.em.hoisted)
+                self.em.lines, (nx, nd, nl), len(self.g.lane_consts), True, self.em.hoisted,
+                n_tables=len(self.g.tables))
         if len(self.em.lines) > c_split.SPLIT_LINES and plain:
             return c_split.split_function(
                 [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),

@@ -21,8 +21,10 @@ from __future__ import annotations
 
 import re
 
+from . import interp_buckets
+
 __all__ = ["SPLIT_LINES", "PART_LINES", "split_function", "KERNEL_FLAGS", "FLAGS_MARK", "SIMD_LIBM",
-           "lane_kernel", "vector_libm"]
+           "lane_kernel", "vector_libm", "BUCKETS_MARK", "bucketed"]
 
 #: longest step (lines) kept as one function
 SPLIT_LINES = 1200
@@ -204,8 +206,43 @@ TILE = 64
 #: (blocks.core.compile.c_compiler reads it); IEEE arithmetic kept (no fast-math,
 #: no contraction), the lanes' loops vectorised for this machine; -fno-trapping-math
 #: only lets the compiler compute both arms of a where (nothing reads the FP flags)
-KERNEL_FLAGS = ("-O3", "-march=native", "-fopenmp-simd", "-fno-trapping-math")
+KERNEL_FLAGS = ("-O3", "-march=native", "-fopenmp-simd", "-fno-trapping-math", "-fno-math-errno")
 FLAGS_MARK = "/* divesim-cflags:"
+#: the second line of a lane kernel's source: the interp tables (``xp``) whose bucket
+#: tables (:mod:`.interp_buckets`) follow the diagram's tables in ``T``, two each
+BUCKETS_MARK = "/* divesim-buckets:"
+_INTERP = re.compile(r"dv_interp_np\(([^,]+), T\[(\d+)\], T\[(\d+)\], TN\[(\d+)\]\)")
+
+
+def bucketed(source: str) -> list[int]:
+    """The interp tables a lane kernel's ``source`` wants bucket tables for, in order."""
+    lines = source.split("\n", 2)
+    if len(lines) < 2 or not lines[1].startswith(BUCKETS_MARK):
+        return []
+    return [int(v) for v in lines[1][len(BUCKETS_MARK):].replace("*/", "").split()]
+
+
+def _bucket_loop(lines: list[str], xps: list[int], n_tables: int):
+    """(the part's lines with dv_interp_nb, the loads before the lanes' loop, the
+    condition every bucket table used holds), or None if the part has no interp."""
+    calls = {m.group(2, 3, 4) for line in lines for m in _INTERP.finditer(line)}
+    if not calls:
+        return None
+    name = {c: f"q{i}" for i, c in enumerate(sorted(calls))}
+    pre, ok = [], []
+    for (ix, ifp, rows), q in name.items():
+        h = n_tables + 2 * xps.index(int(ix))
+        pre.append(f"  const double *{q}x = T[{ix}], *{q}f = T[{ifp}], *{q}h = T[{h}]; "
+                   f"const int32_t *{q}s = (const int32_t *)T[{h + 1}];")
+        pre.append(f"  const double {q}lo = {q}x[0], {q}hi = {q}x[TN[{rows}] - 1], {q}f0 = {q}f[0], "
+                   f"{q}fn = {q}f[TN[{rows}] - 1], {q}inv = {q}h[1]; const int {q}nb = (int){q}h[2];")
+        ok.append(f"{q}h[0] != 0.0")
+
+    def fast(m):
+        q = name[m.group(2, 3, 4)]
+        return (f"dv_interp_nb({m.group(1)}, {q}x, {q}f, {q}lo, {q}hi, {q}f0, {q}fn, {q}inv, "
+                f"{q}nb, {q}s)")
+    return [_INTERP.sub(fast, line) for line in lines], pre, " && ".join(ok)
 
 #: libm functions glibc's libmvec has vector forms of (x86-64; glibc >= 2.35 for tanh, asin, tan)
 SIMD_LIBM = ("sin", "cos", "exp", "tanh", "asin", "tan")
@@ -236,14 +273,17 @@ def vector_libm() -> bool:
 
 def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
                 sizes: tuple[int, int, int], n_lane_consts: int, simd_libm: bool,
-                hoisted: list[str] = ()) -> str:
+                hoisted: list[str] = (), *, n_tables: int = 0) -> str:
     """``dv_run`` of a batch with the variants innermost: at each step, each part of the
     step runs over all the lanes (a loop the compiler vectorises), every value in
     a work array (structure of arrays). The same operations per lane in
     the same order as the lane-by-lane loop; ``simd_libm`` declares :data:`SIMD_LIBM`
     for libmvec's vector forms (not the same bits as glibc's scalar ones: within a few
     ulp). The lanes go in tiles of :data:`TILE`, each stepped over the chunk before the
-    next, so the work array ``W[slot * TILE + j]`` of a tile stays in the caches."""
+    next, so the work array ``W[slot * TILE + j]`` of a tile stays in the caches. A part
+    with an ``np.interp`` (``n_tables``: the diagram's tables) has two loops: one with
+    :data:`.interp_buckets.HELPER` (vectorised, the same bits) when the run's bucket tables
+    hold, else one with the binary search."""
     nx, nd, nl = sizes
     statements = _statements(body)
     slot = {name: w.replace("]", f" * {TILE} + j]") for name, w in
@@ -251,9 +291,13 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
     unused = ("(void)lanes; (void)X; (void)D; (void)Lh; (void)T; (void)TN; (void)LC; "
               "(void)KBAD; (void)cb; (void)rows; (void)LOG; (void)U; (void)Y; (void)klast; "
               "(void)P; (void)H;")
-    out = [f"{FLAGS_MARK} {' '.join(KERNEL_FLAGS)} */", *head]
+    xps = sorted({int(m.group(2)) for line in body for m in _INTERP.finditer(line)})
+    out = [f"{FLAGS_MARK} {' '.join(KERNEL_FLAGS)} */",
+           f"{BUCKETS_MARK} {' '.join(map(str, xps))} */", *head]
     if simd_libm and SIMD_LIBM:
         out.append(_simd_decls())
+    if xps:
+        out.append(interp_buckets.HELPER)
     calls: list[str] = []
     parts = _lane_parts(statements)
     own = _part_locals(parts, set(slot) - set(list(slot)[:nx + nd + nl]))
@@ -286,10 +330,16 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
         out += _needed(hoisted, lines)
         if uniform:
             out.append(f"  {uniform}")
-        out += ["  #pragma omp simd", "  for (int64_t j = 0; j < n; j++) {",
+        loop = ["  #pragma omp simd", "  for (int64_t j = 0; j < n; j++) {",
                 "    const int64_t lane = l0 + j;"]
-        out += [f"    const double c{c} = LC[{c} * lanes + lane];" for c in consts]
-        out += loads + lines + ["  }"] + (["  }"] if uniform else []) + ["}"]
+        loop += [f"    const double c{c} = LC[{c} * lanes + lane];" for c in consts] + loads
+        fast = _bucket_loop(lines, xps, n_tables)
+        if fast is None:
+            out += loop + lines + ["  }"]
+        else:
+            out += fast[1] + [f"  if ({fast[2]}) {{"] + loop + fast[0] + ["  }", "  } else {"]
+            out += loop + lines + ["  }", "  }"]
+        out += (["  }"] if uniform else []) + ["}"]
         calls.append(f"      dv_p{i}(W, k, l0, n, a);")
     n_w = max(1, len(slot))
     w = f"W[(i) * {TILE} + j]"

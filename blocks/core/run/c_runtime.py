@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from ..compile import c_extern, c_loop as cgen, run_params as cparams
+from ..compile import c_extern, c_loop as cgen, interp_buckets, run_params as cparams
 
 __all__ = ["CHUNK", "CALLBACK", "RunArgs", "CRun", "Prepared"]
 
@@ -93,6 +93,8 @@ class CRun:
         self.log = np.empty((gen.log_width, lanes, self.rows))  # every entry is written
         g = gen.graph
         self.tables = prep.current_tables(sim)
+        for ix in gen.buckets:  # a lane kernel's bucket tables (compile.interp_buckets)
+            self.tables.extend(interp_buckets.build(self.tables[ix]))
         self.T = (ctypes.c_void_p * max(1, len(self.tables)))(
             *[t.ctypes.data for t in self.tables])
         self.TN = np.array(g.table_rows or [0], dtype=np.int64)
