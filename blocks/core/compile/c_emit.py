@@ -105,11 +105,12 @@ class CEmitter:
         self._count = 0
 
     # scopes
-    def push(self) -> None:
-        self._layers.append({})
+    def push(self, known: dict | None = None) -> None:
+        """Open a scope (``known``: what a scope :meth:`pop` returned, to reuse)."""
+        self._layers.append(dict(known or {}))
 
-    def pop(self) -> None:
-        self._layers.pop()
+    def pop(self) -> dict:
+        return self._layers.pop()
 
     def line(self, text: str) -> None:
         self.lines.append(self.indent + text)

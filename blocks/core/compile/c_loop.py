@@ -233,6 +233,11 @@ class _CLoopWriter:
         self.s = s = spec.schedule
         self.blocks = blocks = s.blocks
         self.em = CEmitter(batch=spec.batch, hoist="P[")
+        self.plain = not python_only and not externs and ports == _Ports({}, [], "(double)k * H", None)
+        self.kernel = spec.batch and self.plain and c_split.vector_libm()
+        # a lane kernel's update at a hit reuses what the outputs at that hit computed
+        # (c_split gives those values places in its work array)
+        self.at_hits: dict[int, dict] = {}
         self.discrete = [b for b in range(len(blocks)) if blocks[b].is_discrete]
         self.continuous = [b for b in range(len(blocks)) if blocks[b].continuous.names]
         self.held = [s.signal_of[(b, o)] for b in self.discrete
@@ -333,7 +338,7 @@ class _CLoopWriter:
                          1 + len(self.spec.log_signals), externs=list(self.externs),
                          buckets=c_split.bucketed(source))
 
-    def _at_hit(self, b, always: str | None = None):
+    def _at_hit(self, b, always: str | None = None, reuse: bool = False):
         """Open the block at its sample hits (``always``: what opens it at every step)."""
         ratio = self.spec.ratios[b]
         if ratio > 1:
@@ -342,13 +347,15 @@ class _CLoopWriter:
             self.em.line(always)
         else:
             return False
-        self.em.push()
+        self.em.push(self.at_hits.get(ratio) if reuse and self.kernel else None)
         self.em.indent += "  "
         return True
 
-    def _close(self) -> None:
+    def _close(self, keep: int = 0) -> None:
         self.em.indent = self.em.indent[:-2]
-        self.em.pop()
+        known = self.em.pop()
+        if keep > 1 and self.kernel:
+            self.at_hits.setdefault(keep, {}).update(known)
         self.em.line("}")
 
     def _major_outputs(self) -> None:
@@ -365,7 +372,7 @@ class _CLoopWriter:
                 for o, c in enumerate(cs):
                     em.line(f"{self.held_var[s.signal_of[(b, o)]]} = {c};")
                 if opened:
-                    self._close()
+                    self._close(keep=self.spec.ratios[b])
             else:
                 for o, n in enumerate(self.outputs(b, self.t_major, self.x_leaf, "t")):
                     self.sig[s.signal_of[(b, o)]] = n
@@ -400,7 +407,7 @@ class _CLoopWriter:
     def _discrete_updates(self) -> None:
         em = self.em
         for b in self.discrete:
-            self._at_hit(b, always="{")
+            self._at_hit(b, always="{", reuse=True)
             if b in self.python_only:
                 self.callback(b, 2, "t", self.x_leaf)
             elif b in self.externs:
@@ -470,9 +477,8 @@ class _CLoopWriter:
         """``dv_run``: per-variant loads and stores around the step loop (a large step in
         parts: :mod:`blocks.core.compile.c_split`)."""
         nx = self.nx
-        plain = (not self.python_only and not self.externs
-                 and self.ports == _Ports({}, [], "(double)k * H", None))
-        if self.spec.batch and plain and c_split.vector_libm():
+        plain = self.plain
+        if self.kernel:
             return c_split.lane_kernel(
                 [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
                 self.em.lines, (nx, nd, nl), len(self.g.lane_consts), True, self.em.hoisted,

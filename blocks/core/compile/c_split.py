@@ -199,6 +199,24 @@ def _lane_parts(statements: list[list[str]]) -> list[list[str] | str]:
     return out + _parts(run)
 
 
+_NESTED = re.compile(r"(\s*)const (?:double|int) (\w+) = ")
+
+
+def _shared(parts) -> set[str]:
+    """Temporaries declared inside a part's compound statement (a sample hit) that another
+    part reads (the update at a hit reusing what the outputs at the hit computed)."""
+    declared = {m.group(2): i for i, part in enumerate(parts) if not isinstance(part, str)
+                for line in part[1:] if (m := _NESTED.match(line))}
+    return {n for i, part in enumerate(parts) if not isinstance(part, str) for line in part
+            for n in _NAME.findall(line) if declared.get(n, i) != i}
+
+
+def _store(line: str, shared: set[str]) -> str:
+    """A declaration of a shared temporary as an assignment (to its place in ``W``)."""
+    m = _NESTED.match(line)
+    return f"{m.group(1)}{m.group(2)} = {line[m.end():]}" if m and m.group(2) in shared else line
+
+
 #: lanes stepped together (the work array of a tile stays in the caches)
 TILE = 64
 
@@ -301,6 +319,8 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
     calls: list[str] = []
     parts = _lane_parts(statements)
     own = _part_locals(parts, set(slot) - set(list(slot)[:nx + nd + nl]))
+    shared = _shared(parts) - set(slot)
+    slot.update({name: f"W[{len(slot) + i} * {TILE} + j]" for i, name in enumerate(sorted(shared))})
     for i, part in enumerate(parts):
         if isinstance(part, str):
             calls.append(f"      {part}")
@@ -311,12 +331,12 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
         here = {name: w for name, w in slot.items() if name not in own[i]}
         # what the part reads and does not write is loaded once, unconditionally, at
         # the top of the lanes' loop: a load in a branch (a where's arm) stops the vectoriser
-        written = {m.group(1) for line in part for m in (_DECL.match(line, len(_TOP)),
-                                                         _ASSIGN.match(line)) if m}
+        written = {m.group(m.lastindex) for line in part
+                   for m in (_NESTED.match(line), _ASSIGN.match(line)) if m}
         preload = sorted({n for line in part for n in _NAME.findall(line)
                           if n in here and n not in written}, key=lambda n: here[n])
         loads = [f"    const double {n} = {here.pop(n)};" for n in preload]
-        lines = [_rewrite(line, here) for line in part]
+        lines = [_rewrite(_store(line, shared), here) for line in part]
         consts = sorted({int(c) for line in lines for c in _LANE_CONST.findall(line)
                          if int(c) < n_lane_consts})
         # parameters read once, before the lanes: a read inside a branch (a clip's
