@@ -30,8 +30,6 @@ through ``cb`` (their discrete state stays in Python); a batch run refuses them.
 """
 from __future__ import annotations
 
-import gc
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from . import c_extern, c_split
@@ -39,6 +37,7 @@ from .c_emit import PRELUDE, CEmitter, literal
 from .loop_spec import LoopSpec, finite_sum, stage_blocks
 from .run_params import run_time_params
 from ..errors import DiagramError
+from ..util.gcpause import gc_paused
 from .trace import BoundTrace, Graph, TraceError, trace_block
 
 __all__ = ["Generated", "RUN_TYPES", "generate"]
@@ -148,8 +147,7 @@ def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
     ports = _Ports(inputs, outputs or [], time or "(double)k * H", derivatives)
     while True:
         try:
-            with _no_gc():  # a large graph is many small objects: no cycles to collect
-                gen = _generate(spec, python_only, ports, params, list(externs))
+            gen = _generate(spec, python_only, ports, params, list(externs))
             gen.notes += notes
             gen.params = params
             # a block whose values were folded after all keeps its places in P, unread
@@ -198,16 +196,7 @@ class _Ports:
     derivatives: str | None
 
 
-@contextmanager
-def _no_gc():
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        gc.enable() if enabled else None
-
-
+@gc_paused  # a large graph is many small objects: no cycles to collect
 def _generate(spec: LoopSpec, python_only, ports: _Ports, params, externs) -> Generated:
     blocks = spec.schedule.blocks
     g = Graph(spec.lanes)
@@ -233,10 +222,10 @@ class _CLoopWriter:
         self.s = s = spec.schedule
         self.blocks = blocks = s.blocks
         self.em = CEmitter(batch=spec.batch, hoist="P[")
-        self.plain = not python_only and not externs and ports == _Ports({}, [], "(double)k * H", None)
+        self.plain = (not python_only and not externs
+                      and ports == _Ports({}, [], "(double)k * H", None))
         self.kernel = spec.batch and self.plain and c_split.vector_libm()
-        # a lane kernel's update at a hit reuses what the outputs at that hit computed
-        # (c_split gives those values places in its work array)
+        # a lane kernel's update at a hit reuses what the outputs there computed (c_split)
         self.at_hits: dict[int, dict] = {}
         self.discrete = [b for b in range(len(blocks)) if blocks[b].is_discrete]
         self.continuous = [b for b in range(len(blocks)) if blocks[b].continuous.names]
@@ -477,16 +466,14 @@ class _CLoopWriter:
         """``dv_run``: per-variant loads and stores around the step loop (a large step in
         parts: :mod:`blocks.core.compile.c_split`)."""
         nx = self.nx
-        plain = self.plain
+        head, sizes = [PRELUDE, "#include <stdlib.h>", RUN_TYPES], (nx, nd, nl)
         if self.kernel:
-            return c_split.lane_kernel(
-                [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
-                self.em.lines, (nx, nd, nl), len(self.g.lane_consts), True, self.em.hoisted,
-                n_tables=len(self.g.tables))
-        if len(self.em.lines) > c_split.SPLIT_LINES and plain:
-            return c_split.split_function(
-                [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
-                self.em.lines, (nx, nd, nl), len(self.g.lane_consts), self.em.hoisted)
+            return c_split.lane_kernel(head, _ARGS, literal(self.spec.dt), self.em.lines, sizes,
+                                       len(self.g.lane_consts), True, self.em.hoisted,
+                                       n_tables=len(self.g.tables))
+        if len(self.em.lines) > c_split.SPLIT_LINES and self.plain:
+            return c_split.split_function(head, _ARGS, literal(self.spec.dt), self.em.lines,
+                                          sizes, len(self.g.lane_consts), self.em.hoisted)
         L = [PRELUDE, RUN_TYPES + "int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)\n{",
              "  " + _ARGS,
              f"  const double H = {literal(self.spec.dt)};",
@@ -494,16 +481,14 @@ class _CLoopWriter:
              "(void)rows; (void)LOG; (void)U; (void)Y; (void)P; (void)EXF; (void)EXC;",
              *self.em.hoisted,
              "  for (int64_t lane = 0; lane < lanes; lane++) {"]
-        L += [f"    double x{n} = X[lane * {nx} + {n}];" for n in range(nx)]
-        L += [f"    double d{i} = D[lane * {nd} + {i}];" for i in range(nd)]
-        L += [f"    double L{i} = Lh[lane * {nl} + {i}];" for i in range(nl)]
+        L += [f"    double {v}{i} = {a}[lane * {m} + {i}];"
+              for v, a, m in (("x", "X", nx), ("d", "D", nd), ("L", "Lh", nl)) for i in range(m)]
         L += [f"    const double c{c} = LC[{c} * lanes + lane];"
               for c in range(len(self.g.lane_consts))]
         L += ["    int64_t k;", "    for (k = k0; k < k1; k++) {"]
         L += self.em.lines
         L.append("    }")
-        L += [f"    X[lane * {nx} + {n}] = x{n};" for n in range(nx)]
-        L += [f"    D[lane * {nd} + {i}] = d{i};" for i in range(nd)]
-        L += [f"    Lh[lane * {nl} + {i}] = L{i};" for i in range(nl)]
+        L += [f"    {a}[lane * {m} + {i}] = {v}{i};"
+              for v, a, m in (("x", "X", nx), ("d", "D", nd), ("L", "Lh", nl)) for i in range(m)]
         L += ["  }", "  return -1;", "}"]
         return "\n".join(L) + "\n"

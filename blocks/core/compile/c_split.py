@@ -252,8 +252,9 @@ def _bucket_loop(lines: list[str], xps: list[int], n_tables: int):
         h = n_tables + 2 * xps.index(int(ix))
         pre.append(f"  const double *{q}x = T[{ix}], *{q}f = T[{ifp}], *{q}h = T[{h}]; "
                    f"const int32_t *{q}s = (const int32_t *)T[{h + 1}];")
-        pre.append(f"  const double {q}lo = {q}x[0], {q}hi = {q}x[TN[{rows}] - 1], {q}f0 = {q}f[0], "
-                   f"{q}fn = {q}f[TN[{rows}] - 1], {q}inv = {q}h[1]; const int {q}nb = (int){q}h[2];")
+        pre.append(f"  const double {q}lo = {q}x[0], {q}hi = {q}x[TN[{rows}] - 1], "
+                   f"{q}f0 = {q}f[0], {q}fn = {q}f[TN[{rows}] - 1], {q}inv = {q}h[1]; "
+                   f"const int {q}nb = (int){q}h[2];")
         ok.append(f"{q}h[0] != 0.0")
 
     def fast(m):
