@@ -71,10 +71,11 @@ def build(xp) -> tuple[np.ndarray, np.ndarray]:
     xp = np.ascontiguousarray(xp, dtype=float)
     n = xp.size
     refused = (np.array([0.0, 0.0, 0.0]), np.zeros(1, dtype=np.int32))
-    if n < 2 or not np.all(np.isfinite(xp)) or np.any(np.diff(xp) < 0):
+    if n < 2 or not np.all(np.isfinite(xp)) or np.any(xp[1:] < xp[:-1]):
         return refused
     lo, hi = float(xp[0]), float(xp[-1])
-    width = hi - lo
+    with np.errstate(over="ignore"):
+        width = hi - lo
     if not (width > 0 and np.isfinite(width)):
         return refused
     nb = 1 << max(0, int(n - 1).bit_length())
