@@ -74,8 +74,7 @@ def build(xp) -> tuple[np.ndarray, np.ndarray]:
     if n < 2 or not np.all(np.isfinite(xp)) or np.any(xp[1:] < xp[:-1]):
         return refused
     lo, hi = float(xp[0]), float(xp[-1])
-    with np.errstate(over="ignore"):
-        width = hi - lo
+    width = hi - lo
     if not (width > 0 and np.isfinite(width)):
         return refused
     nb = 1 << max(0, int(n - 1).bit_length())
