@@ -91,3 +91,48 @@ def test_without_vector_libm_the_kernel_gives_the_lane_by_lane_bits(monkeypatch)
     kern, lane = both(monkeypatch, make)
     for name in ("plant.z", "ctrl.u", "stern.y"):
         assert np.array_equal(kern[name], lane[name]), name
+
+
+def test_updates_reusing_their_outputs_at_a_hit_are_the_recurrence(monkeypatch):
+    # two discrete blocks at the same hits (every 5 steps): the PID's update shares its
+    # output's terms (the kernel reuses them), the state-space block reads the PID's
+    # held output; the plant integrates the held command. Reference: the recurrence.
+    from blocks.std.discrete import DiscretePID, DiscreteStateSpace
+    monkeypatch.setattr(c_split, "SIMD_LIBM", ())
+    kp = np.linspace(0.5, 4.0, 67)
+    dt, ts, t_end, lo, hi, ki = 0.01, 0.05, 3.0, -0.8, 0.8, 2.0
+
+    def make():
+        d = Diagram("hits")
+        d.add(Step("src", final=1.0))
+        d.add(Sum("e", signs="+-"))
+        d.add(DiscretePID("pid", kp=kp, ki=ki, n=10.0, lower=lo, upper=hi, anti_windup="clamping",
+                          period=ts))
+        d.add(DiscreteStateSpace("ss", A=[[0.5]], B=[[1.0]], C=[[1.0]], D=[[0.25]],
+                                 period=ts))
+        d.add(Integrator("x"))
+        for a, b in (("src.y", "e.u1"), ("x.y", "e.u2"), ("e.y", "pid.e"), ("pid.y", "ss.u"),
+                     ("ss.y", "x.u")):
+            d.connect(a, b)
+        return Simulator(d, dt, t_end, "rk4", log=["x.y", "pid.y", "ss.y"], lanes=len(kp),
+                         backend="c")
+
+    kern, lane = both(monkeypatch, make)
+    for name in ("x.y", "pid.y", "ss.y"):
+        assert np.array_equal(kern[name], lane[name]), name
+    x, integral, s = np.zeros_like(kp), np.zeros_like(kp), np.zeros_like(kp)
+    xs, ys = [], []
+    for k in range(int(round(t_end / dt)) + 1):
+        if k % 5 == 0:
+            e = 1.0 - x
+            v = kp * e + integral
+            y = np.clip(v, lo, hi)
+            inc = ki * ts * e
+            integral = integral + np.where((v - y) * inc > 0.0, 0.0, inc)
+            u = s + 0.25 * y
+            s = 0.5 * s + y
+        xs.append(x.copy())
+        ys.append(u.copy())
+        x = x + dt * u
+    np.testing.assert_allclose(kern["x.y"], np.array(xs).T, rtol=1e-11, atol=1e-12)
+    np.testing.assert_allclose(kern["ss.y"], np.array(ys).T, rtol=1e-11, atol=1e-12)
