@@ -94,7 +94,7 @@ class CRun:
         g = gen.graph
         self.tables = prep.current_tables(sim)
         for ix in gen.buckets:  # a lane kernel's bucket tables (compile.interp_buckets)
-            self.tables.extend(interp_buckets.build(self.tables[ix]))
+            self.tables.extend(prep.buckets(self.tables[ix]))
         self.T = (ctypes.c_void_p * max(1, len(self.tables)))(
             *[t.ctypes.data for t in self.tables])
         self.TN = np.array(g.table_rows or [0], dtype=np.int64)
@@ -205,6 +205,16 @@ class Prepared:
                     self.paths[i] = (b, attr)
                     break
         self.fingerprint = self._fingerprint(sim)
+        self._buckets: dict[bytes, tuple] = {}
+
+    def buckets(self, xp: np.ndarray) -> tuple:
+        """The bucket tables of ``xp`` (:func:`.interp_buckets.build`), kept for later runs."""
+        key = xp.tobytes()
+        if key not in self._buckets:
+            if len(self._buckets) >= 8:
+                self._buckets.clear()
+            self._buckets[key] = interp_buckets.build(xp)
+        return self._buckets[key]
 
     def _fingerprint(self, sim):
         refreshed = set(self.paths.values())
