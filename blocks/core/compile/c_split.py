@@ -320,6 +320,9 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
     calls: list[str] = []
     parts = _lane_parts(statements)
     own = _part_locals(parts, set(slot) - set(list(slot)[:nx + nd + nl]))
+    # a small step's parts are inlined into dv_run (no calls); a large one's stay
+    # functions, so that the compiler's time stays linear in the parts
+    keep = "" if len(body) <= SPLIT_LINES else "__attribute__((noinline)) "
     shared = _shared(parts) - set(slot)
     slot.update({name: f"W[{len(slot) + i} * {TILE} + j]" for i, name in enumerate(sorted(shared))})
     for i, part in enumerate(parts):
@@ -344,7 +347,7 @@ def lane_kernel(head: list[str], args: str, dt_literal: str, body: list[str],
         # bound) would be a conditional load, which stops the vectoriser
         params = sorted({int(j) for line in lines for j in _PARAM.findall(line)})
         lines = [_PARAM.sub(r"p\1", line) for line in lines]
-        out += [f"__attribute__((noinline)) static void dv_p{i}(double *restrict W, "
+        out += [f"{keep}static void dv_p{i}(double *restrict W, "
                 "const int64_t k, const int64_t l0, const int64_t n, const dv_args *a)\n{",
                 "  " + args, f"  const double H = {dt_literal};", "  " + unused]
         out += [f"  const double p{j} = P[{j}];" for j in params]
