@@ -30,8 +30,6 @@ through ``cb`` (their discrete state stays in Python); a batch run refuses them.
 """
 from __future__ import annotations
 
-import gc
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from . import c_extern, c_split
@@ -39,6 +37,7 @@ from .c_emit import PRELUDE, CEmitter, literal
 from .loop_spec import LoopSpec, finite_sum, stage_blocks
 from .run_params import run_time_params
 from ..errors import DiagramError
+from ..util.gcpause import gc_paused
 from .trace import BoundTrace, Graph, TraceError, trace_block
 
 __all__ = ["Generated", "RUN_TYPES", "generate"]
@@ -59,6 +58,7 @@ class Generated:
     # (block, attribute) of each P[j]; attribute None: not read (the block's values folded)
     run_params: list[tuple[int, str | None]] = field(default_factory=list)
     externs: list[int] = field(default_factory=list)  # blocks with a C update (EXF[i], EXC[i])
+    buckets: list[int] = field(default_factory=list)  # interp tables with a bucket table (.c_split)
 
 
 def _trace(b, call, bound, *args, tk=None):
@@ -147,8 +147,7 @@ def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
     ports = _Ports(inputs, outputs or [], time or "(double)k * H", derivatives)
     while True:
         try:
-            with _no_gc():  # a large graph is many small objects: no cycles to collect
-                gen = _generate(spec, python_only, ports, params, list(externs))
+            gen = _generate(spec, python_only, ports, params, list(externs))
             gen.notes += notes
             gen.params = params
             # a block whose values were folded after all keeps its places in P, unread
@@ -197,16 +196,7 @@ class _Ports:
     derivatives: str | None
 
 
-@contextmanager
-def _no_gc():
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        gc.enable() if enabled else None
-
-
+@gc_paused  # a large graph is many small objects: no cycles to collect
 def _generate(spec: LoopSpec, python_only, ports: _Ports, params, externs) -> Generated:
     blocks = spec.schedule.blocks
     g = Graph(spec.lanes)
@@ -232,6 +222,11 @@ class _CLoopWriter:
         self.s = s = spec.schedule
         self.blocks = blocks = s.blocks
         self.em = CEmitter(batch=spec.batch, hoist="P[")
+        self.plain = (not python_only and not externs
+                      and ports == _Ports({}, [], "(double)k * H", None))
+        self.kernel = spec.batch and self.plain and c_split.vector_libm()
+        # a lane kernel's update at a hit reuses what the outputs there computed (c_split)
+        self.at_hits: dict[int, dict] = {}
         self.discrete = [b for b in range(len(blocks)) if blocks[b].is_discrete]
         self.continuous = [b for b in range(len(blocks)) if blocks[b].continuous.names]
         self.held = [s.signal_of[(b, o)] for b in self.discrete
@@ -329,9 +324,10 @@ class _CLoopWriter:
         nd = sum(n for _, n in self.d_layout)
         source = self._function(nd, len(self.held))
         return Generated(source, self.g, self.python_only, self.d_layout, self.held, self.nx,
-                         1 + len(self.spec.log_signals), externs=list(self.externs))
+                         1 + len(self.spec.log_signals), externs=list(self.externs),
+                         buckets=c_split.bucketed(source))
 
-    def _at_hit(self, b, always: str | None = None):
+    def _at_hit(self, b, always: str | None = None, reuse: bool = False):
         """Open the block at its sample hits (``always``: what opens it at every step)."""
         ratio = self.spec.ratios[b]
         if ratio > 1:
@@ -340,13 +336,15 @@ class _CLoopWriter:
             self.em.line(always)
         else:
             return False
-        self.em.push()
+        self.em.push(self.at_hits.get(ratio) if reuse and self.kernel else None)
         self.em.indent += "  "
         return True
 
-    def _close(self) -> None:
+    def _close(self, keep: int = 0) -> None:
         self.em.indent = self.em.indent[:-2]
-        self.em.pop()
+        known = self.em.pop()
+        if keep > 1 and self.kernel:
+            self.at_hits.setdefault(keep, {}).update(known)
         self.em.line("}")
 
     def _major_outputs(self) -> None:
@@ -363,7 +361,7 @@ class _CLoopWriter:
                 for o, c in enumerate(cs):
                     em.line(f"{self.held_var[s.signal_of[(b, o)]]} = {c};")
                 if opened:
-                    self._close()
+                    self._close(keep=self.spec.ratios[b])
             else:
                 for o, n in enumerate(self.outputs(b, self.t_major, self.x_leaf, "t")):
                     self.sig[s.signal_of[(b, o)]] = n
@@ -398,7 +396,7 @@ class _CLoopWriter:
     def _discrete_updates(self) -> None:
         em = self.em
         for b in self.discrete:
-            self._at_hit(b, always="{")
+            self._at_hit(b, always="{", reuse=True)
             if b in self.python_only:
                 self.callback(b, 2, "t", self.x_leaf)
             elif b in self.externs:
@@ -468,16 +466,14 @@ class _CLoopWriter:
         """``dv_run``: per-variant loads and stores around the step loop (a large step in
         parts: :mod:`blocks.core.compile.c_split`)."""
         nx = self.nx
-        plain = (not self.python_only and not self.externs
-                 and self.ports == _Ports({}, [], "(double)k * H", None))
-        if self.spec.batch and plain and c_split.vector_libm():
-            return c_split.lane_kernel(
-                [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
-                self.em.lines, (nx, nd, nl), len(self.g.lane_consts), True, self.em.hoisted)
-        if len(self.em.lines) > c_split.SPLIT_LINES and plain:
-            return c_split.split_function(
-                [PRELUDE, "#include <stdlib.h>", RUN_TYPES], _ARGS, literal(self.spec.dt),
-                self.em.lines, (nx, nd, nl), len(self.g.lane_consts), self.em.hoisted)
+        head, sizes = [PRELUDE, "#include <stdlib.h>", RUN_TYPES], (nx, nd, nl)
+        if self.kernel:
+            return c_split.lane_kernel(head, _ARGS, literal(self.spec.dt), self.em.lines, sizes,
+                                       len(self.g.lane_consts), True, self.em.hoisted,
+                                       n_tables=len(self.g.tables))
+        if len(self.em.lines) > c_split.SPLIT_LINES and self.plain:
+            return c_split.split_function(head, _ARGS, literal(self.spec.dt), self.em.lines,
+                                          sizes, len(self.g.lane_consts), self.em.hoisted)
         L = [PRELUDE, RUN_TYPES + "int64_t dv_run(int64_t k0, int64_t k1, const dv_args *a)\n{",
              "  " + _ARGS,
              f"  const double H = {literal(self.spec.dt)};",
@@ -485,16 +481,14 @@ class _CLoopWriter:
              "(void)rows; (void)LOG; (void)U; (void)Y; (void)P; (void)EXF; (void)EXC;",
              *self.em.hoisted,
              "  for (int64_t lane = 0; lane < lanes; lane++) {"]
-        L += [f"    double x{n} = X[lane * {nx} + {n}];" for n in range(nx)]
-        L += [f"    double d{i} = D[lane * {nd} + {i}];" for i in range(nd)]
-        L += [f"    double L{i} = Lh[lane * {nl} + {i}];" for i in range(nl)]
+        L += [f"    double {v}{i} = {a}[lane * {m} + {i}];"
+              for v, a, m in (("x", "X", nx), ("d", "D", nd), ("L", "Lh", nl)) for i in range(m)]
         L += [f"    const double c{c} = LC[{c} * lanes + lane];"
               for c in range(len(self.g.lane_consts))]
         L += ["    int64_t k;", "    for (k = k0; k < k1; k++) {"]
         L += self.em.lines
         L.append("    }")
-        L += [f"    X[lane * {nx} + {n}] = x{n};" for n in range(nx)]
-        L += [f"    D[lane * {nd} + {i}] = d{i};" for i in range(nd)]
-        L += [f"    Lh[lane * {nl} + {i}] = L{i};" for i in range(nl)]
+        L += [f"    {a}[lane * {m} + {i}] = {v}{i};"
+              for v, a, m in (("x", "X", nx), ("d", "D", nd), ("L", "Lh", nl)) for i in range(m)]
         L += ["  }", "  return -1;", "}"]
         return "\n".join(L) + "\n"
