@@ -2,8 +2,10 @@ name: anfsmc_sine_paper
 description: >
   ANFSMC, the paper's sinusoid z_d = 2 sin(pi t) AS PRINTED (Fig. 6). It asks for up to 2
   pi = 6.28 m/s of depth rate, 4.2x the |z'| <= u0 = 1.5 m/s the vehicle can do: it is
-  infeasible and `divesim check` warns. Initial state = initial desired state. Stern plane
-  limited to +-25 deg. The pair anfsmc_sine_paper.yaml / fsmc_sine_paper.yaml differ only
+  infeasible and `divesim check` warns. It starts level at the surface (z = theta = q =
+  0): the paper's "initial state = initial desired state" does not exist here, since z_d'(0)
+  = 2 pi m/s exceeds u0 and no desired pitch -asin(z_d'/u0) exists. Stern plane limited to
+  +-25 deg. The pair anfsmc_sine_paper.yaml / fsmc_sine_paper.yaml differ only
   in this text and the ctrl block; `divesim compare` runs both.
 blocks:
   ref:   {type: sine, amplitude: 2.0, frequency: 0.5}     # 2 sin(pi t)

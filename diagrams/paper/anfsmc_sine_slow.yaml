@@ -3,9 +3,11 @@
 name: anfsmc_sine_slow
 description: >
   ANFSMC, feasible sinusoid z_d = 2 sin(0.1 pi t) (peak rate 0.63 m/s < u0), the trackable
-  variant of Fig. 6. Initial state = initial desired state. Stern plane limited to +-25
-  deg. The pair anfsmc_sine_slow.yaml / fsmc_sine_slow.yaml differ only in this text and
-  the ctrl block; `divesim compare` runs both.
+  variant of Fig. 6. It starts level (z = theta = q = 0), as this reproduction's Table 2
+  was measured; the shipped diagrams/*_sine_slow.yaml start in the desired state (theta0 =
+  -asin(0.2 pi/1.5)), the paper's initial condition. Stern plane limited to +-25 deg. The
+  pair anfsmc_sine_slow.yaml / fsmc_sine_slow.yaml differ only in this text and the ctrl
+  block; `divesim compare` runs both.
 blocks:
   ref:   {type: sine, amplitude: 2.0, frequency: 0.05}    # 2 sin(0.1 pi t)
   ctrl:  {type: anfsmc, preset: paper, period: 0.01}
