@@ -348,6 +348,31 @@ def test_auv_scenarios_with_corners_and_per_scenario_constants(repo, tmp_path, c
     assert "--set ctrl.Kp=" in out
 
 
+
+def test_the_documented_auv_example_runs_on_the_shipped_diagrams(repo, tmp_path, cli):
+    """docs/optimize.md's AUV command as written, cut to its first population: it runs on
+    the shipped diagrams (its box holds the tuned preset), and its evaluation 0 is the
+    preset with the cost the guide quotes (7.898)."""
+    import re
+    import shlex
+    text = (repo / "docs" / "optimize.md").read_text()
+    block = next(b for b in re.findall(r"^```sh\n(.*?)^```", text, re.S | re.M)
+                 if "anfsmc_sine_slow.yaml" in b)
+    argv = shlex.split(block.replace("\\\n", " "))
+    assert argv[:2] == ["divesim", "optimize"]
+    argv = [str(repo / a) if a.endswith(".yaml") else a for a in argv[1:]]
+    argv[argv.index("--out") + 1] = str(tmp_path / "auv")
+    code, out, err = cli(*argv, "--popsize", "1", "--maxiter", "1", "--no-polish",
+                         "--max-evals", "5", "--scheduler", "none", "--no-progress",
+                         "--no-plot")
+    assert code == 0, err
+    rows = history(tmp_path / "auv").splitlines()
+    head, first = rows[0].split(","), rows[1].split(",")
+    assert len(rows) - 1 == 5
+    assert float(first[head.index("ctrl.Kp")]) == pytest.approx(74.574)
+    assert float(first[head.index("cost")]) == pytest.approx(7.898, abs=6e-4)
+
+
 # ---------------------------------------------------------------- errors (exit 2)
 @pytest.mark.parametrize("args, expect", [
     (["--param", "ctl.k=0:3"], ["no block named 'ctl'", "did you mean 'ctrl'"]),
