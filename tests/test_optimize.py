@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import json
 import math
+import re
+import shlex
 from pathlib import Path
 
 import numpy as np
@@ -353,8 +355,6 @@ def test_the_documented_auv_example_runs_on_the_shipped_diagrams(repo, tmp_path,
     """docs/optimize.md's AUV command as written, cut to its first population: it runs on
     the shipped diagrams (its box holds the tuned preset), and its evaluation 0 is the
     preset with the cost the guide quotes (7.898)."""
-    import re
-    import shlex
     text = (repo / "docs" / "optimize.md").read_text()
     block = next(b for b in re.findall(r"^```sh\n(.*?)^```", text, re.S | re.M)
                  if "anfsmc_sine_slow.yaml" in b)
