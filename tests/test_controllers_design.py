@@ -243,8 +243,8 @@ def test_ablation_command_switches_one_part_off_per_row(cli):
     assert [r[1] for r in rows] == [v[0] for v in __import__(
         "blocks.app.ablation_command", fromlist=["VARIANTS"]).VARIANTS]
     rms = {r[1]: float(r[-1].strip(" |")) for r in rows}
-    # the network helps on the moving reference (measured 0.0031 m with it, 0.0053 m
-    # without; the tuned surface and reaching gain do most of the tracking)
+    # the network helps on the moving reference (measured 0.00045 m with it, 0.0023 m
+    # without, docs/reproduction.md "Ablation")
     assert rms["network off"] > 1.5 * rms["ANFSMC as shipped (network on, surface fixed)"]
     code, _, err = cli("ablation", "--scenarios", "dive_9m")
     assert code == 2 and "dive_9m" in err
