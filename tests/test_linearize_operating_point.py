@@ -213,3 +213,32 @@ def test_loop_cut_by_a_unit_delay_gets_no_margins(cli):
     code, out, err = cli("linearize", path)
     assert code == 0, err
     assert "no margins for the loop opened at plant.delta: auto.hold" in out
+
+
+def test_a_continuation_that_stalls_on_a_saturated_input_is_lost_at_once(repo):
+    """From rest, the 5 m dive's stern plane saturates at the first source step: the
+    continuation's Newton steps stall on that flat spot, and trim_diagram says where
+    (without scipy's slower search at each of the 20 steps); from a coarse run's end the
+    trim is the set point at level trim (z = z_d = 5, theta = q = 0)."""
+    import subprocess
+    import sys
+    code = (
+        "import sys\n"
+        "from blocks import load\n"
+        "from blocks.core.errors import UserError\n"
+        "from blocks.core.analysis import linearization as lin, stability\n"
+        f"df = load({str(repo / 'diagrams' / 'anfsmc_dive_5m.yaml')!r})\n"
+        "d = df.diagram\n"
+        "try:\n"
+        "    lin.trim_diagram(d, 30.0, continuation=stability.CONTINUATION)\n"
+        "except UserError as exc:\n"
+        "    print(exc)\n"
+        "print('scipy.optimize' in sys.modules)\n"
+        "trim = lin.trim_diagram(d, 30.0, guess=stability.settled_state(d, 30.0, 0.001))\n"
+        "print(trim['plant.z'], trim['plant.theta'], trim['plant.q'])\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=repo, check=True).stdout.splitlines()
+    assert "no trim of diagram" in out[0] and "at source scale 0.05" in out[0]
+    assert out[1] == "False"
+    z, theta, q = map(float, out[2].split())
+    assert z == pytest.approx(5.0, abs=1e-9) and abs(theta) < 1e-12 and abs(q) < 1e-12

@@ -212,6 +212,10 @@ def diagram_function(diagram: Diagram, inject: Sequence[str] = (), open_at: str 
     return f, sched
 
 
+#: Largest |derivative| a trim may leave.
+TRIM_TOL = 1e-8
+
+
 def trim_diagram(diagram: Diagram, t: float = 0.0, fixed: dict[str, float] | None = None,
                  guess: Sequence[float] | None = None, continuation: int = 0):
     """Continuous states where the diagram's derivatives vanish (at time ``t``).
@@ -246,19 +250,23 @@ def trim_diagram(diagram: Diagram, t: float = 0.0, fixed: dict[str, float] | Non
 
     z = x0[free]
     for lam in (np.linspace(0.0, 1.0, continuation + 1) if continuation else [1.0]):
-        z = _root(residual, z, lam)
+        # a continuation follows its path by Newton steps only: where they stall (a
+        # saturated input is a flat spot) the path is lost, said at once
+        z = _root(residual, z, lam, fallback=not continuation)
+        res = float(np.max(np.abs(residual(z, lam)))) if names else 0.0
+        if res > TRIM_TOL:
+            at = f" at source scale {lam:.3g}" if continuation else ""
+            raise UserError(f"no trim of diagram '{diagram.name}'{at} (residual {res:.3g})")
     x = x0.copy()
     x[free] = z
-    res = float(np.max(np.abs(residual(z)))) if names else 0.0
-    if res > 1e-8:
-        raise UserError(f"no trim of diagram '{diagram.name}' (residual {res:.3g})")
     return dict(zip(names, x))
 
 
-def _root(residual, z0: np.ndarray, lam: float) -> np.ndarray:
+def _root(residual, z0: np.ndarray, lam: float, fallback: bool = True) -> np.ndarray:
     """A zero of ``residual(z, lam)`` near ``z0``: damped Newton steps on a forward-difference
     Jacobian while they converge (no scipy import: a first run's checks start faster),
-    else scipy's ``least_squares`` from ``z0`` as before."""
+    else scipy's ``least_squares`` from ``z0`` (with ``fallback``; without it, the last
+    Newton iterate)."""
     z = np.array(z0, dtype=float)
     r = np.asarray(residual(z, lam), dtype=float)
     for _ in range(60):
@@ -282,6 +290,8 @@ def _root(residual, z0: np.ndarray, lam: float) -> np.ndarray:
         else:
             break
         z, r = zn, rn
+    if not fallback:
+        return z
     from scipy import optimize  # 0.2-0.5 s to import: only when Newton does not converge
     return optimize.least_squares(residual, z0, xtol=1e-15, ftol=1e-15, gtol=1e-15,
                                   args=(lam,)).x
