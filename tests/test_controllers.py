@@ -64,6 +64,40 @@ def test_sliding_dynamics_stable_for_our_convention_unstable_for_papers(cls):
     assert np.allclose(order(zeros), order(ours), atol=1e-8)
 
 
+@pytest.mark.parametrize("cls", [ANFSMC, FSMC])
+@pytest.mark.parametrize("k_int", [5.0, 15.0, 250.0, 300.0, 2000.0])
+def test_the_surface_integral_is_in_the_sliding_dynamics(cls, k_int):
+    """With K_int the sliding dynamics are third order: python-control's zeros of the
+    plant with xi' = z appended equal check's, and they are stable exactly when the
+    Routh condition of Kd s^3 + Ki s^2 + u0 Kp s + u0 K_int holds (Ki Kp > Kd K_int)."""
+    from blocks.auv.checks import sliding_zeros
+    from blocks.auv.plant import AUVPlant
+    s = cls("c", K_int=k_int).sliding_surface()
+    assert s["c_xi"] == k_int
+    A, B = linear_plant()
+    A4 = np.zeros((4, 4))
+    A4[:3, :3], A4[3, 0] = A, 1.0
+    ref = control.zeros(control.ss(A4, np.vstack([B, [[0.0]]]),
+                                   [[s["c_z"], s["c_theta"], s["c_q"], s["c_xi"]]], 0.0))
+    ours = sliding_zeros(AUVPlant("p", coefficients="printed"), s["c_z"], s["c_theta"],
+                         s["c_q"], s["c_xi"])
+    assert np.allclose(np.sort_complex(np.round(ref, 8)), np.sort_complex(np.round(ours, 8)),
+                       atol=1e-6)
+    routh = s["Ki"] * s["Kp"] > s["Kd"] * k_int
+    assert bool(np.all(ours.real < 0)) == routh
+    assert cls("c", K_int=0.0).sliding_surface()["c_xi"] == 0.0
+
+
+def test_check_names_an_integral_that_destabilises_the_surface(repo, cli):
+    path = repo / "diagrams" / "anfsmc_dive_5m.yaml"
+    code, out, err = cli("check", path, "--set", "ctrl.K_int=300")
+    text = out + err
+    assert code == 0 and "UNSTABLE with the surface's integral" in text
+    assert "lower K_int below 270.9" in text  # Ki Kp / Kd = 48.050 * 74.574 / 13.228
+    code, out, err = cli("check", path, "--set", "ctrl.K_int=250")
+    assert "UNSTABLE" not in out + err
+
+
 @settings(max_examples=50, deadline=None)
 @given(kp=st.floats(0.01, 10), ki=st.floats(0.01, 10), kd=st.floats(0.01, 10))
 def test_any_positive_gains_give_a_stable_surface(kp, ki, kd):

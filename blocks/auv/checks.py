@@ -31,13 +31,20 @@ def _driver_of(df, block_name: str, port: str):
     return None
 
 
-def sliding_zeros(plant: AUVPlant, c_z: float, c_theta: float, c_q: float) -> np.ndarray:
-    """Poles of the sliding dynamics on S = c_z (z - z_d) + c_theta theta + c_q q = 0:
-    the transmission zeros from delta to S of the plant linearised at rest (numpy,
-    sorted by real part; python-control agrees, tested)."""
+def sliding_zeros(plant: AUVPlant, c_z: float, c_theta: float, c_q: float,
+                  c_xi: float = 0.0) -> np.ndarray:
+    """Poles of the sliding dynamics on S = c_z (z - z_d) + c_theta theta + c_q q
+    + c_xi xi = 0 (xi' = z - z_d, the surface's integral): the transmission zeros from
+    delta to S of the plant linearised at rest, with xi appended as a state when
+    c_xi != 0 (numpy, sorted by real part; python-control agrees, tested)."""
     from ..core.analysis import linearization as lin, siso
     A, B, _, _ = lin.block_jacobian(plant, (0.0, 0.0, 0.0), (0.0, 0.0))
-    return siso.zeros(siso.ss(A, B[:, :1], [[c_z, c_theta, c_q]], 0.0))
+    B, C = B[:, :1], [[c_z, c_theta, c_q]]
+    if c_xi:
+        n = A.shape[0]
+        A = np.block([[A, np.zeros((n, 1))], [np.eye(1, n), np.zeros((1, 1))]])  # xi' = z
+        B, C = np.vstack([B, [[0.0]]]), [[c_z, c_theta, c_q, c_xi]]
+    return siso.zeros(siso.ss(A, B, C, 0.0))
 
 
 def check_sliding(df, report) -> None:
@@ -49,10 +56,20 @@ def check_sliding(df, report) -> None:
             continue
         s = surface()
         plant = plants[0]
-        zeros = sliding_zeros(plant, s["c_z"], s["c_theta"], s["c_q"])
+        c_xi = s.get("c_xi", 0.0)
+        zeros = sliding_zeros(plant, s["c_z"], s["c_theta"], s["c_q"], c_xi)
         fix = ("set its parameter surface: stable" if "surface" in blk.params else
                "flip the sign of the depth term (z_d - z) or of the attitude terms")
-        if np.any(zeros.real > 1e-9):
+        if np.any(zeros.real > 1e-9) and c_xi and np.all(
+                sliding_zeros(plant, s["c_z"], s["c_theta"], s["c_q"]).real <= 1e-9):
+            out.append(
+                f"block '{blk.name}': the sliding dynamics on S = 0 are UNSTABLE with the "
+                f"surface's integral (poles {', '.join(f'{z:.4g}' for z in zeros)}): with S = "
+                f"{s['c_z']:g}(z - z_d) + {s['c_theta']:g} theta + {s['c_q']:g} q + {c_xi:g} "
+                f"int(z - z_d) dt and z' = -u0 theta they are c_q s^3 + c_theta s^2 - c_z u0 s "
+                f"- c_xi u0, stable only if Ki Kp > Kd K_int: lower K_int below "
+                f"{abs(s['c_theta'] * s['c_z'] / s['c_q']):.4g} (or 0 for no integral)")
+        elif np.any(zeros.real > 1e-9):
             out.append(
                 f"block '{blk.name}': the sliding dynamics on S = 0 are UNSTABLE "
                 f"(poles {', '.join(f'{z:.4g}' for z in zeros)}); with S = "

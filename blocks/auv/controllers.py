@@ -319,11 +319,17 @@ class _SlidingBase(Block):
         switching term assumes (Table 1 pushes S to 0 only if B0 > 0). For
         anfsmc the gains are the initial ones; the adapted gains stay in their
         positive boxes (``gain_bounds``).
+
+        Near the set point the braking curve's slope is 1 (``c_z = Kp`` holds) and the
+        integral runs: ``c_xi = K_int`` is the coefficient of ``xi = int (z - z_d) dt``,
+        which makes the sliding dynamics ``c_q s^3 + c_theta s^2 - u0 c_z s - u0 c_xi``
+        (Hurwitz, with all gains positive, iff ``Ki Kp > Kd K_int``).
         """
         kp, ki, kd, sg = self.Kp, self.Ki, self.Kd, self._sigma
         return {"Kp": kp, "Ki": ki, "Kd": kd,
                 "convention": CONVENTION if sg < 0 else PAPER_CONVENTION,
-                "c_z": kp, "c_theta": sg * ki, "c_q": sg * kd, "b0_sign": 1.0}
+                "c_z": kp, "c_theta": sg * ki, "c_q": sg * kd,
+                "c_xi": float(self.K_int) if self._integral else 0.0, "b0_sign": 1.0}
 
     @property
     def _sigma(self) -> float:
