@@ -60,6 +60,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import re
 import statistics
 import sys
@@ -276,9 +277,19 @@ def traced_ops(df, lanes: int, values: dict) -> dict[str, float]:
     the transcendental calls are counted by function.
     """
     from blocks.core.compile import c_loop as cgen
-    sim = simulator(df, lanes, values, "c")
-    sim._initial(0, [0] * lanes)
-    gen = cgen.generate(sim.spec)
+    # the lane-by-lane source has the same operations as the lane kernel, written as
+    # one statement each in the step loop, which count_ops reads
+    old = os.environ.get("DIVESIM_SIMD_LIBM")
+    os.environ["DIVESIM_SIMD_LIBM"] = "0"
+    try:
+        sim = simulator(df, lanes, values, "c")
+        sim._initial(0, [0] * lanes)
+        gen = cgen.generate(sim.spec)
+    finally:
+        if old is None:
+            os.environ.pop("DIVESIM_SIMD_LIBM")
+        else:
+            os.environ["DIVESIM_SIMD_LIBM"] = old
     return count_ops(gen.source)
 
 
