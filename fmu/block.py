@@ -559,15 +559,13 @@ class FmuBlock(Block):
 
     def _step_done(self, inst, t, lane: int) -> None:
         """At a step boundary: completedIntegratorStep, then a due time or step event."""
-        where = self._where if len(self._hot) == 1 else f"{self._where}, variant {lane}"
+        one = None if len(self._hot) == 1 else lane
         done = inst.completed_step()
         if done is None:
-            raise self._step_error(t, "completedIntegratorStep",
-                                   None if len(self._hot) == 1 else lane)
+            raise self._step_error(t, "completedIntegratorStep", one)
         enter, stop = done
         if stop:
-            raise SimulationError(f"{where}: the FMU asked to terminate the simulation at "
-                                  f"t = {t:.6g} s{self._log.take()}")
+            raise self._event_error(t, "stop", one)
         t_next = self._next_event[lane]
         due = t_next is not None and t >= t_next - 1e-9 * self._dt
         if not (enter or due):
@@ -575,18 +573,26 @@ class FmuBlock(Block):
         try:
             changed, stop, t_next = inst.event_update()
         except Exception:
-            raise self._step_error(t, "the event iteration",
-                                   None if len(self._hot) == 1 else lane) from None
+            raise self._step_error(t, "the event iteration", one) from None
         if stop:
-            raise SimulationError(f"{where}: the FMU asked to terminate the simulation at "
-                                  f"an event at t = {t:.6g} s{self._log.take()}")
+            raise self._event_error(t, "stop at an event", one)
         if changed:
-            raise SimulationError(
+            raise self._event_error(t, "states changed", one)
+        self._next_event[lane] = t_next
+        self._at = None  # the event may have changed what the FMU computes
+
+    def _event_error(self, t, kind: str, lane=None) -> SimulationError:
+        """A fixed-step run's stop at a step boundary: the FMU asked to terminate ("stop",
+        "stop at an event") or an event changed its continuous states ("states changed")."""
+        where = self._where if lane is None else f"{self._where}, variant {lane}"
+        if kind == "states changed":
+            return SimulationError(
                 f"{where}: at an event at t = {t:.6g} s the FMU changed the values of its "
                 "continuous states, which the diagram's solver owns; the fmu block cannot "
                 "apply that in Model Exchange (use interface: co-simulation)")
-        self._next_event[lane] = t_next
-        self._at = None  # the event may have changed what the FMU computes
+        at = "an event at " if kind == "stop at an event" else ""
+        return SimulationError(f"{where}: the FMU asked to terminate the simulation at "
+                               f"{at}t = {t:.6g} s{self._log.take()}")
 
     def c_extern(self):
         """C backend: the Co-Simulation step as C called from the generated loop

@@ -30,180 +30,14 @@ is an error naming ``DIVESIM_FMU_C=0``.
 from __future__ import annotations
 
 import ctypes
+import math
 import os
+from pathlib import Path
 
 __all__ = ["SOURCE", "cs_extern"]
 
-SOURCE = r"""/* divesim: an FMU's Co-Simulation step driven from the C backend's loop */
-#include <stdint.h>
-#include <stddef.h>
-#include <stdbool.h>
-
-typedef int (*set2_t)(void *, const uint32_t *, size_t, const double *);
-typedef int (*get2_t)(void *, const uint32_t *, size_t, double *);
-typedef int (*step2_t)(void *, double, double, int);
-typedef int (*set3_t)(void *, const uint32_t *, size_t, const double *, size_t);
-typedef int (*get3_t)(void *, const uint32_t *, size_t, double *, size_t);
-typedef int (*step3_t)(void *, double, double, bool, bool *, bool *, bool *, double *);
-typedef void (*any_t)(void);
-
-typedef struct {
-  int64_t v3, n_in, n_out;
-  any_t set, get, step;
-  void *const *comp;                 /* one instance per variant */
-  const uint32_t *vr_in, *vr_out;
-  double h;
-  double *u_last;                    /* n_in per variant: the inputs last set */
-  int64_t *fresh;                    /* per variant: set the inputs at the next step */
-  int64_t bad_lane, bad_what, bad_status;  /* what: 1 set, 2 doStep, 3 terminate, 4 get */
-  double bad_t;
-  const double *u_py; double *y_py;  /* the inputs and outputs of dv_fmu_cs_py */
-} dv_fmu_cs;
-
-static int dv_fail(dv_fmu_cs *c, int64_t lane, int64_t what, int status, double t) {
-  c->bad_lane = lane; c->bad_what = what; c->bad_status = status; c->bad_t = t;
-  c->fresh[lane] = 1;
-  return 1;
-}
-
-int dv_fmu_cs_update(void *ctx, int64_t lane, double t, const double *x, const double *u,
-                     double *y) {
-  dv_fmu_cs *c = (dv_fmu_cs *)ctx;
-  (void)x;
-  void *comp = c->comp[lane];
-  const size_t ni = (size_t)c->n_in, no = (size_t)c->n_out;
-  int s;
-  if (ni) {
-    double *last = c->u_last + (size_t)lane * ni;
-    int changed = c->fresh[lane] != 0;
-    for (size_t i = 0; i < ni && !changed; i++) changed = u[i] != last[i];
-    if (changed) {
-      s = c->v3 ? ((set3_t)c->set)(comp, c->vr_in, ni, u, ni)
-                : ((set2_t)c->set)(comp, c->vr_in, ni, u);
-      if (s > 1) return dv_fail(c, lane, 1, s, t);
-      for (size_t i = 0; i < ni; i++) last[i] = u[i];
-      c->fresh[lane] = 0;
-    }
-  }
-  if (c->v3) {
-    bool event = false, stop = false, early = false;
-    double reached = t;
-    s = ((step3_t)c->step)(comp, t, c->h, true, &event, &stop, &early, &reached);
-    if (s > 1) return dv_fail(c, lane, 2, s, t);
-    if (stop) return dv_fail(c, lane, 3, s, t);
-    s = ((get3_t)c->get)(comp, c->vr_out, no, y, no);
-  } else {
-    s = ((step2_t)c->step)(comp, t, c->h, 1);
-    if (s > 1) return dv_fail(c, lane, 2, s, t);
-    s = ((get2_t)c->get)(comp, c->vr_out, no, y);
-  }
-  if (s > 1) return dv_fail(c, lane, 4, s, t);
-  return 0;
-}
-
-/* ------------------------------------------------------------ Model Exchange */
-typedef int (*time_t2)(void *, double);
-typedef int (*states_t)(void *, const double *, size_t);
-typedef int (*deriv_t)(void *, double *, size_t);
-typedef int (*done2_t)(void *, int, int *, int *);
-typedef int (*done3_t)(void *, bool, bool *, bool *);
-
-typedef struct {
-  int64_t v3, n_in, n_out, n_x, n_stages;
-  any_t set, get, set_time, set_x, get_dx, done;
-  void *const *comp;
-  const uint32_t *vr_in, *vr_out;
-  double *last;                      /* per variant: t, x[n_x], u[n_in] last set */
-  int64_t *fresh;                    /* per variant: 1 time and states, 2 inputs not set yet */
-  int64_t *calls;                    /* per variant: derivative calls since the last step */
-  int64_t bad_lane, bad_what, bad_status;  /* what: 1 set inputs, 4 get outputs, 5 setTime, */
-  double bad_t;                      /* 6 setContinuousStates, 7 derivatives, 8 completed, */
-} dv_fmu_me;                         /* 9 terminate, 10 a step event */
-
-static int dv_me_fail(dv_fmu_me *c, int64_t lane, int64_t what, int status, double t) {
-  c->bad_lane = lane; c->bad_what = what; c->bad_status = status; c->bad_t = t;
-  c->fresh[lane] = 3;
-  return 1;
-}
-
-/* time, states and inputs (u NULL: not known here) into the FMU, each only if it changed */
-static int dv_me_set(dv_fmu_me *c, int64_t lane, double t, const double *x, const double *u) {
-  void *comp = c->comp[lane];
-  const size_t nx = (size_t)c->n_x, ni = (size_t)c->n_in;
-  double *last = c->last + (size_t)lane * (1 + nx + ni);
-  const int64_t fresh = c->fresh[lane];
-  int s, changed;
-  if ((fresh & 1) || t != last[0]) {
-    s = ((time_t2)c->set_time)(comp, t);
-    if (s > 1) return dv_me_fail(c, lane, 5, s, t);
-    last[0] = t;
-  }
-  changed = (fresh & 1) != 0;
-  for (size_t i = 0; i < nx && !changed; i++) changed = x[i] != last[1 + i];
-  if (changed) {
-    s = ((states_t)c->set_x)(comp, x, nx);
-    if (s > 1) return dv_me_fail(c, lane, 6, s, t);
-    for (size_t i = 0; i < nx; i++) last[1 + i] = x[i];
-  }
-  c->fresh[lane] = fresh & 2;
-  if (u && ni) {
-    changed = (fresh & 2) != 0;
-    for (size_t i = 0; i < ni && !changed; i++) changed = u[i] != last[1 + nx + i];
-    if (changed) {
-      s = c->v3 ? ((set3_t)c->set)(comp, c->vr_in, ni, u, ni)
-                : ((set2_t)c->set)(comp, c->vr_in, ni, u);
-      if (s > 1) return dv_me_fail(c, lane, 1, s, t);
-      for (size_t i = 0; i < ni; i++) last[1 + nx + i] = u[i];
-    }
-    c->fresh[lane] = 0;
-  }
-  return 0;
-}
-
-int dv_fmu_me_output(void *ctx, int64_t lane, double t, const double *x, const double *u,
-                     double *y) {
-  dv_fmu_me *c = (dv_fmu_me *)ctx;
-  void *comp = c->comp[lane];
-  const size_t no = (size_t)c->n_out;
-  int s;
-  if (dv_me_set(c, lane, t, x, u)) return 1;
-  if (c->calls[lane] >= c->n_stages) {  /* the first output after the last stage: a step */
-    c->calls[lane] = 0;
-    int enter, stop;
-    if (c->v3) {
-      bool e = false, st = false;
-      s = ((done3_t)c->done)(comp, true, &e, &st);
-      enter = e; stop = st;
-    } else {
-      enter = 0; stop = 0;
-      s = ((done2_t)c->done)(comp, 1, &enter, &stop);
-    }
-    if (s > 1) return dv_me_fail(c, lane, 8, s, t);
-    if (stop) return dv_me_fail(c, lane, 9, s, t);
-    if (enter) return dv_me_fail(c, lane, 10, s, t);
-  }
-  s = c->v3 ? ((get3_t)c->get)(comp, c->vr_out, no, y, no)
-            : ((get2_t)c->get)(comp, c->vr_out, no, y);
-  if (s > 1) return dv_me_fail(c, lane, 4, s, t);
-  return 0;
-}
-
-int dv_fmu_me_derivatives(void *ctx, int64_t lane, double t, const double *x, const double *u,
-                          double *dx) {
-  dv_fmu_me *c = (dv_fmu_me *)ctx;
-  if (dv_me_set(c, lane, t, x, u)) return 1;
-  c->calls[lane]++;
-  const int s = ((deriv_t)c->get_dx)(c->comp[lane], dx, (size_t)c->n_x);
-  if (s > 1) return dv_me_fail(c, lane, 7, s, t);
-  return 0;
-}
-
-/* the Python backend's single run: inputs and outputs in the context's buffers */
-int dv_fmu_cs_py(void *ctx, double t) {
-  dv_fmu_cs *c = (dv_fmu_cs *)ctx;
-  return dv_fmu_cs_update(ctx, 0, t, (const double *)0, c->u_py, c->y_py);
-}
-"""
+#: The C functions (fmu/c_driver.c), compiled once per machine into divesim's C cache.
+SOURCE = (Path(__file__).resolve().parent / "c_driver.c").read_text()
 
 
 _LIB: list = []
@@ -225,8 +59,9 @@ class _MeContext(ctypes.Structure):
     """``dv_fmu_me`` of :data:`SOURCE`."""
     _fields_ = [(n, ctypes.c_int64) for n in ("v3", "n_in", "n_out", "n_x", "n_stages")] + [
         (n, ctypes.c_void_p) for n in ("set", "get", "set_time", "set_x", "get_dx", "done",
-                                       "comp", "vr_in", "vr_out", "last", "fresh", "calls")] + [
-        ("bad_lane", ctypes.c_int64), ("bad_what", ctypes.c_int64),
+                                       "enter", "update", "resume", "comp", "vr_in", "vr_out",
+                                       "last", "fresh", "calls", "next")] + [
+        ("due", ctypes.c_double), ("bad_lane", ctypes.c_int64), ("bad_what", ctypes.c_int64),
         ("bad_status", ctypes.c_int64), ("bad_t", ctypes.c_double)]
 
 
@@ -238,8 +73,6 @@ def _why_not(block) -> str | None:
         me = "a Model Exchange FMU with "
         if block._md.numberOfEventIndicators:
             return me + "state events: they are handled in Python"
-        if any(t is not None for t in block._next_event):
-            return me + "time events: they are handled in Python"
         if getattr(block, "_n_stages", None) is None:
             return me + "no solver given to initialize"
     for ch in block._in_channels + block._out_channels:
@@ -360,7 +193,8 @@ def _me_extern(block, lib):
     pre, kind = ("fmi3", "Float64") if v3 else ("fmi2", "Real")
     names = (f"Set{kind}", f"Get{kind}", "SetTime", "SetContinuousStates",
              "GetContinuousStateDerivatives" if v3 else "GetDerivatives",
-             "CompletedIntegratorStep")
+             "CompletedIntegratorStep", "EnterEventMode",
+             "UpdateDiscreteStates" if v3 else "NewDiscreteStates", "EnterContinuousTimeMode")
     address = [ctypes.cast(getattr(dll, pre + n), ctypes.c_void_p).value for n in names]
     comps = (ctypes.c_void_p * lanes)(*[inst.comp for inst in hot])
     vr_in = block._in_channels[0].vrs if n_in else (ctypes.c_uint32 * 1)()
@@ -368,36 +202,33 @@ def _me_extern(block, lib):
     last = (ctypes.c_double * (lanes * (1 + n_x + n_in)))()
     fresh = (ctypes.c_int64 * lanes)(*([3] * lanes))
     calls = (ctypes.c_int64 * lanes)()
+    # the time events the FMU announced at initialization (NAN: none), due as in Python
+    nxt = (ctypes.c_double * lanes)(*[math.nan if t is None else t for t in block._next_event])
     ctx = _MeContext(v3=int(v3), n_in=n_in, n_out=block._n_out, n_x=n_x,
                      n_stages=block._n_stages, comp=ctypes.addressof(comps),
                      vr_in=ctypes.addressof(vr_in), vr_out=ctypes.addressof(vr_out),
                      last=ctypes.addressof(last), fresh=ctypes.addressof(fresh),
-                     calls=ctypes.addressof(calls), bad_lane=-1)
-    for field, a in zip(("set", "get", "set_time", "set_x", "get_dx", "done"), address):
+                     calls=ctypes.addressof(calls), next=ctypes.addressof(nxt),
+                     due=1e-9 * block._dt, bad_lane=-1)
+    for field, a in zip(("set", "get", "set_time", "set_x", "get_dx", "done", "enter",
+                         "update", "resume"), address):
         setattr(ctx, field, a)
 
     def error():
         if ctx.bad_lane < 0:
             return None
-        from blocks.core.errors import SimulationError
         lane = None if lanes == 1 else int(ctx.bad_lane)
         t, what = ctx.bad_t, int(ctx.bad_what)
         ctx.bad_lane = -1
-        where = block._where if lane is None else f"{block._where}, variant {lane}"
-        if what == 9:
-            return SimulationError(f"{where}: the FMU asked to terminate the simulation at "
-                                   f"t = {t:.6g} s{block._log.take()}")
-        if what == 10:
-            return SimulationError(
-                f"{where}: at t = {t:.6g} s the FMU asked for an event "
-                "(completedIntegratorStep), which the C backend's Model Exchange calls do not "
-                "handle; set DIVESIM_FMU_C=0 to have the block called back in Python")
+        if what in (9, 12, 13):
+            return block._event_error(t, {9: "stop", 12: "stop at an event",
+                                          13: "states changed"}[what], lane)
         name = {1: f"{pre}Set{kind}", 4: f"{pre}Get{kind}", 5: "setTime",
                 6: "setContinuousStates", 7: "getDerivatives",
-                8: "completedIntegratorStep"}[what]
+                8: "completedIntegratorStep", 11: "the event iteration"}[what]
         return block._step_error(t, name, lane)
 
     fn = ctypes.cast(lib.dv_fmu_me_derivatives, ctypes.c_void_p).value
     out = ctypes.cast(lib.dv_fmu_me_output, ctypes.c_void_p).value
-    return CExtern(fn, ctypes.addressof(ctx), error, keep=(lib, ctx, comps, vr_in, last, fresh,
-                                                             calls), output=out)
+    return CExtern(fn, ctypes.addressof(ctx), error,
+                   keep=(lib, ctx, comps, vr_in, last, fresh, calls, nxt), output=out)

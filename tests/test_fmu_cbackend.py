@@ -209,7 +209,7 @@ def test_an_fmu_with_integer_and_boolean_ports_is_called_back(tmp_path_factory):
     for name in py.names:
         np.testing.assert_array_equal(c[name], py[name], err_msg=name)
 
-    # in Model Exchange its time events keep it in Python too
+    # and in Model Exchange (its time events alone would not keep it in Python)
     block = FmuBlock("f", path=str(fmu), interface="model-exchange", start_values=TYPE_STARTS)
     _, sim = run(types_diagram(block), "c", t_end=0.5, dt=0.01)
-    assert "time events" in sim.c_python_only["f"]
+    assert "only Real" in sim.c_python_only["f"]
