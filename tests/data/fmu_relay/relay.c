@@ -7,9 +7,10 @@
  * completedIntegratorStep it asks for an event once x >= hi while rising or
  * x <= lo while falling; at that event s flips (a relay: x is a triangle wave
  * between lo and hi) and `switches` counts it. Parameters: with reset = 1 an
- * event at hi also sets x = lo (valuesOfContinuousStatesChanged); with
- * tick > 0 the first event starts time events every tick s (counted in
- * `ticks`); with stop_after = n > 0 the n-th event asks to terminate.
+ * event at hi sets x = lo instead (valuesOfContinuousStatesChanged); with
+ * tick > 0 the first step event starts time events every tick s, with
+ * tick < 0 they run every -tick s from the start (counted in `ticks`); with
+ * stop_after = n > 0 the n-th step event asks to terminate.
  * Only the functions a host calls here are real; the others fail.
  */
 #include <stdbool.h>
@@ -59,18 +60,20 @@ static void completed(M *m, int *event) {
 
 /* one round of the event iteration: *changed (the state), *stop, *next (< 0: none) */
 static void update(M *m, int *changed, int *stop, double *next) {
+    const double tick = m->v[V_TICK], period = tick < 0 ? -tick : tick;
     *changed = 0; *stop = 0;
+    if (tick < 0 && m->next < 0) m->next = m->v[V_TIME] + period;
     if (m->pending) {
         m->pending = 0;
         if (m->v[V_S] > 0 && m->v[V_RESET] != 0) { m->v[V_X] = m->v[V_LO]; *changed = 1; }
         else m->v[V_S] = -m->v[V_S];
         m->v[V_SWITCHES] += 1;
-        if (m->v[V_TICK] > 0 && m->next < 0) m->next = m->v[V_TIME] + m->v[V_TICK];
+        if (tick > 0 && m->next < 0) m->next = m->v[V_TIME] + period;
         if (m->v[V_STOP] > 0 && m->v[V_SWITCHES] >= m->v[V_STOP]) *stop = 1;
     }
     if (m->next >= 0 && m->v[V_TIME] >= m->next - 1e-9) {
         m->v[V_TICKS] += 1;
-        m->next += m->v[V_TICK];
+        m->next += period;
     }
     *next = m->next;
 }
