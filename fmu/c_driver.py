@@ -12,20 +12,29 @@ it has them (:mod:`blocks.core.compile.c_extern`). For an FMU they are in
 * Model Exchange, ``dv_fmu_me_output`` and ``dv_fmu_me_derivatives``: set
   time, states and inputs where they changed, read the outputs or the
   derivatives, and call ``completedIntegratorStep`` at the first output
-  call after the solver's last stage, as ``FmuBlock`` does in Python.
+  call after the solver's last stage, as ``FmuBlock`` does in Python. If it
+  asks for an event, or the FMU's next time event is due, ``dv_me_event``
+  runs the event iteration as ``FmuBlock._step_done`` does:
+  ``enterEventMode``, ``newDiscreteStates`` (FMI 3.0:
+  ``updateDiscreteStates``) until settled, ``enterContinuousTimeMode``; it
+  keeps the next time event and sets time, states and inputs again at the
+  next call.
 
 Python keeps everything else: it loads the binary (fmpy), instantiates one
 instance per variant, sets the start values and initializes them in
 ``FmuBlock.initialize`` exactly as on the Python backend, then passes the
-instances' pointers and the C functions' addresses to the loop in a
-context structure; the block frees them as before. So the two backends
-call the FMU with the same values in the same order and give the same bits.
+instances' pointers, the C functions' addresses and the time events the
+FMU announced at initialization to the loop in a context structure; the
+block frees them as before. So the two backends call the FMU with the same
+values in the same order and give the same bits, and a failure (a status
+worse than warning, a request to terminate, an event that changes the
+continuous states, which a fixed-step run cannot hand to its solver on
+either backend) is the Python backend's error.
 
 Only FMUs whose ports are all Real (FMI 3.0: Float64) are driven from C,
-and in Model Exchange only those without time or state events; the others,
-and any FMU when ``DIVESIM_FMU_C=0``, are called back in Python (the C
-backend says so once). A step event asked for at ``completedIntegratorStep``
-is an error naming ``DIVESIM_FMU_C=0``.
+and in Model Exchange only those without state events (event indicators);
+the others, and any FMU when ``DIVESIM_FMU_C=0``, are called back in Python
+(the C backend says so once). The C source is ``fmu/c_driver.c``.
 """
 from __future__ import annotations
 
