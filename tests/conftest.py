@@ -126,6 +126,15 @@ int main(int argc, char **argv) {
 """
 
 
+@pytest.fixture(scope="module")
+def private_c_cache(tmp_path_factory):
+    """A module's own C cache folder (``DIVESIM_CACHE_DIR``), apart from the user's."""
+    mp = pytest.MonkeyPatch()
+    mp.setenv("DIVESIM_CACHE_DIR", str(tmp_path_factory.mktemp("ccache")))
+    yield
+    mp.undo()
+
+
 @pytest.fixture(scope="session")
 def c_host(tmp_path_factory):
     """Bare C hosts compiled with gcc (no Python at run time), by FMI version; see HOST_C."""

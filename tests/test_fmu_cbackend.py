@@ -24,12 +24,7 @@ REPO = Path(__file__).resolve().parents[1]
 FMU_DIVE = REPO / "diagrams" / "anfsmc_dive_5m_fmu.yaml"
 
 
-@pytest.fixture(autouse=True, scope="module")
-def cache(tmp_path_factory):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("DIVESIM_CACHE_DIR", str(tmp_path_factory.mktemp("ccache")))
-    yield
-    mp.undo()
+pytestmark = pytest.mark.usefixtures("private_c_cache")
 
 
 @pytest.fixture(scope="module")

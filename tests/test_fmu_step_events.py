@@ -29,12 +29,7 @@ RELAY = Path(__file__).parent / "data" / "fmu_relay"
 DT = 1.0 / 64
 
 
-@pytest.fixture(autouse=True, scope="module")
-def cache(tmp_path_factory):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("DIVESIM_CACHE_DIR", str(tmp_path_factory.mktemp("ccache")))
-    yield
-    mp.undo()
+pytestmark = pytest.mark.usefixtures("private_c_cache")
 
 
 @pytest.fixture(scope="module")

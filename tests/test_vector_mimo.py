@@ -23,12 +23,7 @@ from blocks.core.load.loader import load
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "mimo_state_feedback.yaml"
 
 
-@pytest.fixture(autouse=True, scope="module")
-def cache(tmp_path_factory):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("DIVESIM_CACHE_DIR", str(tmp_path_factory.mktemp("ccache")))
-    yield
-    mp.undo()
+pytestmark = pytest.mark.usefixtures("private_c_cache")
 
 
 def _reference(data, t):

@@ -13,12 +13,7 @@ from blocks.std.sources import Clock, Constant, Sine
 from blocks.std.vector import Demux, Mux, Selector
 
 
-@pytest.fixture(autouse=True, scope="module")
-def cache(tmp_path_factory):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("DIVESIM_CACHE_DIR", str(tmp_path_factory.mktemp("ccache")))
-    yield
-    mp.undo()
+pytestmark = pytest.mark.usefixtures("private_c_cache")
 
 
 def _diagram(blocks, wires):
