@@ -175,3 +175,12 @@ def test_a_value_given_then_taken_back_follows_setup_again():
     assert sim.diagram.blocks["ctrl"].Kp_max == 40.0
     ref, _ = _sim(DIVE, SHORT + ["ctrl.Kp=20"], "python")
     assert _equal(sim.run(seed=seed), ref.run(seed=seed))
+
+
+@pytest.mark.parametrize("key", ["k", "", "k..k", ".k"])
+def test_a_key_without_block_and_parameter_says_so(key):
+    sim, _ = _sim(SMALL, [], "python")
+    with pytest.raises(UserError, match="names no block parameter: write BLOCK.PARAM") as err:
+        sim.set_parameters({key: 1.0})
+    if key == "k":  # a block's name alone: its parameters are named
+        assert "block 'k' has parameters k" in str(err.value)

@@ -65,13 +65,19 @@ def _target(diagram, key: str, text: str) -> tuple[str, str]:
     """``(block name, parameter)`` of ``BLOCK.PARAM`` (a block inside a subsystem by its path)."""
     name, _, param = key.rpartition(".")
     loc = Loc.option(text)
+    if not name or not all(key.split(".")):
+        known = type(diagram.blocks[key]).params if key in diagram.blocks else {}
+        hint = (f"; block '{shorten(key)}' has parameters {shorten(', '.join(known))}"
+                if known else "")
+        raise UserError(f"'{shorten(key)}' names no block parameter: write BLOCK.PARAM "
+                        f"(in a subsystem SUB.BLOCK.PARAM){hint}", loc)
     if name.split(".")[0] in (PREFIX, "simulation", "outputs"):
         raise UserError(f"{shorten(key)} is not a block parameter: a Simulator changes block "
                         "parameters only; load the diagram again with it (--set) and build a "
                         "new Simulator", loc)
-    if not name or name not in diagram.blocks:
-        raise UserError(f"no block named '{shorten(name or key)}' in {diagram.name}"
-                        f"{did_you_mean(name or key, list(diagram.blocks))}", loc)
+    if name not in diagram.blocks:
+        raise UserError(f"no block named '{shorten(name)}' in {diagram.name}"
+                        f"{did_you_mean(name, list(diagram.blocks))}", loc)
     if param == "type":
         raise UserError(f"the type of block '{name}' cannot change in a Simulator: load the "
                         "diagram again with it (--set) and build a new Simulator", loc)
