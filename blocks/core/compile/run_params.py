@@ -21,13 +21,17 @@ import numpy as np
 
 from .trace import BoundTrace, Graph
 
-__all__ = ["tunable_attributes", "run_time_params", "values_of"]
+__all__ = ["is_tunable", "tunable_attributes", "run_time_params", "values_of"]
+
+
+def is_tunable(value) -> bool:
+    """A float (Python's or numpy's; not a bool, an int or an array): read from ``P``."""
+    return isinstance(value, (float, np.floating))
 
 
 def tunable_attributes(block) -> list[str]:
-    """The block's float attributes (not bools, ints or arrays), in definition order."""
-    return [k for k, v in vars(block).items()
-            if isinstance(v, (float, np.floating)) and not isinstance(v, bool)]
+    """The block's float attributes (:func:`is_tunable`), in definition order."""
+    return [k for k, v in vars(block).items() if is_tunable(v)]
 
 
 def _traces_with_symbols(block, attrs: list[str], lanes) -> bool:

@@ -235,8 +235,7 @@ class Prepared:
                 if k in built:
                     continue
                 if (b, k) in run_time:
-                    items.append((b, k, isinstance(v, (float, np.floating))
-                                  and not isinstance(v, bool)))
+                    items.append((b, k, cparams.is_tunable(v)))
                 elif (b, k) in refreshed:
                     items.append((b, k, np.shape(v)))
                 elif v is None or isinstance(v, (bool, int, float, str)):

@@ -30,6 +30,7 @@ from typing import Any, Iterable, Mapping
 
 import numpy as np
 
+from ..compile.run_params import is_tunable
 from ..errors import DiagramError, Loc, ParamError, UserError, did_you_mean, shorten
 from ..model.arithmetic import ExpressionError
 from ..model.block import StateDeclaration
@@ -146,10 +147,6 @@ def _short(v) -> str:
 
 
 # ---------------------------------------------------------------- comparing blocks
-def _is_float(v) -> bool:
-    return isinstance(v, (float, np.floating)) and not isinstance(v, bool)
-
-
 def same_value(a, b, _seen=None, _depth=0) -> bool:
     """Whether ``a`` and ``b`` are equal as data, bit for bit (floats by their bits: 0.0
     is not -0.0), objects attribute by attribute; functions equal only if they are the
@@ -213,7 +210,7 @@ def _floats_only(before, after) -> list[str] | None:
     for k in a:
         if k in _RECORDS or k in derived or same_value(a[k], b[k]):
             continue
-        if _is_float(a[k]) and _is_float(b[k]) or _initial_only(a[k], b[k]):
+        if is_tunable(a[k]) and is_tunable(b[k]) or _initial_only(a[k], b[k]):
             changed.append(k)
         else:
             return None
