@@ -15,6 +15,7 @@ import time
 import numpy as np
 
 from ..compile import c_extern, c_loop as cgen, interp_buckets, run_params as cparams
+from .parameter_updates import expression_methods
 
 __all__ = ["CHUNK", "CALLBACK", "RunArgs", "CRun", "Prepared"]
 
@@ -227,10 +228,8 @@ class Prepared:
                               len(blk.discrete.initial if blk.is_discrete
                                   else blk.continuous.names)))
                 continue
-            # the methods bind_ops builds from a block's expressions: the trace reads the
-            # expressions (and a callback looks its method up when called)
-            built = ({"output"} if blk.output_expr else set()) | \
-                ({"derivatives"} if blk.derivative_expr else set())
+            # the trace reads the expressions (and a callback looks its method up when called)
+            built = expression_methods(blk)
             for k, v in vars(blk).items():
                 if k in built:
                     continue

@@ -36,7 +36,7 @@ from ..model.arithmetic import ExpressionError
 from ..model.block import StateDeclaration
 from ..model.parameters import PREFIX, resolve
 
-__all__ = ["set_parameters", "same_value", "StructureChange"]
+__all__ = ["set_parameters", "same_value", "StructureChange", "expression_methods"]
 
 _MAX_DEPTH = 12  # nesting of objects compared attribute by attribute
 _RECORDS = ("param_values", "given_values")  # what a block was built from, not computed with
@@ -205,7 +205,7 @@ def _floats_only(before, after) -> list[str] | None:
     a, b = vars(before), vars(after)
     if list(a) != list(b):
         return None
-    derived = _expression_methods(before)
+    derived = expression_methods(before)
     changed = []
     for k in a:
         if k in _RECORDS or k in derived or same_value(a[k], b[k]):
@@ -224,7 +224,7 @@ def _initial_only(a, b) -> bool:
             and a.names == b.names and a.period == b.period and len(a.initial) == len(b.initial))
 
 
-def _expression_methods(block) -> set[str]:
+def expression_methods(block) -> set[str]:
     """The methods ``bind_ops`` builds from the block's expressions (built again)."""
     return ({"output"} if block.output_expr else set()) | \
         ({"derivatives"} if block.derivative_expr else set())
@@ -277,7 +277,7 @@ def _apply(sim, plan) -> dict[str, list[str]]:
             for k in _RECORDS:  # the same dicts: the C check keeps them
                 getattr(old, k).clear()
                 getattr(old, k).update(getattr(new, k))
-            if _expression_methods(old):
+            if expression_methods(old):
                 old.bind_ops(old.ops)  # their methods hold the values as constants
             _TWINS[old] = new  # never run: what ``old`` is built from its values now
             done["in_place"].append(old.name)
