@@ -120,3 +120,10 @@ def test_inputs_computed_after_the_outputs_fall_back_to_the_callback():
     (py, c), sim = both(diagram(Lag("lag", echo=True), feedback=True))
     assert "not computed where its outputs are" in sim.c_python_only["lag"]
     np.testing.assert_array_equal(c["lag.x"], py["lag.x"])
+
+
+def test_a_block_called_back_gets_no_c_function_slot():
+    (py, c), sim = both(diagram(Lag("lag", echo=True), feedback=True))
+    gen = sim._c_prepared.gen
+    assert gen.externs == [] and "lag" in sim.c_python_only
+    assert "EXF[" not in gen.source  # its own C functions are not called: the callback is

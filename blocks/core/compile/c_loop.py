@@ -168,6 +168,7 @@ def generate(spec: LoopSpec, *, inputs: dict[int, str] | None = None,
                 raise DiagramError(f"backend c: block '{blk.name}' ({blk.type_name}) has no "
                                    f"C form ({exc.why})") from None
             python_only[exc.b] = exc.why
+            externs.pop(exc.b, None)  # called back instead: no C functions of its own to pass
 
 
 def _python_only(schedule, lanes, inputs, externs: dict | None) -> dict[int, str]:
