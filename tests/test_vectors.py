@@ -167,6 +167,16 @@ def test_element_out_of_range_and_elementwise_mismatch(tmp_path):
         load(path)
 
 
+def test_element_out_of_range_into_a_block_that_checks_widths_names_the_wire(tmp_path):
+    # the selector would otherwise report its own indices against a width never wired
+    path = _yaml(tmp_path, ["c: {type: constant, value: [1, 2, 3, 4]}",
+                            "sel: {type: selector, indices: [1, 3]}"], ["c.y[5] -> sel.u"])
+    with pytest.raises(UserError, match=r"wire 'c.y\[5\] -> sel.u'.*width 4; index 5 is "
+                       r"out of range") as exc:
+        load(path)
+    assert exc.value.loc.line == 5
+
+
 def test_matrix_gain_checks_its_input_width():
     d = _diagram([Constant("c", value=[1.0, 2.0]), Gain("K", k=[[1, 2, 3]])], ["c.y -> K.u"])
     with pytest.raises(DiagramError, match=r"width 2 but input 'K.u' has width 3"):

@@ -80,6 +80,7 @@ def resolve_widths(diagram) -> None:
     _settle(diagram)
     for name, block in list(diagram.blocks.items()):
         if block._deferred:  # set up once more, with the settled widths: now an error
+            _check_elements_into(diagram, name)  # unless a wrong index feeding it is the cause
             diagram.blocks[name] = _again(diagram, block, {
                 g.name: g.width for g in block.input_groups.values() if g.inherited})
     scalar, vectors = [], []
@@ -107,6 +108,15 @@ def _alias_elements(diagram) -> None:
             del diagram.aliases[alias]
             for e in group.names:
                 diagram.aliases[alias + e[len(port):]] = f"{block}.{e}"
+
+
+def _check_elements_into(diagram, name: str) -> None:
+    """An error naming the wire if one into block ``name`` reads an element out of range
+    (its width was then not counted, and the block's own width error would mislead)."""
+    for wire in diagram.wires:
+        src = diagram.blocks.get(wire.src[0])
+        if wire.dst[0] == name and src is not None and _ELEMENT.match(wire.src[1]):
+            _end(src, wire.src[1], "output", wire)
 
 
 def _feeds(diagram):
