@@ -166,9 +166,11 @@ class ModalPlan:
                 who.append(b)
         return first, who
 
-    def steps_done(self, t: float, X) -> list[int]:
-        """Tell the blocks that want it that a step ended at ``t``; those asking for an event."""
-        self.full(t, X)
+    def steps_done(self, t: float, X, fresh: bool = False) -> list[int]:
+        """Tell the blocks that want it that a step ended at ``t``; those asking for an event
+        (``fresh``: the outputs at ``t``, ``X`` are computed already, by a zero-crossing pass)."""
+        if not fresh:
+            self.full(t, X)
         return [b for b in self.stepped
                 if self.blocks[b].completed_step(t, self._x(b, X), self._u(b))]
 

@@ -288,7 +288,8 @@ class _Run:
                         y = [float(v) for v in sol(tb)]
                     event = (tb, y, which)
                     break
-                asking = plan.steps_done(tb, y) if plan.stepped else []
+                # the zero-crossing pass at (tb, y) has just computed the outputs
+                asking = plan.steps_done(tb, y, fresh=bool(plan.moded)) if plan.stepped else []
                 if asking:  # a step event: at the end of this step
                     event = (tb, y, [])
                     timed = sorted(set(asking) | set(timed if tb == t_stop else ()))
