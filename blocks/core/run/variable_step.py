@@ -138,9 +138,9 @@ class VariableStepSimulator:
         run = _Run(self, seed)
         with np.errstate(all="ignore"):
             run.go(progress)
-        t = np.array([row[0] for row in run.rows])
-        signals = {name: np.array([row[i + 1] for row in run.rows], dtype=float)
-                   for i, name in enumerate(self.log_names)}
+        table = np.array(run.rows, dtype=float).reshape(len(run.rows), -1)
+        t = table[:, 0].copy()
+        signals = {name: table[:, i + 1].copy() for i, name in enumerate(self.log_names)}
         for name, values in signals.items():
             if not np.isfinite(values).all():
                 i = int(np.argmax(~np.isfinite(values)))
@@ -189,7 +189,6 @@ class _Run:
         self.njev = self.nlu = 0
         self.h_next: float | None = None
         self.k_log = 0  # the next log step (of dt) to write
-        self.log_rows = [sim.log_signals]
 
     def stats(self) -> dict:
         p = self.plan
@@ -208,11 +207,10 @@ class _Run:
         dt, every = sim.dt, sim.log_every
         plan.start(0.0)
         points = sim._breakpoints()
-        hits_of = {b: r for b, r in sim.ratios.items()}
         for i, k in enumerate(points):
             k = int(k)
             t = k * dt
-            hits = [b for b, r in hits_of.items() if k % r == 0]
+            hits = [b for b, r in sim.ratios.items() if k % r == 0]
             plan.full(t, self.X, hits)
             plan.settle(t, self.X)
             if k % every == 0 and k >= self.k_log:
