@@ -177,6 +177,22 @@ def test_element_out_of_range_into_a_block_that_checks_widths_names_the_wire(tmp
     assert exc.value.loc.line == 5
 
 
+def test_a_wrong_port_name_next_to_a_vector_is_reported_as_such(tmp_path):
+    # a wrong output feeding a width-checking block: the name, not the selector's width
+    path = _yaml(tmp_path, ["c: {type: constant, value: [1, 2, 3, 4]}",
+                            "sel: {type: selector, indices: [1, 3]}"], ["c.yy -> sel.u"])
+    with pytest.raises(UserError, match=r"block 'c' \(constant\) has no output port 'yy' "
+                       r"\(did you mean 'y'\?\)") as exc:
+        load(path)
+    assert exc.value.loc.line == 5
+    # a whole vector output wired to a wrong input: the input is named, not the output
+    path = _yaml(tmp_path, ["c: {type: constant, value: [1, 2, 3, 4]}",
+                            "sel: {type: selector, indices: [1, 3]}"], ["c.y -> sel.uu"])
+    with pytest.raises(UserError, match=r"block 'sel' \(selector\) has no input port 'uu' "
+                       r"\(did you mean 'u'\?\)"):
+        load(path)
+
+
 def test_matrix_gain_checks_its_input_width():
     d = _diagram([Constant("c", value=[1.0, 2.0]), Gain("K", k=[[1, 2, 3]])], ["c.y -> K.u"])
     with pytest.raises(DiagramError, match=r"width 2 but input 'K.u' has width 3"):

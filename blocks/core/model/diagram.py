@@ -199,10 +199,14 @@ class Schedule:
         ports = block.outputs if kind == "output" else block.inputs
         names = [p.name for p in ports]
         if port not in names:
+            if kind == "output" and port in getattr(block, "output_groups", {}):
+                # a whole vector port stays so only when the wire's other end is wrong
+                self._resolve(wire, wire.dst, index, "input")
             other = block.inputs if kind == "output" else block.outputs
             hint = (f"; '{port}' is an {'input' if kind == 'output' else 'output'}, "
                     f"wires go from an output to an input" if port in [p.name for p in other]
-                    else did_you_mean(port, names) if names else f"; it has no {kind}s")
+                    else did_you_mean(port, {*names, *getattr(block, f"{kind}_groups", ())})
+                    if names else f"; it has no {kind}s")
             explain = getattr(block, "missing_port_hint", None)
             note = explain(kind, port) if callable(explain) else None
             if note:

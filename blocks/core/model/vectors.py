@@ -79,8 +79,9 @@ def resolve_widths(diagram) -> None:
         return  # scalars only (every diagram before vectors): nothing to do
     _settle(diagram)
     for name, block in list(diagram.blocks.items()):
-        if block._deferred:  # set up once more, with the settled widths: now an error
-            _check_elements_into(diagram, name)  # unless a wrong index feeding it is the cause
+        # set up once more, with the settled widths: now an error (unless a wrong name
+        # feeding it is the cause: the schedule then reports that)
+        if block._deferred and _inputs_known(diagram, name):
             diagram.blocks[name] = _again(diagram, block, {
                 g.name: g.width for g in block.input_groups.values() if g.inherited})
     scalar, vectors = [], []
@@ -110,13 +111,19 @@ def _alias_elements(diagram) -> None:
                 diagram.aliases[alias + e[len(port):]] = f"{block}.{e}"
 
 
-def _check_elements_into(diagram, name: str) -> None:
-    """An error naming the wire if one into block ``name`` reads an element out of range
-    (its width was then not counted, and the block's own width error would mislead)."""
+def _inputs_known(diagram, name: str) -> bool:
+    """False if a wire into block ``name`` names a block or port that does not exist (its
+    width was then not counted, and the block's own width error would mislead); an
+    element out of range is an error naming the wire."""
     for wire in diagram.wires:
+        if wire.dst[0] != name:
+            continue
         src = diagram.blocks.get(wire.src[0])
-        if wire.dst[0] == name and src is not None and _ELEMENT.match(wire.src[1]):
-            _end(src, wire.src[1], "output", wire)
+        if src is None or _end(src, wire.src[1], "output", wire) is None:
+            return False
+        if _end(diagram.blocks[name], wire.dst[1], "input", wire) is None:
+            return False
+    return True
 
 
 def _feeds(diagram):
