@@ -193,6 +193,19 @@ def test_a_wrong_port_name_next_to_a_vector_is_reported_as_such(tmp_path):
         load(path)
 
 
+def test_a_wrong_list_or_matrix_entry_is_named_by_position(tmp_path):
+    path = _yaml(tmp_path, ["c: {type: constant, value: [1, 2]}",
+                            "sel: {type: selector, indices: [1, [2]]}"], ["c.y -> sel.u"])
+    with pytest.raises(UserError, match=r"parameter 'indices' of block 'sel' \(entry 2\) "
+                       r"must be a number, got \[2\]"):
+        load(path)
+    path = _yaml(tmp_path, ["c: {type: constant, value: [1, 2]}",
+                            "K: {type: gain, k: [[1, 2], [3, [4]]]}"], ["c.y -> K.u"])
+    with pytest.raises(UserError, match=r"parameter 'k' of block 'K' \(row 2, column 2\) "
+                       r"must be a number"):
+        load(path)
+
+
 def test_matrix_gain_checks_its_input_width():
     d = _diagram([Constant("c", value=[1.0, 2.0]), Gain("K", k=[[1, 2, 3]])], ["c.y -> K.u"])
     with pytest.raises(DiagramError, match=r"width 2 but input 'K.u' has width 3"):

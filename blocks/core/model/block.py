@@ -106,14 +106,15 @@ class Param:
                 items = list(value)
             except TypeError:
                 raise ValueError(f"{what} must be a list of numbers, got {_show(value)}") from None
-            return tuple(self._entry(v, f"{what}[{i}]", what) for i, v in enumerate(items))
+            return tuple(self._entry(v, f"{what} (entry {i + 1})", what)
+                         for i, v in enumerate(items))
         if kind == "matrix":
             if not isinstance(value, (list, tuple)) or not all(
                     isinstance(r, (list, tuple)) for r in value):
                 raise ValueError(f"{what} must be a matrix: a list of rows, e.g. "
                                  f"[[0, 1], [-2, -3]], got {_show(value)}")
-            rows = tuple(tuple(self._entry(v, f"{what}[{i}][{j}]") for j, v in enumerate(r))
-                         for i, r in enumerate(value))
+            rows = tuple(tuple(self._entry(v, f"{what} (row {i + 1}, column {j + 1})")
+                               for j, v in enumerate(r)) for i, r in enumerate(value))
             if len({len(r) for r in rows}) > 1:
                 raise ValueError(f"{what}: rows have different lengths")
             return rows
