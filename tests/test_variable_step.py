@@ -88,6 +88,8 @@ def test_bad_solver_options_are_named():
         step_options("rk4", rtol=1e-6)
     with pytest.raises(DiagramError, match="batches"):
         VariableStepSimulator(lag(), 0.01, 1.0, "rk45", lanes=3)
+    with pytest.raises(DiagramError, match="solver rk4 is fixed-step: run it with .*Simulator"):
+        VariableStepSimulator(lag(), 0.01, 1.0, "rk4")
 
 
 def test_diagram_option_errors_name_the_key(tmp_path):

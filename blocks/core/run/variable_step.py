@@ -51,10 +51,14 @@ class StepOptions:
 def step_options(solver: str, **given) -> StepOptions:
     """:class:`StepOptions` from ``simulation:`` values, or a :class:`DiagramError` naming
     the key and what it must be."""
-    if solver in FIXED_STEP and given:
-        raise DiagramError(f"simulation.{next(iter(given))}: an option of the variable-step "
-                           f"solvers ({', '.join(VARIABLE_SOLVERS)}); solver {solver} takes "
-                           "the fixed step dt")
+    if solver in FIXED_STEP:
+        if given:
+            raise DiagramError(f"simulation.{next(iter(given))}: an option of the "
+                               f"variable-step solvers ({', '.join(VARIABLE_SOLVERS)}); "
+                               f"solver {solver} takes the fixed step dt")
+        raise DiagramError(f"solver {solver} is fixed-step: run it with "
+                           "blocks.core.run.simulator.Simulator (this is for "
+                           f"{', '.join(VARIABLE_SOLVERS)})")
     if solver not in VARIABLE_SOLVERS:
         raise DiagramError(f"simulation.solver: unknown solver '{solver}'"
                            f"{did_you_mean(solver, (*FIXED_STEP, *VARIABLE_SOLVERS))}")
@@ -92,9 +96,9 @@ class VariableStepSimulator:
                  log: Sequence[str] | None = None, log_every: int = 1,
                  lanes: int | None = None, backend: str = "python",
                  max_abs: float = math.inf, options: StepOptions | None = None):
-        self.options = options or step_options(solver)
         if solver not in VARIABLE_SOLVERS:
             step_options(solver)  # the error
+        self.options = options or StepOptions()
         if lanes is not None:
             raise DiagramError(f"solver {solver} runs one variant at a time: batches "
                                "(sweeps, Monte Carlo) need a fixed-step solver (rk4)")
