@@ -167,6 +167,45 @@ def test_element_out_of_range_and_elementwise_mismatch(tmp_path):
         load(path)
 
 
+def test_element_out_of_range_into_a_block_that_checks_widths_names_the_wire(tmp_path):
+    # the selector would otherwise report its own indices against a width never wired
+    path = _yaml(tmp_path, ["c: {type: constant, value: [1, 2, 3, 4]}",
+                            "sel: {type: selector, indices: [1, 3]}"], ["c.y[5] -> sel.u"])
+    with pytest.raises(UserError, match=r"wire 'c.y\[5\] -> sel.u'.*width 4; index 5 is "
+                       r"out of range") as exc:
+        load(path)
+    assert exc.value.loc.line == 5
+
+
+def test_a_wrong_port_name_next_to_a_vector_is_reported_as_such(tmp_path):
+    # a wrong output feeding a width-checking block: the name, not the selector's width
+    path = _yaml(tmp_path, ["c: {type: constant, value: [1, 2, 3, 4]}",
+                            "sel: {type: selector, indices: [1, 3]}"], ["c.yy -> sel.u"])
+    with pytest.raises(UserError, match=r"block 'c' \(constant\) has no output port 'yy' "
+                       r"\(did you mean 'y'\?\)") as exc:
+        load(path)
+    assert exc.value.loc.line == 5
+    # a whole vector output wired to a wrong input: the input is named, not the output
+    path = _yaml(tmp_path, ["c: {type: constant, value: [1, 2, 3, 4]}",
+                            "sel: {type: selector, indices: [1, 3]}"], ["c.y -> sel.uu"])
+    with pytest.raises(UserError, match=r"block 'sel' \(selector\) has no input port 'uu' "
+                       r"\(did you mean 'u'\?\)"):
+        load(path)
+
+
+def test_a_wrong_list_or_matrix_entry_is_named_by_position(tmp_path):
+    path = _yaml(tmp_path, ["c: {type: constant, value: [1, 2]}",
+                            "sel: {type: selector, indices: [1, [2]]}"], ["c.y -> sel.u"])
+    with pytest.raises(UserError, match=r"parameter 'indices' of block 'sel' \(entry 2\) "
+                       r"must be a number, got \[2\]"):
+        load(path)
+    path = _yaml(tmp_path, ["c: {type: constant, value: [1, 2]}",
+                            "K: {type: gain, k: [[1, 2], [3, [4]]]}"], ["c.y -> K.u"])
+    with pytest.raises(UserError, match=r"parameter 'k' of block 'K' \(row 2, column 2\) "
+                       r"must be a number"):
+        load(path)
+
+
 def test_matrix_gain_checks_its_input_width():
     d = _diagram([Constant("c", value=[1.0, 2.0]), Gain("K", k=[[1, 2, 3]])], ["c.y -> K.u"])
     with pytest.raises(DiagramError, match=r"width 2 but input 'K.u' has width 3"):

@@ -79,7 +79,9 @@ def resolve_widths(diagram) -> None:
         return  # scalars only (every diagram before vectors): nothing to do
     _settle(diagram)
     for name, block in list(diagram.blocks.items()):
-        if block._deferred:  # set up once more, with the settled widths: now an error
+        # set up once more, with the settled widths: now an error (unless a wrong name
+        # feeding it is the cause: the schedule then reports that)
+        if block._deferred and _inputs_known(diagram, name):
             diagram.blocks[name] = _again(diagram, block, {
                 g.name: g.width for g in block.input_groups.values() if g.inherited})
     scalar, vectors = [], []
@@ -107,6 +109,21 @@ def _alias_elements(diagram) -> None:
             del diagram.aliases[alias]
             for e in group.names:
                 diagram.aliases[alias + e[len(port):]] = f"{block}.{e}"
+
+
+def _inputs_known(diagram, name: str) -> bool:
+    """False if a wire into block ``name`` names a block or port that does not exist (its
+    width was then not counted, and the block's own width error would mislead); an
+    element out of range is an error naming the wire."""
+    for wire in diagram.wires:
+        if wire.dst[0] != name:
+            continue
+        src = diagram.blocks.get(wire.src[0])
+        if src is None or _end(src, wire.src[1], "output", wire) is None:
+            return False
+        if _end(diagram.blocks[name], wire.dst[1], "input", wire) is None:
+            return False
+    return True
 
 
 def _feeds(diagram):

@@ -51,10 +51,14 @@ class StepOptions:
 def step_options(solver: str, **given) -> StepOptions:
     """:class:`StepOptions` from ``simulation:`` values, or a :class:`DiagramError` naming
     the key and what it must be."""
-    if solver in FIXED_STEP and given:
-        raise DiagramError(f"simulation.{next(iter(given))}: an option of the variable-step "
-                           f"solvers ({', '.join(VARIABLE_SOLVERS)}); solver {solver} takes "
-                           "the fixed step dt")
+    if solver in FIXED_STEP:
+        if given:
+            raise DiagramError(f"simulation.{next(iter(given))}: an option of the "
+                               f"variable-step solvers ({', '.join(VARIABLE_SOLVERS)}); "
+                               f"solver {solver} takes the fixed step dt")
+        raise DiagramError(f"solver {solver} is fixed-step: run it with "
+                           "blocks.core.run.simulator.Simulator (this is for "
+                           f"{', '.join(VARIABLE_SOLVERS)})")
     if solver not in VARIABLE_SOLVERS:
         raise DiagramError(f"simulation.solver: unknown solver '{solver}'"
                            f"{did_you_mean(solver, (*FIXED_STEP, *VARIABLE_SOLVERS))}")
@@ -92,9 +96,9 @@ class VariableStepSimulator:
                  log: Sequence[str] | None = None, log_every: int = 1,
                  lanes: int | None = None, backend: str = "python",
                  max_abs: float = math.inf, options: StepOptions | None = None):
-        self.options = options or step_options(solver)
         if solver not in VARIABLE_SOLVERS:
             step_options(solver)  # the error
+        self.options = options or StepOptions()
         if lanes is not None:
             raise DiagramError(f"solver {solver} runs one variant at a time: batches "
                                "(sweeps, Monte Carlo) need a fixed-step solver (rk4)")
@@ -138,9 +142,9 @@ class VariableStepSimulator:
         run = _Run(self, seed)
         with np.errstate(all="ignore"):
             run.go(progress)
-        t = np.array([row[0] for row in run.rows])
-        signals = {name: np.array([row[i + 1] for row in run.rows], dtype=float)
-                   for i, name in enumerate(self.log_names)}
+        table = np.array(run.rows, dtype=float).reshape(len(run.rows), -1)
+        t = table[:, 0].copy()
+        signals = {name: table[:, i + 1].copy() for i, name in enumerate(self.log_names)}
         for name, values in signals.items():
             if not np.isfinite(values).all():
                 i = int(np.argmax(~np.isfinite(values)))
@@ -189,7 +193,6 @@ class _Run:
         self.njev = self.nlu = 0
         self.h_next: float | None = None
         self.k_log = 0  # the next log step (of dt) to write
-        self.log_rows = [sim.log_signals]
 
     def stats(self) -> dict:
         p = self.plan
@@ -208,11 +211,10 @@ class _Run:
         dt, every = sim.dt, sim.log_every
         plan.start(0.0)
         points = sim._breakpoints()
-        hits_of = {b: r for b, r in sim.ratios.items()}
         for i, k in enumerate(points):
             k = int(k)
             t = k * dt
-            hits = [b for b, r in hits_of.items() if k % r == 0]
+            hits = [b for b, r in sim.ratios.items() if k % r == 0]
             plan.full(t, self.X, hits)
             plan.settle(t, self.X)
             if k % every == 0 and k >= self.k_log:
@@ -288,7 +290,8 @@ class _Run:
                         y = [float(v) for v in sol(tb)]
                     event = (tb, y, which)
                     break
-                asking = plan.steps_done(tb, y) if plan.stepped else []
+                # the zero-crossing pass at (tb, y) has just computed the outputs
+                asking = plan.steps_done(tb, y, fresh=bool(plan.moded)) if plan.stepped else []
                 if asking:  # a step event: at the end of this step
                     event = (tb, y, [])
                     timed = sorted(set(asking) | set(timed if tb == t_stop else ()))
