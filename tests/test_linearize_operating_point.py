@@ -9,6 +9,7 @@ even without a trim, and a run that blows up stops.
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import control
@@ -242,3 +243,31 @@ def test_a_continuation_that_stalls_on_a_saturated_input_is_lost_at_once(repo):
     assert out[1] == "False"
     z, theta, q = map(float, out[2].split())
     assert z == pytest.approx(5.0, abs=1e-9) and abs(theta) < 1e-12 and abs(q) < 1e-12
+
+
+def test_newton_stalled_at_round_off_is_the_trim_without_scipy(repo):
+    """x' = k (c - x^2) with k = 1e6: Newton's residual stalls at ~1e-10 (k times the
+    rounding of x^2), inside the trim's tolerance, so that iterate is the trim (sqrt(c))
+    and scipy's search is neither imported nor run from the start again."""
+    import subprocess
+    import sys
+    code = (
+        "import sys\n"
+        "import blocks.std\n"
+        "from blocks.core import Diagram\n"
+        "from blocks.core.model.block import REGISTRY\n"
+        "from blocks.core.analysis import linearization as lin\n"
+        "d = Diagram('r')\n"
+        "d.add(REGISTRY['constant']('c', value=0.7))\n"
+        "d.add(REGISTRY['product']('p'))\n"
+        "d.add(REGISTRY['sum']('e', signs='+-'))\n"
+        "d.add(REGISTRY['gain']('g', k=1e6))\n"
+        "d.add(REGISTRY['integrator']('x', initial=1.0))\n"
+        "for a, b in [('x.y', 'p.u1'), ('x.y', 'p.u2'), ('c.y', 'e.u1'), ('p.y', 'e.u2'),\n"
+        "             ('e.y', 'g.u'), ('g.y', 'x.u')]:\n"
+        "    d.connect(a, b)\n"
+        "print(repr(float(lin.trim_diagram(d)['x.x'])), 'scipy.optimize' in sys.modules)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=repo, check=True).stdout.split()
+    assert float(out[0]) == pytest.approx(math.sqrt(0.7), rel=1e-14)
+    assert out[1] == "False"

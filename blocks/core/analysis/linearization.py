@@ -264,9 +264,9 @@ def trim_diagram(diagram: Diagram, t: float = 0.0, fixed: dict[str, float] | Non
 
 def _root(residual, z0: np.ndarray, lam: float, fallback: bool = True) -> np.ndarray:
     """A zero of ``residual(z, lam)`` near ``z0``: damped Newton steps on a forward-difference
-    Jacobian while they converge (no scipy import: a first run's checks start faster),
-    else scipy's ``least_squares`` from ``z0`` (with ``fallback``; without it, the last
-    Newton iterate)."""
+    Jacobian while they converge (no scipy import: a first run's checks start faster); where
+    they stall, their last iterate if it is within :data:`TRIM_TOL`, else scipy's
+    ``least_squares`` from ``z0`` (with ``fallback``; without it, the last iterate)."""
     z = np.array(z0, dtype=float)
     r = np.asarray(residual(z, lam), dtype=float)
     for _ in range(60):
@@ -290,8 +290,8 @@ def _root(residual, z0: np.ndarray, lam: float, fallback: bool = True) -> np.nda
         else:
             break
         z, r = zn, rn
-    if not fallback:
-        return z
+    if not fallback or (np.all(np.isfinite(r)) and float(np.max(np.abs(r), initial=0.0)) <= TRIM_TOL):
+        return z  # stalled at round-off, inside the trim's tolerance: no search from z0
     from scipy import optimize  # 0.2-0.5 s to import: only when Newton does not converge
     return optimize.least_squares(residual, z0, xtol=1e-15, ftol=1e-15, gtol=1e-15,
                                   args=(lam,)).x
