@@ -110,8 +110,8 @@ def interface(src, inputs=None, outputs=None, subsystem: str | None = None,
             continue
         full = ref if ref in signals or ref in groups else prefix + ref
         if full not in signals and full not in groups:
-            shown = signals if subsystem is None else list(ports.outputs) + [
-                n[len(prefix):] for n in signals]
+            shown = [*groups, *signals] if subsystem is None else list(ports.outputs) + [
+                n[len(prefix):] for n in [*groups, *signals]]
             raise UserError(f"--outputs: no output port '{ref}'{did_you_mean(ref, shown)}")
         outs += vector_out(full[len(prefix):], full)
     if not outputs:

@@ -74,3 +74,12 @@ def test_mux_selector_demux_export_to_a_valid_fmu(tmp_path: Path):
     np.testing.assert_array_equal(r["dm.y1[1]"], -0.5)
     np.testing.assert_allclose(r["dm.y1[2]"], a, atol=1e-12)
     np.testing.assert_array_equal(r["dm.y2"], -0.5)
+
+
+def test_unknown_output_suggests_the_vector_port(tmp_path: Path):
+    import pytest
+    from blocks.core.errors import UserError
+    (tmp_path / "vplant.yaml").write_text(PLANT)
+    df = load(tmp_path / "vplant.yaml", check_wiring=False)
+    with pytest.raises(UserError, match=r"did you mean 'K\.y'\?"):
+        export_fmu(df, tmp_path, outputs=["K.yy"])
