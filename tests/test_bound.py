@@ -369,3 +369,9 @@ def test_cli_theta_max_limits_the_pitch_and_records_the_envelope(cli, repo, tmp_
     code, _, err = cli("bound", repo / "diagrams" / "fsmc_dive_2m.yaml", "--theta-max", "-3",
                        "--out", tmp_path / "x")
     assert code == 2 and "--theta-max" in err and "must be > 0 deg" in err
+
+
+def test_cli_q_max_refusal_names_its_unit(cli, repo, tmp_path):
+    code, _, err = cli("bound", repo / "diagrams" / "fsmc_dive_2m.yaml", "--q-max", "0",
+                       "--out", tmp_path / "x")
+    assert code == 2 and "--q-max" in err and "must be > 0 deg/s" in err

@@ -47,15 +47,19 @@ def add_bound_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--theta-max", type=_limit, default=None, metavar="DEG",
                    help="pitch limit |theta| <= DEG of the optimum (default: the vehicle's "
                         "envelope, 50; inf for none); met by penalty continuation")
-    p.add_argument("--q-max", type=_limit, default=None, metavar="DEG_S",
+    p.add_argument("--q-max", type=_rate_limit, default=None, metavar="DEG_S",
                    help="pitch-rate limit |q| <= DEG_S deg/s (default: the envelope's, none)")
 
 
-def _limit(text: str) -> float:
+def _limit(text: str, unit: str = "deg") -> float:
     if text.strip().lower() in ("inf", "none"):
         return math.inf
-    v = positive_float(text, "deg")
+    v = positive_float(text, unit)
     return v / DEG
+
+
+def _rate_limit(text: str) -> float:
+    return _limit(text, "deg/s")
 
 
 def envelope_of(args):
