@@ -620,8 +620,7 @@ class FmuBlock(Block):
             raise self._step_error(t, "completedIntegratorStep")
         enter, stop = done
         if stop:
-            raise SimulationError(f"{self._where}: the FMU asked to terminate the simulation at "
-                                  f"t = {t:.6g} s{self._log.take()}")
+            raise self._event_error(t, "stop")
         return enter
 
     def next_time_event(self, t):
@@ -637,8 +636,7 @@ class FmuBlock(Block):
         except Exception:
             raise self._step_error(t, "the event iteration") from None
         if stop:
-            raise SimulationError(f"{self._where}: the FMU asked to terminate the simulation "
-                                  f"at an event at t = {t:.6g} s{self._log.take()}")
+            raise self._event_error(t, "stop at an event")
         self._next_event[0] = t_next
         self._at = None  # the event may have changed what the FMU computes
         return tuple(inst.initial_states()) if changed else None
