@@ -213,6 +213,17 @@ def opening_points(df) -> list[str]:
     return list(dict.fromkeys([first] + sorted(others)))
 
 
+def _ticker(progress, cancelled):
+    """A run's progress report: tells ``progress(fraction)``; raises :class:`Cancelled`
+    once ``cancelled()`` is True."""
+    def tick(fraction):
+        if cancelled is not None and cancelled():
+            raise Cancelled()
+        if progress is not None:
+            progress(fraction)
+    return tick
+
+
 # ------------------------------------------------------------------ one run
 def rerun(session: Session, changes: list[str], progress=None, cancelled=None) -> dict:
     """Run the diagram with ``changes`` (``--set`` overrides); the plotted signals and
@@ -225,11 +236,7 @@ def rerun(session: Session, changes: list[str], progress=None, cancelled=None) -
     from ...core.io.plot import panel_signals
     from ...core.model.diagram import with_aliases
     from ..runner import panels_for
-    def tick(fraction):
-        if cancelled is not None and cancelled():
-            raise Cancelled()
-        if progress is not None:
-            progress(fraction)
+    tick = _ticker(progress, cancelled)
     with session.run_lock:  # an older run still going gives up at its next report
         tick(0.0)
         df, sim = session.simulator(changes)
@@ -317,12 +324,7 @@ def band(session: Session, changes: list[str], target: str, spread: float, sampl
     plan = make_plan(df, spec)
     names = [n for p in panels_for(df, df.diagram.signal_names()) for n, _ in panel_signals(p)]
     names = list(dict.fromkeys(names))
-
-    def tick(fraction):
-        if cancelled is not None and cancelled():
-            raise Cancelled()
-        if progress is not None:
-            progress(fraction)
+    tick = _ticker(progress, cancelled)
     res = batch_run(df.data, df.path, df.simulation, plan.values, plan.seeds,
                     [df.diagram.signal(n) for n in names], plan.base_seed, tick)
     bad = ~np.isnan(np.asarray(res.diverged, dtype=float))
