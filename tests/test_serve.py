@@ -230,3 +230,20 @@ def test_the_printed_address_opens_the_page(tmp_path):
     finally:
         proc.terminate()
         proc.wait(timeout=30)
+
+
+def test_a_variable_step_diagram_runs_a_change_as_a_new_load():
+    """A variable-step simulator has no set_parameters: a change is a new load and run
+    (it was an AttributeError, 'internal error')."""
+    from blocks.app.runner import simulator_for
+    from blocks.app.serve.session import rerun
+    from blocks.core.load.loader import load
+    thermostat = REPO / "examples" / "events" / "thermostat.yaml"
+    session = Session(str(thermostat), base=["simulation.t_end=30"])
+    for changes in ([], ["room.num=[25.0]"], []):
+        got = rerun(session, changes)
+        df = load(thermostat, ["simulation.t_end=30"] + changes)
+        ref = simulator_for(df).run(seed=int(df.simulation["seed"]))
+        assert got["signals"]
+        for name, values in got["signals"].items():
+            np.testing.assert_array_equal(np.array(values, dtype=float), ref.signals[name])

@@ -79,6 +79,13 @@ class Session:
                 return self._reload(changes)
         if self._live is None:
             self._reload([])
+        if not hasattr(self._live[1], "set_parameters"):  # a variable-step run: no loop kept
+            if not changes:
+                return self._live
+            from ..runner import simulator_for
+            self.reloads += 1
+            df = self.load(changes)
+            return df, simulator_for(df)
         return self._rebuilt_from_data(changes)
 
     def _rebuilt_from_data(self, changes: list[str]):
