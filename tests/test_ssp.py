@@ -206,6 +206,10 @@ def test_bad_input_is_a_user_error(cli, tmp_path, hand_plant):
     assert code == 2 and "no output port 'plant.zz'" in err and "plant.z" in err
     code, out, err = cli("ssp", FEED, "-o", tmp_path / "x.zip")
     assert code == 2 and "ends in .ssp" in err
+    (tmp_path / "best.yaml").write_text("blocks: {nosuch: {k: 1}}\n")  # as fmu export takes it
+    code, out, err = cli("ssp", FEED, "--set-file", tmp_path / "best.yaml", "-o",
+                         tmp_path / "x.ssp")
+    assert code == 2 and "no block named 'nosuch'" in err
     assert not list(tmp_path.glob("x.*"))
 
 

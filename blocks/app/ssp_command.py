@@ -4,7 +4,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .commands import add_trust_arg, command
+from .commands import add_diagram_args, command, load_diagram
 
 
 @command("ssp", "write a diagram as an SSP archive: one FMU per part, connections, "
@@ -16,7 +16,7 @@ def cmd_ssp(argv) -> int:
                     "Co-Simulation FMU per part, a .ssv of each part's tunable parameters). "
                     "Default parts: each top-level subsystem, and the other blocks as 'rest'. "
                     "See docs/ssp.md.")
-    p.add_argument("diagram")
+    add_diagram_args(p)
     p.add_argument("-o", "--out", required=True, metavar="FILE.ssp")
     p.add_argument("--part", action="append", default=[], metavar="NAME=PATTERN[,PATTERN]",
                    help="the blocks matching a pattern (fnmatch; a subsystem's name takes its "
@@ -25,15 +25,12 @@ def cmd_ssp(argv) -> int:
     p.add_argument("--outputs", default="", metavar="B.P,...",
                    help="signals to expose as outputs besides those another part reads")
     p.add_argument("--fmi-version", choices=("2.0", "3.0"), default="2.0")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="B.P=V")
-    add_trust_arg(p)
     args = p.parse_args(argv)
     from fmu.package import FmuBuildError
     from fmu.ssp import parse_part, write_ssp
 
-    from ..core.load.loader import load
     parts = [parse_part(t) for t in args.part]
-    df = load(args.diagram, args.overrides)
+    df = load_diagram(args)
     outputs = [x.strip() for x in args.outputs.split(",") if x.strip()]
     notes: list[str] = []
     try:
