@@ -51,20 +51,16 @@ def simulator_for(df: DiagramFile, lanes: int | None = None) -> Simulator:
         log = [df.diagram.signal(s) for s in log]
         log.extend(df.diagram.signal(s) for s in wanted_signals(df))
         log = list(dict.fromkeys(log))
+    args = (df.diagram, sim["dt"], sim["t_end"], sim["solver"], log, sim["log_every"])
+    kw = {"lanes": lanes, "backend": sim.get("backend", "python"),
+          "max_abs": sim.get("max_abs", MAX_ABS)}
     try:
         if sim["solver"] in VARIABLE_SOLVERS or any(k in sim for k in STEP_KEYS):
             options = step_options(sim["solver"], **{k: sim[k] for k in STEP_KEYS if k in sim})
-            return VariableStepSimulator(df.diagram, sim["dt"], sim["t_end"], sim["solver"],
-                                         log, sim["log_every"], lanes=lanes,
-                                         backend=sim.get("backend", "python"),
-                                         max_abs=sim.get("max_abs", MAX_ABS), options=options)
-        simulator = Simulator(df.diagram, sim["dt"], sim["t_end"], sim["solver"], log,
-                              sim["log_every"], lanes=lanes,
-                              backend=sim.get("backend", "python"),
-                              max_abs=sim.get("max_abs", MAX_ABS))
+            return VariableStepSimulator(*args, **kw, options=options)
+        return Simulator(*args, **kw)
     except DiagramError as exc:
         raise UserError(exc.message, exc.loc or _where(df.locs, ("simulation",), df.path)) from None
-    return simulator
 
 
 STEP_KEYS = tuple(StepOptions.__dataclass_fields__)  # simulation: options of rk45, dop853, bdf
