@@ -102,6 +102,7 @@ def test_a_point_off_the_loop_has_no_loop_gain_and_bad_points_are_user_errors(tm
     np.testing.assert_allclose(T(1j * W), ref(1j * W).reshape(-1), rtol=0, atol=1e-8)
     for args, words in ((["--input", "ctrl.uu"], "did you mean 'u'"),
                         (["--input", "nope.u"], "no block 'nope'"),
+                        (["--input", "plant"], "write BLOCK.PORT (e.g. "),
                         (["--at", "plant.x9=1"], "no state 'plant.x9'")):
         code, _, err = cli("linearize", path, *args)
         assert code == 2 and words in err and "Traceback" not in err

@@ -130,6 +130,9 @@ def resolve_point(sched, ref: str) -> tuple[list[tuple[int, int]], int]:
     """
     index = {b.name: i for i, b in enumerate(sched.blocks[:sched.n_diagram_blocks])}
     name, _, port = ref.rpartition(".")
+    if not name or not port:
+        hint = next((f" (e.g. {b.name}.{b.inputs[0].name})" for b in sched.blocks if b.inputs), "")
+        raise UserError(f"point '{ref}': write BLOCK.PORT{hint}, a block's input or output port")
     if name not in index:
         ports = sorted(a for a in sched.diagram.aliases if a.rpartition(".")[0] == name)
         if ports:  # a subsystem's declared port that it does not have
