@@ -62,6 +62,8 @@ and ``|u| < u_max`` (conditional integration, the anti-windup).
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..core.model.block import Block, Param, register
@@ -253,10 +255,10 @@ class _SlidingBase(Block):
     def e_limit(self):
         """The depth-error limit ``min(e_max, Ki theta_max / Kp)``, computed where it is
         used (not in setup, so that Kp and Ki stay parameters of an exported FMU)."""
-        if isinstance(self.theta_max, float) and np.isinf(self.theta_max):
+        if isinstance(self.theta_max, float) and math.isinf(self.theta_max):
             return self.e_max
         glide = self.Ki * self.theta_max / self.Kp
-        if isinstance(self.e_max, float) and np.isinf(self.e_max):
+        if isinstance(self.e_max, float) and math.isinf(self.e_max):
             return glide
         if isinstance(glide, float) and isinstance(self.e_max, float):
             return min(self.e_max, glide)
@@ -270,16 +272,22 @@ class _SlidingBase(Block):
             g = g * ops.where(ops.abs(u_cmd) < self.u_max, 1.0, 0.0)
         return g
 
+    def _depth_limit(self):
+        """``(e_limit, linear)``: the limit, evaluated once per use, and True when it is a
+        plain infinite value and there is no braking curve (the expressions stay as they
+        were; a lane constant of a batch is always limited)."""
+        lim = self.e_limit
+        return lim, isinstance(lim, float) and math.isinf(lim) and not self._curved
+
     @property
     def _linear(self) -> bool:
-        """True when the depth-error limit is a plain infinite value (no limit: the
-        expressions stay as they were; a lane constant of a batch is always limited)."""
-        return isinstance(self.e_limit, float) and np.isinf(self.e_limit) and not self._curved
+        """True when the depth term is plain ``e`` (see :meth:`_depth_limit`)."""
+        return self._depth_limit()[1]
 
     @property
     def _curved(self) -> bool:
         """True when the depth term follows the braking curve (``e_knee`` finite)."""
-        return not (isinstance(self.e_knee, float) and np.isinf(self.e_knee))
+        return not (isinstance(self.e_knee, float) and math.isinf(self.e_knee))
 
     def _root(self, e):
         """``sqrt(1 + 2 |e| / e_knee)`` of the braking curve."""
@@ -287,21 +295,23 @@ class _SlidingBase(Block):
 
     def _limited(self, e):
         """``sat(g(e), e_limit)``, the depth-error term of S (``g(e) = e`` unless curved)."""
-        if self._linear:
+        lim, linear = self._depth_limit()
+        if linear:
             return e
         g = 2.0 * e / (1.0 + self._root(e)) if self._curved else e
-        return self.ops.clip(g, -self.e_limit, self.e_limit)
+        return self.ops.clip(g, -lim, lim)
 
     def _limited_rate(self, e, e_dot):
         """Time derivative of ``sat(g(e), e_limit)``: ``g'(e) e_dot`` inside the limit,
         0 outside (``g' = 1 / sqrt(1 + 2 |e| / e_knee)``)."""
-        if self._linear:
+        lim, linear = self._depth_limit()
+        if linear:
             return e_dot
         if not self._curved:
-            return self.ops.where(self.ops.abs(e) < self.e_limit, e_dot, 0.0 * e_dot)
+            return self.ops.where(self.ops.abs(e) < lim, e_dot, 0.0 * e_dot)
         r = self._root(e)
         g = 2.0 * e / (1.0 + r)
-        return self.ops.where(self.ops.abs(g) < self.e_limit, e_dot / r, 0.0 * e_dot)
+        return self.ops.where(self.ops.abs(g) < lim, e_dot / r, 0.0 * e_dot)
 
     def _reaching_gain(self, s):
         if self.reaching == "eq17":
