@@ -592,7 +592,19 @@ class FSMC(_SlidingBase):
         """``dS'/d delta`` of the nominal model (> 0)."""
         return self._sigma * self.Kd * self.u0 ** 2 * self.C_Mds / self._m
 
+    def initialize(self, context):
+        self._cache = None
+
     def output(self, t, x, u):
+        hit = self._cache_hit(t, x, u)
+        if hit is not None:
+            return hit
+        res = self._command(x, u)
+        if self._integral:  # update() reads the command of the same sample
+            self._cache = (t, x, tuple(u), res)
+        return res
+
+    def _command(self, x, u):
         ops = self.ops
         theta, q = u[2], u[3]
         sg = self._sigma
