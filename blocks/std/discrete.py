@@ -13,22 +13,11 @@ import numpy as np
 
 from ..core.errors import DiagramError, ParamError
 from ..core.model.block import Block, Param, register
+from .dynamic import canonical_form, sparse_dot, sparse_rows
 
 __all__ = ["DiscreteStateSpace", "DiscreteTransferFcn", "DiscretePID"]
 
 _PERIOD = Param(None, "sample period (default: base step dt)", "s", min=0.0, open_min=True)
-
-
-def _sparse(M: np.ndarray) -> tuple:
-    """Rows as (index, coefficient) pairs of the nonzero entries."""
-    return tuple(tuple((j, float(v)) for j, v in enumerate(r) if v != 0.0) for r in M)
-
-
-def _dot(row, v):
-    acc = 0.0
-    for j, c in row:
-        acc = acc + c * v[j]
-    return acc
 
 
 class _DiscreteLinear(Block):
@@ -46,9 +35,9 @@ class _DiscreteLinear(Block):
                                  f"{shapes[name][1]} (A is {n}x{n}, B has {m} columns, C "
                                  f"{p} rows), got {M.shape[0]}x{M.shape[1]}", name)
         self.A, self.B, self.C, self.D = A, B, C, D
-        self._A, self._B = (_sparse(A), _sparse(B)) if n else ((), ())
-        self._C = _sparse(C) if n else tuple(() for _ in range(p))
-        self._D = _sparse(D)
+        self._A, self._B = (sparse_rows(A), sparse_rows(B)) if n else ((), ())
+        self._C = sparse_rows(C) if n else tuple(() for _ in range(p))
+        self._D = sparse_rows(D)
         for name in ([f"u{i + 1}" for i in range(m)] if m > 1 else ["u"]):
             self.declare_input(name)
         feed = bool(np.any(D != 0.0))
@@ -61,10 +50,12 @@ class _DiscreteLinear(Block):
         self.declare_discrete_state(x0, self.period, names=[f"x{i + 1}" for i in range(n)])
 
     def output(self, t, x, u):
-        return tuple(_dot(c, x) + _dot(d, u) for c, d in zip(self._C, self._D))
+        return tuple(sparse_dot(c, x, 0.0) + sparse_dot(d, u, 0.0)
+                     for c, d in zip(self._C, self._D))
 
     def update(self, t, x, u):
-        return tuple(_dot(a, x) + _dot(b, u) for a, b in zip(self._A, self._B))
+        return tuple(sparse_dot(a, x, 0.0) + sparse_dot(b, u, 0.0)
+                     for a, b in zip(self._A, self._B))
 
 
 @register
@@ -113,18 +104,7 @@ class DiscreteTransferFcn(_DiscreteLinear):
             raise ParamError(f"block '{self.name}': improper transfer function (numerator "
                              f"degree {num.size - 1} above denominator degree "
                              f"{den.size - 1}); it would need future inputs", "num")
-        num, den = num / den[0], den / den[0]
-        n = den.size - 1
-        num = np.concatenate([np.zeros(n + 1 - num.size), num])
-        A = np.zeros((n, n))
-        if n:  # controllable canonical form
-            A[:-1, 1:] = np.eye(n - 1)
-            A[-1, :] = -den[1:][::-1]
-        B = np.zeros((n, 1))
-        if n:
-            B[-1, 0] = 1.0
-        C = (num[1:] - num[0] * den[1:])[::-1][None, :] if n else np.zeros((1, 0))
-        self._declare(A, B, C, [[num[0]]])
+        self._declare(*canonical_form(num, den))
 
 
 @register

@@ -25,7 +25,7 @@ class _Linear(Block):
             rows = _lane_rows
         else:
             A, B, C, D = stacked
-            rows = _rows
+            rows = sparse_rows
         n = A.shape[-2]
         if A.size == 0:
             n = 0
@@ -58,22 +58,24 @@ class _Linear(Block):
         return n
 
     def output(self, t, x, u):
-        return tuple(_dot(c, x, 0.0) + _dot(d, u, 0.0) for c, d in zip(self._C, self._D))
+        return tuple(sparse_dot(c, x, 0.0) + sparse_dot(d, u, 0.0)
+                     for c, d in zip(self._C, self._D))
 
     def derivatives(self, t, x, u):
-        return tuple(_dot(a, x, 0.0) + _dot(b, u, 0.0) for a, b in zip(self._A, self._B))
+        return tuple(sparse_dot(a, x, 0.0) + sparse_dot(b, u, 0.0)
+                     for a, b in zip(self._A, self._B))
 
     def jacobian(self, t, x, u):
         return self.A, self.B, self.C, self.D
 
 
-def _rows(M):
+def sparse_rows(M):
     """Sparse rows as (index, coefficient) lists: they keep the per-step cost small."""
     return tuple(tuple((j, float(v)) for j, v in enumerate(r) if v != 0.0) for r in M)
 
 
 def _lane_rows(M):
-    """:func:`_rows` of a ``(lanes, rows, cols)`` stack: a coefficient that differs
+    """:func:`sparse_rows` of a ``(lanes, rows, cols)`` stack: a coefficient that differs
     between variants is an array of them, kept if it is nonzero in any (adding
     the exact 0 of the others leaves their sums as in their single runs)."""
     out = []
@@ -103,7 +105,7 @@ def _stacked(value) -> np.ndarray:
                               axis=-1) for r in value], axis=-2)
 
 
-def _dot(row, v, acc):
+def sparse_dot(row, v, acc):
     for j, c in row:
         acc = acc + c * v[j]
     return acc
@@ -188,19 +190,26 @@ class TransferFcn(_Linear):
         if num.size > den.size:
             raise DiagramError(f"block '{self.name}': improper transfer function "
                                "(numerator order above denominator order)")
-        num, den = num / den[0], den / den[0]
-        n = den.size - 1
-        num = np.concatenate([np.zeros(n + 1 - num.size), num])
-        d = num[0]
-        A = np.zeros((n, n))
-        if n:
-            A[:-1, 1:] = np.eye(n - 1)
-            A[-1, :] = -den[1:][::-1]
-        B = np.zeros((n, 1))
-        if n:
-            B[-1, 0] = 1.0
-        C = (num[1:] - d * den[1:])[::-1][None, :] if n else np.zeros((1, 0))
-        return A, B, C, [[d]]
+        return canonical_form(num, den)
+
+
+def canonical_form(num, den):
+    """``(A, B, C, D)`` of num/den in controllable canonical form (continuous or
+    discrete: the same matrices), coefficients in descending powers; ``den[0] != 0``
+    and ``num`` no longer than ``den`` (checked by the caller)."""
+    num, den = num / den[0], den / den[0]
+    n = den.size - 1
+    num = np.concatenate([np.zeros(n + 1 - num.size), num])
+    d = num[0]
+    A = np.zeros((n, n))
+    if n:
+        A[:-1, 1:] = np.eye(n - 1)
+        A[-1, :] = -den[1:][::-1]
+    B = np.zeros((n, 1))
+    if n:
+        B[-1, 0] = 1.0
+    C = (num[1:] - d * den[1:])[::-1][None, :] if n else np.zeros((1, 0))
+    return A, B, C, [[d]]
 
 
 def _block_diagonal(M, copies: int):
