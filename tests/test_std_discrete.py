@@ -174,6 +174,11 @@ def test_discrete_parameter_errors():
         DiscretePID("p", lower=1.0, upper=0.0)
 
 
+def test_a_non_square_state_matrix_is_named_as_such():
+    with pytest.raises(ParamError, match=r"'ss': A must be square .*got 1x2$"):
+        DiscreteStateSpace("ss", A=[[0.5, 0.1]], B=[[1]], C=[[1]], D=[[0]])
+
+
 def test_discrete_pid_and_delay_in_a_batch_match_their_single_runs():
     kp = np.array([0.5, 1.0, 2.0])
     d = Diagram("b")

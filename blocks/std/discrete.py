@@ -26,6 +26,9 @@ class _DiscreteLinear(Block):
     def _declare(self, A, B, C, D, x0=None):
         A, B, C, D = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C, D))
         n = A.shape[0] if A.size else 0
+        if n and A.shape[1] != n:
+            raise ParamError(f"block '{self.name}': A must be square (n x n, n states), got "
+                             f"{A.shape[0]}x{A.shape[1]}", "A")
         m = B.shape[1] if n else D.shape[1]
         p = C.shape[0] if n else D.shape[0]
         shapes = {"A": (n, n), "B": (n, m), "C": (p, n), "D": (p, m)}
