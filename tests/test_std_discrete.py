@@ -165,6 +165,18 @@ def test_transport_delay_checks_delay_against_dt_and_buffer(kwargs, dt, words):
     assert all(w in str(info.value) for w in words), str(info.value)
 
 
+@pytest.mark.parametrize("solver", ["rk4", "rk45"])
+def test_a_mistake_found_at_initialize_names_the_diagram_line(tmp_path, cli, solver):
+    """The delay is checked against dt when the run starts (initialize), after the
+    loader: the message still names the file and the block's line, on both runners."""
+    path = tmp_path / "td.yaml"
+    path.write_text("name: td\nblocks:\n  s: {type: sine}\n  td: {type: transport_delay, "
+                    "delay: 0.0001}\nwires:\n  - s.y -> td.u\n"
+                    f"simulation: {{t_end: 1, dt: 0.01, solver: {solver}}}\n")
+    code, _, err = cli("run", path, "--out", tmp_path / "o")
+    assert code == 2 and f"{path}:4:3: block 'td'" in err and "Traceback" not in err
+
+
 def test_discrete_parameter_errors():
     with pytest.raises(ParamError, match="improper transfer function"):
         DiscreteTransferFcn("h", num=[1, 0, 0], den=[1, 0.5])

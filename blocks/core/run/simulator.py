@@ -13,7 +13,7 @@ import numpy as np
 from ..util.interrupts import check_interrupted
 from ..model import ops as _ops
 from ..model.diagram import Diagram, Schedule
-from ..errors import DiagramError, SimulationError, did_you_mean
+from ..errors import DiagramError, SimulationError, UserError, did_you_mean
 from ..util.gcpause import gc_paused
 from .failures import (beyond, first_beyond, raise_beyond,
                        Divergence, check_types, check_values, raise_from_state, run_failure,
@@ -22,7 +22,7 @@ from .result import Result
 from .time_grid import steps_per_period, time_grid
 
 __all__ = ["Simulator", "simulate", "RunContext", "Result", "Divergence",
-           "resolve_log"]
+           "resolve_log", "initialize_block"]
 
 CHUNK = 2000  # most steps between progress reports (fewer if the logged rows are large)
 BACKENDS = ("python", "c")
@@ -213,8 +213,8 @@ class Simulator:
         self._bind_ops()  # every run starts here
         sched = self.schedule
         for block in sched.blocks:
-            block.initialize(RunContext(self.dt, self.t_end, seed, block.name, self.lanes, seeds,
-                                        self.solver))
+            initialize_block(block, RunContext(self.dt, self.t_end, seed, block.name, self.lanes,
+                                               seeds, self.solver), self.diagram)
         X, D, L = [], [], []
         for block in sched.blocks:
             X.extend(self._lane(v) for v in block.continuous.initial)
@@ -452,6 +452,17 @@ resolve_log = _resolve_log  # the logged signals' indices (also for variable-ste
 
 def _discard(row) -> None:
     pass
+
+
+def initialize_block(block, ctx: RunContext, diagram) -> None:
+    """``block.initialize(ctx)``; a mistake it finds without a place is put at the block's
+    line of the diagram file."""
+    try:
+        block.initialize(ctx)
+    except UserError as exc:
+        if exc.loc is None:
+            exc.loc = diagram.block_locs.get(block.name)
+        raise
 
 
 def simulate(diagram: Diagram, t_end: float, dt: float, solver: str = "rk4",

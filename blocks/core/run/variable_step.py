@@ -27,7 +27,7 @@ from ..util.interrupts import check_interrupted
 from .c_derivatives import c_derivatives
 from .events import ModalPlan, crossed, locate
 from .result import Result
-from .simulator import RunContext, resolve_log
+from .simulator import RunContext, initialize_block, resolve_log
 from .time_grid import steps_per_period, time_grid
 
 __all__ = ["VARIABLE_SOLVERS", "StepOptions", "step_options", "VariableStepSimulator",
@@ -176,8 +176,8 @@ class _Run:
         blocks = sim.schedule.blocks
         for block in blocks:
             block.bind_ops(block.ops)
-            block.initialize(RunContext(sim.dt, sim.t_end, seed, block.name, None, None,
-                                        sim.solver))
+            initialize_block(block, RunContext(sim.dt, sim.t_end, seed, block.name, None, None,
+                                               sim.solver), sim.diagram)
         self.X = [float(v) for blk in blocks for v in blk.continuous.initial]
         self.c_deriv = None
         if sim.backend == "c":
