@@ -305,3 +305,8 @@ def test_draw_shows_a_vector_wire_once_and_an_element_wire_as_an_element():
     assert got == [("c", "y[1..3]", "g", "u[1..3]"), ("c", "y[2]", "e", "u")]
     boxes = {n.name: (n.inputs, n.outputs) for n in nodes}
     assert boxes["c"] == ([], ["y[1..3]", "y[2]"]) and boxes["g"] == (["u[1..3]"], ["y[1..3]"])
+
+
+def test_per_element_limits_out_of_order_are_shown_as_lists():
+    with pytest.raises(DiagramError, match=r"lower \[1, 2\] must not exceed upper \[0, 3\]$"):
+        Saturation("sat", lower=[1.0, 2.0], upper=[0.0, 3.0])

@@ -134,8 +134,10 @@ class Saturation(Block):
         lo = per_element(self.lower, self.n, "lower", self)
         hi = per_element(self.upper, self.n, "upper", self)
         if any(np.any(as_array(a) > as_array(b)) for a, b in zip(lo, hi)):
-            raise DiagramError(f"block '{self.name}': lower ({self.lower}) must not exceed "
-                               f"upper ({self.upper})")
+            def shown(v):
+                return f"[{', '.join(f'{x:g}' for x in v)}]" if isinstance(v, tuple) else f"({v})"
+            raise DiagramError(f"block '{self.name}': lower {shown(self.lower)} must not exceed "
+                               f"upper {shown(self.upper)}")
         self.declare_output("y", width=self.n)
         if self.n == 1 and not lists:  # as before vectors (the limits stay tunable in an FMU)
             self.output_expr = {"y": "clip(u, lower, upper)"}
