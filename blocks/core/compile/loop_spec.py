@@ -8,7 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
-__all__ = ["Tableau", "SOLVERS", "LoopSpec", "stage_blocks", "FINITE_GROUP", "finite_sum"]
+__all__ = ["Tableau", "SOLVERS", "VARIABLE_SOLVERS", "LoopSpec", "stage_blocks", "FINITE_GROUP", "finite_sum"]
 
 
 @dataclass(frozen=True)
@@ -28,6 +28,9 @@ SOLVERS = {
     "rk4": Tableau("rk4", 4, (0.0, 0.5, 0.5, 1.0),
                    ((), (0.5,), (0.0, 0.5), (0.0, 0.0, 1.0)), (1.0, 2.0, 2.0, 1.0), 6.0),
 }
+
+#: The variable-step solvers (blocks.core.run.variable_step), by scipy.integrate class.
+VARIABLE_SOLVERS = {"rk45": "RK45", "dop853": "DOP853", "bdf": "BDF"}
 
 
 @dataclass(frozen=True)

@@ -73,10 +73,10 @@ class Simulator:
                  log: Sequence[str] | None = None, log_every: int = 1,
                  lanes: int | None = None, backend: str = "python", max_abs: float = math.inf):
         from ..compile import python_loop as codegen  # here, not at the top: ``import blocks`` need not load it
-        from ..compile.loop_spec import SOLVERS, LoopSpec
+        from ..compile.loop_spec import SOLVERS, VARIABLE_SOLVERS, LoopSpec
         if backend not in BACKENDS:
             raise DiagramError(f"unknown backend '{backend}'{did_you_mean(backend, BACKENDS)}")
-        if solver in ("rk45", "dop853", "bdf"):
+        if solver in VARIABLE_SOLVERS:
             raise DiagramError(f"solver '{solver}' is variable-step, and this needs a fixed-step "
                                f"one ({', '.join(SOLVERS)}; batches, sweeps and optimisation "
                                "run with them): set simulation.solver, e.g. --set "
@@ -84,7 +84,7 @@ class Simulator:
                                "blocks.core.run.variable_step.VariableStepSimulator)")
         if solver not in SOLVERS:
             raise DiagramError(f"unknown solver '{solver}'"
-                               f"{did_you_mean(solver, (*SOLVERS, 'rk45', 'dop853', 'bdf'))}")
+                               f"{did_you_mean(solver, (*SOLVERS, *VARIABLE_SOLVERS))}")
         n = time_grid(dt, t_end, log_every)
         self.diagram, self.dt, self.t_end, self.n_steps = diagram, dt, t_end, n
         self.solver, self.log_every, self.lanes = solver, log_every, lanes

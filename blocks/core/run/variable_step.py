@@ -21,6 +21,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from ..compile.loop_spec import SOLVERS, VARIABLE_SOLVERS
 from ..errors import DiagramError, SimulationError, did_you_mean
 from ..model.diagram import Diagram
 from ..util.interrupts import check_interrupted
@@ -33,9 +34,8 @@ from .time_grid import steps_per_period, time_grid
 __all__ = ["VARIABLE_SOLVERS", "StepOptions", "step_options", "VariableStepSimulator",
            "MAX_EVENTS_AT_ONCE"]
 
-VARIABLE_SOLVERS = {"rk45": "RK45", "dop853": "DOP853", "bdf": "BDF"}
 MAX_EVENTS_AT_ONCE = 100  # events at one instant before the run stops (chattering)
-FIXED_STEP = ("rk4", "heun", "euler")
+FIXED_STEP = tuple(SOLVERS)
 
 
 @dataclass(frozen=True)
