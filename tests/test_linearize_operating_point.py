@@ -216,15 +216,21 @@ def test_loop_cut_by_a_unit_delay_gets_no_margins(cli):
     assert "no margins for the loop opened at plant.delta: auto.hold" in out
 
 
+def fresh_python(code: str, cwd) -> str:
+    """What ``code`` prints in a new interpreter (after ``import sys``): so that which
+    modules it imports can be seen."""
+    import subprocess
+    import sys
+    return subprocess.run([sys.executable, "-c", "import sys\n" + code], capture_output=True,
+                          text=True, cwd=cwd, check=True).stdout
+
+
 def test_a_continuation_that_stalls_on_a_saturated_input_is_lost_at_once(repo):
     """From rest, the 5 m dive's stern plane saturates at the first source step: the
     continuation's Newton steps stall on that flat spot, and trim_diagram says where
     (without scipy's slower search at each of the 20 steps); from a coarse run's end the
     trim is the set point at level trim (z = z_d = 5, theta = q = 0)."""
-    import subprocess
-    import sys
     code = (
-        "import sys\n"
         "from blocks import load\n"
         "from blocks.core.errors import UserError\n"
         "from blocks.core.analysis import linearization as lin, stability\n"
@@ -237,8 +243,7 @@ def test_a_continuation_that_stalls_on_a_saturated_input_is_lost_at_once(repo):
         "print('scipy.optimize' in sys.modules)\n"
         "trim = lin.trim_diagram(d, 30.0, guess=stability.settled_state(d, 30.0, 0.001))\n"
         "print(trim['plant.z'], trim['plant.theta'], trim['plant.q'])\n")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         cwd=repo, check=True).stdout.splitlines()
+    out = fresh_python(code, repo).splitlines()
     assert "no trim of diagram" in out[0] and "at source scale 0.05" in out[0]
     assert out[1] == "False"
     z, theta, q = map(float, out[2].split())
@@ -249,10 +254,7 @@ def test_newton_stalled_at_round_off_is_the_trim_without_scipy(repo):
     """x' = k (c - x^2) with k = 1e6: Newton's residual stalls at ~1e-10 (k times the
     rounding of x^2), inside the trim's tolerance, so that iterate is the trim (sqrt(c))
     and scipy's search is neither imported nor run from the start again."""
-    import subprocess
-    import sys
     code = (
-        "import sys\n"
         "import blocks.std\n"
         "from blocks.core import Diagram\n"
         "from blocks.core.model.block import REGISTRY\n"
@@ -267,7 +269,6 @@ def test_newton_stalled_at_round_off_is_the_trim_without_scipy(repo):
         "             ('e.y', 'g.u'), ('g.y', 'x.u')]:\n"
         "    d.connect(a, b)\n"
         "print(repr(float(lin.trim_diagram(d)['x.x'])), 'scipy.optimize' in sys.modules)\n")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         cwd=repo, check=True).stdout.split()
+    out = fresh_python(code, repo).split()
     assert float(out[0]) == pytest.approx(math.sqrt(0.7), rel=1e-14)
     assert out[1] == "False"
